@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.22)
+project(poinsot VERSION 0.1.0 LANGUAGES C CXX)
+
+# poinsot: exact-geometry toolkit for grasp and fixture analysis and synthesis.
+# Four libraries, dependencies pointing one way:
+#   geometry  <-  closure  <-  synthesis
+#   geometry  <-  io
+#   apps (the `poinsot` executable) links all of them.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(POINSOT_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(PoinsotDependencies)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+add_subdirectory(geometry)
+add_subdirectory(closure)
+add_subdirectory(synthesis)
+add_subdirectory(io)
+add_subdirectory(apps)
+
+if(POINSOT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

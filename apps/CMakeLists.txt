@@ -1,0 +1,6 @@
+# The `poinsot` executable: one file per subcommand, each registering itself
+# (apps/command_registry.h), so adding a subcommand touches no shared file.
+file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(poinsot ${app_sources})
+target_link_libraries(poinsot PRIVATE poinsot::synthesis poinsot::closure poinsot::io
+  poinsot::geometry nlohmann_json::nlohmann_json CLI11::CLI11 TBB::tbb)

@@ -1,0 +1,87 @@
+#pragma once
+/// \file planar_geometric.h
+/// The planar central-axis force-closure test (SPEC 2; thesis ch. 3, Propositions 3.2/3.3).
+///
+/// Exactness: every decision (moment signs, the configuration of each pair of cone edges,
+/// the positive span of the forces through `o`) is made exactly on the input doubles — the
+/// contact points, normals, `mu` and the origin `o` as doubles — with interval arithmetic
+/// that falls back to exact rationals (GMP) whenever a sign is uncertain. The cone edges
+/// `z +- mu perp(z)` enter the predicates as exact expressions, so Trinkle's end points are
+/// decided as marginal. Only the quality `Q_G` is computed in floating point.
+
+#include <poinsot/closure/verdict.h>
+#include <poinsot/geometry/grasp.h>
+
+#include <memory>
+#include <vector>
+
+namespace poinsot {
+
+/// The configuration of a pair of cone edges' lines of action relative to `o` (SPEC 2,
+/// thesis figure 3.8), and the two ways a single edge relates to `o`.
+enum class Pair_configuration {
+  a_concurrent_at_origin,      ///< lines meet at B = o: both edges are forces through o
+  b_concurrent_origin_between, ///< lines meet at B != o, o between the vectors: one force along o-B
+  c_parallel_same_sense,       ///< parallel, same sense, o strictly between: v_j + v_k
+  d_parallel_opposite_outside, ///< parallel, opposite senses, o outside the strip: v_j or v_k
+  e_collinear_same_sense,      ///< on one line through o, same sense: v_j + v_k
+  f_collinear_opposite_sense,  ///< on one line through o, opposite senses: v_j and v_k
+  collinear_opposite_balanced, ///< on one line not through o, opposite senses: they cancel (equilibrium)
+  no_force_through_origin,     ///< no non-negative combination of the two has zero moment about o
+};
+
+/// returns the configuration name ("a", "b", ... "f", "balanced", "none").
+std::string_view configuration_name(Pair_configuration configuration);
+
+/// A cone edge: its line of action passes through `point` with direction `direction`.
+struct Cone_edge_2 {
+  Vector2 point;
+  Vector2 direction;
+};
+
+/// classifies a pair of cone edges with respect to `origin`. Exact.
+Pair_configuration classify_pair(const Cone_edge_2& first, const Cone_edge_2& second, const Vector2& origin);
+
+/// A force through `o` built from one or two cone edges (Step II).
+struct Force_through_origin {
+  Vector2 force;  ///< with the thesis's magnitude (unit edges: |force| <= 2); floating point
+  int first_edge = -1, second_edge = -1;  ///< indices into the grasp's cone edges (second -1 for a single edge)
+  Pair_configuration configuration = Pair_configuration::no_force_through_origin;
+};
+
+struct Geometric_options {
+  double w1 = 1.0;  ///< weight of the polygon area in `Q_G` (eq. 3.7)
+  double w2 = 1.0;  ///< weight of the squared centroid distance in `Q_G`
+  bool compute_quality = true;  ///< compute `Q_G` for FC grasps
+  bool keep_forces = true;      ///< keep the forces through `o` in the certificate
+};
+
+/// The full result: the verdict plus the forces through `o` (thesis figure 3.8).
+struct Geometric_result {
+  Verdict verdict;
+  std::vector<Force_through_origin> forces;
+  bool moments_of_both_signs = false;  ///< Step I (eq. 3.6), exact
+  bool used_exact_fallback = false;    ///< some sign needed exact rationals
+};
+
+/// A reusable checker (keeps its buffers between grasps): the hot-loop form.
+class Geometric_checker {
+ public:
+  explicit Geometric_checker(Geometric_options options = {});
+  ~Geometric_checker();
+  Geometric_checker(Geometric_checker&&) noexcept;
+  Geometric_checker& operator=(Geometric_checker&&) noexcept;
+
+  /// decides force closure of the grasp (any number of contacts >= 1, with or without
+  /// friction). Exact; see the file comment. \pre the grasp's contacts are valid.
+  const Geometric_result& check(const Grasp_2& grasp);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> m_impl;
+};
+
+/// one-shot form of `Geometric_checker::check`.
+Geometric_result check_geometric(const Grasp_2& grasp, const Geometric_options& options = {});
+
+}  // namespace poinsot

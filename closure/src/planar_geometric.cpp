@@ -1,0 +1,1 @@
+#include <poinsot/closure/planar_geometric.h>

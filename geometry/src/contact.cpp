@@ -1,0 +1,23 @@
+#include <poinsot/geometry/contact.h>
+#include <poinsot/geometry/error.h>
+
+#include <cmath>
+
+namespace poinsot {
+namespace {
+
+template <class Contact>
+void validate_any(const Contact& contact, const std::string& where) {
+  if (!contact.point.allFinite()) throw Error(where + ": point has a coordinate that is not finite");
+  if (!contact.normal.allFinite()) throw Error(where + ": normal has a coordinate that is not finite");
+  if ((contact.normal.array() == 0.0).all()) throw Error(where + ": normal is zero");
+  if (!std::isfinite(contact.mu)) throw Error(where + ": mu is not finite");
+  if (contact.mu < 0.0) throw Error(where + ": mu is negative");
+}
+
+}  // namespace
+
+void validate_contact(const Contact_2& contact, const std::string& where) { validate_any(contact, where); }
+void validate_contact(const Contact_3& contact, const std::string& where) { validate_any(contact, where); }
+
+}  // namespace poinsot

@@ -1,0 +1,68 @@
+#include <poinsot/geometry/error.h>
+#include <poinsot/geometry/grasp.h>
+
+#include <cmath>
+#include <string>
+
+namespace poinsot {
+namespace {
+
+void validate_r_max(std::optional<double> r_max) {
+  if (r_max && !(std::isfinite(*r_max) && *r_max > 0.0))
+    throw Error("r_max must be finite and positive");
+}
+
+template <class Vector, class Contact>
+Vector contact_centroid(const std::vector<Contact>& contacts) {
+  Vector sum = Vector::Zero();
+  for (const Contact& contact : contacts) sum += contact.point;
+  return sum / static_cast<double>(contacts.size());
+}
+
+template <class Vector, class Contact>
+double largest_distance(const std::vector<Contact>& contacts, const Vector& origin) {
+  double largest = 0.0;
+  for (const Contact& contact : contacts) largest = std::max(largest, (contact.point - origin).norm());
+  return largest > 0.0 ? largest : 1.0;
+}
+
+}  // namespace
+
+Grasp_2 make_grasp(std::vector<Contact_2> contacts, const Polygon_2* object,
+                   std::optional<Vector2> origin, std::optional<double> r_max) {
+  if (contacts.empty()) throw Error("grasp has no contacts");
+  for (std::size_t i = 0; i < contacts.size(); ++i) validate_contact(contacts[i], "contact " + std::to_string(i));
+  if (origin && !origin->allFinite()) throw Error("origin has a coordinate that is not finite");
+  validate_r_max(r_max);
+  if (object) {
+    const double tolerance = 1e-9 * object->size_scale();
+    for (std::size_t i = 0; i < contacts.size(); ++i) {
+      const double distance = object->distance_to_boundary(contacts[i].point);
+      if (distance > tolerance)
+        throw Error("contact " + std::to_string(i) + ": point is off the polygon boundary by " +
+                    std::to_string(distance));
+    }
+  }
+  Grasp_2 grasp;
+  grasp.origin = origin ? *origin : object ? object->centroid() : contact_centroid<Vector2>(contacts);
+  grasp.r_max = r_max      ? *r_max
+                : object   ? object->max_distance_from(grasp.origin)
+                           : largest_distance(contacts, grasp.origin);
+  grasp.contacts = std::move(contacts);
+  return grasp;
+}
+
+Grasp_3 make_grasp(std::vector<Contact_3> contacts, std::optional<Vector3> origin,
+                   std::optional<double> r_max) {
+  if (contacts.empty()) throw Error("grasp has no contacts");
+  for (std::size_t i = 0; i < contacts.size(); ++i) validate_contact(contacts[i], "contact " + std::to_string(i));
+  if (origin && !origin->allFinite()) throw Error("origin has a coordinate that is not finite");
+  validate_r_max(r_max);
+  Grasp_3 grasp;
+  grasp.origin = origin ? *origin : contact_centroid<Vector3>(contacts);
+  grasp.r_max = r_max ? *r_max : largest_distance(contacts, grasp.origin);
+  grasp.contacts = std::move(contacts);
+  return grasp;
+}
+
+}  // namespace poinsot

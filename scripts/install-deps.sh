@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Installs every build and test dependency of poinsot from Debian 12 packages (run as root or
+# with sudo). Nothing else is downloaded: CMake finds these packages, the build fetches nothing.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config ccache
+  libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libboost-dev
+  libglpk-dev libqhull-dev libtbb-dev libembree-dev libassimp-dev assimp-testmodels
+  libdxflib-dev nlohmann-json3-dev libcli11-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+
+missing=()
+for package in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
+done
+if [ "${#missing[@]}" -gt 0 ]; then
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo_cmd[@]}" apt-get update -qq
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

@@ -1,0 +1,24 @@
+# One GoogleTest executable per module (tests/<module>/*_test.cpp), discovered by ctest.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(poinsot_add_test_suite module)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${module}_tests ${sources})
+  target_link_libraries(${module}_tests PRIVATE ${ARGN} GTest::gtest GTest::gtest_main GTest::gmock)
+  target_include_directories(${module}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_dependencies(${module}_tests poinsot)
+  target_compile_definitions(${module}_tests PRIVATE
+    POINSOT_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+    POINSOT_BINARY="$<TARGET_FILE:poinsot>")
+  gtest_discover_tests(${module}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+poinsot_add_test_suite(geometry poinsot::geometry)
+poinsot_add_test_suite(closure poinsot::closure poinsot::geometry)
+poinsot_add_test_suite(synthesis poinsot::synthesis poinsot::closure poinsot::geometry)
+poinsot_add_test_suite(io poinsot::io poinsot::geometry nlohmann_json::nlohmann_json)
+poinsot_add_test_suite(apps poinsot::io nlohmann_json::nlohmann_json)
