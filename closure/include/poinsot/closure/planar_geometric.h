@@ -28,9 +28,10 @@ enum class Pair_configuration {
   f_collinear_opposite_sense,  ///< on one line through o, opposite senses: v_j and v_k
   collinear_opposite_balanced, ///< on one line not through o, opposite senses: they cancel (equilibrium)
   no_force_through_origin,     ///< no non-negative combination of the two has zero moment about o
+  edge_through_origin,         ///< (single edge) its line of action passes through o: it is a force through o
 };
 
-/// returns the configuration name ("a", "b", ... "f", "balanced", "none").
+/// returns the configuration name ("a", "b", ... "f", "balanced", "none", "edge").
 std::string_view configuration_name(Pair_configuration configuration);
 
 /// A cone edge: its line of action passes through `point` with direction `direction`.
