@@ -1,0 +1,39 @@
+/// The planar ray-shooting baseline (SPEC 3 on planar wrenches): the generic core of
+/// ray_shooting.h on the primitive wrenches of a `Grasp_2`.
+
+#include "lp_solver.h"
+#include "planar_grasp_validation.h"
+#include "ray_shooting.h"
+
+#include <poinsot/closure/planar_baselines.h>
+#include <poinsot/geometry/wrench.h>
+
+#include <string>
+
+namespace poinsot {
+
+Verdict check_ray_shooting(const Grasp_2& grasp, const Ray_shooting_options& options) {
+  detail::validate_planar_grasp(grasp, "rayshoot");
+  thread_local detail::Lp_solver solver;  // GLPK workspaces are not shared between threads
+  const Wrenches_2 wrenches = primitive_wrenches(grasp);
+  const detail::Ray_shooting_result result =
+      detail::shoot_ray(wrenches, solver, detail::Lp_options{options.exact, options.tolerance});
+  Verdict verdict;
+  verdict.method = Method::rayshoot;
+  verdict.exact = false;
+  verdict.tolerance = options.tolerance;
+  verdict.closure = result.closure;
+  if (result.closure == Closure::force_closure) {
+    for (Eigen::Index i = 0; i < wrenches.cols(); ++i) {
+      Eigen::VectorXd wrench = wrenches.col(i);
+      wrench[2] *= grasp.r_max;
+      verdict.certificate.spanning.push_back(wrench);
+    }
+  } else {
+    verdict.certificate.unresisted_wrench = Eigen::VectorXd(-detail::grasp_units_normal(result.separating_normal, grasp.r_max));
+  }
+  if (result.rank < 3) verdict.note = "the primitive wrenches are flat (numerical rank " + std::to_string(result.rank) + ")";
+  return verdict;
+}
+
+}  // namespace poinsot
