@@ -2,6 +2,17 @@
 /// \file spatial.h
 /// Spatial force-closure tests (SPEC 3; thesis ch. 4): the central-axis LP tests FC_Test_1
 /// and FC_Test_2, ray shooting, and the Ferrari-Canny hull (Qhull in R^6).
+///
+/// Conventions (SPEC 1): pyramid edges `v_ij` with `v_ij . zhat_i = 1` (`Cone_options_3`),
+/// one edge `zhat_i` for a frictionless contact; torques about the grasp's origin `o` divided
+/// by `r_max`, so every verdict and quality is invariant under scaling the object.
+///
+/// What is exact. Every sign and rank decision on vectors (support rank, triple products,
+/// collinearity, the torque hull) uses CGAL's exact predicates on the computed doubles. The
+/// LPs are floating point with `tolerance` unless `exact` is set, in which case the deciding
+/// LPs of fc1, fc2 and ray shooting are re-solved with GLPK's exact rational simplex and the
+/// verdict of fc1 / fc2 is exact for the wrenches as computed in double (the cone edges
+/// themselves come from `cos`/`sin`). Qhull has no exact mode: the hull verdict is never exact.
 
 #include <poinsot/closure/verdict.h>
 #include <poinsot/geometry/friction_cone.h>
@@ -11,14 +22,33 @@
 
 namespace poinsot {
 
-struct Spatial_options {
-  Cone_options_3 cone;          ///< pyramid edges `m` (default 12) and phase
-  bool exact = false;           ///< re-solve deciding LPs with GLPK's exact rational simplex
-  double tolerance = 1e-9;      ///< numerical tolerance of the default mode
-  bool compute_linf = true;     ///< hull: also the Linf r_ball (Minkowski sum; small grasps only)
+/// The LP solver of the default (non-exact) mode.
+enum class Spatial_lp_solver {
+  dense,  ///< the specialised dense simplex for the 6/7-row LPs (fast path); a solve it cannot finish goes to GLPK
+  glpk,   ///< GLPK's simplex for every LP (the reference)
 };
 
-/// A reusable spatial checker: keeps its LP workspace between grasps. One per thread.
+struct Spatial_options {
+  Cone_options_3 cone;          ///< pyramid edges `m` (default 12, >= 3) and phase
+  bool exact = false;           ///< re-solve deciding LPs with GLPK's exact rational simplex (always GLPK)
+  double tolerance = 1e-9;      ///< feasibility / rank / boundary tolerance of the default mode
+  Spatial_lp_solver solver = Spatial_lp_solver::dense;  ///< LP solver of the default mode
+  /// compute the certificate (spanning wrenches or unresisted wrench); costs extra LPs, so a
+  /// planner's inner loop turns it off (the closure status, marginal included, is unaffected).
+  bool certificate = true;
+  bool compute_linf = true;     ///< hull: also the Linf r_ball (Minkowski sum)
+  /// hull: the Linf r_ball is computed only when the Minkowski sum has at most this many
+  /// points, `prod_i (edges_i + 1)` (GraspIt's construction: one edge or nothing per contact);
+  /// with `m = 12` that is 3 frictional contacts (2 197 points), not 4 (28 561).
+  long linf_max_points = 5000;
+};
+
+/// A reusable spatial checker: keeps its LP workspaces between grasps. One per thread.
+/// Every method validates the grasp and throws `Error` on bad input (no contact, a contact
+/// that fails `validate_contact`, `r_max` not finite and positive, fewer than 3 pyramid edges).
+/// The closure status is three-valued (SPEC 1): a grasp that is not FC is `marginal` when
+/// the origin of wrench space is in the hull of the primitive wrenches (within `tolerance`),
+/// otherwise `not_in_equilibrium`.
 class Spatial_checker {
  public:
   explicit Spatial_checker(Spatial_options options = {});
@@ -26,13 +56,26 @@ class Spatial_checker {
   Spatial_checker(Spatial_checker&&) noexcept;
   Spatial_checker& operator=(Spatial_checker&&) noexcept;
 
-  /// FC_Test_1 (Proposition 4.3): quality `q1` (smaller is better), `m_ball` when used.
+  /// FC_Test_1 (Proposition 4.3, figure 4.8): (i) the LP at `c_1`
+  /// (`sum x v = -zhat_1`, zero torque about `c_1`, `min 1^T x`; when `c_1` is frictionless
+  /// three more LPs, since its own cone is a ray) shows that the forces through `c_1` positively
+  /// span R^3; (ii) the torques about `c_1` positively span R^3, decided by Proposition 4.4 on
+  /// the LP optimum's support (exact rank 3: FC; rank 2: FC iff the torques have both strict
+  /// signs along the plane's normal; otherwise the exact CGAL hull of all torques, `m_ball`).
+  /// Quality `q1 = 1^T x*` (smaller is better), only for FC grasps.
   Verdict fc1(const Grasp_3& grasp);
-  /// FC_Test_2 (Proposition 4.5): quality `q2`.
+  /// FC_Test_2 (Proposition 4.5, figure 4.9): the forces through every contact positively span
+  /// R^3 (the LP at each contact, three more at a frictionless one) and the contacts are not
+  /// all on one line (exact). Quality `q2`: mean of the LP optima over the contacts.
   Verdict fc2(const Grasp_3& grasp);
-  /// ray shooting (Liu / Zheng-Qian), qualitative.
+  /// ray shooting (Liu 1999 / Zheng-Qian 2005, SPEC 3) on the primitive wrenches, GLPK;
+  /// qualitative. The full-dimension test is numerical (singular values), so never exact.
   Verdict ray_shooting(const Grasp_3& grasp);
-  /// Ferrari-Canny with Qhull: `r_ball_l1`, `r_ball_linf` (if enabled), `volume`.
+  /// Ferrari-Canny with Qhull in R^6: `r_ball_l1` (min `-offset` over the facets of the hull
+  /// of the primitive wrenches; FC iff it exceeds `tolerance`), `volume`, and `r_ball_linf`
+  /// (Minkowski sum, see `linf_max_points`). A flat (rank < 6) wrench set is detected before
+  /// Qhull runs (it would fail): not FC, `volume = 0`, `r_ball_l1 = 0` when marginal. When
+  /// Qhull itself fails the verdict comes from ray shooting and `note` says so.
   Verdict hull(const Grasp_3& grasp);
 
  private:

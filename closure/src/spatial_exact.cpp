@@ -1,0 +1,127 @@
+#include "spatial_exact.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Exact_rational.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/convex_hull_3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace poinsot::detail {
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+
+Point to_point(const Vector3& v) { return {v.x(), v.y(), v.z()}; }
+
+const Point origin_point{0.0, 0.0, 0.0};
+
+}  // namespace
+
+int triple_product_sign(const Vector3& a, const Vector3& b, const Vector3& c) {
+  return static_cast<int>(CGAL::orientation(origin_point, to_point(a), to_point(b), to_point(c)));
+}
+
+int exact_rank_3(std::span<const Vector3> vectors) {
+  int first = -1;
+  for (std::size_t i = 0; i < vectors.size(); ++i)
+    if (!(vectors[i].array() == 0.0).all()) {
+      first = static_cast<int>(i);
+      break;
+    }
+  if (first < 0) return 0;
+  const Point a = to_point(vectors[first]);
+  int second = -1;
+  for (std::size_t i = first + 1; i < vectors.size(); ++i)
+    if (!CGAL::collinear(origin_point, a, to_point(vectors[i]))) {
+      second = static_cast<int>(i);
+      break;
+    }
+  if (second < 0) return 1;
+  const Point b = to_point(vectors[second]);
+  for (std::size_t i = second + 1; i < vectors.size(); ++i)
+    if (CGAL::orientation(origin_point, a, b, to_point(vectors[i])) != CGAL::COPLANAR) return 3;
+  return 2;
+}
+
+bool all_collinear(std::span<const Vector3> points) {
+  if (points.size() < 3) return true;
+  const Point a = to_point(points[0]);
+  std::size_t second = 1;
+  while (second < points.size() && to_point(points[second]) == a) ++second;
+  if (second == points.size()) return true;
+  const Point b = to_point(points[second]);
+  for (std::size_t i = second + 1; i < points.size(); ++i)
+    if (!CGAL::collinear(a, b, to_point(points[i]))) return false;
+  return true;
+}
+
+Torque_hull torque_hull(std::span<const Vector3> vectors) {
+  Torque_hull result;
+  std::vector<Point> points;
+  points.reserve(vectors.size());
+  for (const Vector3& v : vectors) points.push_back(to_point(v));
+  // A hull that is not 3-dimensional cannot hold the origin in its interior.
+  if (points.size() < 4) return result;
+  {
+    const Point& p = points[0];
+    std::size_t q = 1;
+    while (q < points.size() && points[q] == p) ++q;
+    if (q == points.size()) return result;
+    std::size_t r = q + 1;
+    while (r < points.size() && CGAL::collinear(p, points[q], points[r])) ++r;
+    if (r == points.size()) return result;
+    std::size_t s = r + 1;
+    while (s < points.size() && CGAL::coplanar(p, points[q], points[r], points[s])) ++s;
+    if (s == points.size()) return result;
+  }
+  CGAL::Surface_mesh<Point> hull;
+  CGAL::convex_hull_3(points.begin(), points.end(), hull);
+  double nearest = std::numeric_limits<double>::infinity();
+  for (auto face : hull.faces()) {
+    auto h = hull.halfedge(face);
+    const Point& p = hull.point(hull.source(h));
+    const Point& q = hull.point(hull.target(h));
+    const Point& r = hull.point(hull.target(hull.next(h)));
+    // Faces are oriented outward (counterclockwise seen from outside): an interior point is
+    // on the negative side of every face.
+    if (CGAL::orientation(p, q, r, origin_point) != CGAL::NEGATIVE) return result;
+    const Vector3 a(p.x(), p.y(), p.z()), b(q.x(), q.y(), q.z()), c(r.x(), r.y(), r.z());
+    const Vector3 normal = (b - a).cross(c - a);
+    nearest = std::min(nearest, a.dot(normal) / normal.norm());
+  }
+  result.spans = true;
+  result.m_ball = nearest;
+  return result;
+}
+
+int exact_rank(const Eigen::MatrixXd& matrix) {
+  using Rational = CGAL::Exact_rational;
+  const int rows = static_cast<int>(matrix.rows()), columns = static_cast<int>(matrix.cols());
+  std::vector<std::vector<Rational>> a(rows, std::vector<Rational>(columns));
+  for (int i = 0; i < rows; ++i)
+    for (int j = 0; j < columns; ++j) a[i][j] = Rational(matrix(i, j));
+  int rank = 0;
+  for (int j = 0; j < columns && rank < rows; ++j) {
+    int pivot = -1;
+    for (int i = rank; i < rows; ++i)
+      if (!CGAL::is_zero(a[i][j])) {
+        pivot = i;
+        break;
+      }
+    if (pivot < 0) continue;
+    std::swap(a[pivot], a[rank]);
+    for (int i = rank + 1; i < rows; ++i) {
+      if (CGAL::is_zero(a[i][j])) continue;
+      const Rational factor = a[i][j] / a[rank][j];
+      for (int k = j; k < columns; ++k) a[i][k] -= factor * a[rank][k];
+    }
+    ++rank;
+  }
+  return rank;
+}
+
+}  // namespace poinsot::detail
