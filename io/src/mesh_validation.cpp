@@ -1,0 +1,323 @@
+/// Mesh validation and orientation (the one file that includes CGAL Polygon Mesh Processing:
+/// its headers compile slowly). Combinatorial checks (boundary, manifold and orientation
+/// consistency of edges) are done directly on the index arrays; geometric decisions
+/// (degeneracy, outward orientation, self-intersection) use CGAL's exact predicates.
+
+#include <poinsot/geometry/error.h>
+#include <poinsot/io/mesh_io.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <unordered_map>
+
+namespace poinsot {
+namespace {
+
+namespace PMP = CGAL::Polygon_mesh_processing;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point_3 = Kernel::Point_3;
+using Surface_mesh = CGAL::Surface_mesh<Point_3>;
+using Polygon = std::array<std::size_t, 3>;
+
+Point_3 to_point(const Vector3& p) { return {p.x(), p.y(), p.z()}; }
+
+struct Union_find {
+  std::vector<std::uint32_t> parent;
+  explicit Union_find(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
+  std::uint32_t find(std::uint32_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  }
+  void unite(std::uint32_t a, std::uint32_t b) { parent[find(a)] = find(b); }
+};
+
+struct Half_edge {
+  std::uint64_t key;      // (min vertex << 32) | max vertex
+  std::uint32_t triangle;
+  bool forward;           // traversed from the smaller to the larger index
+};
+
+struct Neighbour {
+  std::uint32_t triangle;
+  bool same_direction;  // both traverse the shared edge the same way: orientations disagree
+};
+
+void flip(Mesh_triangle& t) { std::swap(t[1], t[2]); }
+
+/// returns whether the face of `sm` with index `face` runs the same way as `triangle`.
+bool same_cycle(const Surface_mesh& sm, Surface_mesh::Face_index face, const Mesh_triangle& triangle,
+                const std::vector<Point_3>& points) {
+  std::array<Point_3, 3> corners;
+  int k = 0;
+  for (auto v : CGAL::vertices_around_face(sm.halfedge(face), sm)) {
+    if (k == 3) return true;  // not a triangle: cannot happen for a triangle soup
+    corners[k++] = sm.point(v);
+  }
+  for (int start = 0; start < 3; ++start)
+    if (corners[start] == points[triangle[0]]) return corners[(start + 1) % 3] == points[triangle[1]];
+  return true;
+}
+
+/// tries to build a polygon mesh from the triangles; empty optional when the soup is not a
+/// polygon mesh (non-manifold vertex or edge).
+std::optional<Surface_mesh> to_surface_mesh(const std::vector<Point_3>& points, const std::vector<Polygon>& polygons) {
+  if (!PMP::is_polygon_soup_a_polygon_mesh(polygons)) return std::nullopt;
+  Surface_mesh sm;
+  PMP::polygon_soup_to_polygon_mesh(points, polygons, sm);
+  if (sm.number_of_faces() != polygons.size()) return std::nullopt;
+  return sm;
+}
+
+}  // namespace
+
+Loaded_mesh prepare_mesh(Triangle_mesh mesh, const Mesh_load_options& options, const std::string& where) {
+  Loaded_mesh loaded;
+  Mesh_report& report = loaded.report;
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
+    if (!mesh.vertices[i].allFinite()) throw Error(where + ": vertex " + std::to_string(i) + " is not finite");
+  // triangles with a repeated index are not surfaces: drop them
+  std::erase_if(mesh.triangles, [&](const Mesh_triangle& t) {
+    for (std::uint32_t index : t)
+      if (index >= mesh.vertices.size()) throw Error(where + ": triangle index " + std::to_string(index) + " out of range");
+    const bool repeated = t[0] == t[1] || t[1] == t[2] || t[2] == t[0];
+    report.removed_triangles += repeated;
+    return repeated;
+  });
+  if (mesh.triangles.empty()) throw Error(where + ": no triangles with three distinct vertices");
+  {  // drop vertices no triangle uses (CGAL's orientation tests would pick an isolated vertex)
+    std::vector<std::uint32_t> remap(mesh.vertices.size(), UINT32_MAX);
+    std::vector<Vector3> used;
+    used.reserve(mesh.vertices.size());
+    for (Mesh_triangle& t : mesh.triangles)
+      for (std::uint32_t& index : t) {
+        if (remap[index] == UINT32_MAX) {
+          remap[index] = static_cast<std::uint32_t>(used.size());
+          used.push_back(mesh.vertices[index]);
+        }
+        index = remap[index];
+      }
+    mesh.vertices = std::move(used);
+  }
+  const std::size_t n = mesh.triangles.size();
+  std::vector<Point_3> points;
+  points.reserve(mesh.vertices.size());
+  for (const Vector3& p : mesh.vertices) points.push_back(to_point(p));
+  for (const Mesh_triangle& t : mesh.triangles)
+    report.degenerate_triangles += CGAL::collinear(points[t[0]], points[t[1]], points[t[2]]);
+
+  // edge analysis
+  std::vector<Half_edge> half_edges;
+  half_edges.reserve(3 * n);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const Mesh_triangle& t = mesh.triangles[i];
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = t[k], b = t[(k + 1) % 3];
+      half_edges.push_back({(static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b), i, a < b});
+    }
+  }
+  std::sort(half_edges.begin(), half_edges.end(),
+            [](const Half_edge& x, const Half_edge& y) { return std::tie(x.key, x.triangle) < std::tie(y.key, y.triangle); });
+  std::vector<std::vector<Neighbour>> neighbours(n);
+  std::vector<bool> on_bad_edge(n, false);
+  Union_find components(n);
+  for (std::size_t begin = 0; begin < half_edges.size();) {
+    std::size_t end = begin + 1;
+    while (end < half_edges.size() && half_edges[end].key == half_edges[begin].key) ++end;
+    const std::size_t uses = end - begin;
+    if (uses == 1) {
+      ++report.boundary_edges;
+      on_bad_edge[half_edges[begin].triangle] = true;
+    } else if (uses == 2) {
+      const Half_edge& x = half_edges[begin];
+      const Half_edge& y = half_edges[begin + 1];
+      const bool same = x.forward == y.forward;
+      if (same) report.consistently_oriented = false;
+      neighbours[x.triangle].push_back({y.triangle, same});
+      neighbours[y.triangle].push_back({x.triangle, same});
+    } else {
+      ++report.non_manifold_edges;
+    }
+    if (uses != 2)
+      for (std::size_t i = begin; i < end; ++i) on_bad_edge[half_edges[i].triangle] = true;
+    for (std::size_t i = begin + 1; i < end; ++i) components.unite(half_edges[begin].triangle, half_edges[i].triangle);
+    begin = end;
+  }
+  report.closed = report.boundary_edges == 0 && report.non_manifold_edges == 0;
+
+  // components, and which are closed
+  std::vector<std::uint32_t> component_of(n);
+  std::vector<std::uint32_t> component_index(n, UINT32_MAX);
+  std::vector<bool> component_closed;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t root = components.find(i);
+    if (component_index[root] == UINT32_MAX) {
+      component_index[root] = static_cast<std::uint32_t>(component_closed.size());
+      component_closed.push_back(true);
+    }
+    component_of[i] = component_index[root];
+    if (on_bad_edge[i]) component_closed[component_of[i]] = false;
+  }
+  report.components = component_closed.size();
+  report.closed_components = static_cast<std::size_t>(std::count(component_closed.begin(), component_closed.end(), true));
+
+  // consistent orientation: breadth-first over manifold edges, keeping each patch's majority
+  std::vector<std::int8_t> flipped(n, -1);
+  std::vector<std::uint32_t> patch;
+  for (std::uint32_t seed = 0; seed < n; ++seed) {
+    if (flipped[seed] >= 0) continue;
+    patch.clear();
+    patch.push_back(seed);
+    flipped[seed] = 0;
+    std::size_t flips = 0;
+    for (std::size_t head = 0; head < patch.size(); ++head) {
+      const std::uint32_t t = patch[head];
+      for (const Neighbour& neighbour : neighbours[t]) {
+        const std::int8_t wanted = static_cast<std::int8_t>(flipped[t] ^ (neighbour.same_direction ? 1 : 0));
+        if (flipped[neighbour.triangle] < 0) {
+          flipped[neighbour.triangle] = wanted;
+          flips += wanted;
+          patch.push_back(neighbour.triangle);
+        } else if (flipped[neighbour.triangle] != wanted) {
+          report.orientable = false;
+        }
+      }
+    }
+    if (2 * flips > patch.size())
+      for (std::uint32_t t : patch) flipped[t] = static_cast<std::int8_t>(1 - flipped[t]);
+  }
+  if (!report.orientable) {
+    report.warnings.push_back("non-orientable surface (Moebius-like): orientation left partly inconsistent");
+    std::fill(component_closed.begin(), component_closed.end(), false);
+  }
+  if (options.fix_orientation) {
+    for (std::uint32_t i = 0; i < n; ++i)
+      if (flipped[i] == 1) {
+        flip(mesh.triangles[i]);
+        ++report.flipped_triangles;
+      }
+  }
+
+  auto polygons_of = [&](auto&& keep) {
+    std::vector<Polygon> polygons;
+    for (std::uint32_t i = 0; i < n; ++i)
+      if (keep(i)) polygons.push_back({mesh.triangles[i][0], mesh.triangles[i][1], mesh.triangles[i][2]});
+    return polygons;
+  };
+
+  // outward orientation of closed components (exact predicates)
+  const bool can_orient = options.fix_orientation && report.orientable;
+  if (can_orient && report.closed && report.components > 1) {
+    const std::vector<Polygon> polygons = polygons_of([](std::uint32_t) { return true; });
+    if (std::optional<Surface_mesh> sm = to_surface_mesh(points, polygons)) {
+      PMP::orient_to_bound_a_volume(*sm);
+      for (std::uint32_t i = 0; i < n; ++i)
+        if (!same_cycle(*sm, Surface_mesh::Face_index(i), mesh.triangles[i], points)) {
+          flip(mesh.triangles[i]);
+          ++report.flipped_triangles;
+        }
+      report.outward = true;
+    }
+  }
+  if (can_orient && !report.outward) {
+    std::vector<std::vector<std::uint32_t>> members_of(component_closed.size());
+    for (std::uint32_t i = 0; i < n; ++i)
+      if (component_closed[component_of[i]]) members_of[component_of[i]].push_back(i);
+    for (std::uint32_t c = 0; c < component_closed.size(); ++c) {
+      if (!component_closed[c]) continue;
+      const std::vector<std::uint32_t>& members = members_of[c];
+      // the component alone, with its own vertices (no isolated vertex for CGAL to pick)
+      std::vector<Polygon> polygons;
+      std::vector<Point_3> part_points;
+      std::unordered_map<std::uint32_t, std::size_t> local;
+      polygons.reserve(members.size());
+      for (std::uint32_t i : members) {
+        Polygon polygon;
+        for (int k = 0; k < 3; ++k) {
+          auto [it, inserted] = local.try_emplace(mesh.triangles[i][k], part_points.size());
+          if (inserted) part_points.push_back(points[mesh.triangles[i][k]]);
+          polygon[k] = it->second;
+        }
+        polygons.push_back(polygon);
+      }
+      bool outward;
+      if (std::optional<Surface_mesh> sm = to_surface_mesh(part_points, polygons)) {
+        outward = PMP::is_outward_oriented(*sm);
+      } else {
+        Triangle_mesh part;
+        part.vertices = mesh.vertices;
+        for (std::uint32_t i : members) part.triangles.push_back(mesh.triangles[i]);
+        outward = mesh_properties(part).signed_volume > 0.0;
+        report.warnings.push_back("component " + std::to_string(c) +
+                                  " has a non-manifold vertex: outward side decided by its signed volume");
+      }
+      if (!outward)
+        for (std::uint32_t i : members) {
+          flip(mesh.triangles[i]);
+          ++report.flipped_triangles;
+        }
+    }
+    report.outward = report.closed_components > 0;
+  }
+  if (!options.fix_orientation) {
+    // report only: outward when closed, consistent and of positive volume
+    report.outward = report.closed && report.consistently_oriented && mesh_properties(mesh).signed_volume > 0.0;
+  }
+
+  // self-intersections (exact predicates), bounded: the test is slow on big meshes
+  if (options.check_self_intersections) {
+    if (n <= options.self_intersection_limit) {
+      std::vector<Point_3> soup_points = points;
+      std::vector<Polygon> soup = polygons_of([](std::uint32_t) { return true; });
+      std::optional<Surface_mesh> sm = to_surface_mesh(soup_points, soup);
+      if (!sm) {
+        PMP::orient_polygon_soup(soup_points, soup);  // duplicates non-manifold vertices
+        sm = to_surface_mesh(soup_points, soup);
+      }
+      if (sm) report.self_intersecting = PMP::does_self_intersect(*sm);
+      if (report.self_intersecting.value_or(false)) report.warnings.push_back("surface intersects itself");
+    } else {
+      report.warnings.push_back("self-intersection test skipped (" + std::to_string(n) + " triangles > limit " +
+                                std::to_string(options.self_intersection_limit) + ")");
+    }
+  }
+
+  if (report.degenerate_triangles > 0)
+    report.warnings.push_back(std::to_string(report.degenerate_triangles) + " zero-area triangles");
+  if (report.removed_triangles > 0)
+    report.warnings.push_back(std::to_string(report.removed_triangles) + " triangles with a repeated vertex removed");
+  if (report.non_manifold_edges > 0)
+    report.warnings.push_back(std::to_string(report.non_manifold_edges) + " non-manifold edges");
+  if (!report.consistently_oriented)
+    report.warnings.push_back(options.fix_orientation
+                                  ? "inconsistent orientation fixed (" + std::to_string(report.flipped_triangles) +
+                                        " triangles flipped)"
+                                  : "inconsistent orientation");
+
+  loaded.properties = mesh_properties(mesh);
+  report.vertices = mesh.vertices.size();
+  report.triangles = mesh.triangles.size();
+  if (report.closed && report.orientable && loaded.properties.signed_volume > 0.0) {
+    loaded.volume = loaded.properties.signed_volume;
+    loaded.origin = loaded.properties.volume_centroid;
+  } else {
+    loaded.origin = loaded.properties.area_centroid;
+    report.warnings.push_back(report.boundary_edges > 0
+                                  ? "open mesh (" + std::to_string(report.boundary_edges) +
+                                        " boundary edges): origin is the area centroid"
+                                  : "mesh does not bound a volume: origin is the area centroid");
+  }
+  loaded.r_max = max_distance_from(mesh, loaded.origin);
+  if (!(loaded.r_max > 0.0)) loaded.r_max = 1.0;
+  loaded.mesh = std::move(mesh);
+  return loaded;
+}
+
+}  // namespace poinsot
