@@ -4,6 +4,7 @@
 /// are made on these doubles with exact predicates inside the libraries (SPEC 1).
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace poinsot {
 
