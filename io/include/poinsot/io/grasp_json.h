@@ -1,0 +1,61 @@
+#pragma once
+/// \file grasp_json.h
+/// Reading grasp problems from JSON (issue 2 and 4 formats; SPEC 1 conventions).
+///
+/// A problem is one JSON object:
+///
+///   {"dimension": 2, "mu": 0.364, "origin": [x, y], "r_max": r,
+///    "object": {"polygon": [[x, y], ...]},
+///    "contacts": [{"point": [x, y], "normal": [nx, ny], "mu": 0.5}, ...]}
+///
+///   {"dimension": 3, "mu": 0.4, "cone_edges": 12, "cone_phase": 0.0,
+///    "contacts": [{"point": [x, y, z], "normal": [nx, ny, nz]}, ...]}
+///
+/// Required: `dimension` (2 or 3) and `contacts` (at least 2, each with `point` and inward
+/// `normal`, any non-zero length). `mu` (>= 0) is required at the top level unless every
+/// contact gives its own `mu`, which overrides the top-level value. Optional: `origin` (the
+/// reference point `o`; default the polygon's area centroid, else the contact centroid),
+/// `r_max` (> 0; default SPEC 1), `name` (a string echoed in the output), `comment` (ignored),
+/// 2D only `object.polygon` (a simple polygon, either orientation; every contact must then lie
+/// on its boundary), 3D only `cone_edges` (pyramid edges `m`, integer >= 3) and `cone_phase`
+/// (radians). Any other field is rejected, so that a misspelt field is not silently ignored.
+///
+/// An input is either one such object (it may span many lines) or JSON Lines: one object per
+/// line, blank lines skipped. Bad input throws `Error` with a one-line message naming the
+/// source, the line (JSON Lines) and the element, with JSON-path names and 0-based indices:
+/// "grasps.jsonl: line 3: contacts[1]: normal is zero",
+/// "grasp.json: malformed JSON at byte 41 (line 2, column 7): ...".
+
+#include <poinsot/geometry/grasp.h>
+#include <poinsot/geometry/polygon.h>
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace poinsot {
+
+/// One grasp problem read from JSON, with every field resolved (`make_grasp`).
+struct Grasp_problem {
+  int dimension = 2;        ///< 2 or 3
+  std::size_t line = 1;     ///< 1-based line of the input where the problem's object starts
+  std::string name;         ///< the optional `name` field, empty if absent
+  Grasp_2 planar;           ///< the planar grasp (dimension 2)
+  std::optional<Polygon_2> polygon;  ///< the planar object outline, if given (dimension 2)
+  Grasp_3 spatial;          ///< the spatial grasp (dimension 3)
+  std::optional<int> cone_edges;     ///< pyramid edge count `m` if given (dimension 3)
+  std::optional<double> cone_phase;  ///< pyramid phase in radians if given (dimension 3)
+};
+
+/// parses `text` (one JSON object, or JSON Lines) into its problems in input order. `source`
+/// names the input in error messages (a file name, or "<stdin>"). Throws `Error` on the first
+/// bad problem (see the file comment) and when there is no problem at all.
+std::vector<Grasp_problem> parse_grasp_problems(std::string_view text, const std::string& source);
+
+/// reads and parses the file at `path`, or standard input when `path` is "-". Throws `Error`
+/// when the file cannot be read, and as `parse_grasp_problems`.
+std::vector<Grasp_problem> read_grasp_problems(const std::string& path);
+
+}  // namespace poinsot

@@ -1,0 +1,75 @@
+#pragma once
+/// \file verdict_json.h
+/// One line of JSON per verdict: what `poinsot check2d` and `poinsot check3d` print.
+///
+/// The API is text in, text out (no JSON library in public headers). The line is
+///
+///   {"name": ... (if given), "line": N, "force_closure": bool, "marginal": bool,
+///    "closure": "force_closure" | "marginal" | "not_in_equilibrium", "method": "geometric",
+///    "exact": bool, "tolerance": x (only when not exact),
+///    "quality": {only the measured, finite fields: "q_g", "lp_mean", "q1", "q2", "m_ball",
+///                "r_ball_l1", "r_ball_linf", "volume"},
+///    "certificate": {...}, "note": "..." (only when not empty)}
+///
+/// Certificates (grasp units; torques about `o`, not scaled by r_max):
+/// * planar FC: {"kind": "forces_through_origin", "origin": [x, y], "forces": [[fx, fy], ...],
+///   "sources": [{"edges": [j, k], "configuration": "b"}, ...] (geometric test only: the cone
+///   edges, numbered in contact order, +alpha then -alpha, one edge per frictionless contact),
+///   "text": "..."}; other methods' FC certificates: {"kind": "spanning_wrenches",
+///   "wrenches": [[fx, fy, tz], ...]};
+/// * planar not FC or marginal: {"kind": "unresisted_push", "wrench": [fx, fy, tz],
+///   "direction": [ux, uy], "point": [px, py], "text": "a push along (ux, uy) at (px, py) is not
+///   resisted"} with `point = o + f x t / |f|^2` on the line of action, or {"kind":
+///   "unresisted_torque", "wrench": [0, 0, tz], "torque": tz, "text": ...} when `f = 0`;
+/// * spatial: {"kind": "spanning_wrenches", "wrenches": [[6 numbers], ...]} or {"kind":
+///   "unresisted_wrench", "wrench": [6 numbers], "direction": [3], "point": [3], "pitch": p,
+///   "text": ...} (or "unresisted_torque");
+/// * {"kind": "none", "text": ...} when the method gave no certificate.
+///
+/// Several methods on one problem (`--method all`): the first verdict's fields at the top
+/// level, plus {"methods": {"geometric": {...}, "lp": {...}, ...}, "agree": bool}, where each
+/// entry has the per-verdict fields above (without name/line) and `agree` says whether every
+/// method gave the same `force_closure` answer.
+
+#include <poinsot/closure/planar_geometric.h>
+#include <poinsot/closure/verdict.h>
+#include <poinsot/geometry/grasp.h>
+
+#include <cstddef>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace poinsot {
+
+/// What a JSON line says about the problem besides the verdict.
+struct Verdict_json_context {
+  std::size_t line = 0;  ///< input line number (1-based); 0 leaves "line" out
+  std::string name;      ///< the problem's name; empty leaves "name" out
+  /// the geometric test's forces through `o`, when available: adds "sources" to a planar FC
+  /// certificate. Not owned; may be null.
+  const std::vector<Force_through_origin>* forces = nullptr;
+};
+
+/// A verdict with the key it is listed under in "methods" (e.g. "lp", "lp_3_3").
+struct Named_verdict {
+  std::string key;
+  Verdict verdict;
+};
+
+/// returns the JSON line (no trailing newline) of a planar verdict for `grasp`.
+std::string verdict_json(const Verdict& verdict, const Grasp_2& grasp, const Verdict_json_context& context = {});
+
+/// returns the JSON line (no trailing newline) of a spatial verdict for `grasp`.
+std::string verdict_json(const Verdict& verdict, const Grasp_3& grasp, const Verdict_json_context& context = {});
+
+/// returns the JSON line of several methods' verdicts on one planar problem; the first entry
+/// provides the top-level fields. \pre `verdicts` is not empty (throws `Error` otherwise).
+std::string verdicts_json(std::span<const Named_verdict> verdicts, const Grasp_2& grasp,
+                          const Verdict_json_context& context = {});
+
+/// returns the JSON line of several methods' verdicts on one spatial problem.
+std::string verdicts_json(std::span<const Named_verdict> verdicts, const Grasp_3& grasp,
+                          const Verdict_json_context& context = {});
+
+}  // namespace poinsot

@@ -1,0 +1,300 @@
+#include <poinsot/geometry/error.h>
+#include <poinsot/io/grasp_json.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <set>
+#include <sstream>
+
+namespace poinsot {
+namespace {
+
+using Json = nlohmann::json;
+
+/// names a JSON type for messages.
+std::string type_name(const Json& value) {
+  if (value.is_boolean()) return "a boolean";
+  if (value.is_null()) return "null";
+  if (value.is_number()) return "a number";
+  if (value.is_string()) return "a string";
+  if (value.is_array()) return "an array";
+  return "an object";
+}
+
+/// Where in the input a value is, for messages: "grasps.jsonl: line 3: contacts[1].normal".
+class Location {
+ public:
+  Location(std::string prefix, std::string path) : m_prefix(std::move(prefix)), m_path(std::move(path)) {}
+  Location field(std::string_view name) const {
+    return {m_prefix, m_path.empty() ? std::string(name) : m_path + "." + std::string(name)};
+  }
+  Location index(std::size_t i) const { return {m_prefix, m_path + "[" + std::to_string(i) + "]"}; }
+  [[noreturn]] void fail(const std::string& problem) const {
+    throw Error(m_prefix + (m_path.empty() ? "" : m_path + ": ") + problem);
+  }
+  const std::string& prefix() const { return m_prefix; }
+  const std::string& path() const { return m_path; }
+
+ private:
+  std::string m_prefix;  ///< "source: " or "source: line N: "
+  std::string m_path;    ///< JSON path inside the problem, empty at the top
+};
+
+double read_number(const Json& value, const Location& where) {
+  if (!value.is_number()) where.fail("expected a number, got " + type_name(value));
+  const double number = value.get<double>();
+  if (!std::isfinite(number)) where.fail("number is not finite");
+  return number;
+}
+
+int read_integer(const Json& value, const Location& where) {
+  const double number = read_number(value, where);
+  if (number != std::floor(number) || std::abs(number) > 1e9)
+    where.fail("expected an integer, got " + value.dump());
+  return static_cast<int>(number);
+}
+
+template <int dimension>
+Eigen::Matrix<double, dimension, 1> read_vector(const Json& value, const Location& where) {
+  if (!value.is_array()) where.fail("expected an array of " + std::to_string(dimension) + " numbers, got " + type_name(value));
+  if (value.size() != static_cast<std::size_t>(dimension))
+    where.fail("expected " + std::to_string(dimension) + " coordinates, got " + std::to_string(value.size()));
+  Eigen::Matrix<double, dimension, 1> vector;
+  for (int i = 0; i < dimension; ++i) vector[i] = read_number(value[static_cast<std::size_t>(i)], where.index(static_cast<std::size_t>(i)));
+  return vector;
+}
+
+const Json& require(const Json& object, std::string_view name, const Location& where) {
+  const auto it = object.find(name);
+  if (it == object.end()) where.fail("missing field \"" + std::string(name) + "\"");
+  return *it;
+}
+
+const Json* optional_field(const Json& object, std::string_view name) {
+  const auto it = object.find(name);
+  return it == object.end() ? nullptr : &*it;
+}
+
+void reject_unknown_fields(const Json& object, const std::set<std::string_view>& known, const Location& where) {
+  for (auto it = object.begin(); it != object.end(); ++it)
+    if (!known.count(it.key())) where.fail("unknown field \"" + it.key() + "\"");
+}
+
+double read_mu(const Json& value, const Location& where) {
+  const double mu = read_number(value, where);
+  if (mu < 0.0) where.fail("mu must be >= 0, got " + value.dump());
+  return mu;
+}
+
+template <int dimension, class Contact>
+std::vector<Contact> read_contacts(const Json& problem, std::optional<double> mu, const Location& top) {
+  const Location where = top.field("contacts");
+  const Json& contacts = require(problem, "contacts", top);
+  if (!contacts.is_array()) where.fail("expected an array of contacts, got " + type_name(contacts));
+  if (contacts.size() < 2) where.fail("a grasp needs at least 2 contacts, got " + std::to_string(contacts.size()));
+  std::vector<Contact> result;
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const Location at = where.index(i);
+    const Json& entry = contacts[i];
+    if (!entry.is_object()) at.fail("expected a contact object, got " + type_name(entry));
+    reject_unknown_fields(entry, {"point", "normal", "mu"}, at);
+    Contact contact;
+    contact.point = read_vector<dimension>(require(entry, "point", at), at.field("point"));
+    contact.normal = read_vector<dimension>(require(entry, "normal", at), at.field("normal"));
+    if ((contact.normal.array() == 0.0).all()) at.fail("normal is zero");
+    if (const Json* own = optional_field(entry, "mu")) {
+      contact.mu = read_mu(*own, at.field("mu"));
+    } else if (mu) {
+      contact.mu = *mu;
+    } else {
+      at.fail("no friction coefficient: give \"mu\" at the top level or in the contact");
+    }
+    result.push_back(contact);
+  }
+  return result;
+}
+
+Grasp_problem read_problem(const Json& problem, const std::string& prefix, std::size_t line) {
+  const Location top(prefix, "");
+  if (!problem.is_object()) top.fail("a grasp problem must be a JSON object, got " + type_name(problem));
+  Grasp_problem result;
+  result.line = line;
+  const Json& dimension = require(problem, "dimension", top);
+  if (!dimension.is_number()) top.field("dimension").fail("expected 2 or 3, got " + type_name(dimension));
+  const double dimension_value = dimension.get<double>();
+  if (dimension_value != 2.0 && dimension_value != 3.0)
+    top.field("dimension").fail("unknown dimension " + dimension.dump() + " (expected 2 or 3)");
+  result.dimension = static_cast<int>(dimension_value);
+  if (result.dimension == 2) {
+    reject_unknown_fields(problem, {"dimension", "mu", "origin", "r_max", "object", "contacts", "name", "comment"}, top);
+  } else {
+    reject_unknown_fields(problem,
+                          {"dimension", "mu", "origin", "r_max", "contacts", "cone_edges", "cone_phase", "name", "comment"},
+                          top);
+  }
+  if (const Json* name = optional_field(problem, "name")) {
+    if (!name->is_string()) top.field("name").fail("expected a string, got " + type_name(*name));
+    result.name = name->get<std::string>();
+  }
+  std::optional<double> mu;
+  if (const Json* value = optional_field(problem, "mu")) mu = read_mu(*value, top.field("mu"));
+  std::optional<double> r_max;
+  if (const Json* value = optional_field(problem, "r_max")) {
+    r_max = read_number(*value, top.field("r_max"));
+    if (!(*r_max > 0.0)) top.field("r_max").fail("r_max must be > 0, got " + value->dump());
+  }
+
+  // Errors from the geometry layer (validation beyond the checks above) keep the location.
+  auto with_prefix = [&](auto&& build) {
+    try {
+      return build();
+    } catch (const Error& error) {
+      throw Error(prefix + error.what());
+    }
+  };
+
+  if (result.dimension == 2) {
+    std::optional<Vector2> origin;
+    if (const Json* value = optional_field(problem, "origin")) origin = read_vector<2>(*value, top.field("origin"));
+    if (const Json* object = optional_field(problem, "object")) {
+      const Location where = top.field("object");
+      if (!object->is_object()) where.fail("expected an object with a \"polygon\", got " + type_name(*object));
+      reject_unknown_fields(*object, {"polygon"}, where);
+      const Json& polygon = require(*object, "polygon", where);
+      const Location polygon_where = where.field("polygon");
+      if (!polygon.is_array()) polygon_where.fail("expected an array of [x, y] vertices, got " + type_name(polygon));
+      std::vector<Vector2> vertices;
+      for (std::size_t i = 0; i < polygon.size(); ++i) vertices.push_back(read_vector<2>(polygon[i], polygon_where.index(i)));
+      try {
+        result.polygon.emplace(std::move(vertices));
+      } catch (const Error& error) {
+        polygon_where.fail(error.what());
+      }
+    }
+    std::vector<Contact_2> contacts = read_contacts<2, Contact_2>(problem, mu, top);
+    if (result.polygon) {
+      const double tolerance = 1e-9 * result.polygon->size_scale();
+      for (std::size_t i = 0; i < contacts.size(); ++i) {
+        const double distance = result.polygon->distance_to_boundary(contacts[i].point);
+        if (distance > tolerance) {
+          std::ostringstream message;
+          message << "point (" << contacts[i].point.x() << ", " << contacts[i].point.y()
+                  << ") is off the polygon boundary (distance " << distance << ")";
+          top.field("contacts").index(i).fail(message.str());
+        }
+      }
+    }
+    result.planar = with_prefix([&] {
+      return make_grasp(std::move(contacts), result.polygon ? &*result.polygon : nullptr, origin, r_max);
+    });
+  } else {
+    std::optional<Vector3> origin;
+    if (const Json* value = optional_field(problem, "origin")) origin = read_vector<3>(*value, top.field("origin"));
+    if (const Json* value = optional_field(problem, "cone_edges")) {
+      const int edges = read_integer(*value, top.field("cone_edges"));
+      if (edges < 3) top.field("cone_edges").fail("a friction pyramid needs at least 3 edges, got " + value->dump());
+      result.cone_edges = edges;
+    }
+    if (const Json* value = optional_field(problem, "cone_phase"))
+      result.cone_phase = read_number(*value, top.field("cone_phase"));
+    std::vector<Contact_3> contacts = read_contacts<3, Contact_3>(problem, mu, top);
+    result.spatial = with_prefix([&] { return make_grasp(std::move(contacts), origin, r_max); });
+  }
+  return result;
+}
+
+/// returns the 1-based line and column of byte offset `byte` (0-based) in `text`.
+std::pair<std::size_t, std::size_t> line_and_column(std::string_view text, std::size_t byte) {
+  std::size_t line = 1, column = 1;
+  for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return {line, column};
+}
+
+/// returns nlohmann's explanation without its "[json.exception...] parse error at ...:" head.
+std::string parse_reason(const Json::parse_error& error) {
+  std::string message = error.what();
+  const std::size_t column = message.find("column ");
+  const std::size_t colon = message.find(": ", column == std::string::npos ? 0 : column);
+  if (colon != std::string::npos) message = message.substr(colon + 2);
+  for (char& c : message)
+    if (c == '\n' || c == '\r') c = ' ';
+  return message;
+}
+
+/// describes a parse error at `error.byte` of `text` (1-based, as nlohmann counts).
+std::string malformed(std::string_view text, const Json::parse_error& error) {
+  const std::size_t byte = error.byte;
+  const auto [line, column] = line_and_column(text, byte > 0 ? byte - 1 : 0);
+  return "malformed JSON at byte " + std::to_string(byte) + " (line " + std::to_string(line) + ", column " +
+         std::to_string(column) + "): " + parse_reason(error);
+}
+
+bool is_blank(std::string_view line) {
+  return line.find_first_not_of(" \t\r\n\f\v") == std::string_view::npos;
+}
+
+}  // namespace
+
+std::vector<Grasp_problem> parse_grasp_problems(std::string_view text, const std::string& source) {
+  const std::string prefix = source + ": ";
+  if (is_blank(text)) throw Error(prefix + "no grasp problem (the input is empty)");
+  // One JSON object (possibly over many lines)?
+  try {
+    const Json document = Json::parse(text.begin(), text.end());
+    const std::size_t first = text.find_first_not_of(" \t\r\n\f\v");
+    return {read_problem(document, prefix, line_and_column(text, first).first)};
+  } catch (const Json::parse_error& whole_error) {
+    // JSON Lines if the first non-blank line is a complete JSON value on its own.
+    std::vector<std::pair<std::size_t, std::string_view>> lines;
+    std::size_t start = 0, number = 1;
+    while (start <= text.size()) {
+      std::size_t end = text.find('\n', start);
+      if (end == std::string_view::npos) end = text.size();
+      const std::string_view line = text.substr(start, end - start);
+      if (!is_blank(line)) lines.emplace_back(number, line);
+      start = end + 1;
+      ++number;
+    }
+    if (lines.empty() || !Json::accept(lines.front().second.begin(), lines.front().second.end()))
+      throw Error(prefix + malformed(text, whole_error));
+    std::vector<Grasp_problem> problems;
+    for (const auto& [line_number, line] : lines) {
+      const std::string line_prefix = prefix + "line " + std::to_string(line_number) + ": ";
+      Json document;
+      try {
+        document = Json::parse(line.begin(), line.end());
+      } catch (const Json::parse_error& error) {
+        throw Error(line_prefix + malformed(line, error));
+      }
+      problems.push_back(read_problem(document, line_prefix, line_number));
+    }
+    return problems;
+  }
+}
+
+std::vector<Grasp_problem> read_grasp_problems(const std::string& path) {
+  std::string text;
+  if (path == "-") {
+    text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+    if (std::cin.bad()) throw Error("<stdin>: cannot read");
+    return parse_grasp_problems(text, "<stdin>");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot open for reading");
+  text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  if (in.bad()) throw Error(path + ": cannot read");
+  return parse_grasp_problems(text, path);
+}
+
+}  // namespace poinsot
