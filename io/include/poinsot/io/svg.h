@@ -10,8 +10,9 @@
 /// Typical use:
 ///   Bounding_box_2 box;  box.extend(polygon.vertices());  box.extend(o, 2.0);
 ///   Svg_canvas svg(box);
-///   svg.begin_group("object");  svg.polygon(polygon.vertices(), {.stroke = "black"});  svg.end_group();
-///   svg.arrow(a, b, {.stroke = "red", .stroke_width = 2});
+///   svg.begin_group("object");  svg.polygon(polygon.vertices(), stroked("black", 1.5));  svg.end_group();
+///   svg.arrow(a, b, stroked("red", 2.0));  svg.marker(p, 3.0, filled("blue"));
+///   svg.text(p, "c1", text_style(12.0, "blue", "middle"));
 ///   write_file_atomically("grasp.svg", svg.str());
 
 #include <poinsot/geometry/types.h>
@@ -47,7 +48,32 @@ struct Svg_style {
   double opacity = 1.0;       ///< applies to stroke and fill
   std::string dash;           ///< SVG stroke-dasharray in pixels, e.g. "4 3"; empty = solid
   std::string css_class;      ///< optional class attribute (for styling or tests)
+
+  /// return a copy with one field changed (chainable; avoids designated initializers, which
+  /// -Wextra flags when fields are left out).
+  Svg_style with_fill(std::string colour) const { Svg_style s = *this; s.fill = std::move(colour); return s; }
+  Svg_style with_opacity(double value) const { Svg_style s = *this; s.opacity = value; return s; }
+  Svg_style with_dash(std::string pattern) const { Svg_style s = *this; s.dash = std::move(pattern); return s; }
+  Svg_style with_class(std::string name) const { Svg_style s = *this; s.css_class = std::move(name); return s; }
 };
+
+/// returns a style stroking in `colour` with `width` pixels, no fill.
+inline Svg_style stroked(std::string colour, double width = 1.0) {
+  Svg_style style;
+  style.stroke = std::move(colour);
+  style.stroke_width = width;
+  return style;
+}
+
+/// returns a style filling with `colour` (opacity `opacity`), stroked in the same colour.
+inline Svg_style filled(std::string colour, double opacity = 1.0, double stroke_width = 1.0) {
+  Svg_style style;
+  style.stroke = colour;
+  style.fill = std::move(colour);
+  style.opacity = opacity;
+  style.stroke_width = stroke_width;
+  return style;
+}
 
 /// How text is drawn.
 struct Svg_text_style {
@@ -57,6 +83,15 @@ struct Svg_text_style {
   std::string font_family = "sans-serif";
   std::string css_class;
 };
+
+/// returns a text style of `font_size` pixels in `fill` anchored at "start", "middle" or "end".
+inline Svg_text_style text_style(double font_size, std::string fill = "black", std::string anchor = "start") {
+  Svg_text_style style;
+  style.font_size = font_size;
+  style.fill = std::move(fill);
+  style.anchor = std::move(anchor);
+  return style;
+}
 
 /// An SVG document in construction, with world-to-canvas mapping (see the file comment).
 class Svg_canvas {
