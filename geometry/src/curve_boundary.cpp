@@ -114,7 +114,7 @@ Curve_boundary::Curve_boundary(std::vector<Curve_piece> pieces, const Boundary_o
   for (std::size_t i = 0; i < m_pieces.size(); ++i) {
     const std::size_t next = (i + 1) % m_pieces.size();
     const double gap = (m_pieces[i].last_point() - m_pieces[next].first_point()).norm();
-    if (gap > 1e-9 * scale) {
+    if (gap > 1e-6 * scale) {
       if (next == 0)
         throw Error("curve is open: the last piece (" + std::to_string(i) + ") ends " + std::to_string(gap) +
                     " away from the start of piece 0");
@@ -154,7 +154,10 @@ Curve_boundary::Curve_boundary(std::vector<Curve_piece> pieces, const Boundary_o
   const Vector2 base = m_pieces.front().first_point();
   double twice_area = 0.0, x2dy = 0.0, y2dx = 0.0;
   for (const Curve_piece& piece : m_pieces) {
-    const int steps = piece.kind == Curve_piece::Kind::segment ? 2 : 64;
+    // Even step counts; arcs at most pi/1024 per step (Simpson's error is then about 1e-13).
+    const int steps = piece.kind == Curve_piece::Kind::segment
+                          ? 2
+                          : 2 * std::max(8, static_cast<int>(std::ceil(std::abs(piece.sweep) / (std::numbers::pi / 512.0))));
     const double length = piece.length();
     for (int k = 0; k <= steps; ++k) {
       const double t = static_cast<double>(k) / steps;

@@ -45,7 +45,7 @@ class Curve_boundary final : public Planar_boundary {
  public:
   /// builds the curve. Throws `Error` naming the piece when a piece is degenerate (zero
   /// length, non-positive radius, non-finite value), when piece `i` does not end where
-  /// piece `i+1` starts (within 1e-9 of the curve's size; the last must end at the first's
+  /// piece `i+1` starts (within 1e-6 of the curve's size, the precision of CAD files; the last must end at the first's
   /// start: the outline is closed), or when the curve touches or crosses itself (checked
   /// exactly on a fine flattening: arcs at most 2 degrees per chord).
   explicit Curve_boundary(std::vector<Curve_piece> pieces, const Boundary_options& options = {});

@@ -1,0 +1,172 @@
+// Planar part outlines from JSON, DXF (dxflib) and SVG (tinyxml2): the same part gives the
+// same boundary and the same synthesised layouts; bad files name the problem and where.
+
+#include <poinsot/geometry/error.h>
+#include <poinsot/geometry/polygon_boundary.h>
+#include <poinsot/io/outline.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <unistd.h>
+
+#include <cstdio>
+
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+namespace poinsot {
+namespace {
+
+const std::string data = std::string(POINSOT_DATA_DIR) + "/synthesis/";
+
+std::string write_temp(const std::string& name, const std::string& content) {
+  const auto path = std::filesystem::temp_directory_path() / ("poinsot_outline_test_" + std::to_string(::getpid()) + "_" + name);
+  std::ofstream(path) << content;
+  return path.string();
+}
+
+std::string error_of(const std::function<void()>& action) {
+  try {
+    action();
+  } catch (const Error& error) {
+    return error.what();
+  }
+  return "no error";
+}
+
+std::string dxf(const std::string& entities) { return "0\nSECTION\n2\nENTITIES\n" + entities + "0\nENDSEC\n0\nEOF\n"; }
+
+TEST(Outline, JsonDxfAndSvgOfTheSamePartGiveTheSameVertices) {
+  const Outline json = read_outline(data + "l_shape.json");
+  const Outline dxf_outline = read_outline(data + "l_shape.dxf");
+  const Outline svg = read_outline(data + "l_shape.svg");
+  const std::vector<Vector2> expected = {{0, 0}, {4, 0}, {4, 1}, {1, 1}, {1, 3}, {0, 3}};
+  for (const Outline* outline : {&json, &dxf_outline, &svg}) {
+    EXPECT_TRUE(outline->polygonal()) << outline->source;
+    EXPECT_EQ(outline->vertices(), expected) << outline->source;
+  }
+}
+
+/// runs the command and returns its standard output.
+std::string run(const std::string& command) {
+  std::string output;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe) return output;
+  char buffer[4096];
+  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
+  ::pclose(pipe);
+  return output;
+}
+
+TEST(Outline, JsonDxfAndSvgGiveTheSameLayouts) {
+  // End to end through `poinsot synth2d`: the layouts (positions, contacts, qualities,
+  // verdicts) are identical whichever file format holds the part.
+  std::vector<nlohmann::json> layouts;
+  for (const char* file : {"l_shape.json", "l_shape.dxf", "l_shape.svg"}) {
+    const std::string output = run(std::string(POINSOT_BINARY) + " synth2d " + data + file +
+                                   " --contacts 3 --mu 0.4 --top 3 --seed 4 --steps 15 2>/dev/null");
+    const nlohmann::json answer = nlohmann::json::parse(output);
+    ASSERT_TRUE(answer.at("feasible").get<bool>()) << file;
+    layouts.push_back(answer.at("layouts"));
+  }
+  EXPECT_FALSE(layouts[0].empty());
+  EXPECT_EQ(layouts[1], layouts[0]);
+  EXPECT_EQ(layouts[2], layouts[0]);
+}
+
+TEST(Outline, ProblemFilesObjectPolygonIsAccepted) {
+  const Outline outline =
+      parse_outline_json(R"({"dimension": 2, "mu": 0.3, "object": {"polygon": [[0,0],[2,0],[2,1],[0,1]]}, "contacts": []})",
+                         "problem.json");
+  EXPECT_EQ(outline.vertices().size(), 4u);
+}
+
+TEST(Outline, DxfLinesAndArcsChainIntoOneExactCurve) {
+  const auto boundary = read_boundary(data + "stadium.dxf");
+  EXPECT_NEAR(boundary->perimeter(), 4.0 + 2.0 * std::numbers::pi, 1e-12);
+  EXPECT_TRUE(boundary->corners().empty());
+  EXPECT_NEAR((boundary->centroid() - Vector2(1, 0)).norm(), 0.0, 1e-11);
+  EXPECT_NE(boundary->description().find("2 arcs"), std::string::npos) << boundary->description();
+}
+
+TEST(Outline, DxfBulgesBecomeArcsAndACircleIsAWholeOutline) {
+  // A closed LWPOLYLINE from (0,0) to (2,0) with bulge 1 (a half circle), back with bulge 1.
+  const std::string disc = write_temp(
+      "bulge.dxf", dxf("0\nLWPOLYLINE\n5\n1A\n8\n0\n90\n2\n70\n1\n10\n0\n20\n0\n42\n1\n10\n2\n20\n0\n42\n1\n"));
+  const auto boundary = read_boundary(disc);
+  EXPECT_NEAR(boundary->perimeter(), 2.0 * std::numbers::pi, 1e-12);
+  ASSERT_TRUE(boundary->normals_meet_at().has_value());
+  EXPECT_NEAR((*boundary->normals_meet_at() - Vector2(1, 0)).norm(), 0.0, 1e-12);
+  const std::string circle = write_temp("circle.dxf", dxf("0\nCIRCLE\n5\n2B\n8\n0\n10\n1\n20\n2\n30\n0\n40\n0.5\n"));
+  EXPECT_NEAR(read_boundary(circle)->perimeter(), std::numbers::pi, 1e-12);
+}
+
+TEST(Outline, BadDxfFilesNameTheEntity) {
+  const std::string line = "0\nLINE\n5\n3F\n8\n0\n10\n0\n20\n0\n30\n0\n11\n1\n21\n0\n31\n0\n";
+  const std::string line2 = "0\nLINE\n5\n40\n8\n0\n10\n1\n20\n0\n30\n0\n11\n1\n21\n1\n31\n0\n";
+  const std::string open = write_temp("open.dxf", dxf(line + line2));
+  const std::string message = error_of([&] { read_outline(open); });
+  EXPECT_NE(message.find("open outline"), std::string::npos) << message;
+  EXPECT_NE(message.find("LINE (handle 40, entity 1)"), std::string::npos) << message;
+  const std::string spline = write_temp(
+      "spline.dxf", dxf(line + "0\nSPLINE\n5\n41\n8\n0\n70\n8\n71\n3\n72\n0\n73\n0\n74\n0\n"));
+  const std::string unsupported = error_of([&] { read_outline(spline); });
+  EXPECT_NE(unsupported.find("SPLINE (handle 41, entity 1)"), std::string::npos) << unsupported;
+  EXPECT_NE(unsupported.find("unsupported"), std::string::npos) << unsupported;
+  const std::string two = write_temp("two.dxf", dxf("0\nCIRCLE\n5\n50\n8\n0\n10\n0\n20\n0\n40\n1\n"
+                                                    "0\nCIRCLE\n5\n51\n8\n0\n10\n5\n20\n0\n40\n1\n"));
+  const std::string holes = error_of([&] { read_outline(two); });
+  EXPECT_NE(holes.find("more than one outline"), std::string::npos) << holes;
+  EXPECT_NE(error_of([&] { read_outline(data + "missing.dxf"); }).find("cannot open"), std::string::npos);
+}
+
+TEST(Outline, SvgPathsCurvesAndShapes) {
+  // Two circular arcs (A commands, relative): an exact circle of radius 1 about (1, 0).
+  const Outline circle = parse_outline_svg(R"(<svg xmlns="http://www.w3.org/2000/svg"><g><path d="M0,0 a1 1 0 1 0 2 0 a1 1 0 1 0 -2 0z"/></g></svg>)", "c.svg");
+  const auto disc = make_boundary(circle);
+  EXPECT_NEAR(disc->perimeter(), 2.0 * std::numbers::pi, 1e-12);
+  ASSERT_TRUE(disc->normals_meet_at().has_value());
+  EXPECT_NEAR((*disc->normals_meet_at() - Vector2(1, 0)).norm(), 0.0, 1e-12);
+  // A cubic is flattened: the outline is a smooth curve, not a polygon with 64 corners.
+  const Outline blob = parse_outline_svg(
+      R"(<svg><path d="M 0 0 C 1 -1 3 -1 4 0 S 3 3 2 3 Q 0 3 0 0 Z"/></svg>)", "b.svg");
+  EXPECT_TRUE(blob.flattened);
+  EXPECT_FALSE(blob.polygonal());
+  EXPECT_LE(make_boundary(blob)->corners().size(), 3u);
+  const Outline polygon = parse_outline_svg(R"(<svg><defs><path d="M 9 9 L 10 10"/></defs><polygon points="0,0 4,0 4,1 1,1 1,3 0,3"/></svg>)", "p.svg");
+  EXPECT_EQ(polygon.vertices(), read_outline(data + "l_shape.json").vertices());
+  const Outline rect = parse_outline_svg(R"(<svg><rect x="1" y="2" width="3" height="4"/></svg>)", "r.svg");
+  EXPECT_NEAR(make_boundary(rect)->perimeter(), 14.0, 1e-15);
+}
+
+TEST(Outline, BadSvgFilesNameTheElement) {
+  auto svg_error = [](const std::string& text) { return error_of([&] { parse_outline_svg(text, "part.svg"); }); };
+  const std::string two = svg_error("<svg>\n<path d=\"M0 0 L1 0 L0 1 Z\"/>\n<circle r=\"1\"/>\n</svg>");
+  EXPECT_NE(two.find("2 shapes"), std::string::npos) << two;
+  EXPECT_NE(two.find("<circle> at line 3"), std::string::npos) << two;
+  const std::string open = svg_error("<svg><path d=\"M0 0 L1 0 L0 1\"/></svg>");
+  EXPECT_NE(open.find("open outline"), std::string::npos) << open;
+  EXPECT_NE(open.find("<path> at line 1"), std::string::npos) << open;
+  EXPECT_NE(svg_error("<svg><path d=\"M0 0 L1 0 L0 1 Z M 5 5 L 6 5 L 5 6 Z\"/></svg>").find("more than one subpath"),
+            std::string::npos);
+  EXPECT_NE(svg_error("<svg><polygon transform=\"scale(2)\" points=\"0,0 1,0 0,1\"/></svg>").find("transform"),
+            std::string::npos);
+  EXPECT_NE(svg_error("<svg><path d=\"M0 0 L1 x\"/></svg>").find("expected a number"), std::string::npos);
+  EXPECT_NE(svg_error("<svg><path d=\"M0 0 L1 0").find("malformed XML"), std::string::npos);
+  EXPECT_NE(svg_error("<svg></svg>").find("no shape"), std::string::npos);
+}
+
+TEST(Outline, NonSimplePolygonsAndUnknownFormatsAreRejectedWithTheFileName) {
+  const Outline bow = parse_outline_json(R"({"polygon": [[0,0],[2,2],[2,0],[0,2]]})", "bow.json");
+  const std::string message = error_of([&] { make_boundary(bow); });
+  EXPECT_EQ(message.rfind("bow.json: polygon is not simple", 0), 0u) << message;
+  EXPECT_NE(error_of([&] { read_outline("part.step"); }).find("unknown outline format"), std::string::npos);
+  EXPECT_NE(error_of([&] { parse_outline_json(R"({"polygon": [[0,0],[1]]})", "x.json"); }).find("polygon[1]"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { parse_outline_json("{", "x.json"); }).find("malformed JSON"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace poinsot
