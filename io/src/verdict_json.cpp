@@ -15,7 +15,7 @@ using Json = nlohmann::ordered_json;
 template <class Vector>
 Json array(const Vector& v) {
   Json values = Json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) values.push_back(v[i]);
+  for (Eigen::Index i = 0; i < v.size(); ++i) values.push_back(v[i] + 0.0);  // + 0.0 turns -0 into 0
   return values;
 }
 
