@@ -79,6 +79,51 @@ Triangle_mesh subdivide_midpoint(const Triangle_mesh& mesh) {
   return result;
 }
 
+Triangle_mesh subdivide_uniform(const Triangle_mesh& mesh, int n) {
+  if (n < 1) throw Error("subdivision factor must be at least 1");
+  Triangle_mesh result;
+  result.vertices = mesh.vertices;
+  const std::size_t per_triangle = static_cast<std::size_t>(n) * static_cast<std::size_t>(n);
+  result.triangles.reserve(per_triangle * mesh.triangles.size());
+  // the n - 1 interior points of each edge, stored from the smaller vertex index to the larger
+  std::unordered_map<std::uint64_t, std::uint32_t> edge_first;
+  edge_first.reserve(3 * mesh.triangles.size() / 2 + 16);
+  auto edge_point = [&](std::uint32_t from, std::uint32_t to, int k) {  // k-th of n-1 points from `from`
+    const std::uint32_t low = std::min(from, to), high = std::max(from, to);
+    const std::uint64_t key = (static_cast<std::uint64_t>(low) << 32) | high;
+    auto [it, inserted] = edge_first.try_emplace(key, static_cast<std::uint32_t>(result.vertices.size()));
+    if (inserted)
+      for (int m = 1; m < n; ++m)
+        result.vertices.push_back(mesh.vertices[low] + (static_cast<double>(m) / n) * (mesh.vertices[high] - mesh.vertices[low]));
+    const int along_low = from == low ? k : n - k;  // position counted from `low`
+    return it->second + static_cast<std::uint32_t>(along_low - 1);
+  };
+  std::vector<std::uint32_t> grid(static_cast<std::size_t>(n + 1) * (n + 1));
+  for (const Mesh_triangle& t : mesh.triangles) {
+    const Vector3 &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
+    auto at = [&](int i, int j) -> std::uint32_t& { return grid[static_cast<std::size_t>(i) * (n + 1) + j]; };
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; i + j <= n; ++j) {
+        if (i == 0 && j == 0) at(i, j) = t[0];
+        else if (i == n) at(i, j) = t[1];
+        else if (j == n) at(i, j) = t[2];
+        else if (j == 0) at(i, j) = edge_point(t[0], t[1], i);
+        else if (i == 0) at(i, j) = edge_point(t[0], t[2], j);
+        else if (i + j == n) at(i, j) = edge_point(t[1], t[2], j);
+        else {
+          at(i, j) = static_cast<std::uint32_t>(result.vertices.size());
+          result.vertices.push_back(a + (static_cast<double>(i) / n) * (b - a) + (static_cast<double>(j) / n) * (c - a));
+        }
+      }
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; i + j < n; ++j) {
+        result.triangles.push_back({at(i, j), at(i + 1, j), at(i, j + 1)});
+        if (i + j < n - 1) result.triangles.push_back({at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
+      }
+  }
+  return result;
+}
+
 Surface_sampler::Surface_sampler(const Triangle_mesh& mesh) : m_mesh(&mesh) {
   m_cumulative_area.reserve(mesh.size());
   double total = 0.0;

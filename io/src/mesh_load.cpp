@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <unordered_map>
 
 namespace poinsot {
@@ -45,6 +46,49 @@ Coordinate_key key_of(const Vector3& p) {
   return key;
 }
 
+/// Some headers (OFF, PLY) declare element counts that make assimp reserve or loop over
+/// billions of elements (assimp-testmodels' invalid/OutOfMemory.off runs for minutes): refuse
+/// counts the file cannot possibly hold (a vertex takes at least 6 bytes of text, 12 binary).
+void check_declared_counts(const std::string& path, std::uintmax_t file_size) {
+  std::ifstream in(path, std::ios::binary);
+  std::string first;
+  std::getline(in, first);
+  auto too_many = [&](unsigned long long declared, const char* what) {
+    if (declared > file_size / 3 + 16)
+      throw Error(path + ": header declares " + std::to_string(declared) + " " + what + " but the file has only " +
+                  std::to_string(file_size) + " bytes");
+  };
+  auto trimmed = [](std::string line) {
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+    return line;
+  };
+  first = trimmed(first);
+  if (first == "OFF" || first == "COFF" || first == "NOFF" || first == "STOFF" || first == "CNOFF") {
+    std::string line;
+    while (std::getline(in, line)) {
+      line = trimmed(line);
+      if (line.empty() || line[0] == '#') continue;
+      std::istringstream counts(line);
+      unsigned long long vertices = 0, faces = 0;
+      counts >> vertices >> faces;
+      too_many(vertices, "vertices");
+      too_many(faces, "faces");
+      break;
+    }
+  } else if (first == "ply") {
+    std::string line;
+    while (std::getline(in, line)) {
+      line = trimmed(line);
+      if (line == "end_header") break;
+      std::istringstream words(line);
+      std::string keyword, name;
+      unsigned long long count = 0;
+      words >> keyword >> name >> count;
+      if (keyword == "element") too_many(count, ("'" + name + "' elements").c_str());
+    }
+  }
+}
+
 }  // namespace
 
 Loaded_mesh load_mesh(const std::string& path, const Mesh_load_options& options) {
@@ -58,6 +102,7 @@ Loaded_mesh load_mesh(const std::string& path, const Mesh_load_options& options)
     if (!probe) throw Error(path + ": cannot open for reading");
     if (probe.peek() == std::ifstream::traits_type::eof()) throw Error(path + ": empty file");
   }
+  check_declared_counts(path, std::filesystem::file_size(path, code));
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_PP_PTV_NORMALIZE, false);
   const aiScene* scene = nullptr;
@@ -69,6 +114,8 @@ Loaded_mesh load_mesh(const std::string& path, const Mesh_load_options& options)
   }
   if (!scene) {
     std::string reason = one_line(importer.GetErrorString());
+    if (reason.find("contains no faces") != std::string::npos)
+      throw Error(path + ": no triangles (points or lines only): not a surface mesh");
     throw Error(path + ": cannot read mesh: " + (reason.empty() ? "unknown format or malformed file" : reason));
   }
 

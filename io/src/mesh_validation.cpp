@@ -307,6 +307,24 @@ Loaded_mesh prepare_mesh(Triangle_mesh mesh, const Mesh_load_options& options, c
   if (report.closed && report.orientable && loaded.properties.signed_volume > 0.0) {
     loaded.volume = loaded.properties.signed_volume;
     loaded.origin = loaded.properties.volume_centroid;
+  } else if (report.orientable && report.closed_components > 0) {
+    // the closed components bound the solid; open parts (sheets, fins) carry no volume
+    Triangle_mesh solid;
+    solid.vertices = mesh.vertices;
+    for (std::uint32_t i = 0; i < n; ++i)
+      if (component_closed[component_of[i]]) solid.triangles.push_back(mesh.triangles[i]);
+    const Mesh_properties solid_properties = mesh_properties(solid);
+    if (solid_properties.signed_volume > 0.0) {
+      loaded.volume = solid_properties.signed_volume;
+      loaded.origin = solid_properties.volume_centroid;
+      report.warnings.push_back("open mesh (" + std::to_string(report.boundary_edges) + " boundary edges, " +
+                                std::to_string(report.components - report.closed_components) +
+                                " open components): volume and origin from its " +
+                                std::to_string(report.closed_components) + " closed components");
+    } else {
+      loaded.origin = loaded.properties.area_centroid;
+      report.warnings.push_back("mesh does not bound a volume: origin is the area centroid");
+    }
   } else {
     loaded.origin = loaded.properties.area_centroid;
     report.warnings.push_back(report.boundary_edges > 0

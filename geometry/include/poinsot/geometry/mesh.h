@@ -70,6 +70,13 @@ double max_distance_from(const Triangle_mesh& mesh, const Vector3& point);
 /// orientation is kept). The surface is unchanged (midpoint, not Loop, subdivision).
 Triangle_mesh subdivide_midpoint(const Triangle_mesh& mesh);
 
+/// returns the mesh with every edge cut into `n` equal segments and every triangle into
+/// `n * n` (a regular grid in barycentric coordinates; shared edges get shared vertices, so a
+/// closed manifold mesh stays closed and manifold, and the orientation is kept). `n = 1`
+/// copies, `n = 2` equals `subdivide_midpoint`. Used to make large meshes at run time from a
+/// shipped model. Throws `Error` for `n < 1`.
+Triangle_mesh subdivide_uniform(const Triangle_mesh& mesh, int n);
+
 /// A point on a mesh surface: triangle index and barycentric coordinates of corners 1 and 2
 /// (`point = (1 - u - v) a + u b + v c`).
 struct Surface_point {

@@ -50,8 +50,8 @@ struct Loaded_mesh {
   Triangle_mesh mesh;
   Mesh_report report;
   Mesh_properties properties;
-  double volume = 0.0;              ///< enclosed volume (0 for an open mesh)
-  Vector3 origin = Vector3::Zero();  ///< default origin `o`: volume centroid, or area centroid for an open mesh (with a warning)
+  double volume = 0.0;              ///< volume enclosed by the closed components (0 when there is none)
+  Vector3 origin = Vector3::Zero();  ///< default origin `o`: volume centroid of the closed components, else the area centroid (with a warning)
   double r_max = 1.0;               ///< largest distance from `origin` to a vertex (SPEC 1), > 0
 };
 
@@ -59,7 +59,8 @@ struct Loaded_mesh {
 /// triangulated, points and lines ignored), welds identical vertices, scales, then runs
 /// `prepare_mesh`. Throws `Error` with a one-line message naming the file when it is
 /// missing, of an unknown or unreadable format, malformed, has a non-finite coordinate, or
-/// has no triangle (e.g. a point cloud).
+/// has no triangle (e.g. a point cloud), or when its header declares more elements than the
+/// file can hold (OFF, PLY: such files make assimp allocate or loop for minutes).
 Loaded_mesh load_mesh(const std::string& path, const Mesh_load_options& options = {});
 
 /// validates and orients `mesh` in place (see `Mesh_report`) and computes the mass
@@ -69,7 +70,7 @@ Loaded_mesh load_mesh(const std::string& path, const Mesh_load_options& options 
 /// their volume) when the whole mesh is a closed polygon mesh, else per closed component
 /// with CGAL's `is_outward_oriented` (exact), falling back to the sign of the component's
 /// signed volume (floating point) when a component is not a polygon mesh (non-manifold
-/// vertex). `where` names the mesh in messages. Throws `Error` when no triangle is left or a
+/// vertex). Vertices no triangle uses are dropped. `where` names the mesh in messages. Throws `Error` when no triangle is left or a
 /// coordinate is not finite.
 Loaded_mesh prepare_mesh(Triangle_mesh mesh, const Mesh_load_options& options, const std::string& where);
 
