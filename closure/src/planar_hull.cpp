@@ -185,16 +185,20 @@ Float_hull float_hull(const std::vector<Eigen::Vector3d>& input, bool keep_verti
   points.reserve(input.size());
   for (const Eigen::Vector3d& p : input) points.emplace_back(p.x(), p.y(), p.z());
   Float_hull result;
-  const auto [dimension, frame] = affine_frame(points);
-  result.dimension = dimension;
-  if (dimension < 3) {
+  result.dimension = affine_frame(points).first;
+  if (result.dimension < 3) {
     if (keep_vertices) result.vertices = input;
     return result;
   }
   CGAL::Surface_mesh<Point> mesh;
   CGAL::convex_hull_3(points.begin(), points.end(), mesh);
   result.distance = std::numeric_limits<double>::infinity();
-  const Eigen::Vector3d inside = 0.25 * (input[frame[0]] + input[frame[1]] + input[frame[2]] + input[frame[3]]);
+  // The mean of all the points is interior and, unlike the centroid of the four affinely
+  // independent ones (which may be coplanar up to rounding, e.g. a parallelogram of sums),
+  // well away from every facet plane, so it orients the facets reliably.
+  Eigen::Vector3d inside = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : input) inside += p;
+  inside /= static_cast<double>(input.size());
   auto eigen = [](const Point& p) { return Eigen::Vector3d(p.x(), p.y(), p.z()); };
   for (const auto face : mesh.faces()) {
     const auto h = mesh.halfedge(face);
@@ -205,7 +209,8 @@ Float_hull float_hull(const std::vector<Eigen::Vector3d>& input, bool keep_verti
     if (normal.dot(inside - a) > 0.0) normal = -normal;  // outward
     result.volume += std::abs(normal.dot(a - inside)) / 6.0;
     const double length = normal.norm();
-    if (length > 0.0) result.distance = std::min(result.distance, normal.dot(a) / length);
+    // A normal that underflows belongs to a facet too thin to measure: count it at distance 0.
+    result.distance = std::min(result.distance, length > 0.0 ? normal.dot(a) / length : 0.0);
   }
   if (keep_vertices)
     for (const auto vertex : mesh.vertices()) result.vertices.push_back(eigen(mesh.point(vertex)));
