@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -33,6 +34,13 @@ struct Run_figures {
   double best = -4.0;
   bool feasible = false;
 };
+
+/// returns the CPU time of the calling thread in seconds (robust to a loaded machine).
+double thread_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 double median(std::vector<double> values) {
   std::sort(values.begin(), values.end());
@@ -69,11 +77,11 @@ int run_bench(int seeds) {
               "T0 by eq. A.3) vs random search with the same number of evaluations; objective Q_G; median of %d seeds; "
               "one thread\n\n",
               seeds);
-  std::printf("| case | n | mu | SA wall ms | evaluations | evals/s | SA first FC eval | SA best Q_G | RS first FC eval | "
+  std::printf("| case | n | mu | SA wall ms | SA CPU ms | evaluations | evals/CPU s | SA first FC eval | SA best Q_G | RS first FC eval | "
               "RS best Q_G | SA - RS |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Bench_case& c : cases) {
-    std::vector<double> sa_ms, sa_eval, sa_rate, sa_first, sa_best, rs_first, rs_best;
+    std::vector<double> sa_ms, sa_cpu_ms, sa_eval, sa_rate, sa_first, sa_best, rs_first, rs_best;
     for (int seed = 1; seed <= seeds; ++seed) {
       Planar_synthesis_options options;
       options.contacts = c.contacts;
@@ -81,26 +89,30 @@ int run_bench(int seeds) {
       options.seed = static_cast<std::uint64_t>(seed);
       options.schedule.stagnation_steps = c.stagnation;
       const auto start = std::chrono::steady_clock::now();
+      const double cpu_start = thread_seconds();
       const Planar_synthesis_result annealed = synthesise_planar(*c.boundary, options);
+      const double cpu = thread_seconds() - cpu_start;
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const Run_figures a = figures(annealed, seconds);
       const Planar_synthesis_result random = random_search_planar(*c.boundary, options, std::max(1LL, a.evaluations));
       const Run_figures r = figures(random, 0.0);
       sa_ms.push_back(1e3 * a.seconds);
+      sa_cpu_ms.push_back(1e3 * cpu);
       sa_eval.push_back(static_cast<double>(a.evaluations));
-      sa_rate.push_back(a.evaluations / a.seconds);
+      sa_rate.push_back(a.evaluations / cpu);
       sa_first.push_back(a.first_closure >= 0 ? static_cast<double>(a.first_closure) : 1e18);
       sa_best.push_back(a.best);
       rs_first.push_back(r.first_closure >= 0 ? static_cast<double>(r.first_closure) : 1e18);
       rs_best.push_back(r.best);
     }
     auto count = [](double v) { return v >= 1e18 ? std::string("never") : std::to_string(static_cast<long long>(v)); };
-    std::printf("| %s | %d | %.3g | %.1f | %.0f | %.3g | %s | %.4f | %s | %.4f | %+.4f |\n", c.name.c_str(), c.contacts,
-                c.mu, median(sa_ms), median(sa_eval), median(sa_rate), count(median(sa_first)).c_str(), median(sa_best),
+    std::printf("| %s | %d | %.3g | %.1f | %.1f | %.0f | %.3g | %s | %.4f | %s | %.4f | %+.4f |\n", c.name.c_str(),
+                c.contacts, c.mu, median(sa_ms), median(sa_cpu_ms), median(sa_eval), median(sa_rate), count(median(sa_first)).c_str(), median(sa_best),
                 count(median(rs_first)).c_str(), median(rs_best), median(sa_best) - median(rs_best));
     std::fflush(stdout);
   }
-  std::printf("\nSA wall time includes checking every returned layout with all four planar methods. "
+  std::printf("\nSA = simulated annealing, RS = random search; first FC eval = number of evaluations until the first "
+              "force-closure layout. SA time (wall, and CPU time of the thread) includes checking every returned layout with all four planar methods. "
               "Thesis (Matlab, Pentium-M 1.7 GHz): ellipse, 5 contacts, 1.06 s for the whole run.\n");
   return 0;
 }

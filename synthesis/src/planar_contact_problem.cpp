@@ -39,7 +39,7 @@ double distance_to_hull(const Wrenches_2& points) {
   for (Eigen::Index j = 1; j < count; ++j)
     if (points.col(j).squaredNorm() < points.col(start).squaredNorm()) start = j;
   Eigen::Vector3d x = points.col(start);
-  for (int iteration = 0; iteration < 200; ++iteration) {
+  for (int iteration = 0; iteration < 40; ++iteration) {
     Eigen::Index best = 0;
     double lowest = points.col(0).dot(x);
     for (Eigen::Index j = 1; j < count; ++j) {
@@ -47,7 +47,7 @@ double distance_to_hull(const Wrenches_2& points) {
       if (value < lowest) lowest = value, best = j;
     }
     const double gap = x.squaredNorm() - lowest;  // Frank-Wolfe duality gap
-    if (gap <= 1e-14) break;
+    if (gap <= 1e-10) break;
     const Eigen::Vector3d direction = points.col(best) - x;
     const double length2 = direction.squaredNorm();
     if (length2 <= 0.0) break;
@@ -118,12 +118,14 @@ double Planar_contact_problem::sample_allowed(int contact, Random& random) const
   return 0.0;
 }
 
-bool Planar_contact_problem::contact_ok(int contact, double s) const {
+std::optional<Boundary_point> Planar_contact_problem::allowed_point(int contact, double s) const {
   const std::vector<Boundary_interval>& intervals = m_intervals[contact];
   if (!intervals.empty() &&
       std::none_of(intervals.begin(), intervals.end(), [s](const Boundary_interval& i) { return i.contains(s); }))
-    return false;
-  return m_boundary.at(s).valid;
+    return std::nullopt;
+  Boundary_point point = m_boundary.at(s);
+  if (!point.valid) return std::nullopt;
+  return point;
 }
 
 bool Planar_contact_problem::spacing_ok(const State& state, int moved) const {
@@ -133,24 +135,22 @@ bool Planar_contact_problem::spacing_ok(const State& state, int moved) const {
   for (int i = 0; i < m_contacts; ++i) {
     for (int j = i + 1; j < m_contacts; ++j) {
       if (moved >= 0 && i != moved && j != moved) continue;
-      if (Planar_boundary::circular_distance(state[i], state[j]) * perimeter < constraints.min_arc_spacing) return false;
-      if (constraints.min_euclidean_spacing > 0.0 &&
-          (m_boundary.at(state[i]).point - m_boundary.at(state[j]).point).norm() < constraints.min_euclidean_spacing)
-        return false;
+      if (Planar_boundary::circular_distance(state.s[i], state.s[j]) * perimeter < constraints.min_arc_spacing) return false;
+      if ((state.points[i].point - state.points[j].point).norm() < constraints.min_euclidean_spacing) return false;
     }
   }
   return true;
 }
 
 Planar_contact_problem::State Planar_contact_problem::random_state(Random& random) {
-  State state(m_contacts);
+  State state{std::vector<double>(m_contacts), std::vector<Boundary_point>(m_contacts)};
   for (int attempt = 0; attempt < 1000; ++attempt) {
     bool placed = true;
     for (int i = 0; i < m_contacts && placed; ++i) {
       placed = false;
       for (int draw = 0; draw < 100 && !placed; ++draw) {
-        state[i] = sample_allowed(i, random);
-        placed = contact_ok(i, state[i]);
+        state.s[i] = sample_allowed(i, random);
+        if (const auto point = allowed_point(i, state.s[i])) state.points[i] = *point, placed = true;
       }
     }
     if (placed && spacing_ok(state, -1)) return state;
@@ -165,19 +165,23 @@ Planar_contact_problem::State Planar_contact_problem::neighbour(const State& sta
   const int contact = static_cast<int>(random.index(static_cast<std::uint64_t>(m_contacts)));
   const double sigma = std::max(1e-3, 0.15 * std::sqrt(ratio));
   for (int attempt = 0; attempt < 50; ++attempt) {
-    next[contact] = random.uniform() < 0.1 ? sample_allowed(contact, random) : wrap(state[contact] + sigma * random.normal());
-    if (contact_ok(contact, next[contact]) && spacing_ok(next, contact)) return next;
+    next.s[contact] =
+        random.uniform() < 0.1 ? sample_allowed(contact, random) : wrap(state.s[contact] + sigma * random.normal());
+    const auto point = allowed_point(contact, next.s[contact]);
+    if (!point) continue;
+    next.points[contact] = *point;
+    if (spacing_ok(next, contact)) return next;
   }
   return state;
 }
 
-Grasp_2 Planar_contact_problem::grasp(const State& state) const {
+Grasp_2 Planar_contact_problem::grasp(const std::vector<double>& s) const {
   Grasp_2 result;
   result.origin = m_boundary.centroid();
   result.r_max = m_boundary.r_max();
   result.contacts.resize(m_contacts);
   for (int i = 0; i < m_contacts; ++i) {
-    const Boundary_point point = m_boundary.at(state[i]);
+    const Boundary_point point = m_boundary.at(s[i]);
     result.contacts[i] = Contact_2{point.point, point.normal, m_mu[i]};
   }
   return result;
@@ -194,10 +198,7 @@ double Planar_contact_problem::objective_of_energy(double energy) const {
 
 double Planar_contact_problem::energy(const State& state) {
   ++m_evaluations;
-  for (int i = 0; i < m_contacts; ++i) {
-    const Boundary_point point = m_boundary.at(state[i]);
-    m_grasp.contacts[i] = Contact_2{point.point, point.normal, m_mu[i]};
-  }
+  for (int i = 0; i < m_contacts; ++i) m_grasp.contacts[i] = Contact_2{state.points[i].point, state.points[i].normal, m_mu[i]};
   const Geometric_result& result = m_checker.check(m_grasp);
   if (!result.verdict.force_closure()) return non_closure_penalty + distance_to_hull(primitive_wrenches(m_grasp));
   if (m_first_closure < 0) m_first_closure = m_evaluations;
@@ -221,11 +222,11 @@ double Planar_contact_problem::energy(const State& state) {
       break;
     }
   }
-  archive_layout(state, energy, objective);
+  archive_layout(state.s, energy, objective);
   return energy;
 }
 
-void Planar_contact_problem::archive_layout(const State& state, double energy, double objective) {
+void Planar_contact_problem::archive_layout(const std::vector<double>& state, double energy, double objective) {
   const std::size_t capacity = static_cast<std::size_t>(m_options.top);
   if (m_archive.size() == capacity &&
       std::none_of(m_archive.begin(), m_archive.end(), [&](const Archived_layout& a) { return energy < a.energy; }))

@@ -7,6 +7,7 @@
 #include <poinsot/closure/planar_geometric.h>
 #include <poinsot/synthesis/planar_synthesis.h>
 
+#include <optional>
 #include <vector>
 
 namespace poinsot::detail {
@@ -18,9 +19,16 @@ struct Archived_layout {
   double objective = 0.0;
 };
 
+/// A layout under search: the parameters and, cached, their boundary points (one contact
+/// moves per step, so the others need not be evaluated again).
+struct Layout_state {
+  std::vector<double> s;
+  std::vector<Boundary_point> points;
+};
+
 class Planar_contact_problem {
  public:
-  using State = std::vector<double>;
+  using State = Layout_state;
 
   /// validates the options against the boundary; throws `Error` for bad options.
   Planar_contact_problem(const Planar_boundary& boundary, const Planar_synthesis_options& options);
@@ -37,7 +45,7 @@ class Planar_contact_problem {
   double energy(const State& state);
 
   /// builds the grasp of a layout (origin: the boundary's centroid; r_max: its r_max).
-  Grasp_2 grasp(const State& state) const;
+  Grasp_2 grasp(const std::vector<double>& s) const;
   /// converts an energy of a closure layout back into the objective's value.
   double objective_of_energy(double energy) const;
   /// returns whether contacts are interchangeable for the layout distance.
@@ -49,9 +57,10 @@ class Planar_contact_problem {
 
  private:
   double sample_allowed(int contact, Random& random) const;
-  bool contact_ok(int contact, double s) const;
+  /// returns the boundary point of contact `contact` at `s` when it is allowed there.
+  std::optional<Boundary_point> allowed_point(int contact, double s) const;
   bool spacing_ok(const State& state, int moved) const;
-  void archive_layout(const State& state, double energy, double objective);
+  void archive_layout(const std::vector<double>& s, double energy, double objective);
 
   const Planar_boundary& m_boundary;
   Planar_synthesis_options m_options;
@@ -67,7 +76,8 @@ class Planar_contact_problem {
 };
 
 /// returns the distance from the origin to the convex hull of the columns (Frank-Wolfe with
-/// exact line search, at most 200 iterations; floating point).
+/// exact line search, at most 40 iterations: a guide for the search, accurate to about
+/// 1e-3; floating point).
 double distance_to_hull(const Wrenches_2& points);
 
 }  // namespace poinsot::detail

@@ -44,6 +44,10 @@ struct Annealing_schedule {
   /// stop after this many consecutive temperature steps without a new best energy (the
   /// thesis's "solution unchanged for long enough"); 0 never stops early.
   int stagnation_steps = 40;
+  /// a step improves on the best only when it lowers the best energy by more than
+  /// `stagnation_tolerance * max(1, |best energy|)` since the last improving step (so that
+  /// ever smaller refinements do not keep a converged search running).
+  double stagnation_tolerance = 1e-6;
   /// stop once this many energies have been evaluated (calibration included); 0: no limit.
   long long max_evaluations = 0;
 };
@@ -72,6 +76,8 @@ inline void validate_schedule(const Annealing_schedule& schedule) {
     throw Error("annealing: initial temperature must be finite and positive");
   if (schedule.calibration_moves < 1) throw Error("annealing: calibration_moves must be >= 1");
   if (schedule.stagnation_steps < 0) throw Error("annealing: stagnation_steps must be >= 0");
+  if (!(std::isfinite(schedule.stagnation_tolerance) && schedule.stagnation_tolerance >= 0.0))
+    throw Error("annealing: stagnation_tolerance must be finite and >= 0");
   if (schedule.max_evaluations < 0) throw Error("annealing: max_evaluations must be >= 0");
 }
 
@@ -126,10 +132,10 @@ Annealing_result<typename Problem::State> anneal(Problem& problem, const Anneali
 
   const int moves = schedule.moves_per_step > 0 ? schedule.moves_per_step : 100 * std::max(1, problem.dimension());
   int steps_without_improvement = 0;
+  double reference_energy = result.best_energy;  // best energy at the last improving step
   result.stop_reason = "schedule";
   for (int step = 0; step < schedule.temperature_steps; ++step) {
     const double ratio = temperature / result.initial_temperature;
-    const double best_before = result.best_energy;
     for (int move = 0; move < moves; ++move) {
       if (out_of_budget()) break;
       State candidate = problem.neighbour(current, ratio, random);
@@ -148,7 +154,13 @@ Annealing_result<typename Problem::State> anneal(Problem& problem, const Anneali
       result.stop_reason = "evaluations";
       break;
     }
-    steps_without_improvement = result.best_energy < best_before ? 0 : steps_without_improvement + 1;
+    const double margin = schedule.stagnation_tolerance * std::max(1.0, std::abs(reference_energy));
+    if (result.best_energy < reference_energy - margin) {
+      steps_without_improvement = 0;
+      reference_energy = result.best_energy;
+    } else {
+      ++steps_without_improvement;
+    }
     if (schedule.stagnation_steps > 0 && steps_without_improvement >= schedule.stagnation_steps) {
       result.stop_reason = "stagnation";
       break;
