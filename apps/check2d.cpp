@@ -102,8 +102,10 @@ int run_check2d(const Check2d_arguments& arguments) {
     output += '\n';
     if (!arguments.svg.empty()) {
       Grasp_svg_options svg_options;
-      svg_options.title = (problem.name.empty() ? std::string() : problem.name + " - ") + arguments.file + " line " +
-                          std::to_string(problem.line);
+      const std::string source = arguments.file == "-" ? std::string("<stdin>")
+                                                       : std::filesystem::path(arguments.file).filename().string();
+      svg_options.title = source + " line " + std::to_string(problem.line) +
+                          (problem.name.empty() ? std::string() : ": " + problem.name);
       pictures.emplace_back(svg_path(arguments.svg, problem, problems.size()),
                             grasp_svg(grasp, problem.polygon ? &*problem.polygon : nullptr, geometric, svg_options));
     }

@@ -206,7 +206,11 @@ std::string grasp_svg(const Grasp_2& grasp, const Polygon_2* object, const Geome
   svg.begin_group("caption");
   double y = 18.0;
   if (!options.title.empty()) {
-    svg.text_at_pixels(Vector2(10.0, y), options.title, text_style(13.0));
+    // About 0.55 em per character in a sans-serif font: cut what would run off the picture.
+    const std::size_t fits = static_cast<std::size_t>(std::max(10.0, (options.width - 20.0) / (0.55 * 13.0)));
+    std::string title = options.title;
+    if (title.size() > fits) title = title.substr(0, fits - 3) + "...";
+    svg.text_at_pixels(Vector2(10.0, y), title, text_style(13.0));
     y += 16.0;
   }
   svg.text_at_pixels(Vector2(10.0, y), verdict_caption(verdict),

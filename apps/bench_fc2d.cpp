@@ -1,0 +1,160 @@
+/// `poinsot bench fc2d`: the thesis's planar experiment (SPEC 5/6): seeded random grasps of
+/// the ellipse rx = 2, ry = 1 with 4 contacts at uniformly random angles and alpha = 20 deg
+/// (mu = tan 20 deg), o at the centre, decided by every planar method on the same grasps in
+/// one run. Per method: grasps evaluated, FC count, mean time per grasp, ratio to the
+/// geometric test, and disagreements with the geometric verdict. Single-threaded.
+
+#include "command_registry.h"
+
+#include <poinsot/closure/planar_baselines.h>
+#include <poinsot/closure/planar_geometric.h>
+#include <poinsot/geometry/error.h>
+#include <poinsot/synthesis/random.h>
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <numbers>
+
+namespace poinsot::apps {
+namespace {
+
+struct Bench_fc2d_arguments {
+  int grasps = 10000;
+  std::uint64_t seed = 1;
+  int contacts = 4;
+  bool json = false;
+};
+
+struct Method_row {
+  std::string name;
+  std::function<bool(const Grasp_2&)> decide;  ///< returns force_closure
+  long long fc = 0;
+  long long disagreements = 0;
+  double mean_microseconds = 0.0;
+  int passes = 0;
+};
+
+/// returns `count` ellipse grasps (SPEC 5): c = (2 cos t, sin t), inward unit normal
+/// -(cos t, 2 sin t)/|.|, t uniform in [0, 2 pi), o = (0, 0), r_max = 2.
+std::vector<Grasp_2> ellipse_grasps(int count, int contacts, double mu, std::uint64_t seed) {
+  Random random(seed);
+  const double rx = 2.0, ry = 1.0;
+  std::vector<Grasp_2> grasps;
+  grasps.reserve(static_cast<std::size_t>(count));
+  for (int g = 0; g < count; ++g) {
+    std::vector<Contact_2> points;
+    for (int i = 0; i < contacts; ++i) {
+      const double t = random.uniform(0.0, 2.0 * std::numbers::pi);
+      Contact_2 contact;
+      contact.point = Vector2(rx * std::cos(t), ry * std::sin(t));
+      contact.normal = -Vector2(ry * std::cos(t), rx * std::sin(t)).normalized();
+      contact.mu = mu;
+      points.push_back(contact);
+    }
+    grasps.push_back(make_grasp(std::move(points), nullptr, Vector2::Zero(), rx));
+  }
+  return grasps;
+}
+
+int run_bench_fc2d(const Bench_fc2d_arguments& arguments) {
+  if (arguments.grasps < 1) throw Error("--grasps must be at least 1");
+  if (arguments.contacts < 2) throw Error("--contacts must be at least 2");
+  const double mu = std::tan(20.0 * std::numbers::pi / 180.0);
+  const std::vector<Grasp_2> grasps = ellipse_grasps(arguments.grasps, arguments.contacts, mu, arguments.seed);
+
+  Geometric_checker geometric;
+  Geometric_options verdict_only_options;
+  verdict_only_options.compute_quality = false;
+  verdict_only_options.keep_forces = false;
+  Geometric_checker verdict_only(verdict_only_options);
+  Planar_lp_options lp_3_2;
+  Planar_lp_options lp_3_3;
+  lp_3_3.rule = Planar_lp_rule::proposition_3_3;
+
+  std::vector<Method_row> rows;
+  rows.push_back({"geometric", [&](const Grasp_2& g) { return geometric.check(g).verdict.force_closure(); }});
+  rows.push_back({"geometric (verdict only)", [&](const Grasp_2& g) { return verdict_only.check(g).verdict.force_closure(); }});
+  rows.push_back({"lp 3.2", [&](const Grasp_2& g) { return check_lp(g, lp_3_2).force_closure(); }});
+  rows.push_back({"lp 3.3", [&](const Grasp_2& g) { return check_lp(g, lp_3_3).force_closure(); }});
+  rows.push_back({"rayshoot", [&](const Grasp_2& g) { return check_ray_shooting(g).force_closure(); }});
+  rows.push_back({"hull", [&](const Grasp_2& g) { return check_hull(g).force_closure(); }});
+
+  std::vector<char> reference;
+  for (Method_row& row : rows) {
+    // One pass records the verdicts; fast methods are repeated until 0.2 s have passed so
+    // that their mean is not a clock artefact.
+    std::vector<char> verdicts(grasps.size());
+    double seconds = 0.0;
+    using Clock = std::chrono::steady_clock;
+    do {
+      const auto start = Clock::now();
+      for (std::size_t i = 0; i < grasps.size(); ++i) verdicts[i] = row.decide(grasps[i]) ? 1 : 0;
+      seconds += std::chrono::duration<double>(Clock::now() - start).count();
+      ++row.passes;
+    } while (seconds < 0.2 && row.passes < 100);
+    row.mean_microseconds = 1e6 * seconds / (static_cast<double>(grasps.size()) * row.passes);
+    if (reference.empty()) reference = verdicts;
+    for (std::size_t i = 0; i < grasps.size(); ++i) {
+      row.fc += verdicts[i];
+      row.disagreements += verdicts[i] != reference[i];
+    }
+  }
+
+  const double base = rows.front().mean_microseconds;
+  if (arguments.json) {
+    nlohmann::ordered_json out;
+    out["benchmark"] = "fc2d";
+    out["object"] = "ellipse rx = 2, ry = 1";
+    out["contacts"] = arguments.contacts;
+    out["mu"] = mu;
+    out["grasps"] = arguments.grasps;
+    out["seed"] = arguments.seed;
+    out["methods"] = nlohmann::ordered_json::array();
+    bool agree = true;
+    for (const Method_row& row : rows) {
+      out["methods"].push_back({{"method", row.name},
+                                {"grasps", arguments.grasps},
+                                {"fc", row.fc},
+                                {"mean_microseconds", row.mean_microseconds},
+                                {"ratio_to_geometric", row.mean_microseconds / base},
+                                {"disagreements_with_geometric", row.disagreements},
+                                {"passes", row.passes}});
+      agree = agree && row.disagreements == 0;
+    }
+    out["all_agree"] = agree;
+    std::cout << out.dump() << "\n";
+    return 0;
+  }
+  std::printf("bench fc2d: ellipse rx = 2, ry = 1, %d contacts, alpha = 20 deg, %d grasps, seed %llu, one thread\n",
+              arguments.contacts, arguments.grasps, static_cast<unsigned long long>(arguments.seed));
+  std::printf("%-26s %8s %8s %12s %14s %14s\n", "method", "grasps", "FC", "us/grasp", "x geometric", "disagreements");
+  for (const Method_row& row : rows)
+    std::printf("%-26s %8d %8lld %12.3f %14.2f %14lld\n", row.name.c_str(), arguments.grasps, row.fc,
+                row.mean_microseconds, row.mean_microseconds / base, row.disagreements);
+  return 0;
+}
+
+const Command_registration registration(
+    "bench", "fc2d",
+    "planar force closure, every method on the thesis's ellipse grasps (SPEC 5/6): counts and time per grasp",
+    [](CLI::App& command) {
+      auto arguments = std::make_shared<Bench_fc2d_arguments>();
+      command.add_option("--grasps", arguments->grasps, "number of random grasps (default 10000)");
+      command.add_option("--seed", arguments->seed, "random seed (default 1)");
+      command.add_option("--contacts", arguments->contacts, "contacts per grasp (default 4, as the thesis)");
+      command.add_flag("--json", arguments->json, "print one JSON object instead of the table");
+      command.footer(
+          "Every method decides the same grasps in one run; 'x geometric' is the method's mean time divided by "
+          "the geometric test's (with Q_G). 'disagreements' counts grasps whose force-closure verdict differs "
+          "from the geometric test's.");
+      return [arguments] { return run_bench_fc2d(*arguments); };
+    });
+
+}  // namespace
+}  // namespace poinsot::apps
