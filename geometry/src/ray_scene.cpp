@@ -80,7 +80,10 @@ void Ray_scene::commit() {
 
 bool Ray_scene::committed() const { return m_impl->committed; }
 Ray_backend Ray_scene::backend() const { return m_impl->backend; }
-const Triangle_mesh& Ray_scene::mesh(std::uint32_t geometry) const { return m_impl->meshes.at(geometry); }
+const Triangle_mesh& Ray_scene::mesh(std::uint32_t geometry) const {
+  if (geometry >= m_impl->meshes.size()) throw Error("ray scene: unknown geometry id " + std::to_string(geometry));
+  return m_impl->meshes[geometry];
+}
 double Ray_scene::magnitude() const { return m_impl->magnitude; }
 
 namespace {

@@ -2,10 +2,8 @@
 #include <poinsot/geometry/grasp.h>
 #include <poinsot/synthesis/contact_generation.h>
 
-#include <tbb/blocked_range.h>
-#include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
+#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <atomic>
@@ -211,20 +209,32 @@ Contact_generation_result Contact_generator::generate() const {
   spatial.compute_linf = false;
   std::vector<Contact_proposal> proposals(count);
   std::vector<std::optional<Verdict>> verdicts(count);
-  tbb::enumerable_thread_specific<Spatial_checker> checkers([&] { return Spatial_checker(spatial); });
+  // GLPK keeps its environment in thread-local storage: an LP object must be freed on the
+  // thread that made it. So each worker is one long TBB task that owns its checker from
+  // creation to destruction and pulls blocks of trials from a shared counter; results are
+  // stored by trial index, so the outcome does not depend on which worker ran which block.
+  const int workers = m_options.threads > 0 ? m_options.threads : tbb::this_task_arena::max_concurrency();
+  tbb::task_arena arena(workers);
+  constexpr std::size_t block = 32;
+  std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> done{0};
   const std::thread::id caller = std::this_thread::get_id();
-  tbb::task_arena arena(m_options.threads > 0 ? m_options.threads : tbb::task_arena::automatic);
   arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 32), [&](const tbb::blocked_range<std::size_t>& range) {
-      Spatial_checker& checker = checkers.local();
-      for (std::size_t i = range.begin(); i != range.end(); ++i) {
-        proposals[i] = propose(i);
-        if (proposals[i].status == Candidate_status::accepted) verdicts[i] = checker.fc1(grasp(proposals[i].contacts));
-      }
-      const std::size_t finished = done += range.size();
-      if (m_options.progress && std::this_thread::get_id() == caller) m_options.progress(finished);
-    });
+    tbb::task_group group;
+    for (int w = 0; w < workers; ++w)
+      group.run([&] {
+        Spatial_checker checker(spatial);
+        for (std::size_t begin; (begin = next.fetch_add(block)) < count;) {
+          const std::size_t end = std::min(count, begin + block);
+          for (std::size_t i = begin; i < end; ++i) {
+            proposals[i] = propose(i);
+            if (proposals[i].status == Candidate_status::accepted) verdicts[i] = checker.fc1(grasp(proposals[i].contacts));
+          }
+          const std::size_t finished = done += end - begin;
+          if (m_options.progress && std::this_thread::get_id() == caller) m_options.progress(finished);
+        }
+      });
+    group.wait();
   });
 
   Contact_generation_result result;
@@ -254,12 +264,16 @@ Contact_generation_result Contact_generator::generate() const {
             [](const Contact_candidate& a, const Contact_candidate& b) { return better(a, b, Contact_ranking::q1); });
   const std::size_t hull_count =
       ranking == Contact_ranking::r_ball ? result.force_closure : std::min(m_options.hull_count, result.candidates.size());
+  std::atomic<std::size_t> next_hull{0};
   arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, hull_count, 1), [&](const tbb::blocked_range<std::size_t>& range) {
-      Spatial_checker& checker = checkers.local();
-      for (std::size_t i = range.begin(); i != range.end(); ++i)
-        result.candidates[i].hull = checker.hull(grasp(result.candidates[i].contacts));
-    });
+    tbb::task_group group;
+    for (int w = 0; w < workers; ++w)
+      group.run([&] {
+        Spatial_checker checker(spatial);
+        for (std::size_t i; (i = next_hull.fetch_add(1)) < hull_count;)
+          result.candidates[i].hull = checker.hull(grasp(result.candidates[i].contacts));
+      });
+    group.wait();
   });
   std::sort(result.candidates.begin(), result.candidates.end(), by_rank);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -82,7 +82,7 @@ class Ray_scene {
 
   bool committed() const;
   Ray_backend backend() const;
-  /// returns the mesh of a geometry id. \pre `geometry` was returned by `add_mesh`.
+  /// returns the mesh of a geometry id; throws `Error` for an id `add_mesh` did not return.
   const Triangle_mesh& mesh(std::uint32_t geometry) const;
   /// returns the largest absolute coordinate of the scene's vertices (scales offsets).
   double magnitude() const;

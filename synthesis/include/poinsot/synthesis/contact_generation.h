@@ -117,8 +117,9 @@ class Contact_generator {
   /// returns the grasp of a proposal's contacts with this generator's origin and r_max.
   Grasp_3 grasp(const std::vector<Contact_3>& contacts) const;
 
-  /// runs trials `0 .. count-1` on `threads` threads (one Spatial_checker per thread; GLPK is
-  /// built with thread-local storage), evaluates every accepted proposal with FC_Test_1,
+  /// runs trials `0 .. count-1` on `threads` threads (one Spatial_checker per worker, made and
+  /// freed on that worker's thread: GLPK keeps its environment in thread-local storage),
+  /// evaluates every accepted proposal with FC_Test_1,
   /// measures `r_ball` as the ranking asks, and returns the ranked candidates. The order is
   /// FC first, then by the ranking measure, then by trial index.
   Contact_generation_result generate() const;

@@ -1,0 +1,207 @@
+/// `poinsot bench rays`: ray casting on a large mesh made at run time by uniform subdivision
+/// of a shipped real model (default: Wuson from assimp-testmodels, about 1.08 M triangles),
+/// side by side in one run: BVH build times, rays per second for the poinsot Embree wrapper
+/// (single rays and 8-wide packets), raw `rtcIntersect1` on the same rays, and CGAL's
+/// AABB_tree, with ratios; 1 against 2 threads; and contact generation throughput.
+
+#include "command_registry.h"
+
+#include <poinsot/geometry/error.h>
+#include <poinsot/geometry/ray_scene.h>
+#include <poinsot/io/mesh_io.h>
+#include <poinsot/synthesis/contact_generation.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace poinsot::apps {
+namespace {
+
+struct Bench_rays_arguments {
+  std::string model = "/usr/share/assimp/models/OFF/Wuson.off";
+  std::size_t triangles = 1000000;
+  std::size_t rays = 1000000;
+  std::size_t aabb_rays = 200000;
+  std::size_t candidates = 40000;
+  std::uint64_t seed = 1;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+/// rays from a sphere around the mesh aimed at uniform points of its bounding box
+std::vector<Ray> random_rays(const Box_3& box, std::size_t count, std::uint64_t seed) {
+  std::mt19937_64 generator(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> normal;
+  const Vector3 centre = 0.5 * (box.min + box.max);
+  const double radius = box.diagonal();
+  std::vector<Ray> rays(count);
+  for (Ray& ray : rays) {
+    const Vector3 on_sphere = Vector3(normal(generator), normal(generator), normal(generator)).normalized();
+    const Vector3 target = box.min + Vector3(unit(generator), unit(generator), unit(generator)).cwiseProduct(box.max - box.min);
+    ray.origin = centre + radius * on_sphere;
+    ray.direction = (target - ray.origin).normalized();
+  }
+  return rays;
+}
+
+/// runs `work(begin, end)` on `threads` threads over [0, count) and returns the wall time
+template <class Work>
+double timed_split(std::size_t count, int threads, Work work) {
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t)
+    pool.emplace_back([&, t] { work(count * t / threads, count * (t + 1) / threads); });
+  for (std::thread& thread : pool) thread.join();
+  return seconds_since(start);
+}
+
+struct Row {
+  std::string method;
+  int threads;
+  std::size_t rays;
+  double seconds;
+  std::size_t hits;
+};
+
+int run_bench_rays(const Bench_rays_arguments& args) {
+  if (args.triangles == 0 || args.rays == 0) throw Error("--triangles and --rays must be positive");
+  Mesh_load_options load_options;
+  load_options.check_self_intersections = false;
+  const Loaded_mesh loaded = load_mesh(args.model, load_options);
+  const int factor =
+      std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(args.triangles) / loaded.mesh.size()))));
+  auto start = std::chrono::steady_clock::now();
+  const Triangle_mesh mesh = subdivide_uniform(loaded.mesh, factor);
+  const double subdivide_seconds = seconds_since(start);
+  std::printf("# poinsot bench rays\n\nmodel %s (%zu triangles), each triangle cut into %d x %d: %zu triangles, %zu "
+              "vertices (%.2f s)\nhardware threads: %u\n\n",
+              args.model.c_str(), loaded.mesh.size(), factor, factor, mesh.size(), mesh.vertices.size(),
+              subdivide_seconds, std::thread::hardware_concurrency());
+
+  start = std::chrono::steady_clock::now();
+  Ray_scene embree(Ray_backend::embree);
+  const std::uint32_t object = embree.add_mesh(mesh);
+  embree.commit();
+  const double embree_build = seconds_since(start);
+  start = std::chrono::steady_clock::now();
+  Ray_scene aabb(Ray_backend::aabb_tree);
+  aabb.add_mesh(mesh);
+  aabb.commit();
+  const double aabb_build = seconds_since(start);
+  std::printf("| structure | build (s) |\n|---|---|\n| Embree BVH (robust, medium quality) | %.3f |\n"
+              "| CGAL AABB_tree (+ distance accelerator) | %.3f |\n\n",
+              embree_build, aabb_build);
+
+  const std::vector<Ray> rays = random_rays(bounding_box(mesh), args.rays, args.seed);
+  std::vector<std::optional<Ray_hit>> hits(rays.size());
+  std::vector<double> raw_t(rays.size());
+  std::vector<Row> rows;
+  auto count_hits = [&] {
+    return static_cast<std::size_t>(std::count_if(hits.begin(), hits.end(), [](const auto& h) { return h.has_value(); }));
+  };
+  auto count_raw = [&] {
+    return static_cast<std::size_t>(std::count_if(raw_t.begin(), raw_t.end(), [](double t) { return std::isfinite(t); }));
+  };
+  // warm-up (page in the BVH)
+  embree.raw_first_hit_distances(std::span(rays).first(std::min<std::size_t>(rays.size(), 20000)),
+                                 std::span(raw_t).first(std::min<std::size_t>(rays.size(), 20000)));
+  for (int threads : {1, 2}) {
+    double s = timed_split(rays.size(), threads, [&](std::size_t b, std::size_t e) {
+      embree.raw_first_hit_distances(std::span(rays).subspan(b, e - b), std::span(raw_t).subspan(b, e - b));
+    });
+    rows.push_back({"raw rtcIntersect1", threads, rays.size(), s, count_raw()});
+    s = timed_split(rays.size(), threads, [&](std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) hits[i] = embree.first_hit(rays[i]);
+    });
+    rows.push_back({"poinsot Ray_scene::first_hit (Embree)", threads, rays.size(), s, count_hits()});
+    s = timed_split(rays.size(), threads, [&](std::size_t b, std::size_t e) {
+      embree.first_hits(std::span(rays).subspan(b, e - b), std::span(hits).subspan(b, e - b));
+    });
+    rows.push_back({"poinsot Ray_scene::first_hits (Embree rtcIntersect8)", threads, rays.size(), s, count_hits()});
+  }
+  // the wrapper's hits are raw Embree's
+  std::size_t mismatches = 0;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const std::optional<Ray_hit> hit = embree.first_hit(rays[i]);
+    mismatches += (hit ? hit->t : INFINITY) != raw_t[i];
+  }
+  const std::size_t aabb_count = std::min(args.aabb_rays, rays.size());
+  {
+    const std::span<const Ray> subset = std::span(rays).first(aabb_count);
+    std::vector<double> aabb_t(aabb_count);
+    for (int threads : {1, 2}) {
+      const double s = timed_split(aabb_count, threads, [&](std::size_t b, std::size_t e) {
+        aabb.raw_first_hit_distances(subset.subspan(b, e - b), std::span(aabb_t).subspan(b, e - b));
+      });
+      rows.push_back({"CGAL AABB_tree first_intersection", threads, aabb_count, s,
+                      static_cast<std::size_t>(std::count_if(aabb_t.begin(), aabb_t.end(), [](double t) { return std::isfinite(t); }))});
+    }
+  }
+  const double reference = rows.front().rays / rows.front().seconds;  // raw rtcIntersect1, 1 thread
+  std::printf("| method | threads | rays | hits | M rays/s | vs raw rtcIntersect1 (1 thread) |\n|---|---|---|---|---|---|\n");
+  for (const Row& row : rows) {
+    const double rate = row.rays / row.seconds;
+    std::printf("| %s | %d | %zu | %zu | %.3f | %.2f |\n", row.method.c_str(), row.threads, row.rays, row.hits,
+                rate / 1e6, rate / reference);
+  }
+  auto rate_of = [&](const std::string& method, int threads) {
+    for (const Row& row : rows)
+      if (row.method == method && row.threads == threads) return row.rays / row.seconds;
+    return 0.0;
+  };
+  const double wrapper1 = rate_of("poinsot Ray_scene::first_hit (Embree)", 1);
+  const double wrapper2 = rate_of("poinsot Ray_scene::first_hit (Embree)", 2);
+  const double aabb1 = rate_of("CGAL AABB_tree first_intersection", 1);
+  std::printf("\n| ratio | measured | target |\n|---|---|---|\n");
+  std::printf("| poinsot Embree / CGAL AABB_tree (1 thread) | %.2f | >= 4 |\n", wrapper1 / aabb1);
+  std::printf("| poinsot Embree / raw rtcIntersect1 (1 thread) | %.3f | >= 0.90 |\n", wrapper1 / reference);
+  std::printf("| poinsot Embree 2 threads / 1 thread | %.2f | >= 1.8 |\n", wrapper2 / wrapper1);
+  std::printf("| wrapper hits differing from raw rtcIntersect1 | %zu of %zu | 0 |\n\n", mismatches, rays.size());
+
+  // contact generation throughput on the same mesh
+  if (args.candidates > 0) {
+    std::printf("| contact generation (three-ray, mu 0.5, m 12, FC_Test_1) | threads | trials | evaluated | FC | s | "
+                "evaluated/s |\n|---|---|---|---|---|---|---|\n");
+    std::vector<double> rates;
+    for (int threads : {1, 2}) {
+      Contact_generation_options options;
+      options.count = threads == 1 ? args.candidates / 2 : args.candidates;
+      options.seed = args.seed;
+      options.threads = threads;
+      const Contact_generation_result result = generate_contacts(embree, object, loaded.origin, loaded.r_max, options);
+      const double rate = result.candidates.size() / result.seconds;
+      rates.push_back(rate);
+      std::printf("| poinsot Contact_generator | %d | %zu | %zu | %zu | %.3f | %.0f |\n", threads, result.trials,
+                  result.candidates.size(), result.force_closure, result.seconds, rate);
+    }
+    std::printf("\n2 threads / 1 thread: %.2f; target >= 20000 evaluated candidates/s on 2 cores\n", rates[1] / rates[0]);
+  }
+  return 0;
+}
+
+const Command_registration registration{
+    "bench", "rays", "ray casting on a >= 1M-triangle mesh: Embree wrapper, packets, raw Embree, CGAL AABB_tree",
+    [](CLI::App& command) {
+      auto args = std::make_shared<Bench_rays_arguments>();
+      command.add_option("--model", args->model, "closed model to subdivide")->capture_default_str();
+      command.add_option("--triangles", args->triangles, "at least this many triangles")->capture_default_str();
+      command.add_option("--rays", args->rays, "rays per Embree measurement")->capture_default_str();
+      command.add_option("--aabb-rays", args->aabb_rays, "rays for the (slower) AABB_tree")->capture_default_str();
+      command.add_option("--candidates", args->candidates, "contact-generation trials on 2 threads (half on 1; 0: skip)")
+          ->capture_default_str();
+      command.add_option("--seed", args->seed, "random seed")->capture_default_str();
+      return [args] { return run_bench_rays(*args); };
+    }};
+
+}  // namespace
+}  // namespace poinsot::apps
