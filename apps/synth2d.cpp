@@ -239,6 +239,7 @@ int run_synth2d(const Synth2d_arguments& arguments) {
                       {"stop_reason", result.stop_reason}};
   if (!arguments.svg.empty()) write_file_atomically(arguments.svg, draw(*boundary, result, arguments.objective));
   std::cout << output.dump(2) << "\n";
+  if (!result.feasible) std::cerr << "poinsot: no layout: " << result.reason << "\n";
   return result.feasible ? 0 : 3;
 }
 

@@ -70,6 +70,7 @@ TEST(Synth2dCli, FrictionlessDiscAnswersInfeasibleWithTheReasonAndStatusThree) {
   EXPECT_TRUE(answer["proven_impossible"].get<bool>());
   EXPECT_NE(answer["reason"].get<std::string>().find("circle"), std::string::npos);
   EXPECT_TRUE(answer["layouts"].empty());
+  EXPECT_NE(r.err.find("poinsot: no layout: "), std::string::npos) << r.err;
 }
 
 TEST(Synth2dCli, FixtureOnThePolygonFile) {
