@@ -24,7 +24,7 @@ struct Bench_case {
   std::unique_ptr<Planar_boundary> boundary;
   int contacts;
   double mu;
-  int stagnation;  ///< 0: the full schedule
+  bool full_schedule;  ///< no stagnation stop
 };
 
 struct Run_figures {
@@ -60,21 +60,21 @@ Run_figures figures(const Planar_synthesis_result& result, double seconds) {
 
 int run_bench(int seeds) {
   std::vector<Bench_case> cases;
-  cases.push_back({"ellipse 2x1, full schedule", std::make_unique<Ellipse_boundary>(2.0, 1.0), 5, 0.364, 0});
-  cases.push_back({"ellipse 2x1, stagnation 40", std::make_unique<Ellipse_boundary>(2.0, 1.0), 5, 0.364, 40});
+  cases.push_back({"ellipse 2x1, full schedule", std::make_unique<Ellipse_boundary>(2.0, 1.0), 5, 0.364, true});
+  cases.push_back({"ellipse 2x1, default (stagnation stop)", std::make_unique<Ellipse_boundary>(2.0, 1.0), 5, 0.364, false});
   cases.push_back({"L polygon (6 vertices)",
                    std::make_unique<Polygon_boundary>(Polygon_2({{0, 0}, {4, 0}, {4, 1}, {1, 1}, {1, 3}, {0, 3}})), 3,
-                   0.364, 40});
+                   0.364, false});
   cases.push_back(
       {"chevron star (8 vertices)",
        std::make_unique<Polygon_boundary>(Polygon_2({{0, 0}, {3, 1}, {6, 0}, {5, 2}, {6, 4}, {3, 3}, {0, 4}, {1, 2}})), 4,
-       0.364, 40});
+       0.364, false});
   cases.push_back({"T polygon, 4 locators mu=0",
                    std::make_unique<Polygon_boundary>(
                        Polygon_2({{0, 0}, {5, 0}, {5, 1}, {3, 1}, {3, 3}, {2, 3}, {2, 1}, {0, 1}})),
-                   4, 0.0, 40});
+                   4, 0.0, false});
   std::printf("poinsot bench synth2d: simulated annealing (thesis schedule: 150 steps x 100 n moves, cooling 0.95, "
-              "T0 by eq. A.3) vs random search with the same number of evaluations; objective Q_G; median of %d seeds; "
+              "T0 by eq. A.3; default runs stop after 30 steps without a 0.01%% improvement) vs random search with the same number of evaluations; objective Q_G; median of %d seeds; "
               "one thread\n\n",
               seeds);
   std::printf("| case | n | mu | SA wall ms | SA CPU ms | evaluations | evals/CPU s | SA first FC eval | SA best Q_G | RS first FC eval | "
@@ -87,7 +87,7 @@ int run_bench(int seeds) {
       options.contacts = c.contacts;
       options.mu = c.mu;
       options.seed = static_cast<std::uint64_t>(seed);
-      options.schedule.stagnation_steps = c.stagnation;
+      if (c.full_schedule) options.schedule.stagnation_steps = 0;
       const auto start = std::chrono::steady_clock::now();
       const double cpu_start = thread_seconds();
       const Planar_synthesis_result annealed = synthesise_planar(*c.boundary, options);

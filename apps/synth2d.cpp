@@ -46,7 +46,7 @@ struct Synth2d_arguments {
   int steps = 150;
   int moves = 0;
   double cooling = 0.95;
-  int stagnation = 40;
+  int stagnation = Annealing_schedule{}.stagnation_steps;
 };
 
 double parse_number(const std::string& text, const std::string& what) {
@@ -277,7 +277,7 @@ const Command_registration registration{
       command.add_option("--moves", arguments->moves, "moves per temperature step (default 100 n)");
       command.add_option("--cooling", arguments->cooling, "cooling factor (default 0.95)");
       command.add_option("--stagnation", arguments->stagnation,
-                         "stop after this many steps without improvement (default 40; 0 runs the full schedule)");
+                         "stop after this many steps without a 0.01% improvement (default 30; 0 runs the full schedule)");
       return [arguments] { return run_synth2d(*arguments); };
     }};
 

@@ -43,11 +43,11 @@ struct Annealing_schedule {
   int calibration_moves = 100;
   /// stop after this many consecutive temperature steps without a new best energy (the
   /// thesis's "solution unchanged for long enough"); 0 never stops early.
-  int stagnation_steps = 40;
+  int stagnation_steps = 30;
   /// a step improves on the best only when it lowers the best energy by more than
   /// `stagnation_tolerance * max(1, |best energy|)` since the last improving step (so that
   /// ever smaller refinements do not keep a converged search running).
-  double stagnation_tolerance = 1e-6;
+  double stagnation_tolerance = 1e-4;
   /// stop once this many energies have been evaluated (calibration included); 0: no limit.
   long long max_evaluations = 0;
 };
