@@ -88,9 +88,9 @@ struct Spatial_checker::Impl {
   detail::Lp_options lp_options() const { return {options.exact, options.tolerance}; }
 
   /// solves `min c^T x, A x = b, x >= 0` (the workspace members) with the configured solver.
-  Lp_answer solve_standard() {
+  Lp_answer solve_standard(bool exact) {
     Lp_answer answer;
-    if (!options.exact && options.solver == Spatial_lp_solver::dense) {
+    if (!exact && options.solver == Spatial_lp_solver::dense) {
       detail::Dense_result dense_result = dense.solve(A, b, c, options.tolerance);
       if (dense_result.status != detail::Dense_status::failed) {
         answer.feasible = dense_result.status == detail::Dense_status::optimal;
@@ -99,7 +99,8 @@ struct Spatial_checker::Impl {
         return answer;
       }
     }
-    const detail::Lp_result result = glpk.solve(detail::Lp_problem::standard_form(A, b, c), lp_options());
+    const detail::Lp_result result =
+        glpk.solve(detail::Lp_problem::standard_form(A, b, c), {exact, options.tolerance});
     if (result.status == detail::Lp_status::failed) throw Error("spatial LP: GLPK failed to solve a closure LP");
     answer.feasible = result.status == detail::Lp_status::optimal;
     answer.objective = result.objective;
@@ -127,7 +128,7 @@ struct Spatial_checker::Impl {
     b.resize(6);
     b << -layout.zhat[k], 0.0, 0.0, 0.0;
     Span_at span;
-    Lp_answer answer = solve_standard();
+    Lp_answer answer = solve_standard(options.exact);
     if (!answer.feasible) return span;
     span.objective = answer.objective;
     span.support = answer.x;
@@ -140,7 +141,7 @@ struct Spatial_checker::Impl {
                                      -layout.zhat[k] - t1 - root3 * t2};
       for (const Vector3& direction : directions) {
         b << direction, 0.0, 0.0, 0.0;
-        answer = solve_standard();
+        answer = solve_standard(options.exact);
         if (!answer.feasible) return span;
         span.support += answer.x;
       }
@@ -149,27 +150,33 @@ struct Spatial_checker::Impl {
     return span;
   }
 
-  /// Test (ii) of Proposition 4.3 at c_k through Proposition 4.4 on the support (exact).
-  bool torques_span(const Span_at& span, int k, const Layout& layout, std::optional<double>& m_ball, std::string& note) {
-    std::vector<Vector3> support, all;
+  /// Test (ii) of Proposition 4.3 at c_k through Proposition 4.4 on the LP optimum's support.
+  /// Ranks and signs are evaluated exactly on the torques `(c_i - c_k) x v_ij` of the input
+  /// doubles (not on the rounded torques of the LP matrix: the torques of one contact about
+  /// another lie exactly in a plane, and rounding scatters them to both sides of it, which
+  /// would turn a marginal grasp -- no moment about the line c_k c_i in one sense -- into FC).
+  bool torques_span(const Span_at& span, int k, const Layout& layout, const Grasp_3& grasp,
+                    std::optional<double>& m_ball, std::string& note) {
+    std::vector<detail::Torque_source> support, all;
     const double threshold = options.exact ? 0.0 : options.tolerance;
-    for (Eigen::Index j = 0; j < A.cols(); ++j) {
-      if (layout.contact[j] == k) continue;
-      const Vector3 torque = A.col(j).tail<3>();
+    for (std::size_t j = 0; j < layout.edge.size(); ++j) {
+      const int i = layout.contact[j];
+      if (i == k) continue;
+      const detail::Torque_source torque{layout.points[k], layout.points[i], layout.edge[j]};
       all.push_back(torque);
-      if (span.support[j] > threshold) support.push_back(torque);
+      if (span.support[static_cast<Eigen::Index>(j)] > threshold) support.push_back(torque);
     }
-    const int rank = detail::exact_rank_3(support);
+    const int rank = detail::torque_rank(support);
     if (rank == 3) return true;
     if (rank == 2) {
       // The support torques positively span a plane; FC iff some torque lies strictly on each side.
-      const Vector3& a = support[0];
-      std::size_t second = 1;
-      while (detail::exact_rank_3(std::vector<Vector3>{a, support[second]}) < 2) ++second;
-      const Vector3& b_vector = support[second];
+      std::size_t first = 0;
+      while (detail::torque_rank(std::span(support).subspan(first, 1)) == 0) ++first;
+      std::size_t second = first + 1;
+      while (detail::torque_rank(std::vector<detail::Torque_source>{support[first], support[second]}) < 2) ++second;
       bool above = false, below = false;
-      for (const Vector3& t : all) {
-        const int sign = detail::triple_product_sign(a, b_vector, t);
+      for (const detail::Torque_source& t : all) {
+        const int sign = detail::torque_triple_sign(support[first], support[second], t);
         above = above || sign > 0;
         below = below || sign < 0;
         if (above && below) return true;
@@ -177,9 +184,24 @@ struct Spatial_checker::Impl {
       return false;
     }
     note = "support of rank " + std::to_string(rank) + ": torques decided by their exact hull";
-    const detail::Torque_hull hull = detail::torque_hull(all);
+    const detail::Torque_hull hull = detail::exact_torque_hull(all, grasp.r_max);
     m_ball = hull.m_ball;
     return hull.spans;
+  }
+
+  /// Exact mode's guard against rounding artefacts. The exact simplex decides on the wrench
+  /// matrix as rounded to doubles; a wrench set that is flat in exact arithmetic (frictionless
+  /// contacts on a surface of revolution: no moment about its axis) is, once rounded, of full
+  /// rank by ~1e-16, and the exact LP may then find it FC. A relative singular value below
+  /// `rounding_guard` is indistinguishable from rounding: such a set is not FC.
+  static constexpr double rounding_guard = 1e-12;
+  bool flat_within_rounding(const Layout& layout, std::string& note) const {
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(layout.wrenches);
+    const Eigen::VectorXd& singular = svd.singularValues();
+    if (singular.size() == 6 && singular[5] > rounding_guard * singular[0]) return false;
+    note = "wrench set flat within rounding (relative singular value below " + std::to_string(rounding_guard) +
+           "): not FC although the exact LP on the rounded wrenches finds it so";
+    return true;
   }
 
   Verdict start(Method method) const {
@@ -191,9 +213,12 @@ struct Spatial_checker::Impl {
   }
 
   /// Status and certificate of a grasp the method found not FC: marginal or not in equilibrium.
+  /// Decided in floating point with `tolerance` in every mode: an exactly marginal grasp is
+  /// seldom exactly marginal once its wrenches are rounded, so only a tolerance can call it so.
   void classify_not_fc(Verdict& verdict, const Layout& layout, const Grasp_3& grasp) {
     if (options.certificate) {
-      const detail::Ray_shooting_result rays = detail::shoot_ray(layout.wrenches, glpk, lp_options());
+      const detail::Ray_shooting_result rays =
+          detail::shoot_ray(layout.wrenches, glpk, {false, options.tolerance});
       verdict.closure = rays.closure == Closure::not_in_equilibrium ? Closure::not_in_equilibrium : Closure::marginal;
       if (rays.separating_normal.size() == 6)
         verdict.certificate.unresisted_wrench = -detail::grasp_units_normal(rays.separating_normal, grasp.r_max);
@@ -207,7 +232,7 @@ struct Spatial_checker::Impl {
     b = Eigen::VectorXd::Zero(7);
     b[6] = 1.0;
     c = Eigen::VectorXd::Zero(columns);
-    verdict.closure = solve_standard().feasible ? Closure::marginal : Closure::not_in_equilibrium;
+    verdict.closure = solve_standard(false).feasible ? Closure::marginal : Closure::not_in_equilibrium;
   }
 
   /// Certificate of an FC grasp: wrenches (grasp units) whose cone holds the seven directions
@@ -221,7 +246,7 @@ struct Spatial_checker::Impl {
       const Eigen::VectorXd direction =
           l < 6 ? Eigen::VectorXd(Eigen::VectorXd::Unit(6, l)) : Eigen::VectorXd(-Eigen::VectorXd::Ones(6));
       const detail::Lp_result result = glpk.solve(
-          detail::Lp_problem::standard_form(layout.wrenches, direction, Eigen::VectorXd::Ones(columns)), lp_options());
+          detail::Lp_problem::standard_form(layout.wrenches, direction, Eigen::VectorXd::Ones(columns)), {false, options.tolerance});
       if (result.status != detail::Lp_status::optimal) {
         complete = false;
         break;
@@ -251,10 +276,11 @@ Verdict Spatial_checker::fc1(const Grasp_3& grasp) {
     verdict.note = "the forces through contact 0 do not positively span R^3";
   } else {
     std::optional<double> m_ball;
-    fc = impl.torques_span(span, 0, layout, m_ball, verdict.note);
+    fc = impl.torques_span(span, 0, layout, grasp, m_ball, verdict.note);
     verdict.quality.m_ball = m_ball;
     if (!fc && verdict.note.empty()) verdict.note = "the torques about contact 0 do not positively span R^3";
   }
+  if (fc && impl.options.exact && impl.flat_within_rounding(layout, verdict.note)) fc = false;
   if (layout.frictionless[0] && span.spans)
     verdict.note += std::string(verdict.note.empty() ? "" : "; ") +
                     "contact 0 is frictionless: four LPs show the forces through it span R^3";
@@ -288,6 +314,7 @@ Verdict Spatial_checker::fc2(const Grasp_3& grasp) {
     fc = false;
     verdict.note = "the contacts lie on one line";
   }
+  if (fc && impl.options.exact && impl.flat_within_rounding(layout, verdict.note)) fc = false;
   if (fc) {
     verdict.closure = Closure::force_closure;
     verdict.quality.q2 = sum / n;

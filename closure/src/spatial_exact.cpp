@@ -1,11 +1,14 @@
 #include "spatial_exact.h"
 
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Interval_nt.h>
 #include <CGAL/Exact_rational.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/convex_hull_3.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -19,7 +22,117 @@ Point to_point(const Vector3& v) { return {v.x(), v.y(), v.z()}; }
 
 const Point origin_point{0.0, 0.0, 0.0};
 
+template <class Number>
+std::array<Number, 3> exact_torque(const Torque_source& s) {
+  const Number e0 = Number(s.to.x()) - Number(s.from.x()), e1 = Number(s.to.y()) - Number(s.from.y()),
+               e2 = Number(s.to.z()) - Number(s.from.z());
+  const Number v0(s.edge.x()), v1(s.edge.y()), v2(s.edge.z());
+  return {e1 * v2 - e2 * v1, e2 * v0 - e0 * v2, e0 * v1 - e1 * v0};
+}
+
+template <class Number>
+Number determinant(const std::array<Number, 3>& a, const std::array<Number, 3>& b, const std::array<Number, 3>& c) {
+  return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+}
+
+/// The sign of `evaluate<Number>()`: interval arithmetic first, exact rationals when the
+/// interval contains zero.
+template <class Evaluate>
+int filtered_sign(const Evaluate& evaluate) {
+  using Interval = CGAL::Interval_nt<>;
+  const Interval interval = evaluate(Interval());
+  if (interval.inf() > 0.0) return 1;
+  if (interval.sup() < 0.0) return -1;
+  return static_cast<int>(CGAL::sign(evaluate(CGAL::Exact_rational())));
+}
+
+int triple_sign(const Torque_source& a, const Torque_source& b, const Torque_source& c) {
+  return filtered_sign([&](auto zero) -> decltype(zero) {
+    using Number = decltype(zero);
+    return determinant(exact_torque<Number>(a), exact_torque<Number>(b), exact_torque<Number>(c));
+  });
+}
+
+bool is_zero_torque(const Torque_source& a) {
+  for (int axis = 0; axis < 3; ++axis)
+    if (filtered_sign([&](auto zero) -> decltype(zero) { return exact_torque<decltype(zero)>(a)[axis]; }) != 0) return false;
+  return true;
+}
+
+bool independent(const Torque_source& a, const Torque_source& b) {
+  for (int axis = 0; axis < 3; ++axis) {
+    const int sign = filtered_sign([&](auto zero) -> decltype(zero) {
+      using Number = decltype(zero);
+      const auto ta = exact_torque<Number>(a), tb = exact_torque<Number>(b);
+      const int p = (axis + 1) % 3, q = (axis + 2) % 3;
+      return ta[p] * tb[q] - ta[q] * tb[p];
+    });
+    if (sign != 0) return true;
+  }
+  return false;
+}
+
 }  // namespace
+
+int torque_triple_sign(const Torque_source& a, const Torque_source& b, const Torque_source& c) {
+  return triple_sign(a, b, c);
+}
+
+int torque_rank(std::span<const Torque_source> torques) {
+  std::size_t first = 0;
+  while (first < torques.size() && is_zero_torque(torques[first])) ++first;
+  if (first == torques.size()) return 0;
+  std::size_t second = first + 1;
+  while (second < torques.size() && !independent(torques[first], torques[second])) ++second;
+  if (second >= torques.size()) return 1;
+  for (std::size_t i = second + 1; i < torques.size(); ++i)
+    if (triple_sign(torques[first], torques[second], torques[i]) != 0) return 3;
+  return 2;
+}
+
+Torque_hull exact_torque_hull(std::span<const Torque_source> torques, double r_max) {
+  using Exact_kernel = CGAL::Exact_predicates_exact_constructions_kernel;
+  using Exact_point = Exact_kernel::Point_3;
+  using FT = Exact_kernel::FT;
+  Torque_hull result;
+  std::vector<Exact_point> points;
+  for (const Torque_source& source : torques) {
+    const auto t = exact_torque<FT>(source);
+    points.emplace_back(t[0], t[1], t[2]);
+  }
+  const Exact_point origin(0, 0, 0);
+  if (points.size() < 4) return result;
+  {
+    const Exact_point& p = points[0];
+    std::size_t q = 1;
+    while (q < points.size() && points[q] == p) ++q;
+    if (q == points.size()) return result;
+    std::size_t r = q + 1;
+    while (r < points.size() && CGAL::collinear(p, points[q], points[r])) ++r;
+    if (r == points.size()) return result;
+    std::size_t s = r + 1;
+    while (s < points.size() && CGAL::coplanar(p, points[q], points[r], points[s])) ++s;
+    if (s == points.size()) return result;
+  }
+  CGAL::Surface_mesh<Exact_point> hull;
+  CGAL::convex_hull_3(points.begin(), points.end(), hull);
+  double nearest = std::numeric_limits<double>::infinity();
+  for (auto face : hull.faces()) {
+    auto h = hull.halfedge(face);
+    const Exact_point& p = hull.point(hull.source(h));
+    const Exact_point& q = hull.point(hull.target(h));
+    const Exact_point& r = hull.point(hull.target(hull.next(h)));
+    if (CGAL::orientation(p, q, r, origin) != CGAL::NEGATIVE) return result;
+    const Vector3 a(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    const Vector3 b(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
+    const Vector3 c(CGAL::to_double(r.x()), CGAL::to_double(r.y()), CGAL::to_double(r.z()));
+    const Vector3 normal = (b - a).cross(c - a);
+    nearest = std::min(nearest, a.dot(normal) / normal.norm() / r_max);
+  }
+  result.spans = true;
+  result.m_ball = nearest;
+  return result;
+}
 
 int triple_product_sign(const Vector3& a, const Vector3& b, const Vector3& c) {
   return static_cast<int>(CGAL::orientation(origin_point, to_point(a), to_point(b), to_point(c)));

@@ -15,6 +15,19 @@
 
 namespace poinsot::detail {
 
+/// A torque `(to - from) x edge` (a contact's lever about a reference contact times a cone
+/// edge), kept as its inputs so that signs and ranks are evaluated exactly on them: the
+/// torques of one contact about another lie exactly in a plane, which rounded torques do not.
+struct Torque_source {
+  Vector3 from, to, edge;
+};
+
+/// returns the rank (0..3) of the exact torques (interval filter, rational fallback).
+int torque_rank(std::span<const Torque_source> torques);
+
+/// returns the sign of det(T_a, T_b, T_c) of the exact torques.
+int torque_triple_sign(const Torque_source& a, const Torque_source& b, const Torque_source& c);
+
 /// returns the rank (0..3) of the 3-vectors, exactly.
 int exact_rank_3(std::span<const Vector3> vectors);
 
@@ -33,6 +46,10 @@ struct Torque_hull {
 /// decides whether the vectors positively span R^3: the origin strictly inside their convex
 /// hull, with CGAL's exact predicates. A flat (coplanar) set never spans.
 Torque_hull torque_hull(std::span<const Vector3> vectors);
+
+/// decides whether the exact torques positively span R^3: the origin strictly inside their
+/// exact convex hull (CGAL Epeck); `m_ball` (floating point) scales torques by `1 / r_max`.
+Torque_hull exact_torque_hull(std::span<const Torque_source> torques, double r_max);
 
 /// returns the rank of the matrix, exactly (rational Gaussian elimination on the doubles).
 int exact_rank(const Eigen::MatrixXd& matrix);
