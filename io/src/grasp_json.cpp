@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -232,8 +233,17 @@ std::string parse_reason(const Json::parse_error& error) {
   return message;
 }
 
-/// describes a parse error at `error.byte` of `text` (1-based, as nlohmann counts).
-std::string malformed(std::string_view text, const Json::parse_error& error) {
+/// describes a parse error at `error.byte` of `text` (1-based, as nlohmann counts), or a
+/// number too large for a double (nlohmann's out_of_range, which has no position).
+std::string malformed(std::string_view text, const Json::exception& exception) {
+  const auto* parse = dynamic_cast<const Json::parse_error*>(&exception);
+  if (!parse) {
+    std::string reason = exception.what();
+    const std::size_t bracket = reason.find("] ");
+    if (bracket != std::string::npos) reason = reason.substr(bracket + 2);
+    return "number out of range (" + reason + ")";
+  }
+  const Json::parse_error& error = *parse;
   const std::size_t byte = error.byte;
   const auto [line, column] = line_and_column(text, byte > 0 ? byte - 1 : 0);
   return "malformed JSON at byte " + std::to_string(byte) + " (line " + std::to_string(line) + ", column " +
@@ -254,7 +264,7 @@ std::vector<Grasp_problem> parse_grasp_problems(std::string_view text, const std
     const Json document = Json::parse(text.begin(), text.end());
     const std::size_t first = text.find_first_not_of(" \t\r\n\f\v");
     return {read_problem(document, prefix, line_and_column(text, first).first)};
-  } catch (const Json::parse_error& whole_error) {
+  } catch (const Json::exception& whole_error) {
     // JSON Lines if the first non-blank line is a complete JSON value on its own.
     std::vector<std::pair<std::size_t, std::string_view>> lines;
     std::size_t start = 0, number = 1;
@@ -274,7 +284,7 @@ std::vector<Grasp_problem> parse_grasp_problems(std::string_view text, const std
       Json document;
       try {
         document = Json::parse(line.begin(), line.end());
-      } catch (const Json::parse_error& error) {
+      } catch (const Json::exception& error) {
         throw Error(line_prefix + malformed(line, error));
       }
       problems.push_back(read_problem(document, line_prefix, line_number));
@@ -290,9 +300,15 @@ std::vector<Grasp_problem> read_grasp_problems(const std::string& path) {
     if (std::cin.bad()) throw Error("<stdin>: cannot read");
     return parse_grasp_problems(text, "<stdin>");
   }
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) throw Error(path + ": is a directory, not a grasp problem file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot open for reading");
-  text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  try {
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  } catch (const std::exception&) {
+    throw Error(path + ": cannot read");
+  }
   if (in.bad()) throw Error(path + ": cannot read");
   return parse_grasp_problems(text, path);
 }
