@@ -146,7 +146,7 @@ TEST(ContactGeneration, VerdictsEqualADirectSpatialCheckerCall) {
 
 TEST(ContactGeneration, SameSeedSameCandidatesOnOneAndTwoThreads) {
   const Fixture f(long_box());
-  for (Contact_kind kind : {Contact_kind::three_ray, Contact_kind::antipodal}) {
+  for (Contact_kind kind : {Contact_kind::three_ray, Contact_kind::four_ray}) {
     Contact_generation_options options;
     options.kind = kind;
     options.count = 300;
@@ -171,40 +171,67 @@ TEST(ContactGeneration, SameSeedSameCandidatesOnOneAndTwoThreads) {
   }
 }
 
-TEST(ContactGeneration, AntipodalPairsOnASphereAreOpposedButNeverForceClosure) {
+/// returns the accepted proposals of trials 0 .. count-1 (geometry only, no closure test)
+std::vector<Contact_proposal> accepted_proposals(const Contact_generator& generator, std::size_t count,
+                                                 std::size_t* filtered = nullptr) {
+  std::vector<Contact_proposal> accepted;
+  for (std::size_t i = 0; i < count; ++i) {
+    Contact_proposal proposal = generator.propose(i);
+    if (proposal.status == Candidate_status::accepted) accepted.push_back(std::move(proposal));
+    else if (filtered && proposal.status != Candidate_status::ray_missed && proposal.status != Candidate_status::not_antipodal)
+      ++*filtered;
+  }
+  return accepted;
+}
+
+TEST(ContactGeneration, AntipodalPairsOnASphereAreOpposed) {
   const Fixture f(icosphere(3, 2.0, sphere_centre));
   Contact_generation_options options;
   options.kind = Contact_kind::antipodal;
-  options.count = 200;
   options.mu = 0.2;
-  const Contact_generation_result result = generate_contacts(f.scene, f.object, f.origin, f.r_max, options);
+  const Contact_generator generator(f.scene, f.object, f.origin, f.r_max, options);
+  const std::vector<Contact_proposal> accepted = accepted_proposals(generator, 200);
   // from any surface point the inward normal runs to (nearly) the opposite point
-  EXPECT_GE(result.candidates.size(), 190u);
-  expect_on_surface_with_inward_normals(f, result);
-  for (const Contact_candidate& candidate : result.candidates) {
-    ASSERT_EQ(candidate.contacts.size(), 2u);
-    const Contact_3 &a = candidate.contacts[0], &b = candidate.contacts[1];
+  EXPECT_GE(accepted.size(), 190u);
+  Contact_generation_result as_result;
+  for (const Contact_proposal& proposal : accepted) {
+    ASSERT_EQ(proposal.contacts.size(), 2u);
+    const Contact_3 &a = proposal.contacts[0], &b = proposal.contacts[1];
     const Vector3 line = (b.point - a.point).normalized();
     EXPECT_GE(line.dot(a.normal), std::cos(std::atan(0.2)) - 1e-12);
     EXPECT_GE((-line).dot(b.normal), std::cos(std::atan(0.2)) - 1e-12);
-    // two point contacts cannot resist a torque about the line joining them: never FC in 3D
-    EXPECT_FALSE(candidate.fc1.force_closure());
+    EXPECT_NEAR((b.point - a.point).norm(), 4.0, 0.05);
+    as_result.candidates.push_back({0, proposal.contacts, proposal.triangles, {}, {}});
   }
+  expect_on_surface_with_inward_normals(f, as_result);
+}
+
+TEST(ContactGeneration, AntipodalPairsAreNeverForceClosure) {
+  // two point contacts cannot resist a torque about the line joining them: never FC in 3D
+  const Fixture f(icosphere(2, 2.0, sphere_centre));
+  Contact_generation_options options;
+  options.kind = Contact_kind::antipodal;
+  options.count = 50;
+  options.mu = 0.5;
+  options.hull_count = 0;
+  const Contact_generation_result result = generate_contacts(f.scene, f.object, f.origin, f.r_max, options);
+  EXPECT_GT(result.candidates.size(), 40u);
+  EXPECT_EQ(result.force_closure, 0u);
 }
 
 TEST(ContactGeneration, AntipodalAcceptanceFollowsTheFrictionCone) {
-  // on the box, opposite faces are parallel: accepted; a corner or edge exit with a normal
-  // outside the cone is rejected, more often with less friction
+  // on the box, opposite faces are parallel: accepted even without friction; exits with a
+  // normal outside the cone (next to edges and corners) are rejected, less often with more
+  // friction
   const Fixture f(long_box());
   Contact_generation_options options;
   options.kind = Contact_kind::antipodal;
-  options.count = 400;
   options.mu = 0.0;
-  const Contact_generation_result frictionless = generate_contacts(f.scene, f.object, f.origin, f.r_max, options);
+  const std::size_t frictionless = accepted_proposals(Contact_generator(f.scene, f.object, f.origin, f.r_max, options), 400).size();
   options.mu = 1.0;
-  const Contact_generation_result frictional = generate_contacts(f.scene, f.object, f.origin, f.r_max, options);
-  EXPECT_GE(frictional.candidates.size(), frictionless.candidates.size());
-  EXPECT_GT(frictionless.candidates.size(), 300u);  // box faces: exits are exactly opposed
+  const std::size_t frictional = accepted_proposals(Contact_generator(f.scene, f.object, f.origin, f.r_max, options), 400).size();
+  EXPECT_GE(frictional, frictionless);
+  EXPECT_GT(frictionless, 300u);
 }
 
 TEST(ContactGeneration, FiltersRejectWhatTheyShould) {
@@ -213,9 +240,10 @@ TEST(ContactGeneration, FiltersRejectWhatTheyShould) {
   options.kind = Contact_kind::antipodal;
   options.count = 100;
   options.max_span = 3.0;  // shorter than the diameter 4
-  Contact_generation_result result = generate_contacts(f.scene, f.object, f.origin, f.r_max, options);
-  EXPECT_EQ(result.candidates.size(), 0u);
-  EXPECT_GT(result.filtered, 90u);
+  std::size_t filtered = 0;
+  EXPECT_EQ(accepted_proposals(Contact_generator(f.scene, f.object, f.origin, f.r_max, options), 100, &filtered).size(), 0u);
+  EXPECT_GT(filtered, 90u);
+  Contact_generation_result result;
 
   options = {};
   options.count = 300;
