@@ -97,3 +97,15 @@ TEST(Synth2dCli, BadShapesExitTwoWithOneLine) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(BenchSynth2dCli, PrintsOneRowPerCase) {
+  const Command_run r = run("bench synth2d --seeds 1");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* name : {"ellipse 2x1, full schedule", "ellipse 2x1, default", "L polygon", "chevron star", "T polygon"})
+    EXPECT_NE(r.out.find(std::string("| ") + name), std::string::npos) << name << "\n" << r.out;
+  EXPECT_EQ(r.out.find("never"), std::string::npos) << r.out;  // every case reaches closure
+}
+
+}  // namespace
