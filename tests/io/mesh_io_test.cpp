@@ -280,3 +280,82 @@ TEST(MeshIo, WrittenMarkersReloadAsMeshes) {
 
 }  // namespace
 }  // namespace poinsot
+
+// The `poinsot contacts` command line on shipped meshes (exit codes, outputs, bad input).
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <sys/wait.h>
+
+namespace poinsot {
+namespace {
+
+struct Command_result {
+  int status = -1;
+  std::string out, err;
+};
+
+Command_result run_poinsot(const std::string& arguments) {
+  const std::string err_path = temporary_path("stderr.txt");
+  const std::string command = std::string(POINSOT_BINARY) + " " + arguments + " 2>" + err_path;
+  Command_result result;
+  FILE* pipe = popen(command.c_str(), "r");
+  char buffer[4096];
+  for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) result.out.append(buffer, n);
+  const int status = pclose(pipe);
+  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream err(err_path);
+  result.err.assign(std::istreambuf_iterator<char>(err), {});
+  return result;
+}
+
+TEST(ContactsCommand, WritesRankedJsonLinesAndAViewableFile) {
+  const std::string out = temporary_path("best.glb");
+  std::filesystem::remove(out);
+  const Command_result r = run_poinsot("contacts " + models + "/OFF/Wuson.off --count 600 --seed 3 --threads 2 --out " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::istringstream lines(r.out);
+  std::size_t count = 0;
+  bool closure_seen_after_non_closure = false, non_closure = false;
+  for (std::string line; std::getline(lines, line);) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    EXPECT_EQ(j.at("rank").get<std::size_t>(), ++count);
+    EXPECT_EQ(j.at("contacts").size(), 3u);
+    const bool fc = j.at("closure") == "force_closure";
+    closure_seen_after_non_closure |= fc && non_closure;
+    non_closure |= !fc;
+  }
+  EXPECT_GT(count, 50u);
+  EXPECT_FALSE(closure_seen_after_non_closure);
+  EXPECT_NE(r.err.find("evaluated"), std::string::npos);
+  Mesh_load_options options;
+  options.check_self_intersections = false;
+  EXPECT_GT(load_mesh(out, options).mesh.size(), 3732u);  // the model plus markers
+  // the same seed on one thread prints the same candidates
+  const Command_result again = run_poinsot("contacts " + models + "/OFF/Wuson.off --count 600 --seed 3 --threads 1");
+  EXPECT_EQ(again.out, r.out);
+}
+
+TEST(ContactsCommand, BadInputExitsTwoWithOneLineAndNoFile) {
+  const std::string out = temporary_path("never.glb");
+  std::filesystem::remove(out);
+  for (const std::string input :
+       {models + "/invalid/empty.obj", models + "/invalid/OutOfMemory.off", models + "/invalid/malformed.obj",
+        models + "/OBJ/point_cloud.obj", temporary_path("missing.stl"), models + "/invalid/readme.txt"}) {
+    SCOPED_TRACE(input);
+    const Command_result r = run_poinsot("contacts " + input + " --count 10 --out " + out);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("poinsot: error: ", 0), 0u) << r.err;
+    EXPECT_TRUE(r.out.empty());
+    EXPECT_FALSE(std::filesystem::exists(out));
+  }
+  const Command_result bad_kind = run_poinsot("contacts " + models + "/OFF/Cube.off --kind five-ray");
+  EXPECT_EQ(bad_kind.status, 2);
+  const Command_result bad_out = run_poinsot("contacts " + models + "/OFF/Cube.off --out " + temporary_path("x.obj"));
+  EXPECT_EQ(bad_out.status, 2);
+  EXPECT_FALSE(std::filesystem::exists(temporary_path("x.obj")));
+}
+
+}  // namespace
+}  // namespace poinsot
