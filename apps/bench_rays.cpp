@@ -1,6 +1,6 @@
 /// `poinsot bench rays`: ray casting on a large mesh made at run time by uniform subdivision
 /// of a shipped real model (default: Wuson from assimp-testmodels, about 1.08 M triangles),
-/// side by side in one run: BVH build times, rays per second for the poinsot Embree wrapper
+/// side by side in one run (each figure the faster of two passes): BVH build times, rays per second for the poinsot Embree wrapper
 /// (single rays and 8-wide packets), raw `rtcIntersect1` on the same rays, and CGAL's
 /// AABB_tree, with ratios; 1 against 2 threads; and contact generation throughput.
 
@@ -11,7 +11,11 @@
 #include <poinsot/io/mesh_io.h>
 #include <poinsot/synthesis/contact_generation.h>
 
+#include <sys/resource.h>
+#include <time.h>
+
 #include <algorithm>
+#include <cstdlib>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -54,22 +58,57 @@ std::vector<Ray> random_rays(const Box_3& box, std::size_t count, std::uint64_t 
   return rays;
 }
 
-/// runs `work(begin, end)` on `threads` threads over [0, count) and returns the wall time
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+double process_cpu_seconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec + 1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+struct Timing {
+  double wall = 0.0;
+  double cpu = 0.0;  ///< CPU seconds summed over the worker threads
+};
+
+/// runs `work(begin, end)` on `threads` threads over [0, count); returns wall and CPU time.
+/// On a shared machine the wall time of 2 threads shows the cores other jobs left us; the CPU
+/// time shows the per-core rate.
 template <class Work>
-double timed_split(std::size_t count, int threads, Work work) {
+Timing timed_split_once(std::size_t count, int threads, Work work) {
   const auto start = std::chrono::steady_clock::now();
+  std::vector<double> cpu(threads, 0.0);
   std::vector<std::thread> pool;
   for (int t = 0; t < threads; ++t)
-    pool.emplace_back([&, t] { work(count * t / threads, count * (t + 1) / threads); });
+    pool.emplace_back([&, t] {
+      const double begin = thread_cpu_seconds();
+      work(count * t / threads, count * (t + 1) / threads);
+      cpu[t] = thread_cpu_seconds() - begin;
+    });
   for (std::thread& thread : pool) thread.join();
-  return seconds_since(start);
+  Timing timing;
+  timing.wall = seconds_since(start);
+  for (double c : cpu) timing.cpu += c;
+  return timing;
+}
+
+/// the faster of two runs (the machine is shared: the slower one met more interference)
+template <class Work>
+Timing timed_split(std::size_t count, int threads, Work work) {
+  const Timing first = timed_split_once(count, threads, work);
+  const Timing second = timed_split_once(count, threads, work);
+  return first.wall <= second.wall ? first : second;
 }
 
 struct Row {
   std::string method;
   int threads;
   std::size_t rays;
-  double seconds;
+  Timing time;
   std::size_t hits;
 };
 
@@ -83,9 +122,11 @@ int run_bench_rays(const Bench_rays_arguments& args) {
   auto start = std::chrono::steady_clock::now();
   const Triangle_mesh mesh = subdivide_uniform(loaded.mesh, factor);
   const double subdivide_seconds = seconds_since(start);
-  std::printf("# poinsot bench rays\n\nmodel %s (%zu triangles), each triangle cut into %d x %d: %zu triangles, %zu "
+  double load[3] = {0, 0, 0};
+  getloadavg(load, 3);
+  std::printf("# poinsot bench rays\n\nload average at start %.2f (other processes share the cores)\nmodel %s (%zu triangles), each triangle cut into %d x %d: %zu triangles, %zu "
               "vertices (%.2f s)\nhardware threads: %u\n\n",
-              args.model.c_str(), loaded.mesh.size(), factor, factor, mesh.size(), mesh.vertices.size(),
+              load[0], args.model.c_str(), loaded.mesh.size(), factor, factor, mesh.size(), mesh.vertices.size(),
               subdivide_seconds, std::thread::hardware_concurrency());
 
   start = std::chrono::steady_clock::now();
@@ -112,11 +153,10 @@ int run_bench_rays(const Bench_rays_arguments& args) {
   auto count_raw = [&] {
     return static_cast<std::size_t>(std::count_if(raw_t.begin(), raw_t.end(), [](double t) { return std::isfinite(t); }));
   };
-  // warm-up (page in the BVH)
-  embree.raw_first_hit_distances(std::span(rays).first(std::min<std::size_t>(rays.size(), 20000)),
-                                 std::span(raw_t).first(std::min<std::size_t>(rays.size(), 20000)));
+  // warm-up: one full pass pages in the BVH and the rays
+  embree.raw_first_hit_distances(rays, raw_t);
   for (int threads : {1, 2}) {
-    double s = timed_split(rays.size(), threads, [&](std::size_t b, std::size_t e) {
+    Timing s = timed_split(rays.size(), threads, [&](std::size_t b, std::size_t e) {
       embree.raw_first_hit_distances(std::span(rays).subspan(b, e - b), std::span(raw_t).subspan(b, e - b));
     });
     rows.push_back({"raw rtcIntersect1", threads, rays.size(), s, count_raw()});
@@ -140,23 +180,24 @@ int run_bench_rays(const Bench_rays_arguments& args) {
     const std::span<const Ray> subset = std::span(rays).first(aabb_count);
     std::vector<double> aabb_t(aabb_count);
     for (int threads : {1, 2}) {
-      const double s = timed_split(aabb_count, threads, [&](std::size_t b, std::size_t e) {
+      const Timing s = timed_split(aabb_count, threads, [&](std::size_t b, std::size_t e) {
         aabb.raw_first_hit_distances(subset.subspan(b, e - b), std::span(aabb_t).subspan(b, e - b));
       });
       rows.push_back({"CGAL AABB_tree first_intersection", threads, aabb_count, s,
                       static_cast<std::size_t>(std::count_if(aabb_t.begin(), aabb_t.end(), [](double t) { return std::isfinite(t); }))});
     }
   }
-  const double reference = rows.front().rays / rows.front().seconds;  // raw rtcIntersect1, 1 thread
-  std::printf("| method | threads | rays | hits | M rays/s | vs raw rtcIntersect1 (1 thread) |\n|---|---|---|---|---|---|\n");
+  const double reference = rows.front().rays / rows.front().time.wall;  // raw rtcIntersect1, 1 thread
+  std::printf("| method | threads | rays | hits | M rays/s (wall) | vs raw rtcIntersect1 (1 thread) | M rays per CPU-second |\n"
+              "|---|---|---|---|---|---|---|\n");
   for (const Row& row : rows) {
-    const double rate = row.rays / row.seconds;
-    std::printf("| %s | %d | %zu | %zu | %.3f | %.2f |\n", row.method.c_str(), row.threads, row.rays, row.hits,
-                rate / 1e6, rate / reference);
+    const double rate = row.rays / row.time.wall;
+    std::printf("| %s | %d | %zu | %zu | %.3f | %.2f | %.3f |\n", row.method.c_str(), row.threads, row.rays, row.hits,
+                rate / 1e6, rate / reference, row.rays / row.time.cpu / 1e6);
   }
   auto rate_of = [&](const std::string& method, int threads) {
     for (const Row& row : rows)
-      if (row.method == method && row.threads == threads) return row.rays / row.seconds;
+      if (row.method == method && row.threads == threads) return row.rays / row.time.wall;
     return 0.0;
   };
   const double wrapper1 = rate_of("poinsot Ray_scene::first_hit (Embree)", 1);
@@ -171,18 +212,20 @@ int run_bench_rays(const Bench_rays_arguments& args) {
   // contact generation throughput on the same mesh
   if (args.candidates > 0) {
     std::printf("| contact generation (three-ray, mu 0.5, m 12, FC_Test_1) | threads | trials | evaluated | FC | s | "
-                "evaluated/s |\n|---|---|---|---|---|---|---|\n");
+                "evaluated/s (wall) | evaluated per CPU-second |\n|---|---|---|---|---|---|---|---|\n");
     std::vector<double> rates;
     for (int threads : {1, 2}) {
       Contact_generation_options options;
       options.count = threads == 1 ? args.candidates / 2 : args.candidates;
       options.seed = args.seed;
       options.threads = threads;
+      const double cpu_before = process_cpu_seconds();
       const Contact_generation_result result = generate_contacts(embree, object, loaded.origin, loaded.r_max, options);
+      const double cpu = process_cpu_seconds() - cpu_before;
       const double rate = result.candidates.size() / result.seconds;
       rates.push_back(rate);
-      std::printf("| poinsot Contact_generator | %d | %zu | %zu | %zu | %.3f | %.0f |\n", threads, result.trials,
-                  result.candidates.size(), result.force_closure, result.seconds, rate);
+      std::printf("| poinsot Contact_generator | %d | %zu | %zu | %zu | %.3f | %.0f | %.0f |\n", threads, result.trials,
+                  result.candidates.size(), result.force_closure, result.seconds, rate, result.candidates.size() / cpu);
     }
     std::printf("\n2 threads / 1 thread: %.2f; target >= 20000 evaluated candidates/s on 2 cores\n", rates[1] / rates[0]);
   }
