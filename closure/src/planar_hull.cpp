@@ -10,6 +10,7 @@
 #include <poinsot/geometry/wrench.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Interval_nt.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/convex_hull_2.h>
 #include <CGAL/convex_hull_3.h>
@@ -18,6 +19,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 
 namespace poinsot {
@@ -217,9 +219,91 @@ Float_hull float_hull(const std::vector<Eigen::Vector3d>& input, bool keep_verti
   return result;
 }
 
+/// A fast certified path for the common case, with interval arithmetic on the exact wrenches
+/// `p_i` (rigorous enclosures of the exact values, no construction). The polar cone
+/// `N = {n : n . p_i <= 0 for all i}` is {0} iff the grasp is FC; when it is pointed and not
+/// {0} its extreme rays are normals `p_i x p_j` of planes through two wrenches with every
+/// wrench on one side, and when it is not pointed every wrench lies in one plane through the
+/// origin (then every `det(p_i, p_j, p_k)` is exactly zero). So:
+/// * every pair `(i, j)` has some `k` with `det(p_i, p_j, p_k)` certainly positive and some
+///   with it certainly negative: no extreme ray, not flat: force closure;
+/// * otherwise the pairs with every determinant certainly of one sign (or the pair's own
+///   zero) give extreme rays; if their sum `n` has `n . p_k` certainly negative for every k,
+///   the origin is strictly separated: not in equilibrium, certificate `n`.
+/// Anything uncertain (marginal grasps, flat or nearly flat sets, parallel wrenches) returns
+/// nothing and the exact hull decides.
+std::optional<Exact_hull_decision> filtered_decision(const Grasp_2& grasp) {
+  // Unprotected intervals under one rounding-mode guard for the whole filter (the plain
+  // doubles computed under it only build a candidate normal that is then checked rigorously).
+  CGAL::Protect_FPU_rounding<true> upward;
+  using Interval = CGAL::Interval_nt<false>;
+  using Point = std::array<Interval, 3>;
+  std::vector<Point> points;
+  points.reserve(2 * grasp.contacts.size());
+  const Interval ox(grasp.origin.x()), oy(grasp.origin.y());
+  auto add = [&](const Interval& rx, const Interval& ry, const Interval& vx, const Interval& vy) {
+    points.push_back({vx, vy, rx * vy - ry * vx});
+  };
+  for (const Contact_2& contact : grasp.contacts) {
+    const Interval rx = Interval(contact.point.x()) - ox, ry = Interval(contact.point.y()) - oy;
+    const Interval zx(contact.normal.x()), zy(contact.normal.y()), mu(contact.mu);
+    if (contact.mu == 0.0) {
+      add(rx, ry, zx, zy);
+    } else {
+      add(rx, ry, zx - mu * zy, zy + mu * zx);
+      add(rx, ry, zx + mu * zy, zy - mu * zx);
+    }
+  }
+  for (const Point& p : points)
+    for (const Interval& coordinate : p)
+      if (!CGAL::is_finite(coordinate.inf()) || !CGAL::is_finite(coordinate.sup())) return std::nullopt;
+  const std::size_t count = points.size();
+  if (count < 4) return std::nullopt;  // never FC; the exact path gives the status and certificate
+  auto cross = [](const Point& a, const Point& b) {
+    return Point{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  };
+  auto dot = [](const Point& a, const Point& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+  bool force_closure = true;
+  Eigen::Vector3d rays = Eigen::Vector3d::Zero();  // sum of the one-sided normals, oriented outward
+  for (std::size_t i = 0; i < count; ++i)
+    for (std::size_t j = i + 1; j < count; ++j) {
+      const Point normal = cross(points[i], points[j]);
+      bool positive = false, negative = false, uncertain = false;
+      for (std::size_t k = 0; k < count && !(positive && negative); ++k) {
+        if (k == i || k == j) continue;
+        const Interval side = dot(normal, points[k]);
+        if (side.inf() > 0.0) positive = true;
+        else if (side.sup() < 0.0) negative = true;
+        else uncertain = true;
+      }
+      if (positive && negative) continue;
+      force_closure = false;
+      if (uncertain || (!positive && !negative)) return std::nullopt;
+      Eigen::Vector3d direction(CGAL::to_double(normal[0]), CGAL::to_double(normal[1]), CGAL::to_double(normal[2]));
+      const double length = direction.norm();
+      if (!(length > 0.0)) return std::nullopt;
+      rays += (positive ? -1.0 : 1.0) * direction / length;  // the wrenches on its negative side
+    }
+  Exact_hull_decision decision;
+  decision.dimension = 3;
+  if (force_closure) {
+    decision.closure = Closure::force_closure;
+    for (std::size_t i = 0; i < count; ++i) decision.vertex_edges.push_back(static_cast<int>(i));
+    return decision;
+  }
+  const Point n{Interval(rays.x()), Interval(rays.y()), Interval(rays.z())};
+  for (const Point& p : points)
+    if (!(dot(n, p).sup() < 0.0)) return std::nullopt;
+  decision.closure = Closure::not_in_equilibrium;
+  decision.separating_normal = unit(rays);
+  return decision;
+}
+
 }  // namespace
 
-Exact_hull_decision decide_planar_hull(const Grasp_2& grasp) {
+Exact_hull_decision decide_planar_hull(const Grasp_2& grasp, bool use_filter) {
+  if (use_filter)
+    if (std::optional<Exact_hull_decision> filtered = filtered_decision(grasp)) return *std::move(filtered);
   const std::vector<Exact_cone_edge> edges = exact_cone_edges(grasp);
   const std::vector<Exact_point> points = exact_wrench_points(grasp, edges);
   Exact_hull_decision decision;
@@ -239,6 +323,51 @@ Exact_hull_decision decide_planar_hull(const Grasp_2& grasp) {
 
 }  // namespace detail
 
+namespace {
+
+/// The floating-point measures of `check_hull` (unit edges, torques divided by r_max); for an
+/// FC grasp also narrows the spanning set to the edges whose wrenches are hull vertices.
+void measure_hull(const Grasp_2& grasp, const Hull_options& options, const std::vector<Eigen::Vector3d>& columns,
+                  Verdict& verdict, std::vector<int>& spanning_edges) {
+  const detail::Float_hull union_hull = detail::float_hull(columns, true);
+  verdict.quality.volume = union_hull.volume;
+  if (verdict.closure == Closure::marginal) {
+    verdict.quality.r_ball_l1 = 0.0;
+    verdict.quality.r_ball_linf = 0.0;
+  }
+  if (verdict.closure != Closure::force_closure) return;
+  if (union_hull.dimension == 3) {
+    spanning_edges.clear();
+    for (std::size_t i = 0; i < columns.size(); ++i)
+      if (std::find(union_hull.vertices.begin(), union_hull.vertices.end(), columns[i]) != union_hull.vertices.end())
+        spanning_edges.push_back(static_cast<int>(i));
+  }
+  verdict.quality.r_ball_l1 = std::max(0.0, union_hull.distance);
+  if (!options.compute_linf) return;
+  if (static_cast<int>(grasp.contacts.size()) > options.linf_max_contacts) {
+    verdict.note = "r_ball_linf not computed: more than " + std::to_string(options.linf_max_contacts) + " contacts";
+    return;
+  }
+  // Minkowski sum over contacts of {0} and the contact's wrenches, pruned to its hull's
+  // vertices after each contact (the sum of convex hulls is the hull of the vertex sums).
+  std::vector<Eigen::Vector3d> sum{Eigen::Vector3d::Zero()};
+  std::size_t column = 0;
+  for (const Contact_2& contact : grasp.contacts) {
+    const std::size_t count = contact.mu == 0.0 ? 1 : 2;
+    std::vector<Eigen::Vector3d> next;
+    next.reserve(sum.size() * (count + 1));
+    for (const Eigen::Vector3d& s : sum) {
+      next.push_back(s);
+      for (std::size_t j = 0; j < count; ++j) next.push_back(s + columns[column + j]);
+    }
+    column += count;
+    sum = detail::float_hull(next, true).vertices;
+  }
+  verdict.quality.r_ball_linf = std::max(0.0, detail::float_hull(sum, false).distance);
+}
+
+}  // namespace
+
 Verdict check_hull(const Grasp_2& grasp, const Hull_options& options) {
   detail::validate_planar_grasp(grasp, "hull");
   const detail::Exact_hull_decision decision = detail::decide_planar_hull(grasp);
@@ -248,42 +377,14 @@ Verdict check_hull(const Grasp_2& grasp, const Hull_options& options) {
   verdict.tolerance = 0.0;
   verdict.closure = decision.closure;
 
-  // Measures: unit cone edges, torques divided by r_max (GraspIt's convention).
   const Wrenches_2 wrenches = primitive_wrenches(grasp);
   std::vector<Eigen::Vector3d> columns(wrenches.cols());
   for (Eigen::Index i = 0; i < wrenches.cols(); ++i) columns[i] = wrenches.col(i);
-  const detail::Float_hull union_hull = detail::float_hull(columns, false);
-  verdict.quality.volume = union_hull.volume;
-  if (decision.closure == Closure::marginal) {
-    verdict.quality.r_ball_l1 = 0.0;
-    verdict.quality.r_ball_linf = 0.0;
-  } else if (decision.closure == Closure::force_closure) {
-    verdict.quality.r_ball_l1 = std::max(0.0, union_hull.distance);
-    if (options.compute_linf && static_cast<int>(grasp.contacts.size()) <= options.linf_max_contacts) {
-      // Minkowski sum over contacts of {0} and the contact's wrenches, pruned to its hull's
-      // vertices after each contact (the sum of convex hulls is the hull of the vertex sums).
-      std::vector<Eigen::Vector3d> sum{Eigen::Vector3d::Zero()};
-      Eigen::Index column = 0;
-      for (const Contact_2& contact : grasp.contacts) {
-        const int count = contact.mu == 0.0 ? 1 : 2;
-        std::vector<Eigen::Vector3d> next;
-        next.reserve(sum.size() * (count + 1));
-        for (const Eigen::Vector3d& s : sum) {
-          next.push_back(s);
-          for (int j = 0; j < count; ++j) next.push_back(s + columns[column + j]);
-        }
-        column += count;
-        detail::Float_hull pruned = detail::float_hull(next, true);
-        sum = std::move(pruned.vertices);
-      }
-      verdict.quality.r_ball_linf = std::max(0.0, detail::float_hull(sum, false).distance);
-    } else if (options.compute_linf) {
-      verdict.note = "r_ball_linf not computed: more than " + std::to_string(options.linf_max_contacts) + " contacts";
-    }
-  }
+  std::vector<int> spanning_edges = decision.vertex_edges;
+  if (options.compute_measures) measure_hull(grasp, options, columns, verdict, spanning_edges);
 
   if (decision.closure == Closure::force_closure) {
-    for (int edge : decision.vertex_edges) {
+    for (int edge : spanning_edges) {
       Eigen::VectorXd wrench = wrenches.col(edge);
       wrench[2] *= grasp.r_max;  // torque about o in grasp units
       verdict.certificate.spanning.push_back(wrench);

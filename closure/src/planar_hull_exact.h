@@ -29,7 +29,9 @@ struct Exact_hull_decision {
 
 /// decides, exactly on the input doubles, whether the origin is strictly inside the hull
 /// (force closure), in it but not in its interior (marginal: on a facet, or the hull is flat
-/// and contains it) or outside (not in equilibrium). \pre the contacts are valid.
-Exact_hull_decision decide_planar_hull(const Grasp_2& grasp);
+/// and contains it) or outside (not in equilibrium). A certified interval filter settles the
+/// common case; `use_filter = false` skips it and always builds the exact CGAL hull (the
+/// reference the filter is tested against). \pre the contacts are valid.
+Exact_hull_decision decide_planar_hull(const Grasp_2& grasp, bool use_filter = true);
 
 }  // namespace poinsot::detail

@@ -100,8 +100,10 @@ TEST(planar_cross_validation, geometric_hull_lp_and_ray_shooting_agree_on_100000
   Geometric_checker geometric({.compute_quality = false, .keep_forces = false});
   const Planar_lp_options lp_3_2{.rule = Planar_lp_rule::proposition_3_2, .compute_quality = false};
   const Planar_lp_options lp_3_3{.rule = Planar_lp_rule::proposition_3_3, .compute_quality = false};
-  const Hull_options hull_options{.compute_linf = false};
-  int failures = 0, fc = 0, marginal = 0, ray_checked = 0;
+  // Ray shooting's boundary band |value - 1| <= 1e-9 is what lets it call exact ends
+  // marginal; random grasps never come that close.
+  const Hull_options hull_options{.compute_measures = false};
+  int failures = 0, fc = 0, marginal = 0, checked = 0;
   constexpr int grasps = 100000;
   for (int trial = 0; trial < grasps && failures < 10; ++trial) {
     const Grasp_2 grasp = random_grasp(uniform);
@@ -111,11 +113,9 @@ TEST(planar_cross_validation, geometric_hull_lp_and_ray_shooting_agree_on_100000
     fc += exact == Closure::force_closure;
     marginal += exact == Closure::marginal;
     bool agree = hull == exact && lp == (exact == Closure::force_closure);
-    if (trial % 10 == 0) {
-      ++ray_checked;
-      agree = agree && check_lp(grasp, lp_3_3).force_closure() == (exact == Closure::force_closure) &&
-              check_ray_shooting(grasp).closure == exact;
-    }
+    ++checked;
+    agree = agree && check_lp(grasp, lp_3_3).force_closure() == (exact == Closure::force_closure) &&
+            check_ray_shooting(grasp).closure == exact;
     if (!agree) {
       ++failures;
       ADD_FAILURE() << "trial " << trial << ": geometric " << closure_name(exact) << ", hull " << closure_name(hull)
@@ -124,7 +124,7 @@ TEST(planar_cross_validation, geometric_hull_lp_and_ray_shooting_agree_on_100000
     }
   }
   EXPECT_EQ(failures, 0);
-  EXPECT_EQ(ray_checked, grasps / 10);
+  EXPECT_EQ(checked, grasps);  // every grasp was compared (the loop stops after 10 failures)
   // The sample is not degenerate: both outcomes are common (marginal ones are exceptional).
   EXPECT_GT(fc, grasps / 5);
   EXPECT_LT(fc, grasps * 4 / 5);
@@ -151,12 +151,12 @@ TEST(planar_cross_validation, ellipse_statistics_at_20_degrees_match_spec_5) {
       const Grasp_2 grasp = test::ellipse_grasp(angles, mu);
       const bool exact = geometric.check(grasp).verdict.force_closure();
       fc += exact;
-      if (trial % 4 == 0)  // the other deciders on a quarter of them
-        disagreements += check_hull(grasp, {.compute_linf = false}).force_closure() != exact ||
+      disagreements += check_hull(grasp, {.compute_measures = false}).force_closure() != exact ||
                          check_lp(grasp, {.compute_quality = false}).force_closure() != exact;
     }
     EXPECT_EQ(disagreements, 0) << c.contacts << " contacts";
     EXPECT_NEAR(static_cast<double>(fc) / grasps, c.expected, 0.03) << c.contacts << " contacts";
+    RecordProperty("force_closure_fraction_" + std::to_string(c.contacts), std::to_string(static_cast<double>(fc) / grasps));
   }
 }
 

@@ -3,6 +3,7 @@
 // against hand-computed values and against a brute-force facet enumeration, certificates,
 // invariances and bad input.
 
+#include "../../closure/src/planar_hull_exact.h"  // the private exact decision, tested directly
 #include "planar_baselines_test_grasps.h"
 
 #include <poinsot/closure/planar_baselines.h>
@@ -248,6 +249,29 @@ TEST(planar_hull, closure_does_not_depend_on_the_origin_or_a_translation) {
     grasp.origin += Vector2(1024, -2048);
     EXPECT_EQ(check_hull(grasp).closure, reference);
   }
+}
+
+TEST(planar_hull, interval_filter_agrees_with_the_exact_cgal_hull) {
+  std::mt19937_64 random(8);
+  std::uniform_real_distribution<double> angle(0.0, 2 * std::numbers::pi), friction(0.0, 1.0);
+  int fc = 0, outside = 0;
+  for (int trial = 0; trial < 1500; ++trial) {
+    std::vector<double> angles;
+    for (int i = 0; i < 2 + trial % 7; ++i) angles.push_back(angle(random));
+    const Grasp_2 grasp = ellipse_grasp(angles, trial % 5 == 0 ? 0.0 : friction(random));
+    const detail::Exact_hull_decision filtered = detail::decide_planar_hull(grasp, true);
+    const detail::Exact_hull_decision exact = detail::decide_planar_hull(grasp, false);
+    ASSERT_EQ(filtered.closure, exact.closure) << trial;
+    fc += exact.closure == Closure::force_closure;
+    outside += exact.closure == Closure::not_in_equilibrium;
+    if (exact.closure == Closure::not_in_equilibrium)  // both normals strictly separate
+      for (const Eigen::Vector3d& w : grasp_unit_wrenches(grasp)) {
+        EXPECT_LT(filtered.separating_normal.dot(w), 0.0);
+        EXPECT_LT(exact.separating_normal.dot(w), 0.0);
+      }
+  }
+  EXPECT_GT(fc, 300);
+  EXPECT_GT(outside, 300);
 }
 
 // ---- bad input -----------------------------------------------------------------------------

@@ -88,6 +88,9 @@ Verdict check_ray_shooting(const Grasp_2& grasp, const Ray_shooting_options& opt
 
 /// Options of `check_hull`.
 struct Hull_options {
+  /// measure `volume` and `r_ball_l1` (and `r_ball_linf` if enabled); false gives the exact
+  /// verdict and certificate only (all primitive wrenches as the FC spanning set).
+  bool compute_measures = true;
   /// measure `r_ball_linf` (the hull of the Minkowski sum; see `check_hull`).
   bool compute_linf = true;
   /// skip `r_ball_linf` (with a note) above this many contacts.
@@ -110,8 +113,13 @@ struct Hull_options {
 /// unit-force wrenches misses the origin for many FC grasps, e.g. one finger opposing two).
 /// Both radii are 0 for a marginal grasp and empty when the grasp is not in equilibrium.
 ///
+/// Exactness is obtained as CGAL's filtered predicates obtain it: a certified interval
+/// filter (pairs of wrenches as candidate supporting planes through the origin) settles the
+/// common case, and anything within rounding of a decision (marginal and flat sets above all)
+/// goes to `CGAL::convex_hull_3` on the exact kernel with explicit flat cases.
+///
 /// Certificate: for FC the primitive wrenches (grasp units, unit edges) that are vertices of
-/// the hull (they positively span R^3); otherwise `-n` for the outward normal `n` of a
+/// the measured hull (they positively span R^3); otherwise `-n` for the outward normal `n` of a
 /// supporting plane through or separating the origin (all `n^T w <= 0`, grasp units).
 Verdict check_hull(const Grasp_2& grasp, const Hull_options& options = {});
 
