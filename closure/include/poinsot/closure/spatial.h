@@ -39,8 +39,9 @@ struct Spatial_options {
   bool compute_linf = true;     ///< hull: also the Linf r_ball (Minkowski sum)
   /// hull: the Linf r_ball is computed only when the Minkowski sum has at most this many
   /// points, `prod_i (edges_i + 1)` (GraspIt's construction: one edge or nothing per contact);
-  /// with `m = 12` that is 3 frictional contacts (2 197 points), not 4 (28 561).
-  long linf_max_points = 5000;
+  /// Qhull on these highly degenerate sets is slow (3 contacts with `m = 4`, 125 points, take
+  /// about 0.3 s; with `m = 12`, 2 197 points, about 18 s), hence the small default.
+  long linf_max_points = 200;
 };
 
 /// A reusable spatial checker: keeps its LP workspaces between grasps. One per thread.

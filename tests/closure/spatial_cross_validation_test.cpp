@@ -1,0 +1,145 @@
+// Cross-validation of the spatial force-closure tests on seeded random ellipsoid grasps
+// (SPEC 5: R = 2, r = 1; 3 to 8 contacts; mu in [0, 1], every tenth grasp frictionless), and
+// scale invariance.
+#include "spatial_test_grasps.h"
+
+#include <poinsot/closure/spatial.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace poinsot {
+namespace {
+
+struct Random_grasps {
+  std::mt19937_64 random{20260512};
+  std::uniform_int_distribution<int> contacts{3, 8};
+  std::uniform_real_distribution<double> friction{0.0, 1.0};
+  int produced = 0;
+  Grasp_3 next() {
+    const int n = contacts(random);
+    double mu = friction(random);
+    if (produced++ % 10 == 0) mu = 0.0;
+    return testing::random_ellipsoid_grasp(random, n, mu);
+  }
+};
+
+Spatial_options fast(Spatial_lp_solver solver = Spatial_lp_solver::dense, bool exact = false) {
+  Spatial_options options;
+  options.solver = solver;
+  options.exact = exact;
+  options.certificate = false;
+  options.compute_linf = false;
+  return options;
+}
+
+bool near(double a, double b, double relative) { return std::abs(a - b) <= relative * std::max(1.0, std::abs(b)); }
+
+// FC_Test_1 (dense fast path and GLPK), FC_Test_2, ray shooting agree on every grasp (the
+// full three-valued status); Qhull on every 50th grasp (its R^6 hulls are slow); the exact
+// mode on every 100th. The random grasps are continuous, so none is an exact tie; the only
+// tolerated difference is the exact mode calling FC a grasp the default mode calls marginal
+// within its tolerance, which happens when the grasp is marginal in exact arithmetic and
+// rounding of the wrenches pushes it inside by ~1e-16 (then q1 is huge) -- counted and bounded.
+TEST(SpatialCrossValidation, TwentyThousandEllipsoidGraspsAgree) {
+  Spatial_checker dense(fast()), glpk(fast(Spatial_lp_solver::glpk)), exact(fast(Spatial_lp_solver::glpk, true));
+  Random_grasps grasps;
+  int force_closure = 0, marginal = 0, hull_checked = 0, exact_checked = 0, exact_rounding_ties = 0;
+  for (int g = 0; g < 20000; ++g) {
+    const Grasp_3 grasp = grasps.next();
+    const Verdict fc1 = dense.fc1(grasp);
+    const Verdict fc1_glpk = glpk.fc1(grasp);
+    const Verdict fc2 = dense.fc2(grasp);
+    const Verdict rays = glpk.ray_shooting(grasp);
+    ASSERT_EQ(fc1.closure, fc1_glpk.closure) << "grasp " << g << ": " << fc1.note << " / " << fc1_glpk.note;
+    ASSERT_EQ(fc1.closure, fc2.closure) << "grasp " << g << ": " << fc1.note << " / " << fc2.note;
+    ASSERT_EQ(fc1.closure, rays.closure) << "grasp " << g << ": " << fc1.note << " / " << rays.note;
+    if (fc1.force_closure()) {
+      ++force_closure;
+      ASSERT_TRUE(fc1.quality.q1 && fc1_glpk.quality.q1 && fc2.quality.q2);
+      EXPECT_TRUE(near(*fc1.quality.q1, *fc1_glpk.quality.q1, 1e-6)) << "grasp " << g;
+      EXPECT_GE(*fc1.quality.q1, 0.0);
+    }
+    marginal += fc1.marginal();
+    if (g % 50 == 0) {
+      ++hull_checked;
+      const Verdict hull = dense.hull(grasp);
+      ASSERT_EQ(hull.closure, fc1.closure) << "grasp " << g << ": " << hull.note;
+    }
+    if (g % 100 == 0) {
+      ++exact_checked;
+      const Verdict fc1_exact = exact.fc1(grasp), fc2_exact = exact.fc2(grasp);
+      EXPECT_TRUE(fc1_exact.exact);
+      for (const Verdict* verdict : {&fc1_exact, &fc2_exact}) {
+        if (verdict->closure == fc1.closure) continue;
+        ASSERT_TRUE(fc1.marginal() && verdict->force_closure()) << "grasp " << g << ": " << verdict->note;
+        if (verdict->quality.q1) EXPECT_GT(*verdict->quality.q1, 1e6) << "grasp " << g;
+        ++exact_rounding_ties;
+      }
+      if (fc1_exact.force_closure() && fc1.force_closure())
+        EXPECT_TRUE(near(*fc1_exact.quality.q1, *fc1.quality.q1, 1e-6)) << "grasp " << g;
+    }
+  }
+  // The ensemble is informative: both outcomes are common.
+  EXPECT_GT(force_closure, 4000);
+  EXPECT_LT(force_closure, 16000);
+  EXPECT_GT(marginal, 0);
+  EXPECT_EQ(hull_checked, 400);
+  EXPECT_LE(exact_rounding_ties, exact_checked / 50);
+  std::printf("[ info ] %d FC, %d marginal of 20000; %d exact-mode rounding ties of %d\n", force_closure, marginal,
+              exact_rounding_ties, 2 * exact_checked);
+}
+
+Grasp_3 scaled(const Grasp_3& grasp, double factor) {
+  Grasp_3 result = grasp;
+  for (Contact_3& contact : result.contacts) contact.point *= factor;
+  result.origin *= factor;
+  result.r_max *= factor;
+  return result;
+}
+
+// Scaling the object by 1000 (contacts, origin, r_max) leaves verdicts and qualities unchanged.
+TEST(SpatialCrossValidation, ScaleInvariance) {
+  Spatial_options options = fast();
+  Spatial_checker checker(options);
+  Random_grasps grasps;
+  std::vector<Grasp_3> cases = {testing::liu_grasp(0.3), testing::liu_grasp(0.5)};
+  for (int g = 0; g < 300; ++g) cases.push_back(grasps.next());
+  for (std::size_t g = 0; g < cases.size(); ++g) {
+    const Grasp_3& grasp = cases[g];
+    const Grasp_3 big = scaled(grasp, 1000.0);
+    const Verdict a = checker.fc1(grasp), b = checker.fc1(big);
+    ASSERT_EQ(a.closure, b.closure) << g;
+    if (a.quality.q1) EXPECT_TRUE(near(*a.quality.q1, *b.quality.q1, 1e-6)) << g;
+    if (a.quality.m_ball) EXPECT_TRUE(near(*a.quality.m_ball, *b.quality.m_ball, 1e-6)) << g;
+    const Verdict a2 = checker.fc2(grasp), b2 = checker.fc2(big);
+    ASSERT_EQ(a2.closure, b2.closure) << g;
+    if (a2.quality.q2) EXPECT_TRUE(near(*a2.quality.q2, *b2.quality.q2, 1e-6)) << g;
+    EXPECT_EQ(checker.ray_shooting(grasp).closure, checker.ray_shooting(big).closure) << g;
+    if (g % 30 == 0) {
+      const Verdict h = checker.hull(grasp), hb = checker.hull(big);
+      ASSERT_EQ(h.closure, hb.closure) << g;
+      ASSERT_EQ(h.quality.r_ball_l1.has_value(), hb.quality.r_ball_l1.has_value());
+      if (h.quality.r_ball_l1) EXPECT_NEAR(*h.quality.r_ball_l1, *hb.quality.r_ball_l1, 1e-9) << g;
+      if (h.quality.volume) EXPECT_NEAR(*h.quality.volume, *hb.quality.volume, 1e-9) << g;
+    }
+  }
+}
+
+// The same seed gives the same verdicts (the checker keeps no state between grasps).
+TEST(SpatialCrossValidation, CheckerIsStatelessBetweenGrasps) {
+  Spatial_checker reused(fast());
+  Random_grasps grasps;
+  for (int g = 0; g < 200; ++g) {
+    const Grasp_3 grasp = grasps.next();
+    Spatial_checker fresh(fast());
+    const Verdict a = reused.fc1(grasp), b = fresh.fc1(grasp);
+    ASSERT_EQ(a.closure, b.closure);
+    EXPECT_EQ(a.quality.q1, b.quality.q1);
+  }
+}
+
+}  // namespace
+}  // namespace poinsot
