@@ -146,7 +146,9 @@ TEST(PlanarSynthesis, EveryReturnedLayoutHonoursTheConstraints) {
         EXPECT_GE((layout.grasp.contacts[i].point - layout.grasp.contacts[j].point).norm(), 1.5);
       }
     }
-    if (k > 0) EXPECT_LE(layout.objective, result.layouts[k - 1].objective);
+    if (k > 0) {
+      EXPECT_LE(layout.objective, result.layouts[k - 1].objective);
+    }
     for (std::size_t j = 0; j < k; ++j)
       EXPECT_GE(layout_distance(layout.s, result.layouts[j].s, true), options.distinct_distance);
   }
