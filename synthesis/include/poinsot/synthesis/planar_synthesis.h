@@ -7,11 +7,17 @@
 /// Energy minimised (documented choice). A layout violating a constraint is never
 /// generated (moves are resampled). A force-closure layout has energy `-Q_G` (objective
 /// `q_g`, in [-1, 4) since Q_G is in (-4, 1]), `-1 / (1 + lp_mean)` (objective `lp`, in
-/// (-1, 0)) or `-r_ball_l1` (objective `r_ball`, in [-2, 0)). A layout that is not in force
+/// (-1, 0)) or `-r_ball_l1` (objective `r_ball`, in [-1.5, 0)). A layout that is not in force
 /// closure has energy `5 + d`, with `d` the Euclidean distance from the origin of wrench
 /// space to the convex hull of the primitive wrenches (unit cone edges, torques over
-/// `r_max`; Frank-Wolfe, floating point): above every force-closure energy, and decreasing
+/// `r_max`; Frank-Wolfe, at most 40 iterations, floating point): above every force-closure energy, and decreasing
 /// as the layout approaches equilibrium, so that the search is guided towards closure.
+///
+/// Moves: one contact per move, a Gaussian step in `s` of standard deviation
+/// `max(1e-3, 0.15 sqrt(T / T0))` or, with probability 0.1, a fresh uniform position in its
+/// allowed intervals. Top k: every force-closure layout evaluated is a candidate; the answer
+/// keeps the best `top` that are pairwise at least `distinct_distance` apart (a better layout
+/// replaces the kept ones closer than that to it).
 ///
 /// Exactness: the verdict of every evaluated layout is the exact central-axis test
 /// (`Geometric_checker`) on the floating-point contact points and normals; the qualities and
