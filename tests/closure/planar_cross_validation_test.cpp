@@ -132,6 +132,44 @@ TEST(planar_cross_validation, geometric_hull_lp_and_ray_shooting_agree_on_100000
   RecordProperty("marginal", marginal);
 }
 
+TEST(planar_cross_validation, exact_deciders_agree_on_degenerate_integer_grasps) {
+  // Small integer points and normals, mu in {0, 1/4, 1/2, 1}, origin on a half-integer grid:
+  // concurrent and parallel lines of action, coincident contacts, o on a line of action and
+  // exactly marginal grasps are frequent here. The two exact tests must agree on all of them
+  // (marginal included) and the LP on FC yes/no.
+  Uniform uniform(404);
+  Geometric_checker geometric({.compute_quality = false, .keep_forces = false});
+  int failures = 0, marginal = 0, fc = 0;
+  constexpr double frictions[] = {0.0, 0.25, 0.5, 1.0};
+  for (int trial = 0; trial < 20000 && failures < 10; ++trial) {
+    std::vector<Contact_2> contacts;
+    const int count = uniform.integer(2, 6);
+    const bool shared = uniform() < 0.5;
+    const double mu = frictions[uniform.integer(0, 3)];
+    while (static_cast<int>(contacts.size()) < count) {
+      const Vector2 normal(uniform.integer(-2, 2), uniform.integer(-2, 2));
+      if (normal == Vector2::Zero()) continue;
+      contacts.push_back({{static_cast<double>(uniform.integer(-3, 3)), static_cast<double>(uniform.integer(-3, 3))},
+                          normal, shared ? mu : frictions[uniform.integer(0, 3)]});
+    }
+    const Vector2 origin(0.5 * uniform.integer(-2, 2), 0.5 * uniform.integer(-2, 2));
+    const Grasp_2 grasp = make_grasp(std::move(contacts), nullptr, origin, 4.0);
+    const Closure exact = geometric.check(grasp).verdict.closure;
+    const Closure hull = check_hull(grasp, {.compute_measures = false}).closure;
+    const bool lp = check_lp(grasp, {.compute_quality = false}).force_closure();
+    marginal += hull == Closure::marginal;
+    fc += hull == Closure::force_closure;
+    if (hull != exact || lp != (hull == Closure::force_closure)) {
+      ++failures;
+      ADD_FAILURE() << "trial " << trial << ": geometric " << closure_name(exact) << ", hull " << closure_name(hull)
+                    << ", lp " << lp << "\n  " << describe(grasp);
+    }
+  }
+  EXPECT_EQ(failures, 0);
+  EXPECT_GT(marginal, 500);  // the family really is degenerate
+  EXPECT_GT(fc, 500);
+}
+
 TEST(planar_cross_validation, ellipse_statistics_at_20_degrees_match_spec_5) {
   // SPEC 5: about 22 % / 46 % / 66 % of 3- / 4- / 5-contact grasps at uniformly random angles
   // are FC with alpha = 20 deg; the three deciders agree on each of them.
