@@ -10,7 +10,9 @@
 namespace poinsot {
 
 /// The boundary of a simple polygon (stored counter-clockwise, see `Polygon_2`); every
-/// vertex is a corner. `s = 0` is the polygon's first (counter-clockwise) vertex.
+/// vertex is a corner. `s = 0` is the first vertex of the polygon as stored: the input's
+/// first vertex for a counter-clockwise input, its last one for a clockwise input (which
+/// `Polygon_2` reverses).
 class Polygon_boundary final : public Planar_boundary {
  public:
   /// builds the parameterisation. Throws `Error` for a bad corner margin.
