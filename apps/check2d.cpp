@@ -15,6 +15,7 @@
 #include <poinsot/io/grasp_svg.h>
 #include <poinsot/io/verdict_json.h>
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -43,6 +44,7 @@ std::string svg_path(const std::string& base, const Grasp_problem& problem, std:
 }
 
 int run_check2d(const Check2d_arguments& arguments) {
+  if (!std::isfinite(arguments.w1) || !std::isfinite(arguments.w2)) throw Error("--w1 and --w2 must be finite");
   // 1. Parse everything (throws Error on the first bad problem: nothing has been written).
   const std::vector<Grasp_problem> problems = read_grasp_problems(arguments.file);
   for (const Grasp_problem& problem : problems)
