@@ -63,9 +63,16 @@ void check_declared_counts(const std::string& path, std::uintmax_t file_size) {
     return line;
   };
   first = trimmed(first);
-  if (first == "OFF" || first == "COFF" || first == "NOFF" || first == "STOFF" || first == "CNOFF") {
-    std::string line;
-    while (std::getline(in, line)) {
+  std::istringstream first_words(first);
+  std::string magic;
+  first_words >> magic;
+  if (magic == "OFF" || magic == "COFF" || magic == "NOFF" || magic == "STOFF" || magic == "CNOFF") {
+    std::string line, rest;
+    std::getline(first_words, rest);  // "OFF nv nf ne" on one line is allowed
+    bool counts_on_first_line = rest.find_first_not_of(" \t") != std::string::npos;
+    while (counts_on_first_line || std::getline(in, line)) {
+      if (counts_on_first_line) line = rest;
+      counts_on_first_line = false;
       line = trimmed(line);
       if (line.empty() || line[0] == '#') continue;
       std::istringstream counts(line);

@@ -248,6 +248,12 @@ TEST(MeshIo, MissingUnknownAndTrianglelessFilesAreOneLineErrors) {
   expect_one_line_error(models + "/OBJ/point_cloud.obj", "no triangles");
   expect_one_line_error(models + "/OBJ/testline.obj", "no triangles");
   expect_one_line_error(models + "/PLY/points.ply", "no triangles");
+  const std::string huge = temporary_path("huge.off");
+  write_text(huge, "OFF 99999999999 1 0\n0 0 0\n");
+  expect_one_line_error(huge, "header declares");
+  const std::string huge_ply = temporary_path("huge.ply");
+  write_text(huge_ply, "ply\nformat ascii 1.0\nelement vertex 4000000000\nproperty float x\nend_header\n0\n");
+  expect_one_line_error(huge_ply, "header declares");
   const std::string nan_file = temporary_path("nan.obj");
   write_text(nan_file, "v 0 0 0\nv 1 0 0\nv nan 1 0\nf 1 2 3\n");
   try {
