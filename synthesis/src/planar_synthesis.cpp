@@ -28,7 +28,8 @@ Planar_objective parse_planar_objective(std::string_view name) {
 }
 
 bool Boundary_interval::contains(double s) const {
-  if (begin <= end) return begin <= s && s <= end;
+  if (begin == end) return false;
+  if (begin < end) return begin <= s && s <= end;
   return s >= begin || s <= end;  // wraps through s = 0
 }
 
