@@ -2,7 +2,8 @@
 /// the ellipse rx = 2, ry = 1 with 4 contacts at uniformly random angles and alpha = 20 deg
 /// (mu = tan 20 deg), o at the centre, decided by every planar method on the same grasps in
 /// one run. Per method: grasps evaluated, FC count, mean time per grasp, ratio to the
-/// geometric test, and disagreements with the geometric verdict. Single-threaded.
+/// geometric test, and disagreements with the geometric verdict. Single-threaded; times are
+/// the thread's CPU time (robust on a shared machine), with the elapsed time beside them.
 
 #include "command_registry.h"
 
@@ -14,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -36,12 +38,20 @@ struct Method_row {
   std::function<bool(const Grasp_2&)> decide;  ///< returns force_closure
   long long fc = 0;
   long long disagreements = 0;
-  double mean_microseconds = 0.0;
+  double mean_microseconds = 0.0;       ///< this thread's CPU time per grasp
+  double mean_wall_microseconds = 0.0;  ///< elapsed time per grasp (inflated on a busy machine)
   int passes = 0;
 };
 
 /// returns `count` ellipse grasps (SPEC 5): c = (2 cos t, sin t), inward unit normal
 /// -(cos t, 2 sin t)/|.|, t uniform in [0, 2 pi), o = (0, 0), r_max = 2.
+/// returns the CPU time consumed by the calling thread, in seconds.
+double thread_cpu_seconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
 std::vector<Grasp_2> ellipse_grasps(int count, int contacts, double mu, std::uint64_t seed) {
   Random random(seed);
   const double rx = 2.0, ry = 1.0;
@@ -87,18 +97,22 @@ int run_bench_fc2d(const Bench_fc2d_arguments& arguments) {
 
   std::vector<char> reference;
   for (Method_row& row : rows) {
-    // One pass records the verdicts; fast methods are repeated until 0.2 s have passed so
-    // that their mean is not a clock artefact.
+    // One pass records the verdicts; fast methods are repeated until 0.2 s of CPU time have
+    // passed so that their mean is not a clock artefact.
     std::vector<char> verdicts(grasps.size());
-    double seconds = 0.0;
+    double seconds = 0.0, wall_seconds = 0.0;
     using Clock = std::chrono::steady_clock;
     do {
       const auto start = Clock::now();
+      const double cpu_start = thread_cpu_seconds();
       for (std::size_t i = 0; i < grasps.size(); ++i) verdicts[i] = row.decide(grasps[i]) ? 1 : 0;
-      seconds += std::chrono::duration<double>(Clock::now() - start).count();
+      seconds += thread_cpu_seconds() - cpu_start;
+      wall_seconds += std::chrono::duration<double>(Clock::now() - start).count();
       ++row.passes;
     } while (seconds < 0.2 && row.passes < 100);
-    row.mean_microseconds = 1e6 * seconds / (static_cast<double>(grasps.size()) * row.passes);
+    const double evaluations = static_cast<double>(grasps.size()) * row.passes;
+    row.mean_microseconds = 1e6 * seconds / evaluations;
+    row.mean_wall_microseconds = 1e6 * wall_seconds / evaluations;
     if (reference.empty()) reference = verdicts;
     for (std::size_t i = 0; i < grasps.size(); ++i) {
       row.fc += verdicts[i];
@@ -122,6 +136,7 @@ int run_bench_fc2d(const Bench_fc2d_arguments& arguments) {
                                 {"grasps", arguments.grasps},
                                 {"fc", row.fc},
                                 {"mean_microseconds", row.mean_microseconds},
+                                {"mean_wall_microseconds", row.mean_wall_microseconds},
                                 {"ratio_to_geometric", row.mean_microseconds / base},
                                 {"disagreements_with_geometric", row.disagreements},
                                 {"passes", row.passes}});
@@ -133,10 +148,11 @@ int run_bench_fc2d(const Bench_fc2d_arguments& arguments) {
   }
   std::printf("bench fc2d: ellipse rx = 2, ry = 1, %d contacts, alpha = 20 deg, %d grasps, seed %llu, one thread\n",
               arguments.contacts, arguments.grasps, static_cast<unsigned long long>(arguments.seed));
-  std::printf("%-26s %8s %8s %12s %14s %14s\n", "method", "grasps", "FC", "us/grasp", "x geometric", "disagreements");
+  std::printf("%-26s %8s %8s %12s %12s %12s %14s\n", "method", "grasps", "FC", "us/grasp", "x geometric",
+              "wall us", "disagreements");
   for (const Method_row& row : rows)
-    std::printf("%-26s %8d %8lld %12.3f %14.2f %14lld\n", row.name.c_str(), arguments.grasps, row.fc,
-                row.mean_microseconds, row.mean_microseconds / base, row.disagreements);
+    std::printf("%-26s %8d %8lld %12.3f %12.2f %12.3f %14lld\n", row.name.c_str(), arguments.grasps, row.fc,
+                row.mean_microseconds, row.mean_microseconds / base, row.mean_wall_microseconds, row.disagreements);
   return 0;
 }
 
@@ -150,8 +166,9 @@ const Command_registration registration(
       command.add_option("--contacts", arguments->contacts, "contacts per grasp (default 4, as the thesis)");
       command.add_flag("--json", arguments->json, "print one JSON object instead of the table");
       command.footer(
-          "Every method decides the same grasps in one run; 'x geometric' is the method's mean time divided by "
-          "the geometric test's (with Q_G). 'disagreements' counts grasps whose force-closure verdict differs "
+          "Every method decides the same grasps in one run. 'us/grasp' is the mean CPU time of the (single) "
+          "thread per grasp, 'wall us' the elapsed time, which a busy machine inflates; 'x geometric' is the "
+          "method's CPU time divided by the geometric test's (verdict and Q_G). 'disagreements' counts grasps whose force-closure verdict differs "
           "from the geometric test's.");
       return [arguments] { return run_bench_fc2d(*arguments); };
     });
