@@ -50,7 +50,9 @@ TEST(PlanarSynthesis, ThesisEllipseReachesForceClosureWithThreeFourAndFiveContac
     EXPECT_GT(result.first_closure_evaluation, 0);
     EXPECT_LE(result.first_closure_evaluation, result.evaluations);
     // The thesis: with 5 contacts the first force-closure grasp comes within 10 iterations.
-    if (n == 5) EXPECT_LE(result.first_closure_evaluation, 10);
+    if (n == 5) {
+      EXPECT_LE(result.first_closure_evaluation, 10);
+    }
     // The contacts are on the ellipse with the SPEC 4 normals.
     for (const Contact_2& c : best.grasp.contacts) {
       EXPECT_NEAR(c.point.x() * c.point.x() / 4.0 + c.point.y() * c.point.y(), 1.0, 1e-12);
