@@ -145,7 +145,7 @@ int run_bench_rays(const Bench_rays_arguments& args) {
 
   const std::vector<Ray> rays = random_rays(bounding_box(mesh), args.rays, args.seed);
   std::vector<std::optional<Ray_hit>> hits(rays.size());
-  std::vector<double> raw_t(rays.size());
+  std::vector<double> raw_t(rays.size()), wrapper_t(rays.size());
   std::vector<Row> rows;
   auto count_hits = [&] {
     return static_cast<std::size_t>(std::count_if(hits.begin(), hits.end(), [](const auto& h) { return h.has_value(); }));
@@ -160,10 +160,15 @@ int run_bench_rays(const Bench_rays_arguments& args) {
       embree.raw_first_hit_distances(std::span(rays).subspan(b, e - b), std::span(raw_t).subspan(b, e - b));
     });
     rows.push_back({"raw rtcIntersect1", threads, rays.size(), s, count_raw()});
+    // a caller uses each hit as it comes: keep its distance, as the raw loop does
     s = timed_split(rays.size(), threads, [&](std::size_t b, std::size_t e) {
-      for (std::size_t i = b; i < e; ++i) hits[i] = embree.first_hit(rays[i]);
+      for (std::size_t i = b; i < e; ++i) {
+        const std::optional<Ray_hit> hit = embree.first_hit(rays[i]);
+        wrapper_t[i] = hit ? hit->t : INFINITY;
+      }
     });
-    rows.push_back({"poinsot Ray_scene::first_hit (Embree)", threads, rays.size(), s, count_hits()});
+    rows.push_back({"poinsot Ray_scene::first_hit (Embree)", threads, rays.size(), s,
+                    static_cast<std::size_t>(std::count_if(wrapper_t.begin(), wrapper_t.end(), [](double t) { return std::isfinite(t); }))});
     s = timed_split(rays.size(), threads, [&](std::size_t b, std::size_t e) {
       embree.first_hits(std::span(rays).subspan(b, e - b), std::span(hits).subspan(b, e - b));
     });
@@ -171,10 +176,7 @@ int run_bench_rays(const Bench_rays_arguments& args) {
   }
   // the wrapper's hits are raw Embree's
   std::size_t mismatches = 0;
-  for (std::size_t i = 0; i < rays.size(); ++i) {
-    const std::optional<Ray_hit> hit = embree.first_hit(rays[i]);
-    mismatches += (hit ? hit->t : INFINITY) != raw_t[i];
-  }
+  for (std::size_t i = 0; i < rays.size(); ++i) mismatches += wrapper_t[i] != raw_t[i];
   const std::size_t aabb_count = std::min(args.aabb_rays, rays.size());
   {
     const std::span<const Ray> subset = std::span(rays).first(aabb_count);
