@@ -1,8 +1,11 @@
 #include "lp_solver.h"
 
+#include <poinsot/geometry/error.h>
+
 #include <glpk.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace poinsot::detail {
@@ -44,6 +47,9 @@ Lp_solver::Lp_solver() : m_impl(std::make_unique<Impl>()) {}
 Lp_solver::~Lp_solver() = default;
 
 Lp_result Lp_solver::solve(const Lp_problem& p, const Lp_options& options) {
+  // GLPK aborts the whole process on an out-of-range parameter: refuse it here instead.
+  if (!(options.tolerance > 0.0 && options.tolerance < 1.0))
+    throw Error("LP tolerance must be in (0, 1), got " + std::to_string(options.tolerance));
   glp_prob* lp = m_impl->problem;
   glp_erase_prob(lp);
   const int rows = static_cast<int>(p.A.rows()), columns = static_cast<int>(p.A.cols());

@@ -47,7 +47,8 @@ class Lp_solver {
   Lp_solver(const Lp_solver&) = delete;
   Lp_solver& operator=(const Lp_solver&) = delete;
 
-  /// solves the problem; an infeasible or unbounded LP is a status, not an error.
+  /// solves the problem; an infeasible or unbounded LP is a status, not an error. Throws
+  /// `Error` when `options.tolerance` is not in (0, 1) (GLPK would abort the process).
   Lp_result solve(const Lp_problem& problem, const Lp_options& options = {});
 
  private:

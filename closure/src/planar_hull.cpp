@@ -351,6 +351,7 @@ void measure_hull(const Grasp_2& grasp, const Hull_options& options, const std::
   // Minkowski sum over contacts of {0} and the contact's wrenches, pruned to its hull's
   // vertices after each contact (the sum of convex hulls is the hull of the vertex sums).
   std::vector<Eigen::Vector3d> sum{Eigen::Vector3d::Zero()};
+  detail::Float_hull sum_hull;
   std::size_t column = 0;
   for (const Contact_2& contact : grasp.contacts) {
     const std::size_t count = contact.mu == 0.0 ? 1 : 2;
@@ -361,9 +362,10 @@ void measure_hull(const Grasp_2& grasp, const Hull_options& options, const std::
       for (std::size_t j = 0; j < count; ++j) next.push_back(s + columns[column + j]);
     }
     column += count;
-    sum = detail::float_hull(next, true).vertices;
+    sum_hull = detail::float_hull(next, true);
+    sum = sum_hull.vertices;
   }
-  verdict.quality.r_ball_linf = std::max(0.0, detail::float_hull(sum, false).distance);
+  verdict.quality.r_ball_linf = std::max(0.0, sum_hull.distance);  // NaN (flat) gives 0
 }
 
 }  // namespace

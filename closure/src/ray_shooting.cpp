@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace poinsot::detail {
 namespace {
@@ -45,6 +46,8 @@ Ray_shooting_result shoot_ray(const Eigen::MatrixXd& wrenches, Lp_solver& solver
   if ((dimension != 3 && dimension != 6) || count == 0)
     throw Error("ray shooting: wrenches must be 3 or 6 rows and at least one column");
   if (!wrenches.allFinite()) throw Error("ray shooting: a wrench has a coordinate that is not finite");
+  if (!(options.tolerance > 0.0 && options.tolerance < 1.0))
+    throw Error("ray shooting: tolerance must be in (0, 1), got " + std::to_string(options.tolerance));
 
   Ray_shooting_result result;
   result.interior_point = wrenches.rowwise().mean();

@@ -49,7 +49,8 @@ struct Ray_shooting_result {
 /// column, all finite) by ray shooting; `solver` is reused between calls (one per thread),
 /// `options.tolerance` is GLPK's feasibility tolerance and the boundary/rank tolerance (see
 /// the file comment), `options.exact` re-solves with GLPK's exact simplex. An infeasible or
-/// unbounded LP is a result, not an error; throws `Error` only when GLPK itself fails.
+/// unbounded LP is a result, not an error; throws `Error` on a bad shape, a non-finite wrench,
+/// a tolerance outside (0, 1), or when GLPK itself fails.
 Ray_shooting_result shoot_ray(const Eigen::MatrixXd& wrenches, Lp_solver& solver, const Lp_options& options = {});
 
 /// returns a normal of wrench space expressed for wrenches whose torques are NOT divided by

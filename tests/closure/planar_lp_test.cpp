@@ -160,6 +160,9 @@ TEST(planar_lp, bad_input_throws_error) {
   Grasp_2 scale = antipodal(0.5);
   scale.r_max = -1.0;
   EXPECT_THROW(check_lp(scale), Error);
+  // GLPK would abort the process on these tolerances: they are refused with an Error.
+  for (double tolerance : {0.0, -1e-9, 1.0, std::nan("")})
+    EXPECT_THROW(check_lp(antipodal(0.5), {.tolerance = tolerance}), Error) << tolerance;
 }
 
 }  // namespace

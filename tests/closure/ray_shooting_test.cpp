@@ -195,6 +195,7 @@ TEST(planar_ray_shooting, bad_input_throws_error) {
   Grasp_2 grasp = antipodal(0.5);
   grasp.contacts[1].mu = std::numeric_limits<double>::infinity();
   EXPECT_THROW(check_ray_shooting(grasp), Error);
+  EXPECT_THROW(check_ray_shooting(antipodal(0.5), {.tolerance = 0.0}), Error);
 }
 
 }  // namespace
