@@ -76,6 +76,44 @@ std::optional<Surface_mesh> to_surface_mesh(const std::vector<Point_3>& points, 
   return sm;
 }
 
+std::array<Point_3, 3> face_corners(const Surface_mesh& sm, Surface_mesh::Face_index face) {
+  std::array<Point_3, 3> corners;
+  int k = 0;
+  for (auto v : CGAL::vertices_around_face(sm.halfedge(face), sm))
+    if (k < 3) corners[k++] = sm.point(v);
+  return corners;
+}
+
+/// returns whether two triangles that share one or two corner positions meet only there
+/// (exact predicates): with one shared corner, neither opposite edge meets the other
+/// triangle; with two, the triangles are not coplanar on the same side of the shared edge.
+bool only_touching(const std::array<Point_3, 3>& a, const std::array<Point_3, 3>& b) {
+  std::vector<int> shared_a, shared_b;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (a[i] == b[j]) {
+        shared_a.push_back(i);
+        shared_b.push_back(j);
+      }
+  using Segment_3 = Kernel::Segment_3;
+  using Triangle_3 = Kernel::Triangle_3;
+  if (shared_a.size() == 1) {
+    const int i = shared_a[0], j = shared_b[0];
+    const Segment_3 edge_a(a[(i + 1) % 3], a[(i + 2) % 3]), edge_b(b[(j + 1) % 3], b[(j + 2) % 3]);
+    return !CGAL::do_intersect(edge_a, Triangle_3(b[0], b[1], b[2])) &&
+           !CGAL::do_intersect(edge_b, Triangle_3(a[0], a[1], a[2]));
+  }
+  if (shared_a.size() == 2) {
+    const Point_3& p = a[shared_a[0]];
+    const Point_3& q = a[shared_a[1]];
+    const Point_3& r = a[3 - shared_a[0] - shared_a[1]];
+    const Point_3& s = b[3 - shared_b[0] - shared_b[1]];
+    if (!CGAL::coplanar(p, q, r, s)) return true;
+    return CGAL::coplanar_orientation(p, q, r, s) == CGAL::NEGATIVE;
+  }
+  return false;
+}
+
 }  // namespace
 
 Loaded_mesh prepare_mesh(Triangle_mesh mesh, const Mesh_load_options& options, const std::string& where) {
@@ -277,11 +315,22 @@ Loaded_mesh prepare_mesh(Triangle_mesh mesh, const Mesh_load_options& options, c
       std::vector<Point_3> soup_points = points;
       std::vector<Polygon> soup = polygons_of([](std::uint32_t) { return true; });
       std::optional<Surface_mesh> sm = to_surface_mesh(soup_points, soup);
-      if (!sm) {
-        PMP::orient_polygon_soup(soup_points, soup);  // duplicates non-manifold vertices
+      if (sm) {
+        report.self_intersecting = PMP::does_self_intersect(*sm);
+      } else {
+        // not a polygon mesh: orient_polygon_soup duplicates the non-manifold vertices, so
+        // faces around them touch at a point the mesh does not share; such touching is not
+        // an intersection (the same rule CGAL applies to faces sharing a vertex or an edge)
+        PMP::orient_polygon_soup(soup_points, soup);
         sm = to_surface_mesh(soup_points, soup);
+        if (sm) {
+          std::vector<std::pair<Surface_mesh::Face_index, Surface_mesh::Face_index>> pairs;
+          PMP::self_intersections(*sm, std::back_inserter(pairs));
+          report.self_intersecting = std::any_of(pairs.begin(), pairs.end(), [&](const auto& pair) {
+            return !only_touching(face_corners(*sm, pair.first), face_corners(*sm, pair.second));
+          });
+        }
       }
-      if (sm) report.self_intersecting = PMP::does_self_intersect(*sm);
       if (report.self_intersecting.value_or(false)) report.warnings.push_back("surface intersects itself");
     } else {
       report.warnings.push_back("self-intersection test skipped (" + std::to_string(n) + " triangles > limit " +

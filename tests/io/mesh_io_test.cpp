@@ -132,6 +132,19 @@ TEST(MeshIo, SelfIntersectionAndNonManifoldEdgesAreReported) {
   for (const Mesh_triangle& t : second.triangles) mesh.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
   EXPECT_EQ(prepare_mesh(mesh, {}, "two boxes").report.self_intersecting, std::optional<bool>(true));
 
+  // two cubes touching at one corner (a non-manifold vertex) touch but do not intersect
+  Triangle_mesh corner = box(1.0, 1.0, 1.0);
+  const auto corner_base = static_cast<std::uint32_t>(corner.vertices.size());
+  for (const Vector3& p : second.vertices) corner.vertices.push_back(p + Vector3(1.0, 1.0, 1.0));
+  for (const Mesh_triangle& t : second.triangles) {
+    Mesh_triangle moved;
+    for (int k = 0; k < 3; ++k) moved[k] = t[k] == 0 ? 6 : t[k] + corner_base;  // share the corner (1, 1, 1)
+    corner.triangles.push_back(moved);
+  }
+  EXPECT_EQ(prepare_mesh(corner, {}, "corner cubes").report.self_intersecting, std::optional<bool>(false));
+  // a shipped model with non-manifold vertices
+  EXPECT_EQ(load_mesh(models + "/STL/sphereWithHole.stl").report.self_intersecting, std::optional<bool>(false));
+
   Triangle_mesh fin = box(1.0, 1.0, 1.0);
   fin.vertices.push_back({0.5, 0.5, 2.0});
   fin.triangles.push_back({4, 5, 8});  // a fin on the top edge 4-5: three triangles share it

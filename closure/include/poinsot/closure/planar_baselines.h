@@ -63,7 +63,9 @@ struct Planar_lp_options {
 /// out, their LP says nothing alone), empty for a grasp that is not FC. Certificate for FC:
 /// wrenches (grasp units) that positively span R^3 — the cone edges at `c_k` and the force
 /// `-z_k` through `c_k` (they span every force through `c_k`), plus primitive wrenches of
-/// positive and negative moment about `c_k` (3.2), or the forces through two contacts (3.3).
+/// positive and negative moment about `c_k` (3.2), or the forces through two contacts (3.3);
+/// when the hull decided, primitive wrenches that positively span R^3. Otherwise the exact
+/// hull's unresisted wrench.
 Verdict check_lp(const Grasp_2& grasp, const Planar_lp_options& options = {});
 
 /// Options of `check_ray_shooting`.
@@ -119,7 +121,8 @@ struct Hull_options {
 /// goes to `CGAL::convex_hull_3` on the exact kernel with explicit flat cases.
 ///
 /// Certificate: for FC the primitive wrenches (grasp units, unit edges) that are vertices of
-/// the measured hull (they positively span R^3); otherwise `-n` for the outward normal `n` of a
+/// the measured hull (they positively span R^3; every primitive wrench when measures are
+/// off); otherwise `-n` for the outward normal `n` of a
 /// supporting plane through or separating the origin (all `n^T w <= 0`, grasp units).
 Verdict check_hull(const Grasp_2& grasp, const Hull_options& options = {});
 
