@@ -83,7 +83,13 @@ struct Spatial_checker::Impl {
     bool feasible = false;
     double objective = 0.0;
     Eigen::VectorXd x;
+    Eigen::VectorXd farkas;  // dense solver, infeasible: y^T A >= 0, y^T b < 0
   };
+  // The wrench matrix (about the contact of the failing spanning test) and the Farkas vector
+  // of the LP that failed there, when the dense solver gave one: it restricts the equilibrium
+  // LP to the wrenches on the separating hyperplane.
+  Eigen::MatrixXd farkas_frame;
+  Eigen::VectorXd farkas;
 
   detail::Lp_options lp_options() const { return {options.exact, options.tolerance}; }
 
@@ -96,6 +102,7 @@ struct Spatial_checker::Impl {
         answer.feasible = dense_result.status == detail::Dense_status::optimal;
         answer.objective = dense_result.objective;
         answer.x = std::move(dense_result.x);
+        answer.farkas = std::move(dense_result.farkas);
         return answer;
       }
     }
@@ -128,8 +135,15 @@ struct Spatial_checker::Impl {
     b.resize(6);
     b << -layout.zhat[k], 0.0, 0.0, 0.0;
     Span_at span;
+    farkas.resize(0);
     Lp_answer answer = solve_standard(options.exact);
-    if (!answer.feasible) return span;
+    if (!answer.feasible) {
+      if (answer.farkas.size() == 6) {
+        farkas_frame = A;
+        farkas = answer.farkas;
+      }
+      return span;
+    }
     span.objective = answer.objective;
     span.support = answer.x;
     if (layout.frictionless[k]) {
@@ -204,7 +218,8 @@ struct Spatial_checker::Impl {
     return true;
   }
 
-  Verdict start(Method method) const {
+  Verdict start(Method method) {
+    farkas.resize(0);
     Verdict verdict;
     verdict.method = method;
     verdict.exact = options.exact;
@@ -224,10 +239,32 @@ struct Spatial_checker::Impl {
         verdict.certificate.unresisted_wrench = -detail::grasp_units_normal(rays.separating_normal, grasp.r_max);
       return;
     }
-    // Equilibrium LP: is the origin a convex combination of the primitive wrenches?
-    const Eigen::Index columns = layout.wrenches.cols();
+    // Equilibrium LP: is the origin a convex combination of the primitive wrenches? With a
+    // separating y (y^T w >= 0 for every wrench), only the wrenches with y^T w = 0 can take part.
+    Eigen::MatrixXd candidates;
+    if (farkas.size() == 6) {
+      std::vector<Eigen::Index> tight;
+      const double y_norm = farkas.norm();
+      bool separating = true;
+      for (Eigen::Index j = 0; j < farkas_frame.cols() && separating; ++j) {
+        const double slack = farkas.dot(farkas_frame.col(j)), scale = 1e-7 * y_norm * farkas_frame.col(j).norm();
+        if (slack < -scale) separating = false;  // not a valid separator: use every wrench
+        if (slack <= scale) tight.push_back(j);
+      }
+      if (!separating) tight.clear();
+      candidates.resize(6, static_cast<Eigen::Index>(tight.size()));
+      for (std::size_t t = 0; t < tight.size(); ++t) candidates.col(static_cast<Eigen::Index>(t)) = farkas_frame.col(tight[t]);
+      if (separating && candidates.cols() == 0) {
+        verdict.closure = Closure::not_in_equilibrium;
+        return;
+      }
+      if (!separating) candidates = layout.wrenches;
+    } else {
+      candidates = layout.wrenches;
+    }
+    const Eigen::Index columns = candidates.cols();
     A.resize(7, columns);
-    A.topRows(6) = layout.wrenches;
+    A.topRows(6) = candidates;
     A.row(6).setOnes();
     b = Eigen::VectorXd::Zero(7);
     b[6] = 1.0;

@@ -95,6 +95,11 @@ Dense_result Dense_simplex::solve(const Eigen::MatrixXd& A, const Eigen::VectorX
   if (!pivot_loop(m_rows, m_columns, unbounded) || unbounded) return result;
   if (-at(m_rows, rhs) > tolerance * b_scale) {
     result.status = Dense_status::infeasible;
+    // Phase-1 multipliers pi (reduced cost of artificial i is 1 - pi_i) satisfy pi^T S A <= 0
+    // and pi^T S b > 0 with S the row signs: y = -S pi.
+    result.farkas.resize(m_rows);
+    for (int i = 0; i < m_rows; ++i)
+      result.farkas[i] = -(b[i] < 0.0 ? -1.0 : 1.0) * (1.0 - at(m_rows, m_columns + i));
     return result;
   }
   // Drive the remaining artificials out of the basis (a row with no usable pivot is redundant).

@@ -18,6 +18,9 @@ struct Dense_result {
   Dense_status status = Dense_status::failed;
   double objective = 0.0;
   Eigen::VectorXd x;  ///< primal solution when optimal
+  /// when infeasible: a Farkas vector `y` with `y^T A >= 0` (up to rounding) and `y^T b < 0`,
+  /// read off the phase-1 simplex multipliers.
+  Eigen::VectorXd farkas;
 };
 
 /// Reusable workspace (one per thread): solving allocates nothing once warm.

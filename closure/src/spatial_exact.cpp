@@ -46,7 +46,29 @@ int filtered_sign(const Evaluate& evaluate) {
   return static_cast<int>(CGAL::sign(evaluate(CGAL::Exact_rational())));
 }
 
+// Floating-point torques with a static error bound: a computed torque component differs from
+// the exact one by at most 4 u |e| |v| (u = 2^-53; one subtraction per lever component, two
+// products and a difference), so a sign is certain when the computed value exceeds the bound
+// (taken 4 times larger for safety); otherwise the interval filter and rationals decide.
+constexpr double unit_roundoff = 0x1.0p-53;
+
+struct Rounded_torque {
+  Vector3 t;
+  double scale;  // |e| |v|, bounding every component's magnitude
+};
+
+Rounded_torque rounded(const Torque_source& s) {
+  const Vector3 e = s.to - s.from;
+  return {e.cross(s.edge), e.norm() * s.edge.norm()};
+}
+
 int triple_sign(const Torque_source& a, const Torque_source& b, const Torque_source& c) {
+  const Rounded_torque ta = rounded(a), tb = rounded(b), tc = rounded(c);
+  const double det = ta.t.dot(tb.t.cross(tc.t));
+  // 3 torques with relative error 4 u sqrt(3) each, and the determinant's own rounding.
+  const double bound = 64.0 * unit_roundoff * ta.scale * tb.scale * tc.scale;
+  if (det > bound) return 1;
+  if (det < -bound) return -1;
   return filtered_sign([&](auto zero) -> decltype(zero) {
     using Number = decltype(zero);
     return determinant(exact_torque<Number>(a), exact_torque<Number>(b), exact_torque<Number>(c));
@@ -54,12 +76,16 @@ int triple_sign(const Torque_source& a, const Torque_source& b, const Torque_sou
 }
 
 bool is_zero_torque(const Torque_source& a) {
+  const Rounded_torque ta = rounded(a);
+  if (ta.t.lpNorm<Eigen::Infinity>() > 16.0 * unit_roundoff * ta.scale) return false;
   for (int axis = 0; axis < 3; ++axis)
     if (filtered_sign([&](auto zero) -> decltype(zero) { return exact_torque<decltype(zero)>(a)[axis]; }) != 0) return false;
   return true;
 }
 
 bool independent(const Torque_source& a, const Torque_source& b) {
+  const Rounded_torque ta = rounded(a), tb = rounded(b);
+  if (ta.t.cross(tb.t).lpNorm<Eigen::Infinity>() > 64.0 * unit_roundoff * ta.scale * tb.scale) return true;
   for (int axis = 0; axis < 3; ++axis) {
     const int sign = filtered_sign([&](auto zero) -> decltype(zero) {
       using Number = decltype(zero);
