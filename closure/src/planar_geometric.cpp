@@ -11,10 +11,14 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Exact_rational.h>
 #include <CGAL/Interval_nt.h>
-#include <CGAL/convex_hull_2.h>
+#include <CGAL/ch_graham_andrew.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <optional>
 
 namespace poinsot {
 
@@ -35,6 +39,150 @@ std::string_view configuration_name(Pair_configuration configuration) {
 
 namespace {
 
+/// The cheapest filter: a semi-static one. The analysis runs in plain doubles; each sign test
+/// compares the value with an a-priori bound on its rounding error, derived once per grasp
+/// from R = max |c - o| and V = max |z| (1 + mu) (coordinates), for the three kinds of
+/// quantity the analysis tests (see `static_bounds`). A value within its bound — in
+/// particular every exact zero — is reported uncertain (the exception CGAL's intervals
+/// throw), and the analysis moves on to intervals, then exact rationals. Each value carries
+/// its polynomial degree in (lever, direction) so that only the expressions the bounds were
+/// derived for can decide a sign; anything else is uncertain.
+struct Static_double {
+  /// lever degree * 8 + direction degree; negative for expressions the bounds do not cover.
+  static constexpr int uncovered = -(1 << 20);
+  double value = 0.0;
+  int degree = uncovered;
+  Static_double() = default;
+  Static_double(double v) : value(v), degree(0) {}  // a scalar (mu, +-1)
+  Static_double(double v, int code) : value(v), degree(code) {}
+};
+constexpr int degree_code(int lever, int direction) { return 8 * lever + direction; }
+/// An input position (contact point, origin): only `position - position` (a lever c - o, whose
+/// rounding the bounds assume) is covered; differences of levers are not.
+constexpr int position_code = 1 << 10;
+
+inline int sum_code(int a, int b) {
+  if (a != b) return Static_double::uncovered;
+  if (a == position_code) return degree_code(1, 0);
+  return a == degree_code(1, 0) ? Static_double::uncovered : a;
+}
+
+/// Error bounds of the analysis's tested quantities by degree code (u = 2^-53; 1% margin over
+/// the derivation): moment t = r x v: 11 u R V; force coordinate |t_k| v_j + |t_j| v_k:
+/// 40 u R V^2; product of two forces (orientation, dot): 720 u R^2 V^4; product of two edge
+/// directions (cross, dot): 13 u V^2. Every other code has a NaN bound: never certain.
+struct Static_bounds {
+  std::array<double, degree_code(2, 4) + 1> by_degree;
+  Static_bounds() { by_degree.fill(std::numeric_limits<double>::quiet_NaN()); }
+};
+thread_local Static_bounds current_static_bounds;
+
+inline Static_double operator+(const Static_double& a, const Static_double& b) {
+  return {a.value + b.value, sum_code(a.degree, b.degree)};
+}
+inline Static_double operator-(const Static_double& a, const Static_double& b) {
+  return {a.value - b.value, sum_code(a.degree, b.degree)};
+}
+inline Static_double operator*(const Static_double& a, const Static_double& b) {
+  return {a.value * b.value, a.degree + b.degree};  // stays negative if either is uncovered
+}
+
+[[noreturn]] [[gnu::noinline]] void throw_uncertain() {
+  throw CGAL::Uncertain_conversion_exception("sign not certain with the static filter");
+}
+
+inline CGAL::Sign sign_of(const Static_double& x) {
+  const auto& bounds = current_static_bounds.by_degree;
+  if (x.degree < 0 || x.degree >= static_cast<int>(bounds.size())) throw_uncertain();
+  const double bound = bounds[x.degree];
+  if (x.value > bound) return CGAL::POSITIVE;  // false for a NaN bound or value: uncertain
+  if (-x.value > bound) return CGAL::NEGATIVE;
+  throw_uncertain();
+}
+Static_double abs_of(const Static_double& x) { return {std::abs(x.value), x.degree}; }
+double to_double_of(const Static_double& x) { return x.value; }
+
+/// Inputs of the analysis: positions (contact points, the origin) and normal coordinates.
+template <class NT>
+NT position(double x) {
+  return NT(x);
+}
+template <>
+Static_double position<Static_double>(double x) {
+  return {x, position_code};
+}
+template <class NT>
+NT normal_coordinate(double x) {
+  return NT(x);
+}
+template <>
+Static_double normal_coordinate<Static_double>(double x) {
+  return {x, degree_code(0, 1)};
+}
+
+/// returns the static bounds for the grasp, or nothing when magnitudes are so large or small
+/// that overflow or underflow could void them (then intervals take over).
+std::optional<Static_bounds> static_bounds(const std::vector<Contact_2>& contacts, const Vector2& origin) {
+  double lever = 0.0, direction = 0.0;
+  for (const Contact_2& contact : contacts) {
+    const Vector2 r = contact.point - origin;
+    lever = std::max({lever, std::abs(r.x()), std::abs(r.y())});
+    const double zx = std::abs(contact.normal.x()), zy = std::abs(contact.normal.y());
+    direction = std::max({direction, zx + contact.mu * zy, zy + contact.mu * zx});
+  }
+  constexpr double u = 0x1p-53;
+  const double rv = lever * direction;
+  if (!(rv > 1e-60 && rv < 1e60 && direction > 1e-30 && direction < 1e30)) return std::nullopt;
+  Static_bounds bounds;
+  auto& b = bounds.by_degree;
+  b[degree_code(1, 1)] = 11.0 * 1.01 * u * rv;
+  b[degree_code(1, 2)] = 40.0 * 1.01 * u * rv * direction;
+  b[degree_code(2, 4)] = 720.0 * 1.01 * u * rv * rv * direction * direction;
+  b[degree_code(0, 2)] = 13.0 * 1.01 * u * direction * direction;
+  if (!std::isfinite(b[degree_code(2, 4)]) || b[degree_code(2, 4)] < 1e-280 || b[degree_code(0, 2)] < 1e-280)
+    return std::nullopt;
+  return bounds;
+}
+
+template <class NT>
+CGAL::Sign sign_of(const NT& value) {
+  return CGAL::sign(value);  // for intervals: throws Uncertain_conversion_exception if unsure
+}
+template <class NT>
+NT abs_of(const NT& value) {
+  return CGAL::abs(value);
+}
+template <class NT>
+double to_double_of(const NT& value) {
+  return CGAL::to_double(value);
+}
+
+/// runs `analysis.template operator()<NT>()` with the cheapest number type whose signs are all
+/// certain: the static filter (only when `bounds` are given: it covers the analysis's own
+/// expressions only), then intervals (upward rounding), then exact rationals. Sets
+/// `exact_fallback` when rationals were needed. The result is exact in every case.
+template <class Analysis>
+auto run_filtered(const Analysis& analysis, const std::optional<Static_bounds>& bounds = std::nullopt,
+                  bool* exact_fallback = nullptr) {
+  if (exact_fallback) *exact_fallback = false;
+  if (bounds) {
+    current_static_bounds = *bounds;
+    try {
+      return analysis.template operator()<Static_double>();
+    } catch (const CGAL::Uncertain_conversion_exception&) {
+    }
+  }
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
+    try {
+      return analysis.template operator()<CGAL::Interval_nt<false>>();
+    } catch (const CGAL::Uncertain_conversion_exception&) {
+    }
+  }
+  if (exact_fallback) *exact_fallback = true;
+  return analysis.template operator()<CGAL::Exact_rational>();
+}
+
 /// A cone edge in number type NT: lever r = c - o, direction v, moment t = r x v about o.
 template <class NT>
 struct Exact_edge {
@@ -43,14 +191,10 @@ struct Exact_edge {
 };
 
 template <class NT>
-CGAL::Sign sign_of(const NT& value) {
-  return CGAL::sign(value);  // for intervals: throws Uncertain_conversion_exception if unsure
-}
-
-template <class NT>
 Exact_edge<NT> make_edge(const Vector2& point, const Vector2& direction, const Vector2& origin) {
-  Exact_edge<NT> edge{NT(point.x()) - NT(origin.x()), NT(point.y()) - NT(origin.y()), NT(direction.x()),
-                      NT(direction.y()), NT(0), CGAL::ZERO};
+  Exact_edge<NT> edge{position<NT>(point.x()) - position<NT>(origin.x()),
+                      position<NT>(point.y()) - position<NT>(origin.y()), normal_coordinate<NT>(direction.x()),
+                      normal_coordinate<NT>(direction.y()), NT(0), CGAL::ZERO};
   edge.t = edge.rx * edge.vy - edge.ry * edge.vx;
   edge.moment_sign = sign_of(edge.t);
   return edge;
@@ -60,9 +204,11 @@ Exact_edge<NT> make_edge(const Vector2& point, const Vector2& direction, const V
 /// as an exact expression in NT, about `origin`.
 template <class NT>
 Exact_edge<NT> make_cone_edge(const Contact_2& contact, int side, const Vector2& origin) {
-  const NT zx(contact.normal.x()), zy(contact.normal.y()), mu(contact.mu);
+  const NT zx = normal_coordinate<NT>(contact.normal.x()), zy = normal_coordinate<NT>(contact.normal.y());
+  const NT mu(contact.mu);
   const NT sense = side == 0 ? NT(1) : NT(-1);
-  Exact_edge<NT> edge{NT(contact.point.x()) - NT(origin.x()), NT(contact.point.y()) - NT(origin.y()),
+  Exact_edge<NT> edge{position<NT>(contact.point.x()) - position<NT>(origin.x()),
+                      position<NT>(contact.point.y()) - position<NT>(origin.y()),
                       contact.mu == 0.0 ? zx : zx - sense * mu * zy, contact.mu == 0.0 ? zy : zy + sense * mu * zx,
                       NT(0), CGAL::ZERO};
   edge.t = edge.rx * edge.vy - edge.ry * edge.vx;
@@ -114,6 +260,7 @@ struct Exact_direction {
 template <class NT>
 void decide_span(const std::vector<Exact_direction<NT>>& directions, Exact_outcome& outcome) {
   outcome.span = Span::open_half_plane;
+  outcome.reference = outcome.most_counterclockwise = outcome.most_clockwise = outcome.opposite = -1;
   if (directions.empty()) return;
   const Exact_direction<NT>& f0 = directions.front();
   auto orientation = [](const Exact_direction<NT>& u, const Exact_direction<NT>& v) {
@@ -153,14 +300,16 @@ struct Force_record {
 template <class NT>
 void analyse(const std::vector<Contact_2>& contacts, const Vector2& origin, std::vector<Force_record>& forces,
              Exact_outcome& outcome) {
-  std::vector<Exact_edge<NT>> edges;
-  edges.reserve(2 * contacts.size());
+  // Buffers kept per thread and number type: the hot loop allocates nothing.
+  thread_local std::vector<Exact_edge<NT>> edges;
+  thread_local std::vector<Exact_direction<NT>> directions;
+  edges.clear();
+  directions.clear();
   for (const Contact_2& contact : contacts)
     for (int side = 0; side < (contact.mu == 0.0 ? 1 : 2); ++side) edges.push_back(make_cone_edge<NT>(contact, side, origin));
 
   forces.clear();
-  outcome = Exact_outcome{};
-  std::vector<Exact_direction<NT>> directions;
+  outcome.has_positive_moment = outcome.has_negative_moment = outcome.balanced_pair = false;
   const int count = static_cast<int>(edges.size());
   for (int j = 0; j < count; ++j) {
     const Exact_edge<NT>& ej = edges[j];
@@ -191,7 +340,7 @@ void analyse(const std::vector<Contact_2>& contacts, const Vector2& origin, std:
         continue;
       }
       // |t_k| v_j + |t_j| v_k has zero moment about o (SPEC 2, the unifying rule).
-      const NT a = CGAL::abs(ek.t), b = CGAL::abs(ej.t);
+      const NT a = abs_of(ek.t), b = abs_of(ej.t);
       forces.push_back({j, k, configuration});
       directions.push_back({a * ej.vx + b * ek.vx, a * ej.vy + b * ek.vy});
     }
@@ -199,22 +348,17 @@ void analyse(const std::vector<Contact_2>& contacts, const Vector2& origin, std:
   decide_span(directions, outcome);
   outcome.directions.resize(directions.size());
   for (std::size_t i = 0; i < directions.size(); ++i)
-    outcome.directions[i] = {CGAL::to_double(directions[i].x), CGAL::to_double(directions[i].y)};
+    outcome.directions[i] = {to_double_of(directions[i].x), to_double_of(directions[i].y)};
 }
 
-/// runs the analysis on intervals, and on exact rationals when a sign is uncertain. Exact.
+/// runs the analysis with filtered arithmetic (run_filtered); returns whether exact
+/// rationals were needed. Exact.
 bool analyse_exactly(const std::vector<Contact_2>& contacts, const Vector2& origin, std::vector<Force_record>& forces,
                      Exact_outcome& outcome) {
-  {
-    CGAL::Protect_FPU_rounding<true> upward;
-    try {
-      analyse<CGAL::Interval_nt<false>>(contacts, origin, forces, outcome);
-      return false;
-    } catch (const CGAL::Uncertain_conversion_exception&) {
-    }
-  }
-  analyse<CGAL::Exact_rational>(contacts, origin, forces, outcome);
-  return true;
+  bool exact_fallback = false;
+  run_filtered([&]<class NT>() { analyse<NT>(contacts, origin, forces, outcome); return 0; },
+               static_bounds(contacts, origin), &exact_fallback);
+  return exact_fallback;
 }
 
 /// The floating-point unit cone edges, in the order of the exact analysis.
@@ -242,10 +386,11 @@ Vector2 thesis_force(const Force_record& record, const Vector2& exact_direction,
 /// returns Q_G = w1 S / (4 pi) - w2 |g_c|^2 of the forces' tips (eq. 3.7). Floating point.
 double quality_q_g(const std::vector<Force_through_origin>& forces, const Geometric_options& options) {
   using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-  std::vector<Kernel::Point_2> tips, hull;
-  tips.reserve(forces.size());
+  thread_local std::vector<Kernel::Point_2> tips, hull;
+  tips.clear();
+  hull.clear();
   for (const Force_through_origin& force : forces) tips.emplace_back(force.force.x(), force.force.y());
-  CGAL::convex_hull_2(tips.begin(), tips.end(), std::back_inserter(hull));
+  CGAL::ch_graham_andrew(tips.begin(), tips.end(), std::back_inserter(hull));
   double twice_area = 0.0;
   Vector2 weighted = Vector2::Zero();
   for (std::size_t i = 0; i < hull.size(); ++i) {
@@ -284,17 +429,9 @@ Vector2 blocked_direction(const Exact_outcome& outcome) {
 }  // namespace
 
 Pair_configuration classify_pair(const Cone_edge_2& first, const Cone_edge_2& second, const Vector2& origin) {
-  {
-    CGAL::Protect_FPU_rounding<true> upward;
-    try {
-      using NT = CGAL::Interval_nt<false>;
-      return classify(make_edge<NT>(first.point, first.direction, origin),
-                      make_edge<NT>(second.point, second.direction, origin));
-    } catch (const CGAL::Uncertain_conversion_exception&) {
-    }
-  }
-  using NT = CGAL::Exact_rational;
-  return classify(make_edge<NT>(first.point, first.direction, origin), make_edge<NT>(second.point, second.direction, origin));
+  return run_filtered([&]<class NT>() {
+    return classify(make_edge<NT>(first.point, first.direction, origin), make_edge<NT>(second.point, second.direction, origin));
+  });
 }
 
 struct Geometric_checker::Impl {
@@ -330,13 +467,17 @@ const Geometric_result& Geometric_checker::check(const Grasp_2& grasp) {
                                                            : Closure::not_in_equilibrium;
 
   result.forces.clear();
-  unit_edges_of(grasp.contacts, impl.unit_edges);
-  for (std::size_t i = 0; i < impl.records.size(); ++i) {
-    const Force_record& record = impl.records[i];
-    result.forces.push_back({thesis_force(record, outcome.directions[i], impl.unit_edges), record.first,
-                             record.second, record.configuration});
+  const bool needs_forces = impl.options.keep_forces || (verdict.force_closure() && impl.options.compute_quality);
+  if (needs_forces) {
+    unit_edges_of(grasp.contacts, impl.unit_edges);
+    for (std::size_t i = 0; i < impl.records.size(); ++i) {
+      const Force_record& record = impl.records[i];
+      result.forces.push_back({thesis_force(record, outcome.directions[i], impl.unit_edges), record.first,
+                               record.second, record.configuration});
+    }
   }
 
+  if (!impl.options.compute_certificate && !verdict.force_closure()) return result;
   if (verdict.force_closure()) {
     if (impl.options.compute_quality) verdict.quality.q_g = quality_q_g(result.forces, impl.options);
     if (impl.options.keep_forces)

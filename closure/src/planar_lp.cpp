@@ -89,7 +89,7 @@ std::pair<bool, bool> moment_signs(const Grasp_2& grasp, const std::vector<detai
 /// The forces through contact k that a feasible LP at k proves to be in the wrench cone:
 /// k's own cone edges and `-z_k` (grasp units).
 void append_forces_through(const Grasp_2& grasp, const std::vector<Unit_edge>& edges, int k,
-                           std::vector<Eigen::VectorXd>& spanning) {
+                           std::vector<Wrench>& spanning) {
   const Vector2& c_k = grasp.contacts[k].point;
   for (const Unit_edge& edge : edges)
     if (edge.contact == k) spanning.push_back(wrench_at(c_k, edge.direction, grasp.origin));

@@ -53,8 +53,11 @@ struct Force_through_origin {
 struct Geometric_options {
   double w1 = 1.0;  ///< weight of the polygon area in `Q_G` (eq. 3.7)
   double w2 = 1.0;  ///< weight of the squared centroid distance in `Q_G`
-  bool compute_quality = true;  ///< compute `Q_G` for FC grasps
-  bool keep_forces = true;      ///< keep the forces through `o` in the certificate
+  bool compute_quality = true;      ///< compute `Q_G` for FC grasps
+  bool keep_forces = true;          ///< report the forces through `o` (result and FC certificate)
+  bool compute_certificate = true;  ///< report the unresisted wrench of a non-FC grasp
+  // With all three false the checker decides the verdict only: the hot-loop form for
+  // samplers that need no explanation.
 };
 
 /// The full result: the verdict plus the forces through `o` (thesis figure 3.8).

@@ -48,15 +48,19 @@ struct Quality {
   std::optional<double> volume;       ///< volume of the L1 grasp wrench space hull (GraspIt)
 };
 
+/// A planar (3) or spatial (6) wrench, or a planar force (2): at most 6 coordinates, stored
+/// inline (no heap allocation in hot loops).
+using Wrench = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+
 /// What proves the verdict, in the grasp's own units (torques about `o`, not scaled by r_max).
 struct Certificate {
   /// For FC: vectors that positively span the space they live in — planar forces through `o`
   /// (2-vectors) for the geometric test, wrenches (3- or 6-vectors) otherwise.
-  std::vector<Eigen::VectorXd> spanning;
+  std::vector<Wrench> spanning;
   /// For not FC (or marginal): an external wrench (force, torque about `o`) that the contacts
   /// cannot resist, i.e. whose opposite is not a non-negative combination of the primitive
   /// wrenches. Planar: (fx, fy, tz); spatial: (f, t).
-  std::optional<Eigen::VectorXd> unresisted_wrench;
+  std::optional<Wrench> unresisted_wrench;
 };
 
 /// The verdict of one force-closure test.
