@@ -36,7 +36,7 @@ struct Bench_fc3d_arguments {
   bool json = false;
 };
 
-double thread_cpu_seconds() {
+double fc3d_thread_cpu_seconds() {
   timespec now{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
   return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
@@ -67,7 +67,7 @@ std::vector<Grasp_3> ellipsoid_grasps(int count, int contacts, double mu, std::u
   return grasps;
 }
 
-struct Method_row {
+struct Fc3d_method_row {
   std::string name;
   std::function<bool(const Grasp_3&)> decide;
   int limit = 0;  ///< grasps evaluated (a prefix of the set)
@@ -76,9 +76,9 @@ struct Method_row {
   int passes = 0;
 };
 
-struct Table {
+struct Fc3d_table {
   int contacts = 0;
-  std::vector<Method_row> rows;
+  std::vector<Fc3d_method_row> rows;
 };
 
 Spatial_options options_for(Spatial_lp_solver solver, bool certificate, bool exact = false) {
@@ -90,7 +90,7 @@ Spatial_options options_for(Spatial_lp_solver solver, bool certificate, bool exa
   return options;
 }
 
-Table run_one(const Bench_fc3d_arguments& arguments, int contacts) {
+Fc3d_table run_one(const Bench_fc3d_arguments& arguments, int contacts) {
   const std::vector<Grasp_3> grasps = ellipsoid_grasps(arguments.grasps, contacts, 0.4, arguments.seed);
   auto dense = std::make_shared<Spatial_checker>(options_for(Spatial_lp_solver::dense, false));
   auto dense_full = std::make_shared<Spatial_checker>(options_for(Spatial_lp_solver::dense, true));
@@ -98,7 +98,7 @@ Table run_one(const Bench_fc3d_arguments& arguments, int contacts) {
   auto exact = std::make_shared<Spatial_checker>(options_for(Spatial_lp_solver::glpk, false, true));
   const int all = arguments.grasps;
   const int hull_limit = std::min(all, arguments.hull_grasps), exact_limit = std::min(all, arguments.exact_grasps);
-  Table table;
+  Fc3d_table table;
   table.contacts = contacts;
   auto& rows = table.rows;
   rows.push_back({"fc1 dense", [=](const Grasp_3& g) { return dense->fc1(g).force_closure(); }, all});
@@ -111,15 +111,16 @@ Table run_one(const Bench_fc3d_arguments& arguments, int contacts) {
   rows.push_back({"fc1 exact (glp_exact)", [=](const Grasp_3& g) { return exact->fc1(g).force_closure(); }, exact_limit});
 
   std::vector<char> reference;
-  for (Method_row& row : rows) {
+  for (Fc3d_method_row& row : rows) {
+    if (row.limit == 0) continue;
     std::vector<char> verdicts(static_cast<std::size_t>(row.limit));
     double seconds = 0.0, wall_seconds = 0.0;
     using Clock = std::chrono::steady_clock;
     do {  // fast methods repeat until 0.2 s of CPU time so that the mean is not a clock artefact
       const auto start = Clock::now();
-      const double cpu_start = thread_cpu_seconds();
+      const double cpu_start = fc3d_thread_cpu_seconds();
       for (int i = 0; i < row.limit; ++i) verdicts[static_cast<std::size_t>(i)] = row.decide(grasps[i]) ? 1 : 0;
-      seconds += thread_cpu_seconds() - cpu_start;
+      seconds += fc3d_thread_cpu_seconds() - cpu_start;
       wall_seconds += std::chrono::duration<double>(Clock::now() - start).count();
       ++row.passes;
     } while (seconds < 0.2 && row.passes < 50);
@@ -140,7 +141,7 @@ int run_bench_fc3d(const Bench_fc3d_arguments& arguments) {
   for (int n : arguments.contacts)
     if (n < 2) throw Error("--contacts: every count must be at least 2, got " + std::to_string(n));
   if (arguments.hull_grasps < 0 || arguments.exact_grasps < 0) throw Error("--hull-grasps and --exact-grasps must be >= 0");
-  std::vector<Table> tables;
+  std::vector<Fc3d_table> tables;
   for (int n : arguments.contacts) tables.push_back(run_one(arguments, n));
 
   if (arguments.json) {
@@ -153,10 +154,10 @@ int run_bench_fc3d(const Bench_fc3d_arguments& arguments) {
     out["seed"] = arguments.seed;
     out["tables"] = nlohmann::ordered_json::array();
     bool agree = true;
-    for (const Table& table : tables) {
+    for (const Fc3d_table& table : tables) {
       nlohmann::ordered_json methods = nlohmann::ordered_json::array();
       const double base = table.rows.front().mean_microseconds;
-      for (const Method_row& row : table.rows) {
+      for (const Fc3d_method_row& row : table.rows) {
         methods.push_back({{"method", row.name},
                            {"grasps", row.limit},
                            {"fc", row.fc},
@@ -175,13 +176,14 @@ int run_bench_fc3d(const Bench_fc3d_arguments& arguments) {
   }
   std::printf("bench fc3d: ellipsoid R = 2, r = 1, mu = 0.4, m = 12, %d grasps per table, seed %llu, one thread\n",
               arguments.grasps, static_cast<unsigned long long>(arguments.seed));
-  for (const Table& table : tables) {
+  for (const Fc3d_table& table : tables) {
     std::printf("\n%d contacts\n", table.contacts);
     std::printf("%-26s %7s %6s %12s %10s %12s %14s\n", "method", "grasps", "FC", "us/grasp", "x fc1", "wall us",
                 "disagreements");
     const double base = table.rows.front().mean_microseconds;
-    for (const Method_row& row : table.rows)
-      std::printf("%-26s %7d %6lld %12.2f %10.2f %12.2f %14lld\n", row.name.c_str(), row.limit, row.fc,
+    for (const Fc3d_method_row& row : table.rows)
+      if (row.limit > 0)
+        std::printf("%-26s %7d %6lld %12.2f %10.2f %12.2f %14lld\n", row.name.c_str(), row.limit, row.fc,
                   row.mean_microseconds, row.mean_microseconds / base, row.mean_wall_microseconds, row.disagreements);
   }
   return 0;
