@@ -156,4 +156,22 @@ TEST_F(Check3dCli, BadInputExitTwoOneLineNoOutput) {
   EXPECT_TRUE(usage.out.empty());
 }
 
+// Smoke test of `poinsot bench fc3d` (same grasps, every method, one run): the JSON report
+// lists every method, and they all agree with FC_Test_1.
+TEST_F(Check3dCli, BenchFc3dSmoke) {
+  const Cli_run result = run("bench fc3d --grasps 30 --contacts 4 5 --hull-grasps 5 --exact-grasps 3 --json");
+  ASSERT_EQ(result.status, 0) << result.err;
+  const std::vector<Json> lines = result.lines();
+  ASSERT_EQ(lines.size(), 1u);
+  const Json& report = lines[0];
+  EXPECT_TRUE(report["all_agree"].get<bool>());
+  ASSERT_EQ(report["tables"].size(), 2u);
+  for (const Json& table : report["tables"]) {
+    ASSERT_EQ(table["methods"].size(), 8u);
+    EXPECT_EQ(table["methods"][0]["ratio_to_fc1"].get<double>(), 1.0);
+    for (const Json& method : table["methods"]) EXPECT_GT(method["mean_microseconds"].get<double>(), 0.0);
+  }
+  expect_bad_input(run("bench fc3d --grasps 0"), "--grasps");
+}
+
 }  // namespace
