@@ -12,7 +12,20 @@
 /// LPs are floating point with `tolerance` unless `exact` is set, in which case the deciding
 /// LPs of fc1, fc2 and ray shooting are re-solved with GLPK's exact rational simplex and the
 /// verdict of fc1 / fc2 is exact for the wrenches as computed in double (the cone edges
-/// themselves come from `cos`/`sin`). Qhull has no exact mode: the hull verdict is never exact.
+/// themselves come from `cos`/`sin`). Two caveats of the exact mode, both consequences of the
+/// rounded wrenches: a wrench set whose smallest relative singular value is below 1e-12 is
+/// reported not FC (frictionless contacts on a surface of revolution are flat in exact
+/// arithmetic but of full rank by ~1e-16 once rounded), and the marginal / not-in-equilibrium
+/// split of a non-FC grasp always uses `tolerance`. Qhull has no exact mode: the hull verdict
+/// is never exact.
+///
+/// A correction to the thesis's FC_Test_1: ranks and signs of the torques in Proposition 4.4
+/// are evaluated on `(c_i - c_1) x v_ij` from the input doubles, not on the rounded torques
+/// of the LP matrix. The torques of one contact about another lie exactly in a plane; rounded,
+/// they scatter to both sides of it, and the rank-2 / rank-3 tests then call FC a grasp that
+/// is marginal (no moment about the line through two contacts in one sense; about 0.4 % of
+/// random 4-contact ellipsoid grasps at mu = 0.4). FC_Test_1 also handles a frictionless
+/// first contact (its cone is a ray, so the one LP is only necessary) with three more LPs.
 
 #include <poinsot/closure/verdict.h>
 #include <poinsot/geometry/friction_cone.h>
