@@ -57,14 +57,16 @@ struct Static_double {
   Static_double(double v, int code) : value(v), degree(code) {}
 };
 constexpr int degree_code(int lever, int direction) { return 8 * lever + direction; }
-/// An input position (contact point, origin): only `position - position` (a lever c - o, whose
-/// rounding the bounds assume) is covered; differences of levers are not.
+/// An input position (contact point, origin): `position - position` is a lever c - o, whose
+/// rounding the bounds assume. (A difference of two levers would have the lever code with a
+/// larger error; the analysis forms none before a sign the filter cannot certify — the
+/// collinearity test of `classify` follows an exactly-zero cross product, which is never
+/// certain here.)
 constexpr int position_code = 1 << 10;
 
 inline int sum_code(int a, int b) {
   if (a != b) return Static_double::uncovered;
-  if (a == position_code) return degree_code(1, 0);
-  return a == degree_code(1, 0) ? Static_double::uncovered : a;
+  return a == position_code ? degree_code(1, 0) : a;
 }
 
 /// Error bounds of the analysis's tested quantities by degree code (u = 2^-53; 1% margin over
@@ -310,39 +312,44 @@ void analyse(const std::vector<Contact_2>& contacts, const Vector2& origin, std:
 
   forces.clear();
   outcome.has_positive_moment = outcome.has_negative_moment = outcome.balanced_pair = false;
-  const int count = static_cast<int>(edges.size());
-  for (int j = 0; j < count; ++j) {
-    const Exact_edge<NT>& ej = edges[j];
-    if (ej.moment_sign == CGAL::POSITIVE) outcome.has_positive_moment = true;
-    if (ej.moment_sign == CGAL::NEGATIVE) outcome.has_negative_moment = true;
-    if (ej.moment_sign == CGAL::ZERO) {
-      forces.push_back({j, -1, Pair_configuration::edge_through_origin});
-      directions.push_back({ej.vx, ej.vy});
-    }
+  // Edges by the sign of their moment about o (Step I).
+  thread_local std::vector<int> positive, negative, through_origin;
+  positive.clear();
+  negative.clear();
+  through_origin.clear();
+  for (int j = 0; j < static_cast<int>(edges.size()); ++j) {
+    const CGAL::Sign sign = edges[j].moment_sign;
+    (sign == CGAL::POSITIVE ? positive : sign == CGAL::NEGATIVE ? negative : through_origin).push_back(j);
   }
-  for (int j = 0; j < count; ++j) {
-    for (int k = j + 1; k < count; ++k) {
+  outcome.has_positive_moment = !positive.empty();
+  outcome.has_negative_moment = !negative.empty();
+  // Step II. An edge through o is itself a force through o; two of them on one line in the
+  // same sense (case e) add the thesis's summed force v_j + v_k, which Q_G's polygon uses
+  // (cases a and f need nothing more).
+  for (std::size_t a = 0; a < through_origin.size(); ++a) {
+    const Exact_edge<NT>& ej = edges[through_origin[a]];
+    forces.push_back({through_origin[a], -1, Pair_configuration::edge_through_origin});
+    directions.push_back({ej.vx, ej.vy});
+    for (std::size_t b = a + 1; b < through_origin.size(); ++b)
+      if (classify(ej, edges[through_origin[b]]) == Pair_configuration::e_collinear_same_sense) {
+        forces.push_back({through_origin[a], through_origin[b], Pair_configuration::e_collinear_same_sense});
+        directions.push_back({ej.vx, ej.vy});
+      }
+  }
+  // Pairs with strictly opposite moments (cases b, c, d, or a balanced pair).
+  for (const int j : positive) {
+    for (const int k : negative) {
       const Exact_edge<NT>& ej = edges[j];
       const Exact_edge<NT>& ek = edges[k];
-      if (ej.moment_sign == CGAL::ZERO && ek.moment_sign == CGAL::ZERO) {
-        // Both through o, cases (a), (e), (f): each edge is already a force through o; (e)
-        // adds the thesis's summed force v_j + v_k, which Q_G's polygon uses.
-        if (classify(ej, ek) == Pair_configuration::e_collinear_same_sense) {
-          forces.push_back({j, k, Pair_configuration::e_collinear_same_sense});
-          directions.push_back({ej.vx, ej.vy});
-        }
-        continue;
-      }
-      if (ej.moment_sign == CGAL::ZERO || ek.moment_sign != -ej.moment_sign) continue;
       const Pair_configuration configuration = classify(ej, ek);
       if (configuration == Pair_configuration::collinear_opposite_balanced) {
         outcome.balanced_pair = true;
         continue;
       }
       // |t_k| v_j + |t_j| v_k has zero moment about o (SPEC 2, the unifying rule).
-      const NT a = abs_of(ek.t), b = abs_of(ej.t);
-      forces.push_back({j, k, configuration});
-      directions.push_back({a * ej.vx + b * ek.vx, a * ej.vy + b * ek.vy});
+      const NT weight_j = abs_of(ek.t), weight_k = abs_of(ej.t);
+      forces.push_back({std::min(j, k), std::max(j, k), configuration});
+      directions.push_back({weight_j * ej.vx + weight_k * ek.vx, weight_j * ej.vy + weight_k * ek.vy});
     }
   }
   decide_span(directions, outcome);
