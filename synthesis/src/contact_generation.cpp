@@ -207,6 +207,9 @@ Contact_generation_result Contact_generator::generate() const {
   Spatial_options spatial;
   spatial.cone = m_options.cone;
   spatial.compute_linf = false;
+  // Ranking needs verdicts and qualities only: the certificate costs several extra LPs per
+  // candidate (about 18 times FC_Test_1 itself, bench fc3d).
+  spatial.certificate = false;
   std::vector<Contact_proposal> proposals(count);
   std::vector<std::optional<Verdict>> verdicts(count);
   // GLPK keeps its environment in thread-local storage: an LP object must be freed on the
