@@ -3,17 +3,12 @@
 // one line on stderr naming the problem (and the line in JSON Lines), nothing on stdout and
 // no output file.
 
+#include "support/cli_test.h"
+
 #include <gmock/gmock.h>
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdio>
+#include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -26,57 +21,11 @@ namespace fs = std::filesystem;
 
 const std::string data = std::string(POINSOT_DATA_DIR) + "/";
 
-struct Cli_run {
-  int status = -1;
-  std::string out, err;
-  std::vector<std::string> lines() const {
-    std::vector<std::string> result;
-    std::istringstream in(out);
-    for (std::string line; std::getline(in, line);) result.push_back(line);
-    return result;
-  }
-};
+using poinsot::testing::Cli_run;
+using poinsot::testing::read_text;
 
-std::string read(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
-/// A scratch directory per test, removed afterwards.
-class Check2dCli : public ::testing::Test {
+class Check2dCli : public poinsot::testing::Cli_test {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    m_dir = fs::temp_directory_path() / ("poinsot_check2d_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(m_dir);
-    fs::create_directories(m_dir);
-  }
-  void TearDown() override { fs::remove_all(m_dir); }
-
-  std::string file(const std::string& name, const std::string& content) {
-    const fs::path path = m_dir / name;
-    std::ofstream(path) << content;
-    return path.string();
-  }
-
-  /// runs `poinsot ARGUMENTS` (a shell fragment), optionally with `input` on stdin.
-  Cli_run run(const std::string& arguments, const std::string& input_file = "") {
-    const fs::path err = m_dir / "stderr.txt";
-    std::string command = std::string("'") + POINSOT_BINARY + "' " + arguments + " 2> '" + err.string() + "'";
-    if (!input_file.empty()) command += " < '" + input_file + "'";
-    Cli_run result;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (!pipe) return result;
-    char buffer[4096];
-    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) result.out.append(buffer, n);
-    const int status = ::pclose(pipe);
-    result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.err = read(err);
-    return result;
-  }
-
   /// the files in the scratch directory other than inputs and stderr.
   std::vector<std::string> outputs() const {
     std::vector<std::string> names;
@@ -86,8 +35,6 @@ class Check2dCli : public ::testing::Test {
     }
     return names;
   }
-
-  fs::path m_dir;
 };
 
 TEST_F(Check2dCli, SingleProblemPrintsOneJsonLine) {
@@ -171,9 +118,9 @@ TEST_F(Check2dCli, SvgForOneProblemAndNumberedSvgsForSeveral) {
   const std::string one = (m_dir / "one.svg").string();
   Cli_run result = run("check2d '" + data + "trinkle_fc.json' --svg '" + one + "'");
   ASSERT_EQ(result.status, 0) << result.err;
-  EXPECT_THAT(read(one), StartsWith("<?xml"));
-  EXPECT_THAT(read(one), HasSubstr("FORCE CLOSURE"));
-  const std::string text = read(data + "grasps.jsonl");
+  EXPECT_THAT(read_text(one), StartsWith("<?xml"));
+  EXPECT_THAT(read_text(one), HasSubstr("FORCE CLOSURE"));
+  const std::string text = read_text(data + "grasps.jsonl");
   const std::string jsonl = file("few.jsonl", text);
   result = run("check2d '" + jsonl + "' --method hull --svg '" + (m_dir / "pic.svg").string() + "'");
   ASSERT_EQ(result.status, 0) << result.err;

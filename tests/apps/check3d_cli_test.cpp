@@ -2,17 +2,12 @@
 // order, every method, --edges, --exact, stdin; and bad input gives exit status 2, one line
 // on stderr naming the problem, and nothing on stdout.
 
+#include "support/cli_test.h"
+
 #include <gmock/gmock.h>
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdio>
+#include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -25,51 +20,10 @@ namespace fs = std::filesystem;
 
 const std::string data = std::string(POINSOT_DATA_DIR) + "/";
 
-struct Cli_run {
-  int status = -1;
-  std::string out, err;
-  std::vector<Json> lines() const {
-    std::vector<Json> result;
-    std::istringstream in(out);
-    for (std::string line; std::getline(in, line);) result.push_back(Json::parse(line));
-    return result;
-  }
-};
+using poinsot::testing::Cli_run;
 
-class Check3dCli : public ::testing::Test {
+class Check3dCli : public poinsot::testing::Cli_test {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    m_dir = fs::temp_directory_path() / ("poinsot_check3d_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(m_dir);
-    fs::create_directories(m_dir);
-  }
-  void TearDown() override { fs::remove_all(m_dir); }
-
-  std::string file(const std::string& name, const std::string& content) {
-    const fs::path path = m_dir / name;
-    std::ofstream(path) << content;
-    return path.string();
-  }
-
-  Cli_run run(const std::string& arguments, const std::string& input_file = "") {
-    const fs::path err = m_dir / "stderr.txt";
-    std::string command = std::string("'") + POINSOT_BINARY + "' " + arguments + " 2> '" + err.string() + "'";
-    if (!input_file.empty()) command += " < '" + input_file + "'";
-    Cli_run result;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (!pipe) return result;
-    char buffer[4096];
-    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) result.out.append(buffer, n);
-    const int status = ::pclose(pipe);
-    result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::ifstream in(err);
-    std::stringstream text;
-    text << in.rdbuf();
-    result.err = text.str();
-    return result;
-  }
-
   void expect_bad_input(const Cli_run& run, const std::string& message) {
     EXPECT_EQ(run.status, 2);
     EXPECT_TRUE(run.out.empty()) << run.out;
@@ -77,14 +31,12 @@ class Check3dCli : public ::testing::Test {
     EXPECT_THAT(run.err, HasSubstr(message));
     EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
   }
-
-  fs::path m_dir;
 };
 
 TEST_F(Check3dCli, LiuGraspsOneLinePerProblemInOrder) {
   const Cli_run result = run("check3d '" + data + "liu_3d.jsonl'");
   ASSERT_EQ(result.status, 0) << result.err;
-  const std::vector<Json> lines = result.lines();
+  const std::vector<Json> lines = result.json_lines();
   ASSERT_EQ(lines.size(), 2u);
   EXPECT_EQ(lines[0]["line"], 1);
   EXPECT_FALSE(lines[0]["force_closure"].get<bool>());
@@ -99,7 +51,7 @@ TEST_F(Check3dCli, EveryMethodAgreesOnTheBundledGrasps) {
   for (const std::string name : {"liu_3d.jsonl", "box_form_closure_3d.jsonl"}) {
     const Cli_run result = run("check3d '" + data + name + "' --method all");
     ASSERT_EQ(result.status, 0) << result.err;
-    for (const Json& line : result.lines()) {
+    for (const Json& line : result.json_lines()) {
       EXPECT_TRUE(line["agree"].get<bool>()) << line.dump();
       for (const std::string method : {"fc1", "fc2", "rayshoot", "hull"})
         EXPECT_EQ(line["methods"][method]["force_closure"], line["force_closure"]) << method;
@@ -108,7 +60,7 @@ TEST_F(Check3dCli, EveryMethodAgreesOnTheBundledGrasps) {
         EXPECT_GT(line["methods"]["fc2"]["quality"]["q2"].get<double>(), 0.0);
       }
     }
-    const std::vector<Json> lines = result.lines();
+    const std::vector<Json> lines = result.json_lines();
     if (name == "box_form_closure_3d.jsonl") {
       ASSERT_EQ(lines.size(), 2u);
       EXPECT_TRUE(lines[0]["force_closure"].get<bool>());
@@ -129,14 +81,14 @@ TEST_F(Check3dCli, EdgesExactAndStdin) {
   const Cli_run three = run("check3d '" + path + "' --method fc2 --edges 3");
   ASSERT_EQ(twelve.status, 0) << twelve.err;
   ASSERT_EQ(three.status, 0) << three.err;
-  EXPECT_NE(twelve.lines()[0]["quality"].dump(), three.lines()[0]["quality"].dump());
+  EXPECT_NE(twelve.json_lines()[0]["quality"].dump(), three.json_lines()[0]["quality"].dump());
   const Cli_run exact = run("check3d - --exact --method rayshoot", path);
   ASSERT_EQ(exact.status, 0) << exact.err;
-  EXPECT_TRUE(exact.lines()[0]["force_closure"].get<bool>());
+  EXPECT_TRUE(exact.json_lines()[0]["force_closure"].get<bool>());
   const Cli_run exact_fc1 = run("check3d '" + path + "' --exact");
   ASSERT_EQ(exact_fc1.status, 0) << exact_fc1.err;
-  EXPECT_TRUE(exact_fc1.lines()[0]["exact"].get<bool>());
-  EXPECT_TRUE(exact_fc1.lines()[0]["force_closure"].get<bool>());
+  EXPECT_TRUE(exact_fc1.json_lines()[0]["exact"].get<bool>());
+  EXPECT_TRUE(exact_fc1.json_lines()[0]["force_closure"].get<bool>());
 }
 
 TEST_F(Check3dCli, BadInputExitTwoOneLineNoOutput) {
@@ -161,7 +113,7 @@ TEST_F(Check3dCli, BadInputExitTwoOneLineNoOutput) {
 TEST_F(Check3dCli, BenchFc3dSmoke) {
   const Cli_run result = run("bench fc3d --grasps 30 --contacts 4 5 --hull-grasps 5 --exact-grasps 3 --json");
   ASSERT_EQ(result.status, 0) << result.err;
-  const std::vector<Json> lines = result.lines();
+  const std::vector<Json> lines = result.json_lines();
   ASSERT_EQ(lines.size(), 1u);
   const Json& report = lines[0];
   EXPECT_TRUE(report["all_agree"].get<bool>());
