@@ -3,7 +3,8 @@
 # bundled planar grasp and fixture problems with the exact geometric test. One JSON line per
 # problem goes to stdout; each problem's picture (object, friction cones, forces through o,
 # the unresisted push when not force closure) goes to out/<problem>.svg, or
-# out/grasps-<line>.svg for the JSON Lines file.
+# out/grasps-<line>.svg for the JSON Lines file. The bundled spatial problems (Liu's contacts,
+# a fixture on a box) are then checked with FC_Test_1.
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -18,9 +19,12 @@ ninja -C "$build" -j2 poinsot >&2
 mkdir -p "$out"
 for problem in "$root"/data/*.json "$root"/data/*.jsonl; do
   [ -e "$problem" ] || continue
-  grep -q '"dimension": *3' "$problem" && continue  # spatial problems are for check3d
   name="$(basename "$problem")"
   name="${name%.*}"
-  "$build/apps/poinsot" check2d "$problem" --svg "$out/$name.svg"
+  if grep -q '"dimension": *3' "$problem"; then
+    "$build/apps/poinsot" check3d "$problem"
+  else
+    "$build/apps/poinsot" check2d "$problem" --svg "$out/$name.svg"
+  fi
 done
 echo "pictures written to $out" >&2
