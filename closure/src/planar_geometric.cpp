@@ -13,6 +13,8 @@
 #include <CGAL/Interval_nt.h>
 #include <CGAL/ch_graham_andrew.h>
 
+#include <boost/container/small_vector.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -220,7 +222,7 @@ Exact_edge<NT> make_cone_edge(const Contact_2& contact, int side, const Vector2&
 
 /// classifies a pair of edges (SPEC 2 table), exactly in NT.
 template <class NT>
-Pair_configuration classify(const Exact_edge<NT>& j, const Exact_edge<NT>& k) {
+inline Pair_configuration classify(const Exact_edge<NT>& j, const Exact_edge<NT>& k) {
   const CGAL::Sign sj = j.moment_sign, sk = k.moment_sign;
   const bool opposite_moments = sj != CGAL::ZERO && sk == -sj;
   const bool both_through_origin = sj == CGAL::ZERO && sk == CGAL::ZERO;
@@ -259,8 +261,8 @@ struct Exact_direction {
 /// decides how the directions sit around the origin (exact in NT): positively spanning the
 /// plane, in a closed but no open half-plane (the origin on the boundary of their hull), or
 /// inside an open half-plane. O(n): orientation tests against the first direction.
-template <class NT>
-void decide_span(const std::vector<Exact_direction<NT>>& directions, Exact_outcome& outcome) {
+template <class NT, class Directions>
+void decide_span(const Directions& directions, Exact_outcome& outcome) {
   outcome.span = Span::open_half_plane;
   outcome.reference = outcome.most_counterclockwise = outcome.most_clockwise = outcome.opposite = -1;
   if (directions.empty()) return;
@@ -302,21 +304,16 @@ struct Force_record {
 template <class NT>
 void analyse(const std::vector<Contact_2>& contacts, const Vector2& origin, std::vector<Force_record>& forces,
              Exact_outcome& outcome) {
-  // Buffers kept per thread and number type: the hot loop allocates nothing.
-  thread_local std::vector<Exact_edge<NT>> edges;
-  thread_local std::vector<Exact_direction<NT>> directions;
-  edges.clear();
-  directions.clear();
+  // Small inline buffers: grasps of up to 8 frictional contacts allocate nothing.
+  boost::container::small_vector<Exact_edge<NT>, 16> edges;
+  boost::container::small_vector<Exact_direction<NT>, 64> directions;
   for (const Contact_2& contact : contacts)
     for (int side = 0; side < (contact.mu == 0.0 ? 1 : 2); ++side) edges.push_back(make_cone_edge<NT>(contact, side, origin));
 
   forces.clear();
   outcome.has_positive_moment = outcome.has_negative_moment = outcome.balanced_pair = false;
   // Edges by the sign of their moment about o (Step I).
-  thread_local std::vector<int> positive, negative, through_origin;
-  positive.clear();
-  negative.clear();
-  through_origin.clear();
+  boost::container::small_vector<int, 16> positive, negative, through_origin;
   for (int j = 0; j < static_cast<int>(edges.size()); ++j) {
     const CGAL::Sign sign = edges[j].moment_sign;
     (sign == CGAL::POSITIVE ? positive : sign == CGAL::NEGATIVE ? negative : through_origin).push_back(j);
@@ -352,7 +349,7 @@ void analyse(const std::vector<Contact_2>& contacts, const Vector2& origin, std:
       directions.push_back({weight_j * ej.vx + weight_k * ek.vx, weight_j * ej.vy + weight_k * ek.vy});
     }
   }
-  decide_span(directions, outcome);
+  decide_span<NT>(directions, outcome);
   outcome.directions.resize(directions.size());
   for (std::size_t i = 0; i < directions.size(); ++i)
     outcome.directions[i] = {to_double_of(directions[i].x), to_double_of(directions[i].y)};
