@@ -98,6 +98,49 @@ bool independent(const Torque_source& a, const Torque_source& b) {
   return false;
 }
 
+/// returns whether the origin lies strictly inside the convex hull of `points` (exact in the
+/// points' kernel; a hull that is not 3-dimensional never holds it) and, if so, the smallest
+/// distance from the origin to a hull face divided by `scale` as `m_ball`.
+template <class Point>
+Torque_hull origin_in_hull(const std::vector<Point>& points, double scale) {
+  Torque_hull result;
+  const Point origin(0, 0, 0);
+  if (points.size() < 4) return result;
+  {
+    const Point& p = points[0];
+    std::size_t q = 1;
+    while (q < points.size() && points[q] == p) ++q;
+    if (q == points.size()) return result;
+    std::size_t r = q + 1;
+    while (r < points.size() && CGAL::collinear(p, points[q], points[r])) ++r;
+    if (r == points.size()) return result;
+    std::size_t s = r + 1;
+    while (s < points.size() && CGAL::coplanar(p, points[q], points[r], points[s])) ++s;
+    if (s == points.size()) return result;
+  }
+  CGAL::Surface_mesh<Point> hull;
+  CGAL::convex_hull_3(points.begin(), points.end(), hull);
+  double nearest = std::numeric_limits<double>::infinity();
+  auto to_vector = [](const Point& p) {
+    return Vector3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  };
+  for (auto face : hull.faces()) {
+    auto h = hull.halfedge(face);
+    const Point& p = hull.point(hull.source(h));
+    const Point& q = hull.point(hull.target(h));
+    const Point& r = hull.point(hull.target(hull.next(h)));
+    // Faces are oriented outward (counterclockwise seen from outside): an interior point is
+    // on the negative side of every face.
+    if (CGAL::orientation(p, q, r, origin) != CGAL::NEGATIVE) return result;
+    const Vector3 a = to_vector(p), b = to_vector(q), c = to_vector(r);
+    const Vector3 normal = (b - a).cross(c - a);
+    nearest = std::min(nearest, a.dot(normal) / normal.norm() / scale);
+  }
+  result.spans = true;
+  result.m_ball = nearest;
+  return result;
+}
+
 }  // namespace
 
 int torque_triple_sign(const Torque_source& a, const Torque_source& b, const Torque_source& c) {
@@ -120,44 +163,12 @@ Torque_hull exact_torque_hull(std::span<const Torque_source> torques, double r_m
   using Exact_kernel = CGAL::Exact_predicates_exact_constructions_kernel;
   using Exact_point = Exact_kernel::Point_3;
   using FT = Exact_kernel::FT;
-  Torque_hull result;
   std::vector<Exact_point> points;
   for (const Torque_source& source : torques) {
     const auto t = exact_torque<FT>(source);
     points.emplace_back(t[0], t[1], t[2]);
   }
-  const Exact_point origin(0, 0, 0);
-  if (points.size() < 4) return result;
-  {
-    const Exact_point& p = points[0];
-    std::size_t q = 1;
-    while (q < points.size() && points[q] == p) ++q;
-    if (q == points.size()) return result;
-    std::size_t r = q + 1;
-    while (r < points.size() && CGAL::collinear(p, points[q], points[r])) ++r;
-    if (r == points.size()) return result;
-    std::size_t s = r + 1;
-    while (s < points.size() && CGAL::coplanar(p, points[q], points[r], points[s])) ++s;
-    if (s == points.size()) return result;
-  }
-  CGAL::Surface_mesh<Exact_point> hull;
-  CGAL::convex_hull_3(points.begin(), points.end(), hull);
-  double nearest = std::numeric_limits<double>::infinity();
-  for (auto face : hull.faces()) {
-    auto h = hull.halfedge(face);
-    const Exact_point& p = hull.point(hull.source(h));
-    const Exact_point& q = hull.point(hull.target(h));
-    const Exact_point& r = hull.point(hull.target(hull.next(h)));
-    if (CGAL::orientation(p, q, r, origin) != CGAL::NEGATIVE) return result;
-    const Vector3 a(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-    const Vector3 b(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
-    const Vector3 c(CGAL::to_double(r.x()), CGAL::to_double(r.y()), CGAL::to_double(r.z()));
-    const Vector3 normal = (b - a).cross(c - a);
-    nearest = std::min(nearest, a.dot(normal) / normal.norm() / r_max);
-  }
-  result.spans = true;
-  result.m_ball = nearest;
-  return result;
+  return origin_in_hull(points, r_max);
 }
 
 int triple_product_sign(const Vector3& a, const Vector3& b, const Vector3& c) {
@@ -199,42 +210,10 @@ bool all_collinear(std::span<const Vector3> points) {
 }
 
 Torque_hull torque_hull(std::span<const Vector3> vectors) {
-  Torque_hull result;
   std::vector<Point> points;
   points.reserve(vectors.size());
   for (const Vector3& v : vectors) points.push_back(to_point(v));
-  // A hull that is not 3-dimensional cannot hold the origin in its interior.
-  if (points.size() < 4) return result;
-  {
-    const Point& p = points[0];
-    std::size_t q = 1;
-    while (q < points.size() && points[q] == p) ++q;
-    if (q == points.size()) return result;
-    std::size_t r = q + 1;
-    while (r < points.size() && CGAL::collinear(p, points[q], points[r])) ++r;
-    if (r == points.size()) return result;
-    std::size_t s = r + 1;
-    while (s < points.size() && CGAL::coplanar(p, points[q], points[r], points[s])) ++s;
-    if (s == points.size()) return result;
-  }
-  CGAL::Surface_mesh<Point> hull;
-  CGAL::convex_hull_3(points.begin(), points.end(), hull);
-  double nearest = std::numeric_limits<double>::infinity();
-  for (auto face : hull.faces()) {
-    auto h = hull.halfedge(face);
-    const Point& p = hull.point(hull.source(h));
-    const Point& q = hull.point(hull.target(h));
-    const Point& r = hull.point(hull.target(hull.next(h)));
-    // Faces are oriented outward (counterclockwise seen from outside): an interior point is
-    // on the negative side of every face.
-    if (CGAL::orientation(p, q, r, origin_point) != CGAL::NEGATIVE) return result;
-    const Vector3 a(p.x(), p.y(), p.z()), b(q.x(), q.y(), q.z()), c(r.x(), r.y(), r.z());
-    const Vector3 normal = (b - a).cross(c - a);
-    nearest = std::min(nearest, a.dot(normal) / normal.norm());
-  }
-  result.spans = true;
-  result.m_ball = nearest;
-  return result;
+  return origin_in_hull(points, 1.0);
 }
 
 int exact_rank(const Eigen::MatrixXd& matrix) {
