@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 namespace poinsot {
@@ -119,17 +120,23 @@ Planar_synthesis_result finish(const Planar_boundary& boundary, const Planar_syn
   return result;
 }
 
+/// returns the answer for a problem that provably has no layout (with the reason), or nothing.
+std::optional<Planar_synthesis_result> proven_impossible(const Planar_boundary& boundary,
+                                                         const Planar_synthesis_options& options) {
+  std::string reason = impossibility(boundary, options);
+  if (reason.empty()) return std::nullopt;
+  Planar_synthesis_result result;
+  result.reason = std::move(reason);
+  result.proven_impossible = true;
+  return result;
+}
+
 }  // namespace
 
 Planar_synthesis_result synthesise_planar(const Planar_boundary& boundary, const Planar_synthesis_options& options) {
   validate_schedule(options.schedule);
   detail::Planar_contact_problem problem(boundary, options);
-  if (std::string reason = impossibility(boundary, options); !reason.empty()) {
-    Planar_synthesis_result result;
-    result.reason = std::move(reason);
-    result.proven_impossible = true;
-    return result;
-  }
+  if (auto impossible = proven_impossible(boundary, options)) return *impossible;
   Random random(options.seed);
   Annealing_observer observer;
   if (options.progress) observer = [&](int done, int planned, double) { options.progress(done, planned); };
@@ -147,12 +154,7 @@ Planar_synthesis_result synthesise_planar(const Planar_boundary& boundary, const
 Planar_synthesis_result random_search_planar(const Planar_boundary& boundary, const Planar_synthesis_options& options,
                                              long long evaluations) {
   detail::Planar_contact_problem problem(boundary, options);
-  if (std::string reason = impossibility(boundary, options); !reason.empty()) {
-    Planar_synthesis_result result;
-    result.reason = std::move(reason);
-    result.proven_impossible = true;
-    return result;
-  }
+  if (auto impossible = proven_impossible(boundary, options)) return *impossible;
   Random random(options.seed);
   const auto run = random_search(problem, evaluations, random);
   Planar_synthesis_result result = finish(boundary, options, problem);
