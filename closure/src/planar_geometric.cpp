@@ -1,6 +1,7 @@
 /// The planar central-axis test (SPEC 2). The exact part is one algorithm templated on the
-/// number type: it runs first on CGAL intervals (upward rounding) and, if any sign is
-/// uncertain, again on exact rationals. Its output is combinatorial (signs, which pairs give a
+/// number type: it runs first on plain doubles with a semi-static error bound per tested
+/// quantity, then, if any sign is uncertain, on CGAL intervals (upward rounding), and last on
+/// exact rationals. Its output is combinatorial (signs, which pairs give a
 /// force through o, whether those forces positively span the plane, and which forces are the
 /// extreme ones); the floating-point part afterwards computes the forces' magnitudes, Q_G and
 /// the certificate from it.

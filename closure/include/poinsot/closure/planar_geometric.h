@@ -4,8 +4,9 @@
 ///
 /// Exactness: every decision (moment signs, the configuration of each pair of cone edges,
 /// the positive span of the forces through `o`) is made exactly on the input doubles — the
-/// contact points, normals, `mu` and the origin `o` as doubles — with interval arithmetic
-/// that falls back to exact rationals (GMP) whenever a sign is uncertain. The cone edges
+/// contact points, normals, `mu` and the origin `o` as doubles — by a filter chain: doubles
+/// with a-priori error bounds, then CGAL intervals, then exact rationals (GMP), each used only
+/// when the cheaper one cannot certify a sign. The cone edges
 /// `z +- mu perp(z)` enter the predicates as exact expressions, so Trinkle's end points are
 /// decided as marginal. Only the quality `Q_G` is computed in floating point.
 
