@@ -158,4 +158,17 @@ Vector3 Surface_sampler::position(const Surface_point& point) const {
   return (1.0 - point.u - point.v) * a + point.u * b + point.v * c;
 }
 
+Triangle_mesh icosphere(int levels, double radius, const Vector3& centre) {
+  const double g = (1.0 + std::sqrt(5.0)) / 2.0;
+  Triangle_mesh mesh;
+  mesh.vertices = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0}, {0, -1, g}, {0, 1, g},
+                   {0, -1, -g}, {0, 1, -g}, {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
+  mesh.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                    {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+                    {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+  for (int i = 0; i < levels; ++i) mesh = subdivide_midpoint(mesh);
+  for (Vector3& p : mesh.vertices) p = centre + radius * p.normalized();
+  return mesh;
+}
+
 }  // namespace poinsot

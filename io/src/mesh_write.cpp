@@ -35,20 +35,6 @@ void append(Triangle_mesh& to, const Triangle_mesh& from) {
   for (const Mesh_triangle& t : from.triangles) to.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
 }
 
-/// an icosahedron subdivided once (80 triangles) of the given centre and radius
-Triangle_mesh sphere(const Vector3& centre, double radius) {
-  const double g = (1.0 + std::sqrt(5.0)) / 2.0;
-  Triangle_mesh ico;
-  ico.vertices = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0}, {0, -1, g}, {0, 1, g},
-                  {0, -1, -g}, {0, 1, -g}, {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
-  ico.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-                   {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-                   {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
-  Triangle_mesh fine = subdivide_midpoint(ico);
-  for (Vector3& p : fine.vertices) p = centre + radius * p.normalized();
-  return fine;
-}
-
 /// a cone with apex `apex`, unit axis `axis`, height and base radius (closed by a base disc)
 Triangle_mesh cone(const Vector3& apex, const Vector3& axis, double height, double radius, int segments) {
   const Vector3 helper = std::abs(axis.x()) < 0.9 ? Vector3::UnitX() : Vector3::UnitY();
@@ -83,7 +69,7 @@ std::vector<Part> build_parts(const Triangle_mesh& mesh, std::span<const std::ve
     for (std::size_t c = 0; c < grasps[g].size(); ++c) {
       const Contact_3& contact = grasps[g][c];
       validate_contact(contact, "grasp " + std::to_string(g) + " contact " + std::to_string(c));
-      append(part.mesh, sphere(contact.point, radius));
+      append(part.mesh, icosphere(1, radius, contact.point));
       const Vector3 outward = -contact.normal.normalized();
       const double base = contact.mu > 0.0 ? height * contact.mu : 0.15 * radius;
       append(part.mesh, cone(contact.point, outward, height, base, segments));

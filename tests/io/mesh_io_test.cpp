@@ -35,18 +35,6 @@ Triangle_mesh box(double a, double b, double c) {
   return mesh;
 }
 
-Triangle_mesh icosphere(int levels, double radius) {
-  const double g = (1.0 + std::sqrt(5.0)) / 2.0;
-  Triangle_mesh mesh;
-  mesh.vertices = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0}, {0, -1, g}, {0, 1, g},
-                   {0, -1, -g}, {0, 1, -g}, {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
-  mesh.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-                    {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-                    {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
-  for (int i = 0; i < levels; ++i) mesh = subdivide_midpoint(mesh);
-  for (Vector3& p : mesh.vertices) p = radius * p.normalized();
-  return mesh;
-}
 
 TEST(MeshIo, BoxVolumeCentroidAndRmaxMatchClosedForms) {
   Triangle_mesh mesh = box(2.0, 3.0, 4.0);
@@ -228,7 +216,9 @@ void expect_one_line_error(const std::string& path, const std::string& fragment)
     const std::string message = e.what();
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
     EXPECT_NE(message.find(path), std::string::npos) << message;
-    if (!fragment.empty()) EXPECT_NE(message.find(fragment), std::string::npos) << message;
+    if (!fragment.empty()) {
+      EXPECT_NE(message.find(fragment), std::string::npos) << message;
+    }
   }
 }
 

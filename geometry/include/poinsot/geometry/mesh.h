@@ -70,6 +70,11 @@ double max_distance_from(const Triangle_mesh& mesh, const Vector3& point);
 /// orientation is kept). The surface is unchanged (midpoint, not Loop, subdivision).
 Triangle_mesh subdivide_midpoint(const Triangle_mesh& mesh);
 
+/// returns an icosphere: the regular icosahedron subdivided `levels` times at edge midpoints
+/// (20 * 4^levels triangles), vertices projected onto the sphere of `radius` around `centre`,
+/// outward oriented. Floating point. \pre levels >= 0, radius > 0.
+Triangle_mesh icosphere(int levels, double radius, const Vector3& centre = Vector3::Zero());
+
 /// returns the mesh with every edge cut into `n` equal segments and every triangle into
 /// `n * n` (a regular grid in barycentric coordinates; shared edges get shared vertices, so a
 /// closed manifold mesh stays closed and manifold, and the orientation is kept). `n = 1`
