@@ -108,15 +108,6 @@ nlohmann::json layout_json(const Planar_layout& layout, std::size_t rank) {
           {"methods_agree", agree}};
 }
 
-/// returns a stroke style (the other fields keep their defaults).
-Svg_style style(const std::string& stroke, const std::string& fill, double width, double opacity = 1.0) {
-  Svg_style result;
-  result.stroke = stroke;
-  result.fill = fill;
-  result.stroke_width = width;
-  result.opacity = opacity;
-  return result;
-}
 
 /// draws the part, every returned layout's contacts with their friction cones (the best
 /// layout in colour, the others faint) and the best layout's quality.
@@ -129,9 +120,9 @@ std::string draw(const Planar_boundary& boundary, const Planar_synthesis_result&
   Svg_canvas svg(box);
   svg.set_title("poinsot synth2d: " + boundary.description());
   svg.begin_group("part", boundary.description());
-  svg.polygon(outline, style("black", "#e8e8e8", 1.5));
+  svg.polygon(outline, stroked("black", 1.5).with_fill("#e8e8e8"));
   svg.end_group();
-  svg.marker(boundary.centroid(), 3.0, style("black", "black", 1.0));
+  svg.marker(boundary.centroid(), 3.0, filled("black"));
   for (std::size_t rank = result.layouts.size(); rank-- > 0;) {
     const Planar_layout& layout = result.layouts[rank];
     const bool best = rank == 0;
@@ -142,10 +133,10 @@ std::string draw(const Planar_boundary& boundary, const Planar_synthesis_result&
       // The cone is drawn inside the part, from the contact along each edge.
       for (int e = 0; e < edges.count; ++e)
         svg.line(contact.point, contact.point + cone_length * edges.edges[e],
-                 style(colour, "none", best ? 1.5 : 1.0, best ? 1.0 : 0.4));
+                 stroked(colour, best ? 1.5 : 1.0).with_opacity(best ? 1.0 : 0.4));
       svg.arrow(contact.point - cone_length * contact.normal.normalized(), contact.point,
-                style(colour, "none", best ? 2.0 : 1.0, best ? 1.0 : 0.4), best ? 9.0 : 6.0);
-      svg.marker(contact.point, best ? 4.0 : 3.0, style(colour, colour, 1.0, best ? 1.0 : 0.4));
+                stroked(colour, best ? 2.0 : 1.0).with_opacity(best ? 1.0 : 0.4), best ? 9.0 : 6.0);
+      svg.marker(contact.point, best ? 4.0 : 3.0, filled(colour, best ? 1.0 : 0.4));
     }
     svg.end_group();
   }
