@@ -60,8 +60,10 @@ double distance_to_hull(const Wrenches_2& points) {
 Planar_contact_problem::Planar_contact_problem(const Planar_boundary& boundary, const Planar_synthesis_options& options)
     : m_boundary(boundary), m_options(options), m_contacts(options.contacts), m_checker([&] {
         Geometric_options geometric = options.geometric;
-        geometric.compute_quality = true;
+        // The hot loop needs the verdict, and Q_G only when it is the objective.
+        geometric.compute_quality = options.objective == Planar_objective::q_g;
         geometric.keep_forces = false;
+        geometric.compute_certificate = false;
         return geometric;
       }()) {
   if (m_contacts < 1) throw Error("synthesis needs at least 1 contact, got " + std::to_string(m_contacts));
@@ -216,7 +218,9 @@ double Planar_contact_problem::energy(const State& state) {
       break;
     }
     case Planar_objective::r_ball: {
-      const Verdict hull = check_hull(m_grasp);
+      Hull_options measures;
+      measures.compute_linf = false;  // the objective is the L1 r_ball only
+      const Verdict hull = check_hull(m_grasp, measures);
       objective = hull.quality.r_ball_l1.value_or(0.0);
       energy = -objective;
       break;
