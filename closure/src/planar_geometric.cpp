@@ -9,10 +9,8 @@
 #include <poinsot/closure/planar_geometric.h>
 #include <poinsot/geometry/friction_cone.h>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Exact_rational.h>
 #include <CGAL/Interval_nt.h>
-#include <CGAL/ch_graham_andrew.h>
 
 #include <boost/container/small_vector.hpp>
 
@@ -42,91 +40,25 @@ std::string_view configuration_name(Pair_configuration configuration) {
 
 namespace {
 
-/// The cheapest filter: a semi-static one. The analysis runs in plain doubles; each sign test
-/// compares the value with an a-priori bound on its rounding error, derived once per grasp
-/// from R = max |c - o| and V = max |z| (1 + mu) (coordinates), for the three kinds of
-/// quantity the analysis tests (see `static_bounds`). A value within its bound — in
-/// particular every exact zero — is reported uncertain (the exception CGAL's intervals
-/// throw), and the analysis moves on to intervals, then exact rationals. Each value carries
-/// its polynomial degree in (lever, direction) so that only the expressions the bounds were
-/// derived for can decide a sign; anything else is uncertain.
-struct Static_double {
-  /// lever degree * 8 + direction degree; negative for expressions the bounds do not cover.
-  static constexpr int uncovered = -(1 << 20);
-  double value = 0.0;
-  int degree = uncovered;
-  Static_double() = default;
-  Static_double(double v) : value(v), degree(0) {}  // a scalar (mu, +-1)
-  Static_double(double v, int code) : value(v), degree(code) {}
+/// The kinds of quantity whose sign the analysis tests. The static filter holds an a-priori
+/// rounding-error bound for each of the first four (see `static_bounds`); `uncovered` marks a
+/// test no bound was derived for, which the static filter never certifies.
+enum class Quantity {
+  moment,             ///< t = r x v, r = c - o a lever, v a cone edge: degree (1, 1)
+  force_coordinate,   ///< a coordinate of |t_k| v_j + |t_j| v_k: degree (1, 2)
+  force_product,      ///< cross or dot product of two such forces: degree (2, 4)
+  direction_product,  ///< cross or dot product of two cone edges: degree (0, 2)
+  uncovered,
 };
-constexpr int degree_code(int lever, int direction) { return 8 * lever + direction; }
-/// An input position (contact point, origin): `position - position` is a lever c - o, whose
-/// rounding the bounds assume. (A difference of two levers would have the lever code with a
-/// larger error; the analysis forms none before a sign the filter cannot certify — the
-/// collinearity test of `classify` follows an exactly-zero cross product, which is never
-/// certain here.)
-constexpr int position_code = 1 << 10;
 
-inline int sum_code(int a, int b) {
-  if (a != b) return Static_double::uncovered;
-  return a == position_code ? degree_code(1, 0) : a;
-}
+/// The static filter's error bounds, indexed by Quantity.
+using Static_bounds = std::array<double, 4>;
 
-/// Error bounds of the analysis's tested quantities by degree code (u = 2^-53; 1% margin over
-/// the derivation): moment t = r x v: 11 u R V; force coordinate |t_k| v_j + |t_j| v_k:
-/// 40 u R V^2; product of two forces (orientation, dot): 720 u R^2 V^4; product of two edge
-/// directions (cross, dot): 13 u V^2. Every other code has a NaN bound: never certain.
-struct Static_bounds {
-  std::array<double, degree_code(2, 4) + 1> by_degree;
-  Static_bounds() { by_degree.fill(std::numeric_limits<double>::quiet_NaN()); }
-};
-thread_local Static_bounds current_static_bounds;
-
-inline Static_double operator+(const Static_double& a, const Static_double& b) {
-  return {a.value + b.value, sum_code(a.degree, b.degree)};
-}
-inline Static_double operator-(const Static_double& a, const Static_double& b) {
-  return {a.value - b.value, sum_code(a.degree, b.degree)};
-}
-inline Static_double operator*(const Static_double& a, const Static_double& b) {
-  return {a.value * b.value, a.degree + b.degree};  // stays negative if either is uncovered
-}
-
-[[noreturn]] [[gnu::noinline]] void throw_uncertain() {
-  throw CGAL::Uncertain_conversion_exception("sign not certain with the static filter");
-}
-
-inline CGAL::Sign sign_of(const Static_double& x) {
-  const auto& bounds = current_static_bounds.by_degree;
-  if (x.degree < 0 || x.degree >= static_cast<int>(bounds.size())) throw_uncertain();
-  const double bound = bounds[x.degree];
-  if (x.value > bound) return CGAL::POSITIVE;  // false for a NaN bound or value: uncertain
-  if (-x.value > bound) return CGAL::NEGATIVE;
-  throw_uncertain();
-}
-Static_double abs_of(const Static_double& x) { return {std::abs(x.value), x.degree}; }
-double to_double_of(const Static_double& x) { return x.value; }
-
-/// Inputs of the analysis: positions (contact points, the origin) and normal coordinates.
-template <class NT>
-NT position(double x) {
-  return NT(x);
-}
-template <>
-Static_double position<Static_double>(double x) {
-  return {x, position_code};
-}
-template <class NT>
-NT normal_coordinate(double x) {
-  return NT(x);
-}
-template <>
-Static_double normal_coordinate<Static_double>(double x) {
-  return {x, degree_code(0, 1)};
-}
-
-/// returns the static bounds for the grasp, or nothing when magnitudes are so large or small
-/// that overflow or underflow could void them (then intervals take over).
+/// returns the static bounds for the grasp: with R = max |c - o| and V = max |z| (1 + mu)
+/// (coordinates) and u = 2^-53, moment 11 u R V, force coordinate 40 u R V^2, force product
+/// 720 u R^2 V^4, direction product 13 u V^2 (each with a 1% margin over its derivation).
+/// Returns nothing when magnitudes are so large or small that overflow or underflow could
+/// void them (then intervals take over).
 std::optional<Static_bounds> static_bounds(const std::vector<Contact_2>& contacts, const Vector2& origin) {
   double lever = 0.0, direction = 0.0;
   for (const Contact_2& contact : contacts) {
@@ -139,106 +71,147 @@ std::optional<Static_bounds> static_bounds(const std::vector<Contact_2>& contact
   const double rv = lever * direction;
   if (!(rv > 1e-60 && rv < 1e60 && direction > 1e-30 && direction < 1e30)) return std::nullopt;
   Static_bounds bounds;
-  auto& b = bounds.by_degree;
-  b[degree_code(1, 1)] = 11.0 * 1.01 * u * rv;
-  b[degree_code(1, 2)] = 40.0 * 1.01 * u * rv * direction;
-  b[degree_code(2, 4)] = 720.0 * 1.01 * u * rv * rv * direction * direction;
-  b[degree_code(0, 2)] = 13.0 * 1.01 * u * direction * direction;
-  if (!std::isfinite(b[degree_code(2, 4)]) || b[degree_code(2, 4)] < 1e-280 || b[degree_code(0, 2)] < 1e-280)
+  bounds[static_cast<int>(Quantity::moment)] = 11.0 * 1.01 * u * rv;
+  bounds[static_cast<int>(Quantity::force_coordinate)] = 40.0 * 1.01 * u * rv * direction;
+  bounds[static_cast<int>(Quantity::force_product)] = 720.0 * 1.01 * u * rv * rv * direction * direction;
+  bounds[static_cast<int>(Quantity::direction_product)] = 13.0 * 1.01 * u * direction * direction;
+  const double largest = bounds[static_cast<int>(Quantity::force_product)];
+  if (!std::isfinite(largest) || largest < 1e-280 || bounds[static_cast<int>(Quantity::direction_product)] < 1e-280)
     return std::nullopt;
   return bounds;
 }
 
+/// The sign test of the analysis in number type NT: CGAL's sign, which for intervals throws
+/// Uncertain_conversion_exception when the interval contains 0. Exact.
 template <class NT>
-CGAL::Sign sign_of(const NT& value) {
-  return CGAL::sign(value);  // for intervals: throws Uncertain_conversion_exception if unsure
+struct Sign_test {
+  CGAL::Sign operator()(const NT& value, Quantity) const { return CGAL::sign(value); }
+};
+
+[[noreturn]] [[gnu::noinline]] void throw_uncertain() {
+  throw CGAL::Uncertain_conversion_exception("sign not certain with the static filter");
 }
-template <class NT>
-NT abs_of(const NT& value) {
-  return CGAL::abs(value);
-}
+
+/// The static filter: the analysis runs in plain doubles and each sign test compares the
+/// value with the bound of its kind of quantity. A value within its bound — in particular
+/// every exact zero — is uncertain (the exception CGAL's intervals throw), and the analysis
+/// moves on to intervals, then exact rationals. The bounds cover the rounding of the
+/// analysis's expressions as written, from input doubles: an edge-through-origin direction
+/// or a lever difference never reaches a certified test, because both follow an exactly
+/// zero sign, which this filter never certifies.
+template <>
+struct Sign_test<double> {
+  Static_bounds bounds;
+  CGAL::Sign operator()(double value, Quantity quantity) const {
+    if (quantity == Quantity::uncovered) throw_uncertain();
+    const double bound = bounds[static_cast<int>(quantity)];
+    if (value > bound) return CGAL::POSITIVE;
+    if (-value > bound) return CGAL::NEGATIVE;
+    throw_uncertain();
+  }
+};
+
 template <class NT>
 double to_double_of(const NT& value) {
   return CGAL::to_double(value);
 }
 
-/// runs `analysis.template operator()<NT>()` with the cheapest number type whose signs are all
-/// certain: the static filter (only when `bounds` are given: it covers the analysis's own
-/// expressions only), then intervals (upward rounding), then exact rationals. Sets
-/// `exact_fallback` when rationals were needed. The result is exact in every case.
+/// runs `analysis(Sign_test<NT>)` with the cheapest number type whose signs are all certain:
+/// the static filter (only when `bounds` are given: it covers the analysis's own expressions
+/// only), then intervals (upward rounding), then exact rationals. Sets `exact_fallback` when
+/// rationals were needed. The result is exact in every case.
 template <class Analysis>
 auto run_filtered(const Analysis& analysis, const std::optional<Static_bounds>& bounds = std::nullopt,
                   bool* exact_fallback = nullptr) {
   if (exact_fallback) *exact_fallback = false;
   if (bounds) {
-    current_static_bounds = *bounds;
     try {
-      return analysis.template operator()<Static_double>();
+      return analysis(Sign_test<double>{*bounds});
     } catch (const CGAL::Uncertain_conversion_exception&) {
     }
   }
   {
     CGAL::Protect_FPU_rounding<true> upward;
     try {
-      return analysis.template operator()<CGAL::Interval_nt<false>>();
+      return analysis(Sign_test<CGAL::Interval_nt<false>>{});
     } catch (const CGAL::Uncertain_conversion_exception&) {
     }
   }
   if (exact_fallback) *exact_fallback = true;
-  return analysis.template operator()<CGAL::Exact_rational>();
+  return analysis(Sign_test<CGAL::Exact_rational>{});
 }
 
 /// A cone edge in number type NT: lever r = c - o, direction v, moment t = r x v about o.
 template <class NT>
 struct Exact_edge {
-  NT rx, ry, vx, vy, t;
+  NT rx, ry, vx, vy, t, abs_t;
   CGAL::Sign moment_sign;
+  int index = -1;  // among the grasp's cone edges
 };
 
+/// returns the edge with lever (rx, ry) and direction (vx, vy), its moment and the moment's sign.
 template <class NT>
-Exact_edge<NT> make_edge(const Vector2& point, const Vector2& direction, const Vector2& origin) {
-  Exact_edge<NT> edge{position<NT>(point.x()) - position<NT>(origin.x()),
-                      position<NT>(point.y()) - position<NT>(origin.y()), normal_coordinate<NT>(direction.x()),
-                      normal_coordinate<NT>(direction.y()), NT(0), CGAL::ZERO};
-  edge.t = edge.rx * edge.vy - edge.ry * edge.vx;
-  edge.moment_sign = sign_of(edge.t);
-  return edge;
+Exact_edge<NT> make_edge(NT rx, NT ry, NT vx, NT vy, const Sign_test<NT>& sign) {
+  NT t = rx * vy - ry * vx;
+  const CGAL::Sign moment_sign = sign(t, Quantity::moment);
+  NT abs_t = moment_sign == CGAL::NEGATIVE ? NT(-t) : t;
+  return {std::move(rx), std::move(ry), std::move(vx), std::move(vy), std::move(t), std::move(abs_t), moment_sign, -1};
+}
+
+/// returns the edge through `point` along `direction`, about `origin`, in NT.
+template <class NT>
+Exact_edge<NT> make_edge(const Vector2& point, const Vector2& direction, const Vector2& origin,
+                         const Sign_test<NT>& sign) {
+  return make_edge<NT>(NT(point.x()) - NT(origin.x()), NT(point.y()) - NT(origin.y()), NT(direction.x()),
+                       NT(direction.y()), sign);
 }
 
 /// returns the cone edge of `contact` on side `side` (0: z + mu perp(z), 1: z - mu perp(z))
 /// as an exact expression in NT, about `origin`.
 template <class NT>
-Exact_edge<NT> make_cone_edge(const Contact_2& contact, int side, const Vector2& origin) {
-  const NT zx = normal_coordinate<NT>(contact.normal.x()), zy = normal_coordinate<NT>(contact.normal.y());
-  const NT mu(contact.mu);
-  const NT sense = side == 0 ? NT(1) : NT(-1);
-  Exact_edge<NT> edge{position<NT>(contact.point.x()) - position<NT>(origin.x()),
-                      position<NT>(contact.point.y()) - position<NT>(origin.y()),
-                      contact.mu == 0.0 ? zx : zx - sense * mu * zy, contact.mu == 0.0 ? zy : zy + sense * mu * zx,
-                      NT(0), CGAL::ZERO};
-  edge.t = edge.rx * edge.vy - edge.ry * edge.vx;
-  edge.moment_sign = sign_of(edge.t);
-  return edge;
+Exact_edge<NT> make_cone_edge(const Contact_2& contact, int side, const Vector2& origin, const Sign_test<NT>& sign) {
+  const Vector2 z = contact.normal;
+  if (contact.mu == 0.0) return make_edge<NT>(contact.point, z, origin, sign);
+  const NT zx(z.x()), zy(z.y()), mu(contact.mu);
+  const NT mu_zx = mu * zx, mu_zy = mu * zy;
+  return make_edge<NT>(NT(contact.point.x()) - NT(origin.x()), NT(contact.point.y()) - NT(origin.y()),
+                       side == 0 ? NT(zx - mu_zy) : NT(zx + mu_zy), side == 0 ? NT(zy + mu_zx) : NT(zy - mu_zx), sign);
 }
 
-/// classifies a pair of edges (SPEC 2 table), exactly in NT.
+/// classifies a pair of edges whose moments about o have strictly opposite signs (SPEC 2
+/// table: b, c, d or a balanced pair), exactly in NT.
 template <class NT>
-inline Pair_configuration classify(const Exact_edge<NT>& j, const Exact_edge<NT>& k) {
-  const CGAL::Sign sj = j.moment_sign, sk = k.moment_sign;
-  const bool opposite_moments = sj != CGAL::ZERO && sk == -sj;
-  const bool both_through_origin = sj == CGAL::ZERO && sk == CGAL::ZERO;
-  if (!opposite_moments && !both_through_origin) return Pair_configuration::no_force_through_origin;
-  const bool parallel = sign_of(j.vx * k.vy - j.vy * k.vx) == CGAL::ZERO;
-  if (!parallel)
-    return both_through_origin ? Pair_configuration::a_concurrent_at_origin
-                               : Pair_configuration::b_concurrent_origin_between;
-  const bool same_sense = sign_of(j.vx * k.vx + j.vy * k.vy) == CGAL::POSITIVE;
-  if (both_through_origin)
-    return same_sense ? Pair_configuration::e_collinear_same_sense : Pair_configuration::f_collinear_opposite_sense;
-  if (same_sense) return Pair_configuration::c_parallel_same_sense;
-  // Opposite senses, opposite moments: outside the strip, or on one line (they cancel).
-  const bool collinear = sign_of((k.rx - j.rx) * j.vy - (k.ry - j.ry) * j.vx) == CGAL::ZERO;
+inline Pair_configuration classify_opposite(const Exact_edge<NT>& j, const Exact_edge<NT>& k,
+                                            const Sign_test<NT>& sign) {
+  const bool parallel = sign(j.vx * k.vy - j.vy * k.vx, Quantity::direction_product) == CGAL::ZERO;
+  if (!parallel) return Pair_configuration::b_concurrent_origin_between;
+  if (sign(j.vx * k.vx + j.vy * k.vy, Quantity::direction_product) == CGAL::POSITIVE)
+    return Pair_configuration::c_parallel_same_sense;
+  // Opposite senses: outside the strip, or on one line (they cancel). (A difference of
+  // levers: no static bound; only reached after an exactly zero product.)
+  const bool collinear = sign((k.rx - j.rx) * j.vy - (k.ry - j.ry) * j.vx, Quantity::uncovered) == CGAL::ZERO;
   return collinear ? Pair_configuration::collinear_opposite_balanced : Pair_configuration::d_parallel_opposite_outside;
+}
+
+/// classifies a pair of edges whose lines of action both pass through o (SPEC 2 table: a, e
+/// or f), exactly in NT.
+template <class NT>
+inline Pair_configuration classify_through_origin(const Exact_edge<NT>& j, const Exact_edge<NT>& k,
+                                                  const Sign_test<NT>& sign) {
+  if (sign(j.vx * k.vy - j.vy * k.vx, Quantity::direction_product) != CGAL::ZERO)
+    return Pair_configuration::a_concurrent_at_origin;
+  return sign(j.vx * k.vx + j.vy * k.vy, Quantity::direction_product) == CGAL::POSITIVE
+             ? Pair_configuration::e_collinear_same_sense
+             : Pair_configuration::f_collinear_opposite_sense;
+}
+
+/// classifies any pair of edges (SPEC 2 table), exactly in NT.
+template <class NT>
+Pair_configuration classify(const Exact_edge<NT>& j, const Exact_edge<NT>& k, const Sign_test<NT>& sign) {
+  const CGAL::Sign sj = j.moment_sign, sk = k.moment_sign;
+  if (sj == CGAL::ZERO && sk == CGAL::ZERO) return classify_through_origin(j, k, sign);
+  if (sj != CGAL::ZERO && sk == -sj) return classify_opposite(j, k, sign);
+  return Pair_configuration::no_force_through_origin;
 }
 
 /// How a set of planar directions sits around the origin.
@@ -263,13 +236,13 @@ struct Exact_direction {
 /// plane, in a closed but no open half-plane (the origin on the boundary of their hull), or
 /// inside an open half-plane. O(n): orientation tests against the first direction.
 template <class NT, class Directions>
-void decide_span(const Directions& directions, Exact_outcome& outcome) {
+void decide_span(const Directions& directions, const Sign_test<NT>& sign, Exact_outcome& outcome) {
   outcome.span = Span::open_half_plane;
   outcome.reference = outcome.most_counterclockwise = outcome.most_clockwise = outcome.opposite = -1;
   if (directions.empty()) return;
   const Exact_direction<NT>& f0 = directions.front();
-  auto orientation = [](const Exact_direction<NT>& u, const Exact_direction<NT>& v) {
-    return sign_of(u.x * v.y - u.y * v.x);
+  auto orientation = [&](const Exact_direction<NT>& u, const Exact_direction<NT>& v) {
+    return sign(u.x * v.y - u.y * v.x, Quantity::force_product);
   };
   outcome.reference = 0;
   int left = -1, right = -1, opposite = -1;
@@ -280,7 +253,7 @@ void decide_span(const Directions& directions, Exact_outcome& outcome) {
       if (left < 0 || orientation(directions[left], f) == CGAL::POSITIVE) left = i;
     } else if (side == CGAL::NEGATIVE) {
       if (right < 0 || orientation(directions[right], f) == CGAL::NEGATIVE) right = i;
-    } else if (opposite < 0 && sign_of(f0.x * f.x + f0.y * f.y) == CGAL::NEGATIVE) {
+    } else if (opposite < 0 && sign(f0.x * f.x + f0.y * f.y, Quantity::force_product) == CGAL::NEGATIVE) {
       opposite = i;
     }
   }
@@ -303,54 +276,62 @@ struct Force_record {
 
 /// The exact part of the test in number type NT (SPEC 2 Steps I and II).
 template <class NT>
-void analyse(const std::vector<Contact_2>& contacts, const Vector2& origin, std::vector<Force_record>& forces,
-             Exact_outcome& outcome) {
-  // Small inline buffers: grasps of up to 8 frictional contacts allocate nothing.
-  boost::container::small_vector<Exact_edge<NT>, 16> edges;
-  boost::container::small_vector<Exact_direction<NT>, 64> directions;
+void analyse(const std::vector<Contact_2>& contacts, const Vector2& origin, const Sign_test<NT>& sign,
+             std::vector<Force_record>& forces, Exact_outcome& outcome) {
+  using boost::container::default_init;
+  // Cone edges by the sign of their moment about o (Step I). Small inline buffers: grasps of
+  // up to 8 frictional contacts allocate nothing.
+  boost::container::small_vector<Exact_edge<NT>, 16> positive, negative, through_origin;
+  int index = 0;
   for (const Contact_2& contact : contacts)
-    for (int side = 0; side < (contact.mu == 0.0 ? 1 : 2); ++side) edges.push_back(make_cone_edge<NT>(contact, side, origin));
-
-  forces.clear();
-  outcome.has_positive_moment = outcome.has_negative_moment = outcome.balanced_pair = false;
-  // Edges by the sign of their moment about o (Step I).
-  boost::container::small_vector<int, 16> positive, negative, through_origin;
-  for (int j = 0; j < static_cast<int>(edges.size()); ++j) {
-    const CGAL::Sign sign = edges[j].moment_sign;
-    (sign == CGAL::POSITIVE ? positive : sign == CGAL::NEGATIVE ? negative : through_origin).push_back(j);
-  }
+    for (int side = 0; side < (contact.mu == 0.0 ? 1 : 2); ++side) {
+      Exact_edge<NT> edge = make_cone_edge<NT>(contact, side, origin, sign);
+      edge.index = index++;
+      (edge.moment_sign == CGAL::POSITIVE   ? positive
+       : edge.moment_sign == CGAL::NEGATIVE ? negative
+                                            : through_origin)
+          .push_back(std::move(edge));
+    }
   outcome.has_positive_moment = !positive.empty();
   outcome.has_negative_moment = !negative.empty();
+  outcome.balanced_pair = false;
+
+  boost::container::small_vector<Exact_direction<NT>, 64> directions;
+  forces.clear();
   // Step II. An edge through o is itself a force through o; two of them on one line in the
   // same sense (case e) add the thesis's summed force v_j + v_k, which Q_G's polygon uses
   // (cases a and f need nothing more).
   for (std::size_t a = 0; a < through_origin.size(); ++a) {
-    const Exact_edge<NT>& ej = edges[through_origin[a]];
-    forces.push_back({through_origin[a], -1, Pair_configuration::edge_through_origin});
+    const Exact_edge<NT>& ej = through_origin[a];
+    forces.push_back({ej.index, -1, Pair_configuration::edge_through_origin});
     directions.push_back({ej.vx, ej.vy});
     for (std::size_t b = a + 1; b < through_origin.size(); ++b)
-      if (classify(ej, edges[through_origin[b]]) == Pair_configuration::e_collinear_same_sense) {
-        forces.push_back({through_origin[a], through_origin[b], Pair_configuration::e_collinear_same_sense});
+      if (classify_through_origin(ej, through_origin[b], sign) == Pair_configuration::e_collinear_same_sense) {
+        forces.push_back({ej.index, through_origin[b].index, Pair_configuration::e_collinear_same_sense});
         directions.push_back({ej.vx, ej.vy});
       }
   }
   // Pairs with strictly opposite moments (cases b, c, d, or a balanced pair).
-  for (const int j : positive) {
-    for (const int k : negative) {
-      const Exact_edge<NT>& ej = edges[j];
-      const Exact_edge<NT>& ek = edges[k];
-      const Pair_configuration configuration = classify(ej, ek);
+  const std::size_t first_pair = forces.size();
+  forces.resize(first_pair + positive.size() * negative.size());
+  directions.resize(forces.size(), default_init);
+  Force_record* record = forces.data() + first_pair;
+  Exact_direction<NT>* direction = directions.data() + first_pair;
+  for (const Exact_edge<NT>& ej : positive) {
+    for (const Exact_edge<NT>& ek : negative) {
+      const Pair_configuration configuration = classify_opposite(ej, ek, sign);
       if (configuration == Pair_configuration::collinear_opposite_balanced) {
         outcome.balanced_pair = true;
         continue;
       }
       // |t_k| v_j + |t_j| v_k has zero moment about o (SPEC 2, the unifying rule).
-      const NT weight_j = abs_of(ek.t), weight_k = abs_of(ej.t);
-      forces.push_back({std::min(j, k), std::max(j, k), configuration});
-      directions.push_back({weight_j * ej.vx + weight_k * ek.vx, weight_j * ej.vy + weight_k * ek.vy});
+      *record++ = {std::min(ej.index, ek.index), std::max(ej.index, ek.index), configuration};
+      *direction++ = {ek.abs_t * ej.vx + ej.abs_t * ek.vx, ek.abs_t * ej.vy + ej.abs_t * ek.vy};
     }
   }
-  decide_span<NT>(directions, outcome);
+  forces.resize(static_cast<std::size_t>(record - forces.data()));
+  directions.resize(forces.size());
+  decide_span<NT>(directions, sign, outcome);
   outcome.directions.resize(directions.size());
   for (std::size_t i = 0; i < directions.size(); ++i)
     outcome.directions[i] = {to_double_of(directions[i].x), to_double_of(directions[i].y)};
@@ -361,7 +342,11 @@ void analyse(const std::vector<Contact_2>& contacts, const Vector2& origin, std:
 bool analyse_exactly(const std::vector<Contact_2>& contacts, const Vector2& origin, std::vector<Force_record>& forces,
                      Exact_outcome& outcome) {
   bool exact_fallback = false;
-  run_filtered([&]<class NT>() { analyse<NT>(contacts, origin, forces, outcome); return 0; },
+  run_filtered(
+      [&]<class NT>(const Sign_test<NT>& sign) {
+        analyse<NT>(contacts, origin, sign, forces, outcome);
+        return 0;
+      },
                static_bounds(contacts, origin), &exact_fallback);
   return exact_fallback;
 }
@@ -375,36 +360,53 @@ void unit_edges_of(const std::vector<Contact_2>& contacts, std::vector<Vector2>&
   }
 }
 
-/// returns the force through o with the thesis's magnitude (unit edges, SPEC 2 table).
-Vector2 thesis_force(const Force_record& record, const Vector2& exact_direction, const std::vector<Vector2>& unit) {
-  const Vector2 direction = exact_direction.normalized();
+/// returns the force through o with the thesis's magnitude (unit edges, SPEC 2 table), from
+/// the force's exact direction rounded to doubles. Floating point.
+Vector2 thesis_force(const Force_record& record, const Vector2& direction, const std::vector<Vector2>& unit) {
   switch (record.configuration) {
     case Pair_configuration::edge_through_origin: return unit[record.first];
     case Pair_configuration::c_parallel_same_sense:
     case Pair_configuration::e_collinear_same_sense: return unit[record.first] + unit[record.second];
     case Pair_configuration::b_concurrent_origin_between:
-      return (unit[record.first].dot(direction) + unit[record.second].dot(direction)) * direction;
-    default: return direction;  // (d): v_j or v_k, a unit force
+      // (u_j . d + u_k . d) d with d = direction / |direction|, without the square root.
+      return ((unit[record.first] + unit[record.second]).dot(direction) / direction.squaredNorm()) * direction;
+    default: return direction.normalized();  // (d): v_j or v_k, a unit force
   }
 }
 
-/// returns Q_G = w1 S / (4 pi) - w2 |g_c|^2 of the forces' tips (eq. 3.7). Floating point.
-double quality_q_g(const std::vector<Force_through_origin>& forces, const Geometric_options& options) {
-  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-  thread_local std::vector<Kernel::Point_2> tips, hull;
-  tips.clear();
-  hull.clear();
-  for (const Force_through_origin& force : forces) tips.emplace_back(force.force.x(), force.force.y());
-  CGAL::ch_graham_andrew(tips.begin(), tips.end(), std::back_inserter(hull));
+/// returns twice the area of the convex hull of `points` and the sum whose division by three
+/// times that gives the hull's area centroid (shoelace), by Andrew's monotone chain. Sorts
+/// `points`; `hull` is a work buffer. Floating point in plain doubles: Q_G is a measure, and a
+/// near-collinear point misjudged by rounding moves the area by rounding only. (CGAL's
+/// ch_graham_andrew allocates on every call, which the hot loop cannot afford.)
+std::pair<double, Vector2> convex_hull_moments(std::vector<Vector2>& points, std::vector<Vector2>& hull) {
+  std::sort(points.begin(), points.end(),
+            [](const Vector2& a, const Vector2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  hull.resize(2 * points.size());
+  std::size_t k = 0;
+  auto turns_left = [&](const Vector2& p) { return cross(hull[k - 1] - hull[k - 2], p - hull[k - 2]) > 0.0; };
+  for (const Vector2& p : points) {  // lower chain
+    while (k >= 2 && !turns_left(p)) --k;
+    hull[k++] = p;
+  }
+  for (std::size_t i = points.size() - 1, lower = k + 1; i-- > 0;) {  // upper chain
+    while (k >= lower && !turns_left(points[i])) --k;
+    hull[k++] = points[i];
+  }
   double twice_area = 0.0;
   Vector2 weighted = Vector2::Zero();
-  for (std::size_t i = 0; i < hull.size(); ++i) {
-    const Kernel::Point_2& p = hull[i];
-    const Kernel::Point_2& q = hull[(i + 1) % hull.size()];
-    const double w = p.x() * q.y() - p.y() * q.x();
+  for (std::size_t i = 0; i + 1 < k; ++i) {  // hull[k - 1] is hull[0] again
+    const double w = cross(hull[i], hull[i + 1]);
     twice_area += w;
-    weighted += w * Vector2(p.x() + q.x(), p.y() + q.y());
+    weighted += w * (hull[i] + hull[i + 1]);
   }
+  return {twice_area, weighted};
+}
+
+/// returns Q_G = w1 S / (4 pi) - w2 |g_c|^2 of the forces' tips (eq. 3.7); sorts `tips`,
+/// `hull` is a work buffer. Floating point.
+double quality_q_g(std::vector<Vector2>& tips, std::vector<Vector2>& hull, const Geometric_options& options) {
+  const auto [twice_area, weighted] = convex_hull_moments(tips, hull);
   if (twice_area <= 0.0) return 0.0;
   const Vector2 centroid = weighted / (3.0 * twice_area);
   return options.w1 * (0.5 * twice_area) / (4.0 * std::numbers::pi) - options.w2 * centroid.squaredNorm();
@@ -434,8 +436,9 @@ Vector2 blocked_direction(const Exact_outcome& outcome) {
 }  // namespace
 
 Pair_configuration classify_pair(const Cone_edge_2& first, const Cone_edge_2& second, const Vector2& origin) {
-  return run_filtered([&]<class NT>() {
-    return classify(make_edge<NT>(first.point, first.direction, origin), make_edge<NT>(second.point, second.direction, origin));
+  return run_filtered([&]<class NT>(const Sign_test<NT>& sign) {
+    return classify(make_edge<NT>(first.point, first.direction, origin, sign),
+                    make_edge<NT>(second.point, second.direction, origin, sign), sign);
   });
 }
 
@@ -444,7 +447,7 @@ struct Geometric_checker::Impl {
   Geometric_result result;
   std::vector<Force_record> records;
   Exact_outcome outcome;
-  std::vector<Vector2> unit_edges;
+  std::vector<Vector2> unit_edges, tips, hull;  // work buffers
 };
 
 Geometric_checker::Geometric_checker(Geometric_options options) : m_impl(std::make_unique<Impl>()) {
@@ -462,7 +465,11 @@ const Geometric_result& Geometric_checker::check(const Grasp_2& grasp) {
   result.moments_of_both_signs = outcome.has_positive_moment && outcome.has_negative_moment;
 
   Verdict& verdict = result.verdict;
-  verdict = Verdict{};
+  verdict.certificate.spanning.clear();  // keeps its capacity: no allocation in the hot loop
+  verdict.certificate.unresisted_wrench.reset();
+  verdict.quality = Quality{};
+  verdict.note.clear();
+  verdict.tolerance = 0.0;
   verdict.method = Method::geometric;
   verdict.exact = true;
   const bool spans = outcome.span == Span::positive;
@@ -471,20 +478,24 @@ const Geometric_result& Geometric_checker::check(const Grasp_2& grasp) {
                     : equilibrium                          ? Closure::marginal
                                                            : Closure::not_in_equilibrium;
 
+  // The forces through o with the thesis's magnitudes: reported, and the tips of Q_G's polygon.
   result.forces.clear();
-  const bool needs_forces = impl.options.keep_forces || (verdict.force_closure() && impl.options.compute_quality);
-  if (needs_forces) {
+  const bool quality_wanted = verdict.force_closure() && impl.options.compute_quality;
+  if (impl.options.keep_forces || quality_wanted) {
     unit_edges_of(grasp.contacts, impl.unit_edges);
-    for (std::size_t i = 0; i < impl.records.size(); ++i) {
-      const Force_record& record = impl.records[i];
-      result.forces.push_back({thesis_force(record, outcome.directions[i], impl.unit_edges), record.first,
-                               record.second, record.configuration});
-    }
+    impl.tips.resize(impl.records.size());
+    for (std::size_t i = 0; i < impl.records.size(); ++i)
+      impl.tips[i] = thesis_force(impl.records[i], outcome.directions[i], impl.unit_edges);
+    if (impl.options.keep_forces)
+      for (std::size_t i = 0; i < impl.records.size(); ++i) {
+        const Force_record& record = impl.records[i];
+        result.forces.push_back({impl.tips[i], record.first, record.second, record.configuration});
+      }
+    if (quality_wanted) verdict.quality.q_g = quality_q_g(impl.tips, impl.hull, impl.options);  // reorders tips
   }
 
   if (!impl.options.compute_certificate && !verdict.force_closure()) return result;
   if (verdict.force_closure()) {
-    if (impl.options.compute_quality) verdict.quality.q_g = quality_q_g(result.forces, impl.options);
     if (impl.options.keep_forces)
       for (const Force_through_origin& force : result.forces) verdict.certificate.spanning.emplace_back(force.force);
   } else {
