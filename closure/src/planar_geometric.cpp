@@ -13,6 +13,7 @@
 #include <CGAL/Interval_nt.h>
 
 #include <boost/container/small_vector.hpp>
+#include <boost/container/vector.hpp>
 
 #include <algorithm>
 #include <array>
@@ -20,6 +21,8 @@
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <ranges>
+#include <span>
 
 namespace poinsot {
 
@@ -104,10 +107,8 @@ struct Sign_test<double> {
   Static_bounds bounds;
   CGAL::Sign operator()(double value, Quantity quantity) const {
     if (quantity == Quantity::uncovered) throw_uncertain();
-    const double bound = bounds[static_cast<int>(quantity)];
-    if (value > bound) return CGAL::POSITIVE;
-    if (-value > bound) return CGAL::NEGATIVE;
-    throw_uncertain();
+    if (!(std::abs(value) > bounds[static_cast<int>(quantity)])) throw_uncertain();  // NaN too
+    return value > 0.0 ? CGAL::POSITIVE : CGAL::NEGATIVE;
   }
 };
 
@@ -274,24 +275,39 @@ struct Force_record {
   Pair_configuration configuration;
 };
 
+/// The forces through o, in the order of `Exact_outcome::directions` (a boost vector: it can
+/// grow without zero-filling).
+using Force_records = boost::container::vector<Force_record>;
+
 /// The exact part of the test in number type NT (SPEC 2 Steps I and II).
 template <class NT>
 void analyse(const std::vector<Contact_2>& contacts, const Vector2& origin, const Sign_test<NT>& sign,
-             std::vector<Force_record>& forces, Exact_outcome& outcome) {
+             Force_records& forces, Exact_outcome& outcome) {
   using boost::container::default_init;
   // Cone edges by the sign of their moment about o (Step I). Small inline buffers: grasps of
   // up to 8 frictional contacts allocate nothing.
-  boost::container::small_vector<Exact_edge<NT>, 16> positive, negative, through_origin;
+  // Positive edges fill `edges` from the front, negative ones from the back (so that they are
+  // in reverse order).
+  std::size_t edge_count = 0;
+  for (const Contact_2& contact : contacts) edge_count += contact.mu == 0.0 ? 1 : 2;
+  boost::container::small_vector<Exact_edge<NT>, 16> edges(edge_count, default_init);
+  boost::container::small_vector<Exact_edge<NT>, 4> through_origin;
+  Exact_edge<NT>* positive_end = edges.data();
+  Exact_edge<NT>* negative_begin = edges.data() + edge_count;
   int index = 0;
   for (const Contact_2& contact : contacts)
     for (int side = 0; side < (contact.mu == 0.0 ? 1 : 2); ++side) {
       Exact_edge<NT> edge = make_cone_edge<NT>(contact, side, origin, sign);
       edge.index = index++;
-      (edge.moment_sign == CGAL::POSITIVE   ? positive
-       : edge.moment_sign == CGAL::NEGATIVE ? negative
-                                            : through_origin)
-          .push_back(std::move(edge));
+      if (edge.moment_sign == CGAL::POSITIVE)
+        *positive_end++ = std::move(edge);
+      else if (edge.moment_sign == CGAL::NEGATIVE)
+        *--negative_begin = std::move(edge);
+      else
+        through_origin.push_back(std::move(edge));
     }
+  const std::span<const Exact_edge<NT>> positive(edges.data(), positive_end);
+  const std::span<const Exact_edge<NT>> negative(negative_begin, edges.data() + edge_count);
   outcome.has_positive_moment = !positive.empty();
   outcome.has_negative_moment = !negative.empty();
   outcome.balanced_pair = false;
@@ -313,12 +329,12 @@ void analyse(const std::vector<Contact_2>& contacts, const Vector2& origin, cons
   }
   // Pairs with strictly opposite moments (cases b, c, d, or a balanced pair).
   const std::size_t first_pair = forces.size();
-  forces.resize(first_pair + positive.size() * negative.size());
+  forces.resize(first_pair + positive.size() * negative.size(), default_init);
   directions.resize(forces.size(), default_init);
   Force_record* record = forces.data() + first_pair;
   Exact_direction<NT>* direction = directions.data() + first_pair;
   for (const Exact_edge<NT>& ej : positive) {
-    for (const Exact_edge<NT>& ek : negative) {
+    for (const Exact_edge<NT>& ek : std::views::reverse(negative)) {  // by increasing index
       const Pair_configuration configuration = classify_opposite(ej, ek, sign);
       if (configuration == Pair_configuration::collinear_opposite_balanced) {
         outcome.balanced_pair = true;
@@ -339,7 +355,7 @@ void analyse(const std::vector<Contact_2>& contacts, const Vector2& origin, cons
 
 /// runs the analysis with filtered arithmetic (run_filtered); returns whether exact
 /// rationals were needed. Exact.
-bool analyse_exactly(const std::vector<Contact_2>& contacts, const Vector2& origin, std::vector<Force_record>& forces,
+bool analyse_exactly(const std::vector<Contact_2>& contacts, const Vector2& origin, Force_records& forces,
                      Exact_outcome& outcome) {
   bool exact_fallback = false;
   run_filtered(
@@ -445,7 +461,7 @@ Pair_configuration classify_pair(const Cone_edge_2& first, const Cone_edge_2& se
 struct Geometric_checker::Impl {
   Geometric_options options;
   Geometric_result result;
-  std::vector<Force_record> records;
+  Force_records records;
   Exact_outcome outcome;
   std::vector<Vector2> unit_edges, tips, hull;  // work buffers
 };
