@@ -236,8 +236,8 @@ struct Exact_direction {
 /// decides how the directions sit around the origin (exact in NT): positively spanning the
 /// plane, in a closed but no open half-plane (the origin on the boundary of their hull), or
 /// inside an open half-plane. O(n): orientation tests against the first direction.
-template <class NT, class Directions>
-void decide_span(const Directions& directions, const Sign_test<NT>& sign, Exact_outcome& outcome) {
+template <class NT>
+void decide_span(std::span<const Exact_direction<NT>> directions, const Sign_test<NT>& sign, Exact_outcome& outcome) {
   outcome.span = Span::open_half_plane;
   outcome.reference = outcome.most_counterclockwise = outcome.most_clockwise = outcome.opposite = -1;
   if (directions.empty()) return;
@@ -247,7 +247,8 @@ void decide_span(const Directions& directions, const Sign_test<NT>& sign, Exact_
   };
   outcome.reference = 0;
   int left = -1, right = -1, opposite = -1;
-  for (int i = 1; i < static_cast<int>(directions.size()); ++i) {
+  const int count = static_cast<int>(directions.size());
+  for (int i = 1; i < count; ++i) {
     const Exact_direction<NT>& f = directions[i];
     const CGAL::Sign side = orientation(f0, f);
     if (side == CGAL::POSITIVE) {
@@ -347,7 +348,7 @@ void analyse(const std::vector<Contact_2>& contacts, const Vector2& origin, cons
   }
   forces.resize(static_cast<std::size_t>(record - forces.data()));
   directions.resize(forces.size());
-  decide_span<NT>(directions, sign, outcome);
+  decide_span<NT>({directions.data(), directions.size()}, sign, outcome);
   outcome.directions.resize(directions.size());
   for (std::size_t i = 0; i < directions.size(); ++i)
     outcome.directions[i] = {to_double_of(directions[i].x), to_double_of(directions[i].y)};
@@ -391,24 +392,46 @@ Vector2 thesis_force(const Force_record& record, const Vector2& direction, const
 }
 
 /// returns twice the area of the convex hull of `points` and the sum whose division by three
-/// times that gives the hull's area centroid (shoelace), by Andrew's monotone chain. Sorts
-/// `points`; `hull` is a work buffer. Floating point in plain doubles: Q_G is a measure, and a
-/// near-collinear point misjudged by rounding moves the area by rounding only. (CGAL's
-/// ch_graham_andrew allocates on every call, which the hot loop cannot afford.)
+/// times that gives the hull's area centroid (shoelace). Andrew's monotone chain, with the
+/// points split first by the line through the leftmost and rightmost ones so that each chain
+/// sorts and scans only its own side. Reorders `points`; `hull` is a work buffer. Floating
+/// point in plain doubles: Q_G is a measure, and a near-collinear point misjudged by rounding
+/// moves the area by rounding only. (CGAL's ch_graham_andrew allocates on every call, which
+/// the hot loop cannot afford.)
 std::pair<double, Vector2> convex_hull_moments(std::vector<Vector2>& points, std::vector<Vector2>& hull) {
-  std::sort(points.begin(), points.end(),
-            [](const Vector2& a, const Vector2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
-  hull.resize(2 * points.size());
+  const auto before = [](const Vector2& a, const Vector2& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  };
+  if (points.size() < 3) return {0.0, Vector2::Zero()};
+  const auto [leftmost, rightmost] = std::minmax_element(points.begin(), points.end(), before);
+  const Vector2 left = *leftmost, right = *rightmost;
+  // Below the line left -> right at the front, above it at the back; points on it are inside.
+  auto below_end = points.begin(), above_begin = points.end();
+  for (auto p = points.begin(); p != above_begin;) {
+    const double side = cross(right - left, *p - left);
+    if (side < 0.0) {
+      std::iter_swap(p++, below_end++);
+    } else if (side > 0.0) {
+      std::iter_swap(p, --above_begin);
+    } else {
+      ++p;
+    }
+  }
+  std::sort(points.begin(), below_end, before);
+  std::sort(above_begin, points.end(), [&](const Vector2& a, const Vector2& b) { return before(b, a); });
+  // One scan over left, the lower points by increasing x, right, the upper points by
+  // decreasing x, and left again, keeping left turns only.
+  hull.resize(points.size() + 3);
   std::size_t k = 0;
-  auto turns_left = [&](const Vector2& p) { return cross(hull[k - 1] - hull[k - 2], p - hull[k - 2]) > 0.0; };
-  for (const Vector2& p : points) {  // lower chain
-    while (k >= 2 && !turns_left(p)) --k;
+  const auto push = [&](const Vector2& p) {
+    while (k >= 2 && !(cross(hull[k - 1] - hull[k - 2], p - hull[k - 2]) > 0.0)) --k;
     hull[k++] = p;
-  }
-  for (std::size_t i = points.size() - 1, lower = k + 1; i-- > 0;) {  // upper chain
-    while (k >= lower && !turns_left(points[i])) --k;
-    hull[k++] = points[i];
-  }
+  };
+  push(left);
+  std::for_each(points.begin(), below_end, push);
+  push(right);
+  std::for_each(above_begin, points.end(), push);
+  push(left);
   double twice_area = 0.0;
   Vector2 weighted = Vector2::Zero();
   for (std::size_t i = 0; i + 1 < k; ++i) {  // hull[k - 1] is hull[0] again
