@@ -78,18 +78,26 @@ int run_bench_fc2d(const Bench_fc2d_arguments& arguments) {
   const double mu = std::tan(20.0 * std::numbers::pi / 180.0);
   const std::vector<Grasp_2> grasps = ellipse_grasps(arguments.grasps, arguments.contacts, mu, arguments.seed);
 
-  Geometric_checker geometric;
-  Geometric_options verdict_only_options;
-  verdict_only_options.compute_quality = false;
-  verdict_only_options.keep_forces = false;
-  Geometric_checker verdict_only(verdict_only_options);
+  // The geometric test as a verdict with its certificate (what ray shooting also gives), with
+  // Q_G (what the LP variant's mean optimum is to it), and with the forces through o kept for
+  // the report (what check2d prints).
+  Geometric_options verdict_options;
+  verdict_options.compute_quality = false;
+  verdict_options.keep_forces = false;
+  Geometric_checker verdict(verdict_options);
+  Geometric_options quality_options;
+  quality_options.keep_forces = false;
+  Geometric_checker with_quality(quality_options);
+  Geometric_checker full_report;
   Planar_lp_options lp_3_2;
   Planar_lp_options lp_3_3;
   lp_3_3.rule = Planar_lp_rule::proposition_3_3;
 
   std::vector<Method_row> rows;
-  rows.push_back({"geometric", [&](const Grasp_2& g) { return geometric.check(g).verdict.force_closure(); }});
-  rows.push_back({"geometric (verdict only)", [&](const Grasp_2& g) { return verdict_only.check(g).verdict.force_closure(); }});
+  rows.push_back({"geometric", [&](const Grasp_2& g) { return verdict.check(g).verdict.force_closure(); }});
+  rows.push_back({"geometric + Q_G", [&](const Grasp_2& g) { return with_quality.check(g).verdict.force_closure(); }});
+  rows.push_back(
+      {"geometric + Q_G + forces", [&](const Grasp_2& g) { return full_report.check(g).verdict.force_closure(); }});
   rows.push_back({"lp 3.2", [&](const Grasp_2& g) { return check_lp(g, lp_3_2).force_closure(); }});
   rows.push_back({"lp 3.3", [&](const Grasp_2& g) { return check_lp(g, lp_3_3).force_closure(); }});
   rows.push_back({"rayshoot", [&](const Grasp_2& g) { return check_ray_shooting(g).force_closure(); }});
@@ -120,7 +128,7 @@ int run_bench_fc2d(const Bench_fc2d_arguments& arguments) {
     }
   }
 
-  const double base = rows.front().mean_microseconds;
+  const double base = rows[0].mean_microseconds, base_with_quality = rows[1].mean_microseconds;
   if (arguments.json) {
     nlohmann::ordered_json out;
     out["benchmark"] = "fc2d";
@@ -138,6 +146,7 @@ int run_bench_fc2d(const Bench_fc2d_arguments& arguments) {
                                 {"mean_microseconds", row.mean_microseconds},
                                 {"mean_wall_microseconds", row.mean_wall_microseconds},
                                 {"ratio_to_geometric", row.mean_microseconds / base},
+                                {"ratio_to_geometric_with_q_g", row.mean_microseconds / base_with_quality},
                                 {"disagreements_with_geometric", row.disagreements},
                                 {"passes", row.passes}});
       agree = agree && row.disagreements == 0;
@@ -148,11 +157,12 @@ int run_bench_fc2d(const Bench_fc2d_arguments& arguments) {
   }
   std::printf("bench fc2d: ellipse rx = 2, ry = 1, %d contacts, alpha = 20 deg, %d grasps, seed %llu, one thread\n",
               arguments.contacts, arguments.grasps, static_cast<unsigned long long>(arguments.seed));
-  std::printf("%-26s %8s %8s %12s %12s %12s %14s\n", "method", "grasps", "FC", "us/grasp", "x geometric",
-              "wall us", "disagreements");
+  std::printf("%-26s %8s %8s %10s %12s %12s %10s %14s\n", "method", "grasps", "FC", "us/grasp", "x geometric",
+              "x geom+Q_G", "wall us", "disagreements");
   for (const Method_row& row : rows)
-    std::printf("%-26s %8d %8lld %12.3f %12.2f %12.3f %14lld\n", row.name.c_str(), arguments.grasps, row.fc,
-                row.mean_microseconds, row.mean_microseconds / base, row.mean_wall_microseconds, row.disagreements);
+    std::printf("%-26s %8d %8lld %10.3f %12.2f %12.2f %10.3f %14lld\n", row.name.c_str(), arguments.grasps, row.fc,
+                row.mean_microseconds, row.mean_microseconds / base, row.mean_microseconds / base_with_quality,
+                row.mean_wall_microseconds, row.disagreements);
   return 0;
 }
 
@@ -167,9 +177,10 @@ const Command_registration registration(
       command.add_flag("--json", arguments->json, "print one JSON object instead of the table");
       command.footer(
           "Every method decides the same grasps in one run. 'us/grasp' is the mean CPU time of the (single) "
-          "thread per grasp, 'wall us' the elapsed time, which a busy machine inflates; 'x geometric' is the "
-          "method's CPU time divided by the geometric test's (verdict and Q_G). 'disagreements' counts grasps whose force-closure verdict differs "
-          "from the geometric test's.");
+          "thread per grasp, 'wall us' the elapsed time, which a busy machine inflates. 'x geometric' is the "
+          "method's CPU time divided by the geometric test's (verdict and certificate, as ray shooting gives), "
+          "'x geom+Q_G' divided by the geometric test's with Q_G (a verdict and a quality, as the LP variant "
+          "gives). 'disagreements' counts grasps whose force-closure verdict differs from the geometric test's.");
       return [arguments] { return run_bench_fc2d(*arguments); };
     });
 

@@ -370,11 +370,13 @@ bool analyse_exactly(const std::vector<Contact_2>& contacts, const Vector2& orig
 
 /// The floating-point unit cone edges, in the order of the exact analysis.
 void unit_edges_of(const std::vector<Contact_2>& contacts, std::vector<Vector2>& edges) {
-  edges.clear();
+  edges.resize(2 * contacts.size());
+  std::size_t count = 0;
   for (const Contact_2& contact : contacts) {
     const Cone_edges_2 cone = unit_cone_edges(contact);
-    for (int j = 0; j < cone.count; ++j) edges.push_back(cone.edges[j]);
+    for (int j = 0; j < cone.count; ++j) edges[count++] = cone.edges[j];
   }
+  edges.resize(count);
 }
 
 /// returns the force through o with the thesis's magnitude (unit edges, SPEC 2 table), from

@@ -5,26 +5,6 @@
 
 namespace poinsot {
 
-Cone_edges_2 cone_edges(const Contact_2& contact) {
-  const Vector2& z = contact.normal;
-  Cone_edges_2 cone;
-  if (contact.mu == 0.0) {
-    cone.edges[0] = z;
-    cone.count = 1;
-  } else {
-    cone.edges[0] = z + contact.mu * perp(z);
-    cone.edges[1] = z - contact.mu * perp(z);
-    cone.count = 2;
-  }
-  return cone;
-}
-
-Cone_edges_2 unit_cone_edges(const Contact_2& contact) {
-  Cone_edges_2 cone = cone_edges(contact);
-  for (int j = 0; j < cone.count; ++j) cone.edges[j].normalize();
-  return cone;
-}
-
 std::array<Vector3, 2> tangent_frame(const Vector3& unit_normal) {
   int least_aligned = 0;
   for (int axis = 1; axis < 3; ++axis)

@@ -19,10 +19,19 @@ struct Cone_edges_2 {
 };
 
 /// returns the two (or one, for `mu = 0`) unnormalised cone edges of a planar contact.
-Cone_edges_2 cone_edges(const Contact_2& contact);
+/// (Inline: the planar tests' hot loops call it per contact.)
+inline Cone_edges_2 cone_edges(const Contact_2& contact) {
+  const Vector2& z = contact.normal;
+  if (contact.mu == 0.0) return {{z, Vector2::Zero()}, 1};
+  return {{z + contact.mu * perp(z), z - contact.mu * perp(z)}, 2};
+}
 
 /// returns the planar cone edges as unit vectors (what measures such as `Q_G` use).
-Cone_edges_2 unit_cone_edges(const Contact_2& contact);
+inline Cone_edges_2 unit_cone_edges(const Contact_2& contact) {
+  Cone_edges_2 cone = cone_edges(contact);
+  for (int j = 0; j < cone.count; ++j) cone.edges[j].normalize();
+  return cone;
+}
 
 /// Options of the inscribed friction pyramid in 3D (SPEC 1).
 struct Cone_options_3 {
