@@ -9,6 +9,7 @@
 #include <poinsot/closure/planar_geometric.h>
 #include <poinsot/geometry/friction_cone.h>
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Exact_rational.h>
 #include <CGAL/Interval_nt.h>
 
@@ -117,28 +118,32 @@ double to_double_of(const NT& value) {
   return CGAL::to_double(value);
 }
 
-/// runs `analysis(Sign_test<NT>)` with the cheapest number type whose signs are all certain:
-/// the static filter (only when `bounds` are given: it covers the analysis's own expressions
-/// only), then intervals (upward rounding), then exact rationals. Sets `exact_fallback` when
-/// rationals were needed. The result is exact in every case.
+/// runs `analysis(Sign_test<NT>)` with the cheapest number type whose signs are all certain,
+/// starting at stage `first`: the static filter (only when `bounds` are given: it covers the
+/// analysis's own expressions only), then intervals (upward rounding), then exact rationals.
+/// Sets `decided_by` to the stage that succeeded. The result is exact in every case.
 template <class Analysis>
-auto run_filtered(const Analysis& analysis, const std::optional<Static_bounds>& bounds = std::nullopt,
-                  bool* exact_fallback = nullptr) {
-  if (exact_fallback) *exact_fallback = false;
-  if (bounds) {
+auto run_filtered(const Analysis& analysis, Geometric_arithmetic first = Geometric_arithmetic::intervals,
+                  const std::optional<Static_bounds>& bounds = std::nullopt, Geometric_arithmetic* decided_by = nullptr) {
+  const auto decided = [&](Geometric_arithmetic stage) {
+    if (decided_by) *decided_by = stage;
+  };
+  if (first == Geometric_arithmetic::static_filter && bounds) {
     try {
+      decided(Geometric_arithmetic::static_filter);
       return analysis(Sign_test<double>{*bounds});
     } catch (const CGAL::Uncertain_conversion_exception&) {
     }
   }
-  {
+  if (first != Geometric_arithmetic::exact_rationals) {
     CGAL::Protect_FPU_rounding<true> upward;
     try {
+      decided(Geometric_arithmetic::intervals);
       return analysis(Sign_test<CGAL::Interval_nt<false>>{});
     } catch (const CGAL::Uncertain_conversion_exception&) {
     }
   }
-  if (exact_fallback) *exact_fallback = true;
+  decided(Geometric_arithmetic::exact_rationals);
   return analysis(Sign_test<CGAL::Exact_rational>{});
 }
 
@@ -354,18 +359,18 @@ void analyse(const std::vector<Contact_2>& contacts, const Vector2& origin, cons
     outcome.directions[i] = {to_double_of(directions[i].x), to_double_of(directions[i].y)};
 }
 
-/// runs the analysis with filtered arithmetic (run_filtered); returns whether exact
-/// rationals were needed. Exact.
-bool analyse_exactly(const std::vector<Contact_2>& contacts, const Vector2& origin, Force_records& forces,
-                     Exact_outcome& outcome) {
-  bool exact_fallback = false;
+/// runs the analysis with filtered arithmetic from stage `first` (run_filtered); returns the
+/// stage that decided. Exact.
+Geometric_arithmetic analyse_exactly(const std::vector<Contact_2>& contacts, const Vector2& origin,
+                                     Geometric_arithmetic first, Force_records& forces, Exact_outcome& outcome) {
+  Geometric_arithmetic decided_by = first;
   run_filtered(
       [&]<class NT>(const Sign_test<NT>& sign) {
         analyse<NT>(contacts, origin, sign, forces, outcome);
         return 0;
       },
-               static_bounds(contacts, origin), &exact_fallback);
-  return exact_fallback;
+      first, static_bounds(contacts, origin), &decided_by);
+  return decided_by;
 }
 
 /// The floating-point unit cone edges, in the order of the exact analysis.
@@ -386,60 +391,104 @@ Vector2 thesis_force(const Force_record& record, const Vector2& direction, const
     case Pair_configuration::edge_through_origin: return unit[record.first];
     case Pair_configuration::c_parallel_same_sense:
     case Pair_configuration::e_collinear_same_sense: return unit[record.first] + unit[record.second];
-    case Pair_configuration::b_concurrent_origin_between:
-      // (u_j . d + u_k . d) d with d = direction / |direction|, without the square root.
-      return ((unit[record.first] + unit[record.second]).dot(direction) / direction.squaredNorm()) * direction;
+    case Pair_configuration::b_concurrent_origin_between: {
+      // (u_j . d + u_k . d) d with d = direction / |direction|, without the square root; the
+      // direction is first brought to unit size, so that its square neither overflows nor
+      // underflows whatever the grasp's scale.
+      const Vector2 scaled = direction / direction.cwiseAbs().maxCoeff();
+      return ((unit[record.first] + unit[record.second]).dot(scaled) / scaled.squaredNorm()) * scaled;
+    }
     default: return direction.normalized();  // (d): v_j or v_k, a unit force
   }
 }
 
+/// returns the orientation of (a, b, c) by CGAL's filtered predicate. Exact.
+[[gnu::noinline]] CGAL::Orientation exact_orientation(const Vector2& a, const Vector2& b, const Vector2& c) {
+  using Point = CGAL::Epick::Point_2;
+  return CGAL::Epick().orientation_2_object()(Point(a.x(), a.y()), Point(b.x(), b.y()), Point(c.x(), c.y()));
+}
+
+/// The orientation predicate of a point set with coordinates at most M in magnitude, by a
+/// static filter: the rounded (b - a) x (c - a) is within 33 u M^2 of the exact value (three
+/// roundings per product of two differences of at most 2M, one for their difference; u =
+/// 2^-53), so a larger value has the exact sign, and a smaller one goes to CGAL. Exact.
+class Orientation_2 {
+ public:
+  explicit Orientation_2(double largest_coordinate) {
+    const double m = largest_coordinate;
+    m_bound = m > 0x1p-400 ? 34.0 * 0x1p-53 * m * m : std::numeric_limits<double>::infinity();
+  }
+  CGAL::Orientation operator()(const Vector2& a, const Vector2& b, const Vector2& c) const {
+    const double determinant = cross(b - a, c - a);
+    if (!(std::abs(determinant) > m_bound)) [[unlikely]] return exact_orientation(a, b, c);
+    return determinant > 0.0 ? CGAL::LEFT_TURN : CGAL::RIGHT_TURN;
+  }
+
+ private:
+  double m_bound;  // above the largest rounding error of the determinant (underflow included)
+};
+
 /// returns twice the area of the convex hull of `points` and the sum whose division by three
-/// times that gives the hull's area centroid (shoelace). Andrew's monotone chain, with the
+/// times that gives the hull's area centroid (shoelace); no coordinate of the points exceeds
+/// `largest_coordinate` in magnitude. Andrew's monotone chain, with the
 /// points split first by the line through the leftmost and rightmost ones so that each chain
-/// sorts and scans only its own side. Reorders `points`; `hull` is a work buffer. Floating
-/// point in plain doubles: Q_G is a measure, and a near-collinear point misjudged by rounding
-/// moves the area by rounding only. (CGAL's ch_graham_andrew allocates on every call, which
-/// the hot loop cannot afford.)
-std::pair<double, Vector2> convex_hull_moments(std::vector<Vector2>& points, std::vector<Vector2>& hull) {
+/// sorts and scans only its own side. Reorders `points`; `hull` is a work buffer. The hull is
+/// exactly that of the doubles (exact orientations: nearly coincident forces, which grasps
+/// produce, defeat rounded ones); its area and centroid are floating point. (CGAL's
+/// ch_graham_andrew allocates on every call, which the hot loop cannot afford.)
+std::pair<double, Vector2> convex_hull_moments(std::vector<Vector2>& points, double largest_coordinate,
+                                               std::vector<Vector2>& hull) {
+  const std::size_t n = points.size();
+  if (n < 3) return {0.0, Vector2::Zero()};
+  // (Selections by index and branch-free partitions: a grasp's forces come in random order.)
+  std::size_t left_index = 0, right_index = 0;
+  for (std::size_t i = 1; i < n; ++i) {
+    const Vector2 &p = points[i], &l = points[left_index], &r = points[right_index];
+    left_index = (p.x() < l.x() || (p.x() == l.x() && p.y() < l.y())) ? i : left_index;
+    right_index = (p.x() > r.x() || (p.x() == r.x() && p.y() > r.y())) ? i : right_index;
+  }
+  const Vector2 left = points[left_index], right = points[right_index];
+  const Orientation_2 orientation(largest_coordinate);
+  // The points below the chord left -> right go to hull[0, below), those above it to
+  // hull[n, n + above); the points on it (left and right among them) are not hull vertices
+  // of either chain.
+  if (hull.size() < 3 * n + 3) hull.resize(3 * n + 3);  // (grows only: no refilling)
+  Vector2* below = hull.data();
+  Vector2* above = hull.data() + n;
+  std::size_t below_count = 0, above_count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i == left_index || i == right_index) continue;
+    const Vector2& p = points[i];
+    const CGAL::Orientation side = orientation(left, right, p);
+    below[below_count] = p;
+    above[above_count] = p;
+    below_count += side == CGAL::RIGHT_TURN;
+    above_count += side == CGAL::LEFT_TURN;
+  }
   const auto before = [](const Vector2& a, const Vector2& b) {
     return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
   };
-  if (points.size() < 3) return {0.0, Vector2::Zero()};
-  const auto [leftmost, rightmost] = std::minmax_element(points.begin(), points.end(), before);
-  const Vector2 left = *leftmost, right = *rightmost;
-  // Below the line left -> right at the front, above it at the back; points on it are inside.
-  auto below_end = points.begin(), above_begin = points.end();
-  for (auto p = points.begin(); p != above_begin;) {
-    const double side = cross(right - left, *p - left);
-    if (side < 0.0) {
-      std::iter_swap(p++, below_end++);
-    } else if (side > 0.0) {
-      std::iter_swap(p, --above_begin);
-    } else {
-      ++p;
-    }
-  }
-  std::sort(points.begin(), below_end, before);
-  std::sort(above_begin, points.end(), [&](const Vector2& a, const Vector2& b) { return before(b, a); });
+  std::sort(below, below + below_count, before);
+  std::sort(above, above + above_count, [&](const Vector2& a, const Vector2& b) { return before(b, a); });
   // One scan over left, the lower points by increasing x, right, the upper points by
-  // decreasing x, and left again, keeping left turns only.
-  hull.resize(points.size() + 3);
+  // decreasing x, and left again, keeping left turns only (Andrew's monotone chain).
+  Vector2* chain = hull.data() + 2 * n;
   std::size_t k = 0;
   const auto push = [&](const Vector2& p) {
-    while (k >= 2 && !(cross(hull[k - 1] - hull[k - 2], p - hull[k - 2]) > 0.0)) --k;
-    hull[k++] = p;
+    while (k >= 2 && orientation(chain[k - 2], chain[k - 1], p) != CGAL::LEFT_TURN) --k;
+    chain[k++] = p;
   };
   push(left);
-  std::for_each(points.begin(), below_end, push);
+  std::for_each(below, below + below_count, push);
   push(right);
-  std::for_each(above_begin, points.end(), push);
+  std::for_each(above, above + above_count, push);
   push(left);
   double twice_area = 0.0;
   Vector2 weighted = Vector2::Zero();
-  for (std::size_t i = 0; i + 1 < k; ++i) {  // hull[k - 1] is hull[0] again
-    const double w = cross(hull[i], hull[i + 1]);
+  for (std::size_t i = 0; i + 1 < k; ++i) {  // chain[k - 1] is chain[0] again
+    const double w = cross(chain[i], chain[i + 1]);
     twice_area += w;
-    weighted += w * (hull[i] + hull[i + 1]);
+    weighted += w * (chain[i] + chain[i + 1]);
   }
   return {twice_area, weighted};
 }
@@ -447,7 +496,9 @@ std::pair<double, Vector2> convex_hull_moments(std::vector<Vector2>& points, std
 /// returns Q_G = w1 S / (4 pi) - w2 |g_c|^2 of the forces' tips (eq. 3.7); sorts `tips`,
 /// `hull` is a work buffer. Floating point.
 double quality_q_g(std::vector<Vector2>& tips, std::vector<Vector2>& hull, const Geometric_options& options) {
-  const auto [twice_area, weighted] = convex_hull_moments(tips, hull);
+  // The thesis's forces are at most 2 long (unit edges; a few ulps of rounding on top).
+  constexpr double largest_force = 2.0 + 0x1p-30;
+  const auto [twice_area, weighted] = convex_hull_moments(tips, largest_force, hull);
   if (twice_area <= 0.0) return 0.0;
   const Vector2 centroid = weighted / (3.0 * twice_area);
   return options.w1 * (0.5 * twice_area) / (4.0 * std::numbers::pi) - options.w2 * centroid.squaredNorm();
@@ -501,7 +552,7 @@ Geometric_checker& Geometric_checker::operator=(Geometric_checker&&) noexcept = 
 const Geometric_result& Geometric_checker::check(const Grasp_2& grasp) {
   Impl& impl = *m_impl;
   Geometric_result& result = impl.result;
-  result.used_exact_fallback = analyse_exactly(grasp.contacts, grasp.origin, impl.records, impl.outcome);
+  result.decided_by = analyse_exactly(grasp.contacts, grasp.origin, impl.options.first_stage, impl.records, impl.outcome);
   const Exact_outcome& outcome = impl.outcome;
   result.moments_of_both_signs = outcome.has_positive_moment && outcome.has_negative_moment;
 

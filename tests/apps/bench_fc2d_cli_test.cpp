@@ -31,7 +31,7 @@ TEST(BenchFc2dCli, EveryMethodDecidesTheSameGraspsAndAgrees) {
   ASSERT_EQ(status, 0);
   EXPECT_EQ(report["grasps"], 150);
   EXPECT_EQ(report["contacts"], 4);
-  ASSERT_EQ(report["methods"].size(), 6u);
+  ASSERT_EQ(report["methods"].size(), 7u);
   const long fc = report["methods"][0]["fc"];
   EXPECT_GT(fc, 0);
   EXPECT_LT(fc, 150);
@@ -42,6 +42,8 @@ TEST(BenchFc2dCli, EveryMethodDecidesTheSameGraspsAndAgrees) {
     EXPECT_GT(method["mean_microseconds"].get<double>(), 0.0);
   }
   EXPECT_EQ(report["methods"][0]["ratio_to_geometric"], 1.0);
+  EXPECT_EQ(report["methods"][1]["method"], "geometric + Q_G");
+  EXPECT_EQ(report["methods"][1]["ratio_to_geometric_with_q_g"], 1.0);
   EXPECT_EQ(report["all_agree"], true);
   // Same seed, same grasps: the same FC count.
   const Json again = Json::parse(run("bench fc2d --grasps 150 --seed 7 --json", status));
@@ -52,7 +54,7 @@ TEST(BenchFc2dCli, TableAndBadArguments) {
   int status = -1;
   const std::string table = run("bench fc2d --grasps 20", status);
   EXPECT_EQ(status, 0);
-  for (const char* method : {"geometric", "lp 3.2", "lp 3.3", "rayshoot", "hull", "x geometric"})
+  for (const char* method : {"geometric", "geometric + Q_G", "lp 3.2", "lp 3.3", "rayshoot", "hull", "x geometric", "x geom+Q_G"})
     EXPECT_NE(table.find(method), std::string::npos) << method;
   run("bench fc2d --grasps 0", status);
   EXPECT_EQ(status, 2);

@@ -51,12 +51,22 @@ struct Force_through_origin {
   Pair_configuration configuration = Pair_configuration::no_force_through_origin;
 };
 
+/// The stages of the filter chain that decides the signs, cheapest first: each is tried only
+/// when the one before could not certify every sign. Starting the chain later gives the same
+/// exact verdict, more slowly: the tests audit the filters that way.
+enum class Geometric_arithmetic {
+  static_filter,    ///< doubles with a-priori error bounds
+  intervals,        ///< CGAL intervals, rounding upwards
+  exact_rationals,  ///< GMP rationals: the reference
+};
+
 struct Geometric_options {
   double w1 = 1.0;  ///< weight of the polygon area in `Q_G` (eq. 3.7)
   double w2 = 1.0;  ///< weight of the squared centroid distance in `Q_G`
   bool compute_quality = true;      ///< compute `Q_G` for FC grasps
   bool keep_forces = true;          ///< report the forces through `o` (result and FC certificate)
   bool compute_certificate = true;  ///< report the unresisted wrench of a non-FC grasp
+  Geometric_arithmetic first_stage = Geometric_arithmetic::static_filter;  ///< where the filter chain starts
   // With all three false the checker decides the verdict only: the hot-loop form for
   // samplers that need no explanation.
 };
@@ -66,7 +76,7 @@ struct Geometric_result {
   Verdict verdict;
   std::vector<Force_through_origin> forces;
   bool moments_of_both_signs = false;  ///< Step I (eq. 3.6), exact
-  bool used_exact_fallback = false;    ///< some sign needed exact rationals
+  Geometric_arithmetic decided_by = Geometric_arithmetic::static_filter;  ///< the stage that certified every sign
 };
 
 /// A reusable checker (keeps its buffers between grasps): the hot-loop form.
