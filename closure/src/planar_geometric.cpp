@@ -1,16 +1,16 @@
 /// The planar central-axis test (SPEC 2). The exact part is one algorithm templated on the
 /// number type: it runs first on plain doubles with a semi-static error bound per tested
 /// quantity, then, if any sign is uncertain, on CGAL intervals (upward rounding), and last on
-/// exact rationals. Its output is combinatorial (signs, which pairs give a
-/// force through o, whether those forces positively span the plane, and which forces are the
-/// extreme ones); the floating-point part afterwards computes the forces' magnitudes, Q_G and
-/// the certificate from it.
+/// exact multiprecision numbers (CGAL::Mpzf). Its output is combinatorial (signs, which pairs
+/// give a force through o, whether those forces positively span the plane, and which forces
+/// are the extreme ones); the floating-point part afterwards computes the forces' magnitudes,
+/// Q_G and the certificate from it.
 
 #include <poinsot/closure/planar_geometric.h>
 #include <poinsot/geometry/friction_cone.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Exact_rational.h>
+#include <CGAL/Mpzf.h>
 #include <CGAL/Interval_nt.h>
 
 #include <boost/container/small_vector.hpp>
@@ -85,30 +85,47 @@ std::optional<Static_bounds> static_bounds(const std::vector<Contact_2>& contact
   return bounds;
 }
 
-/// The sign test of the analysis in number type NT: CGAL's sign, which for intervals throws
-/// Uncertain_conversion_exception when the interval contains 0. Exact.
+/// The sign test of the analysis in number type NT. Exact numbers: CGAL's sign. A
+/// floating-point stage marks a sign it cannot certify as `uncertain` and returns an arbitrary
+/// one: the analysis runs to its end on any sign pattern (its loops are bounded by the edge
+/// counts), and `run_filtered` then discards the result and moves to the next stage. (No
+/// exceptions: fixtures with parallel faces reach the last stage often, and a throw costs
+/// more than the whole static analysis.)
 template <class NT>
 struct Sign_test {
   CGAL::Sign operator()(const NT& value, Quantity) const { return CGAL::sign(value); }
+  static constexpr bool uncertain = false;
 };
 
-[[noreturn]] [[gnu::noinline]] void throw_uncertain() {
-  throw CGAL::Uncertain_conversion_exception("sign not certain with the static filter");
-}
+/// Intervals (upward rounding): certain when the interval excludes 0 or is exactly [0, 0].
+template <>
+struct Sign_test<CGAL::Interval_nt<false>> {
+  mutable bool uncertain = false;
+  CGAL::Sign operator()(const CGAL::Interval_nt<false>& value, Quantity) const {
+    if (value.inf() > 0.0) return CGAL::POSITIVE;
+    if (value.sup() < 0.0) return CGAL::NEGATIVE;
+    uncertain |= !(value.inf() == 0.0 && value.sup() == 0.0);  // NaN too
+    return CGAL::ZERO;
+  }
+};
 
 /// The static filter: the analysis runs in plain doubles and each sign test compares the
 /// value with the bound of its kind of quantity. A value within its bound — in particular
-/// every exact zero — is uncertain (the exception CGAL's intervals throw), and the analysis
-/// moves on to intervals, then exact rationals. The bounds cover the rounding of the
-/// analysis's expressions as written, from input doubles: an edge-through-origin direction
-/// or a lever difference never reaches a certified test, because both follow an exactly
-/// zero sign, which this filter never certifies.
+/// every exact zero — is uncertain, and the analysis moves on to intervals, then exact
+/// numbers. The bounds cover the rounding of the analysis's expressions as written, from
+/// input doubles: an edge-through-origin direction or a lever difference never reaches a
+/// certified test, because both follow an exactly zero sign, which this filter never
+/// certifies.
 template <>
 struct Sign_test<double> {
   Static_bounds bounds;
+  mutable bool uncertain = false;
   CGAL::Sign operator()(double value, Quantity quantity) const {
-    if (quantity == Quantity::uncovered) throw_uncertain();
-    if (!(std::abs(value) > bounds[static_cast<int>(quantity)])) throw_uncertain();  // NaN too
+    if (quantity == Quantity::uncovered) {
+      uncertain = true;
+      return CGAL::ZERO;
+    }
+    uncertain |= !(std::abs(value) > bounds[static_cast<int>(quantity)]);  // NaN too
     return value > 0.0 ? CGAL::POSITIVE : CGAL::NEGATIVE;
   }
 };
@@ -120,8 +137,9 @@ double to_double_of(const NT& value) {
 
 /// runs `analysis(Sign_test<NT>)` with the cheapest number type whose signs are all certain,
 /// starting at stage `first`: the static filter (only when `bounds` are given: it covers the
-/// analysis's own expressions only), then intervals (upward rounding), then exact rationals.
-/// Sets `decided_by` to the stage that succeeded. The result is exact in every case.
+/// analysis's own expressions only), then intervals (upward rounding), then exact numbers
+/// (CGAL::Mpzf: exact +, - and *, all the analysis needs, without a rational's gcds). Sets
+/// `decided_by` to the stage that succeeded. The result is exact in every case.
 template <class Analysis>
 auto run_filtered(const Analysis& analysis, Geometric_arithmetic first = Geometric_arithmetic::intervals,
                   const std::optional<Static_bounds>& bounds = std::nullopt, Geometric_arithmetic* decided_by = nullptr) {
@@ -129,22 +147,24 @@ auto run_filtered(const Analysis& analysis, Geometric_arithmetic first = Geometr
     if (decided_by) *decided_by = stage;
   };
   if (first == Geometric_arithmetic::static_filter && bounds) {
-    try {
+    const Sign_test<double> sign{*bounds};
+    auto result = analysis(sign);
+    if (!sign.uncertain) {
       decided(Geometric_arithmetic::static_filter);
-      return analysis(Sign_test<double>{*bounds});
-    } catch (const CGAL::Uncertain_conversion_exception&) {
+      return result;
     }
   }
-  if (first != Geometric_arithmetic::exact_rationals) {
+  if (first != Geometric_arithmetic::exact) {
     CGAL::Protect_FPU_rounding<true> upward;
-    try {
+    const Sign_test<CGAL::Interval_nt<false>> sign;
+    auto result = analysis(sign);
+    if (!sign.uncertain) {
       decided(Geometric_arithmetic::intervals);
-      return analysis(Sign_test<CGAL::Interval_nt<false>>{});
-    } catch (const CGAL::Uncertain_conversion_exception&) {
+      return result;
     }
   }
-  decided(Geometric_arithmetic::exact_rationals);
-  return analysis(Sign_test<CGAL::Exact_rational>{});
+  decided(Geometric_arithmetic::exact);
+  return analysis(Sign_test<CGAL::Mpzf>{});
 }
 
 /// A cone edge in number type NT: lever r = c - o, direction v, moment t = r x v about o.

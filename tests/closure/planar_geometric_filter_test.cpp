@@ -1,5 +1,5 @@
 // The geometric test's filter chain and its Q_G hull, audited: every stage of the chain
-// (static error bounds, intervals, exact rationals) must give what exact rationals alone give,
+// (static error bounds, intervals, exact numbers) must give what exact numbers alone give,
 // on generic, nearly degenerate and exactly degenerate grasps; and Q_G must be the area and
 // centroid of the exact convex hull of the reported forces (CGAL, exact constructions).
 
@@ -62,15 +62,15 @@ std::vector<Grasp_2> audit_grasps(std::uint64_t seed, int count) {
   return grasps;
 }
 
-TEST(planar_geometric_filters, every_stage_agrees_with_exact_rationals) {
+TEST(planar_geometric_filters, every_stage_agrees_with_exact) {
   Geometric_checker filtered(starting_at(Geometric_arithmetic::static_filter));
   Geometric_checker intervals(starting_at(Geometric_arithmetic::intervals));
-  Geometric_checker exact(starting_at(Geometric_arithmetic::exact_rationals));
+  Geometric_checker exact(starting_at(Geometric_arithmetic::exact));
   int decided_by[3] = {0, 0, 0};
   const std::vector<Grasp_2> grasps = audit_grasps(5, 20000);
   for (std::size_t g = 0; g < grasps.size(); ++g) {
     const Geometric_result reference = exact.check(grasps[g]);
-    EXPECT_EQ(reference.decided_by, Geometric_arithmetic::exact_rationals);
+    EXPECT_EQ(reference.decided_by, Geometric_arithmetic::exact);
     for (Geometric_checker* checker : {&filtered, &intervals}) {
       const Geometric_result& result = checker->check(grasps[g]);
       ++decided_by[static_cast<int>(result.decided_by)];
@@ -124,10 +124,10 @@ TEST(planar_geometric_filters, exact_zeros_go_past_the_static_filter) {
   EXPECT_EQ(pinch.decided_by, Geometric_arithmetic::intervals);
   EXPECT_EQ(pinch.verdict.closure, Closure::marginal);
   // A cone edge z + mu perp(z) with the double mu = 0.1 whose line passes exactly through o:
-  // the zero moment comes out of rounded products, so only rationals decide it.
+  // the zero moment comes out of rounded products, so only exact arithmetic decides it.
   const Geometric_result through =
       check_geometric(make_grasp({{{1, 1}, {2, 2}, 0.1}}, nullptr, Vector2(0.1, -0.1), 1.0));
-  EXPECT_EQ(through.decided_by, Geometric_arithmetic::exact_rationals);
+  EXPECT_EQ(through.decided_by, Geometric_arithmetic::exact);
 }
 
 /// returns Q_G (w1 = w2 = 1) of the exact convex hull of the forces' tips.

@@ -5,7 +5,8 @@
 /// Exactness: every decision (moment signs, the configuration of each pair of cone edges,
 /// the positive span of the forces through `o`) is made exactly on the input doubles — the
 /// contact points, normals, `mu` and the origin `o` as doubles — by a filter chain: doubles
-/// with a-priori error bounds, then CGAL intervals, then exact rationals (GMP), each used only
+/// with a-priori error bounds, then CGAL intervals, then exact multiprecision numbers
+/// (CGAL::Mpzf: exact sums and products, all the test computes), each used only
 /// when the cheaper one cannot certify a sign. The cone edges
 /// `z +- mu perp(z)` enter the predicates as exact expressions, so Trinkle's end points are
 /// decided as marginal. Only the quality `Q_G` is computed in floating point.
@@ -57,7 +58,7 @@ struct Force_through_origin {
 enum class Geometric_arithmetic {
   static_filter,    ///< doubles with a-priori error bounds
   intervals,        ///< CGAL intervals, rounding upwards
-  exact_rationals,  ///< GMP rationals: the reference
+  exact,            ///< exact multiprecision numbers (CGAL::Mpzf): the reference
 };
 
 struct Geometric_options {
