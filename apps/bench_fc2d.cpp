@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <chrono>
 #include <ctime>
 #include <cmath>
@@ -30,6 +31,7 @@ struct Bench_fc2d_arguments {
   int grasps = 10000;
   std::uint64_t seed = 1;
   int contacts = 4;
+  std::string object = "ellipse";
   bool json = false;
 };
 
@@ -72,11 +74,46 @@ std::vector<Grasp_2> ellipse_grasps(int count, int contacts, double mu, std::uin
   return grasps;
 }
 
+/// returns `count` grasps of the rectangle [-2, 2] x [-1, 1] with contacts uniform on its
+/// perimeter and exact axis-aligned inward normals: the fixture case, where contacts on
+/// opposite faces give exactly parallel cone edges, which only exact arithmetic decides.
+std::vector<Grasp_2> rectangle_grasps(int count, int contacts, double mu, std::uint64_t seed) {
+  Random random(seed);
+  const double half_x = 2.0, half_y = 1.0, perimeter = 4.0 * (half_x + half_y);
+  std::vector<Grasp_2> grasps;
+  grasps.reserve(static_cast<std::size_t>(count));
+  for (int g = 0; g < count; ++g) {
+    std::vector<Contact_2> points;
+    for (int i = 0; i < contacts; ++i) {
+      double s = random.uniform(0.0, perimeter);
+      Contact_2 contact;
+      contact.mu = mu;
+      if (s < 2 * half_x) {
+        contact = {{-half_x + s, -half_y}, {0, 1}, mu};
+      } else if ((s -= 2 * half_x) < 2 * half_y) {
+        contact = {{half_x, -half_y + s}, {-1, 0}, mu};
+      } else if ((s -= 2 * half_y) < 2 * half_x) {
+        contact = {{half_x - s, half_y}, {0, -1}, mu};
+      } else {
+        s -= 2 * half_x;
+        contact = {{-half_x, half_y - s}, {1, 0}, mu};
+      }
+      points.push_back(contact);
+    }
+    grasps.push_back(make_grasp(std::move(points), nullptr, Vector2::Zero(), std::hypot(half_x, half_y)));
+  }
+  return grasps;
+}
+
 int run_bench_fc2d(const Bench_fc2d_arguments& arguments) {
   if (arguments.grasps < 1) throw Error("--grasps must be at least 1");
   if (arguments.contacts < 2) throw Error("--contacts must be at least 2");
   const double mu = std::tan(20.0 * std::numbers::pi / 180.0);
-  const std::vector<Grasp_2> grasps = ellipse_grasps(arguments.grasps, arguments.contacts, mu, arguments.seed);
+  if (arguments.object != "ellipse" && arguments.object != "rectangle")
+    throw Error("--object must be ellipse or rectangle, got '" + arguments.object + "'");
+  const bool ellipse = arguments.object == "ellipse";
+  const std::vector<Grasp_2> grasps = ellipse ? ellipse_grasps(arguments.grasps, arguments.contacts, mu, arguments.seed)
+                                              : rectangle_grasps(arguments.grasps, arguments.contacts, mu, arguments.seed);
 
   // The geometric test as a verdict with its certificate (what ray shooting also gives), with
   // Q_G (what the LP variant's mean optimum is to it), and with the forces through o kept for
@@ -102,6 +139,13 @@ int run_bench_fc2d(const Bench_fc2d_arguments& arguments) {
   rows.push_back({"lp 3.3", [&](const Grasp_2& g) { return check_lp(g, lp_3_3).force_closure(); }});
   rows.push_back({"rayshoot", [&](const Grasp_2& g) { return check_ray_shooting(g).force_closure(); }});
   rows.push_back({"hull", [&](const Grasp_2& g) { return check_hull(g).force_closure(); }});
+
+  // Which stage of the geometric test's filter chain decided each grasp (not timed).
+  std::array<long long, 3> decided_by{};
+  for (const Grasp_2& grasp : grasps) ++decided_by[static_cast<int>(verdict.check(grasp).decided_by)];
+  const auto percent = [&](Geometric_arithmetic stage) {
+    return 100.0 * static_cast<double>(decided_by[static_cast<int>(stage)]) / static_cast<double>(grasps.size());
+  };
 
   std::vector<char> reference;
   for (Method_row& row : rows) {
@@ -132,7 +176,7 @@ int run_bench_fc2d(const Bench_fc2d_arguments& arguments) {
   if (arguments.json) {
     nlohmann::ordered_json out;
     out["benchmark"] = "fc2d";
-    out["object"] = "ellipse rx = 2, ry = 1";
+    out["object"] = ellipse ? "ellipse rx = 2, ry = 1" : "rectangle 4 x 2";
     out["contacts"] = arguments.contacts;
     out["mu"] = mu;
     out["grasps"] = arguments.grasps;
@@ -152,17 +196,24 @@ int run_bench_fc2d(const Bench_fc2d_arguments& arguments) {
       agree = agree && row.disagreements == 0;
     }
     out["all_agree"] = agree;
+    out["geometric_decided_by_percent"] = {{"static_filter", percent(Geometric_arithmetic::static_filter)},
+                                           {"intervals", percent(Geometric_arithmetic::intervals)},
+                                           {"exact", percent(Geometric_arithmetic::exact)}};
     std::cout << out.dump() << "\n";
     return 0;
   }
-  std::printf("bench fc2d: ellipse rx = 2, ry = 1, %d contacts, alpha = 20 deg, %d grasps, seed %llu, one thread\n",
-              arguments.contacts, arguments.grasps, static_cast<unsigned long long>(arguments.seed));
+  std::printf("bench fc2d: %s, %d contacts, alpha = 20 deg, %d grasps, seed %llu, one thread\n",
+              ellipse ? "ellipse rx = 2, ry = 1" : "rectangle 4 x 2 (axis-aligned normals)", arguments.contacts,
+              arguments.grasps, static_cast<unsigned long long>(arguments.seed));
   std::printf("%-26s %8s %8s %10s %12s %12s %10s %14s\n", "method", "grasps", "FC", "us/grasp", "x geometric",
               "x geom+Q_G", "wall us", "disagreements");
   for (const Method_row& row : rows)
     std::printf("%-26s %8d %8lld %10.3f %12.2f %12.2f %10.3f %14lld\n", row.name.c_str(), arguments.grasps, row.fc,
                 row.mean_microseconds, row.mean_microseconds / base, row.mean_microseconds / base_with_quality,
                 row.mean_wall_microseconds, row.disagreements);
+  std::printf("geometric test decided by: static filter %.2f %%, intervals %.2f %%, exact arithmetic %.2f %%\n",
+              percent(Geometric_arithmetic::static_filter), percent(Geometric_arithmetic::intervals),
+              percent(Geometric_arithmetic::exact));
   return 0;
 }
 
@@ -174,6 +225,8 @@ const Command_registration registration(
       command.add_option("--grasps", arguments->grasps, "number of random grasps (default 10000)");
       command.add_option("--seed", arguments->seed, "random seed (default 1)");
       command.add_option("--contacts", arguments->contacts, "contacts per grasp (default 4, as the thesis)");
+      command.add_option("--object", arguments->object,
+                         "ellipse (the thesis experiment, default) or rectangle (fixture-like: exactly parallel faces)");
       command.add_flag("--json", arguments->json, "print one JSON object instead of the table");
       command.footer(
           "Every method decides the same grasps in one run. 'us/grasp' is the mean CPU time of the (single) "

@@ -366,9 +366,19 @@ void analyse(const std::vector<Contact_2>& contacts, const Vector2& origin, cons
         outcome.balanced_pair = true;
         continue;
       }
-      // |t_k| v_j + |t_j| v_k has zero moment about o (SPEC 2, the unifying rule).
+      // |t_k| v_j + |t_j| v_k has zero moment about o (SPEC 2, the unifying rule). For
+      // parallel edges (c, d) it is a positive multiple of v_j or of v_k (the one it points
+      // along), which is stored instead: an exact input expression, so that forces along one
+      // edge direction are exactly parallel to each other without an exact stage (fixtures'
+      // opposite faces give many).
       *record++ = {std::min(ej.index, ek.index), std::max(ej.index, ek.index), configuration};
-      *direction++ = {ek.abs_t * ej.vx + ej.abs_t * ek.vx, ek.abs_t * ej.vy + ej.abs_t * ek.vy};
+      if (configuration == Pair_configuration::b_concurrent_origin_between) {
+        *direction++ = {ek.abs_t * ej.vx + ej.abs_t * ek.vx, ek.abs_t * ej.vy + ej.abs_t * ek.vy};
+      } else {
+        const NT along_j = ek.abs_t * (ej.vx * ej.vx + ej.vy * ej.vy) + ej.abs_t * (ek.vx * ej.vx + ek.vy * ej.vy);
+        const bool towards_j = sign(along_j, Quantity::uncovered) == CGAL::POSITIVE;  // (never 0: not balanced)
+        *direction++ = towards_j ? Exact_direction<NT>{ej.vx, ej.vy} : Exact_direction<NT>{ek.vx, ek.vy};
+      }
     }
   }
   forces.resize(static_cast<std::size_t>(record - forces.data()));

@@ -50,6 +50,20 @@ TEST(BenchFc2dCli, EveryMethodDecidesTheSameGraspsAndAgrees) {
   EXPECT_EQ(again["methods"][0]["fc"], fc);
 }
 
+TEST(BenchFc2dCli, RectangleFixturesAgreeAndNeedMoreThanTheStaticFilter) {
+  int status = -1;
+  const Json report = Json::parse(run("bench fc2d --object rectangle --grasps 120 --seed 3 --json", status));
+  ASSERT_EQ(status, 0);
+  EXPECT_EQ(report["object"], "rectangle 4 x 2");
+  EXPECT_EQ(report["all_agree"], true);
+  const Json& stages = report["geometric_decided_by_percent"];
+  const double static_filter = stages["static_filter"], intervals = stages["intervals"], exact = stages["exact"];
+  EXPECT_NEAR(static_filter + intervals + exact, 100.0, 1e-9);
+  EXPECT_GT(intervals + exact, 10.0);  // opposite faces: exactly parallel cone edges
+  const Json ellipse = Json::parse(run("bench fc2d --grasps 120 --seed 3 --json", status));
+  EXPECT_EQ(ellipse["geometric_decided_by_percent"]["static_filter"], 100.0);
+}
+
 TEST(BenchFc2dCli, TableAndBadArguments) {
   int status = -1;
   const std::string table = run("bench fc2d --grasps 20", status);
@@ -57,6 +71,8 @@ TEST(BenchFc2dCli, TableAndBadArguments) {
   for (const char* method : {"geometric", "geometric + Q_G", "lp 3.2", "lp 3.3", "rayshoot", "hull", "x geometric", "x geom+Q_G"})
     EXPECT_NE(table.find(method), std::string::npos) << method;
   run("bench fc2d --grasps 0", status);
+  EXPECT_EQ(status, 2);
+  run("bench fc2d --object box", status);
   EXPECT_EQ(status, 2);
 }
 
