@@ -434,6 +434,7 @@ Vector2 thesis_force(const Force_record& record, const Vector2& direction, const
 
 /// returns the orientation of (a, b, c) by CGAL's filtered predicate. Exact.
 [[gnu::noinline]] CGAL::Orientation exact_orientation(const Vector2& a, const Vector2& b, const Vector2& c) {
+  if (a == b || b == c || c == a) return CGAL::COLLINEAR;  // repeated forces: common in fixtures
   using Point = CGAL::Epick::Point_2;
   return CGAL::Epick().orientation_2_object()(Point(a.x(), a.y()), Point(b.x(), b.y()), Point(c.x(), c.y()));
 }
