@@ -41,7 +41,7 @@ void expect_valid_certificate(const Grasp_2& grasp, const Verdict& verdict) {
   const std::vector<Eigen::Vector3d> wrenches = grasp_unit_wrenches(grasp);
   if (verdict.force_closure()) {
     EXPECT_GE(verdict.certificate.spanning.size(), 4u);
-    for (const Eigen::VectorXd& s : verdict.certificate.spanning) {
+    for (const Wrench& s : verdict.certificate.spanning) {
       bool found = false;
       for (const Eigen::Vector3d& w : wrenches) found = found || (w - s).norm() < 1e-12 * (1.0 + w.norm());
       EXPECT_TRUE(found) << s.transpose();
@@ -54,7 +54,7 @@ void expect_valid_certificate(const Grasp_2& grasp, const Verdict& verdict) {
   double largest = -std::numeric_limits<double>::infinity();
   for (const Eigen::Vector3d& w : wrenches) largest = std::max(largest, n.dot(w) / w.norm());
   EXPECT_LE(largest, 1e-12);
-  if (verdict.closure == Closure::not_in_equilibrium) EXPECT_LT(largest, 0.0);
+  if (verdict.closure == Closure::not_in_equilibrium) { EXPECT_LT(largest, 0.0); }
 }
 
 // ---- Trinkle's rectangle (SPEC 5) ---------------------------------------------------------
@@ -78,7 +78,7 @@ TEST(planar_hull, trinkle_sweep_is_fc_exactly_inside_the_interval) {
 }
 
 TEST(planar_hull, trinkle_exact_ends_are_marginal) {
-  for (const Vector2 normal : {Vector2(-4, -7), Vector2(0, -1), Vector2(-8, -14), Vector2(0, -0.25)}) {
+  for (const Vector2& normal : {Vector2(-4, -7), Vector2(0, -1), Vector2(-8, -14), Vector2(0, -0.25)}) {
     const Grasp_2 grasp = trinkle(normal);
     const Verdict verdict = check_hull(grasp);
     EXPECT_EQ(verdict.closure, Closure::marginal) << normal.transpose();
@@ -100,7 +100,7 @@ TEST(planar_hull, trinkle_just_inside_and_outside_the_exact_ends) {
 // ---- flat wrench sets ----------------------------------------------------------------------
 
 TEST(planar_hull, two_opposed_frictionless_contacts_are_marginal_whatever_the_origin) {
-  for (const Vector2 origin : {Vector2(0, 0), Vector2(0, 0.5), Vector2(3, -7)}) {
+  for (const Vector2& origin : {Vector2(0, 0), Vector2(0, 0.5), Vector2(3, -7)}) {
     const Grasp_2 grasp = make_grasp({contact(-1, 0, 1, 0), contact(1, 0, -1, 0)}, nullptr, origin, 1.0);
     const Verdict verdict = check_hull(grasp);
     EXPECT_EQ(verdict.closure, Closure::marginal) << origin.transpose();

@@ -52,7 +52,7 @@ TEST(planar_lp, fc_certificate_positively_spans_wrench_space) {
       if (!verdict.force_closure()) continue;
       ++fc;
       std::vector<Eigen::Vector3d> spanning;
-      for (const Eigen::VectorXd& s : verdict.certificate.spanning) spanning.push_back(s);
+      for (const Wrench& s : verdict.certificate.spanning) spanning.push_back(s);
       EXPECT_GT(brute_force_distance(spanning), 0.0) << trial;
     }
   }
@@ -88,7 +88,7 @@ TEST(planar_lp, frictionless_grasps_are_decided_by_the_exact_hull_with_a_note) {
       EXPECT_FALSE(verdict.quality.lp_mean.has_value());  // no contact with friction: nothing to average
     }
   }
-  for (const Vector2 end : {Vector2(-4, -7), Vector2(0, -1)})
+  for (const Vector2& end : {Vector2(-4, -7), Vector2(0, -1)})
     for (Planar_lp_rule rule : rules) EXPECT_EQ(check_lp(trinkle(end), {.rule = rule}).closure, Closure::marginal);
   EXPECT_EQ(check_lp(trinkle({-1, 0})).closure, Closure::not_in_equilibrium);
 }
@@ -133,8 +133,9 @@ TEST(planar_lp, options_exact_and_quality_change_no_verdict) {
     EXPECT_EQ(exact.closure, plain.closure);
     EXPECT_EQ(quick.closure, plain.closure);
     EXPECT_FALSE(quick.quality.lp_mean.has_value());
-    if (plain.force_closure())  // the optimum moves by the simplex tolerance only
+    if (plain.force_closure()) {  // the optimum moves by the simplex tolerance only
       EXPECT_NEAR(*exact.quality.lp_mean, *plain.quality.lp_mean, 1e-7 * *plain.quality.lp_mean);
+    }
   }
 }
 

@@ -37,7 +37,7 @@ void expect_separating(const Eigen::MatrixXd& wrenches, const detail::Ray_shooti
   EXPECT_NEAR(result.separating_normal.norm(), 1.0, 1e-12);
   const Eigen::VectorXd products = wrenches.transpose() * result.separating_normal;
   EXPECT_LE(products.maxCoeff(), 1e-9);
-  if (strict) EXPECT_LT(products.maxCoeff(), 0.0);
+  if (strict) { EXPECT_LT(products.maxCoeff(), 0.0); }
 }
 
 TEST(ray_shooting_core, cross_polytope_in_6d_is_fc_with_the_mean_at_the_origin) {
@@ -153,7 +153,7 @@ TEST(planar_ray_shooting, trinkle_sweep_and_ends) {
   // At the exact ends the rounded unit wrenches put the origin within rounding error of a
   // facet: the LP value is 1 within the tolerance, so ray shooting says marginal too. It
   // cannot see a perturbation of one ulp (the exact hull can).
-  for (const Vector2 end : {Vector2(-4, -7), Vector2(0, -1)})
+  for (const Vector2& end : {Vector2(-4, -7), Vector2(0, -1)})
     EXPECT_EQ(check_ray_shooting(trinkle(end)).closure, Closure::marginal) << end.transpose();
   EXPECT_EQ(check_ray_shooting(trinkle({std::nextafter(-4.0, 0.0), -7})).closure, Closure::marginal);
 }

@@ -75,11 +75,12 @@ TEST(SpatialCrossValidation, TwentyThousandEllipsoidGraspsAgree) {
       for (const Verdict* verdict : {&fc1_exact, &fc2_exact}) {
         if (verdict->closure == fc1.closure) continue;
         ASSERT_TRUE(fc1.marginal() && verdict->force_closure()) << "grasp " << g << ": " << verdict->note;
-        if (verdict->quality.q1) EXPECT_GT(*verdict->quality.q1, 1e6) << "grasp " << g;
+        if (verdict->quality.q1) { EXPECT_GT(*verdict->quality.q1, 1e6) << "grasp " << g; }
         ++exact_rounding_ties;
       }
-      if (fc1_exact.force_closure() && fc1.force_closure())
+      if (fc1_exact.force_closure() && fc1.force_closure()) {
         EXPECT_TRUE(near(*fc1_exact.quality.q1, *fc1.quality.q1, 1e-6)) << "grasp " << g;
+      }
     }
   }
   // The ensemble is informative: both outcomes are common.
@@ -112,18 +113,18 @@ TEST(SpatialCrossValidation, ScaleInvariance) {
     const Grasp_3 big = scaled(grasp, 1000.0);
     const Verdict a = checker.fc1(grasp), b = checker.fc1(big);
     ASSERT_EQ(a.closure, b.closure) << g;
-    if (a.quality.q1) EXPECT_TRUE(near(*a.quality.q1, *b.quality.q1, 1e-6)) << g;
-    if (a.quality.m_ball) EXPECT_TRUE(near(*a.quality.m_ball, *b.quality.m_ball, 1e-6)) << g;
+    if (a.quality.q1) { EXPECT_TRUE(near(*a.quality.q1, *b.quality.q1, 1e-6)) << g; }
+    if (a.quality.m_ball) { EXPECT_TRUE(near(*a.quality.m_ball, *b.quality.m_ball, 1e-6)) << g; }
     const Verdict a2 = checker.fc2(grasp), b2 = checker.fc2(big);
     ASSERT_EQ(a2.closure, b2.closure) << g;
-    if (a2.quality.q2) EXPECT_TRUE(near(*a2.quality.q2, *b2.quality.q2, 1e-6)) << g;
+    if (a2.quality.q2) { EXPECT_TRUE(near(*a2.quality.q2, *b2.quality.q2, 1e-6)) << g; }
     EXPECT_EQ(checker.ray_shooting(grasp).closure, checker.ray_shooting(big).closure) << g;
     if (g % 30 == 0) {
       const Verdict h = checker.hull(grasp), hb = checker.hull(big);
       ASSERT_EQ(h.closure, hb.closure) << g;
       ASSERT_EQ(h.quality.r_ball_l1.has_value(), hb.quality.r_ball_l1.has_value());
-      if (h.quality.r_ball_l1) EXPECT_NEAR(*h.quality.r_ball_l1, *hb.quality.r_ball_l1, 1e-9) << g;
-      if (h.quality.volume) EXPECT_NEAR(*h.quality.volume, *hb.quality.volume, 1e-9) << g;
+      if (h.quality.r_ball_l1) { EXPECT_NEAR(*h.quality.r_ball_l1, *hb.quality.r_ball_l1, 1e-9) << g; }
+      if (h.quality.volume) { EXPECT_NEAR(*h.quality.volume, *hb.quality.volume, 1e-9) << g; }
     }
   }
 }

@@ -106,7 +106,7 @@ TEST(RayScene, RaysThroughEdgesAndVerticesCrossTwice) {
     for (std::size_t i = 0; i < rays.size(); ++i) {
       const std::vector<Ray_hit> hits = scene.all_hits(rays[i]);
       EXPECT_EQ(hits.size(), 2u) << "ray " << i << " backend " << static_cast<int>(backend);
-      if (hits.size() == 2) EXPECT_LT(hits[0].t, hits[1].t);
+      if (hits.size() == 2) { EXPECT_LT(hits[0].t, hits[1].t); }
     }
   }
 }

@@ -174,8 +174,8 @@ TEST(MeshIo, LoadsEachFormatOfTheTestModels) {
     EXPECT_EQ(loaded.report.boundary_edges == 0, c.closed);
     EXPECT_GT(loaded.r_max, 0.0);
     EXPECT_EQ(loaded.volume > 0.0, c.has_volume);
-    if (c.closed) EXPECT_TRUE(loaded.report.outward);
-    if (!c.has_volume) EXPECT_EQ(loaded.origin, loaded.properties.area_centroid);
+    if (c.closed) { EXPECT_TRUE(loaded.report.outward); }
+    if (!c.has_volume) { EXPECT_EQ(loaded.origin, loaded.properties.area_centroid); }
   }
   // the same cube in four formats: volume 1 (edge 1) about its centre
   for (const std::string file : {"OBJ/box.obj", "PLY/cube.ply", "PLY/cube_binary.ply", "OFF/Cube.off"}) {
@@ -348,7 +348,7 @@ TEST(ContactsCommand, WritesRankedJsonLinesAndAViewableFile) {
 TEST(ContactsCommand, BadInputExitsTwoWithOneLineAndNoFile) {
   const std::string out = temporary_path("never.glb");
   std::filesystem::remove(out);
-  for (const std::string input :
+  for (const std::string& input :
        {models + "/invalid/empty.obj", models + "/invalid/OutOfMemory.off", models + "/invalid/malformed.obj",
         models + "/OBJ/point_cloud.obj", temporary_path("missing.stl"), models + "/invalid/readme.txt"}) {
     SCOPED_TRACE(input);

@@ -89,7 +89,7 @@ TEST(ContactGeneration, ThreeRayCandidatesOnASphere) {
   for (std::size_t i = 0; i + 1 < result.candidates.size(); ++i) {
     const Contact_candidate &a = result.candidates[i], &b = result.candidates[i + 1];
     EXPECT_GE(a.fc1.force_closure(), b.fc1.force_closure());
-    if (a.fc1.force_closure() && b.fc1.force_closure()) EXPECT_LE(*a.fc1.quality.q1, *b.fc1.quality.q1);
+    if (a.fc1.force_closure() && b.fc1.force_closure()) { EXPECT_LE(*a.fc1.quality.q1, *b.fc1.quality.q1); }
   }
   for (std::size_t i = 0; i < std::min<std::size_t>(10, result.candidates.size()); ++i)
     EXPECT_TRUE(result.candidates[i].hull.has_value());
