@@ -45,22 +45,22 @@ std::string_view configuration_name(Pair_configuration configuration) {
 namespace {
 
 /// The kinds of quantity whose sign the analysis tests. The static filter holds an a-priori
-/// rounding-error bound for each of the first four (see `static_bounds`); `uncovered` marks a
+/// rounding-error bound for each of the first three (see `static_bounds`); `uncovered` marks a
 /// test no bound was derived for, which the static filter never certifies.
 enum class Quantity {
   moment,             ///< t = r x v, r = c - o a lever, v a cone edge: degree (1, 1)
-  force_coordinate,   ///< a coordinate of |t_k| v_j + |t_j| v_k: degree (1, 2)
-  force_product,      ///< cross or dot product of two such forces: degree (2, 4)
+  force_product,      ///< cross or dot product of two forces |t_k| v_j + |t_j| v_k: degree (2, 4)
   direction_product,  ///< cross or dot product of two cone edges: degree (0, 2)
   uncovered,
 };
 
 /// The static filter's error bounds, indexed by Quantity.
-using Static_bounds = std::array<double, 4>;
+using Static_bounds = std::array<double, 3>;
 
 /// returns the static bounds for the grasp: with R = max |c - o| and V = max |z| (1 + mu)
-/// (coordinates) and u = 2^-53, moment 11 u R V, force coordinate 40 u R V^2, force product
-/// 720 u R^2 V^4, direction product 13 u V^2 (each with a 1% margin over its derivation).
+/// (coordinates) and u = 2^-53: moment 11 u R V, force product 720 u R^2 V^4, direction
+/// product 13 u V^2 (each with a 1% margin over its derivation; a force's coordinates are
+/// within 40 u R V^2 of the exact ones, which the force-product bound builds on).
 /// Returns nothing when magnitudes are so large or small that overflow or underflow could
 /// void them (then intervals take over).
 std::optional<Static_bounds> static_bounds(const std::vector<Contact_2>& contacts, const Vector2& origin) {
@@ -76,7 +76,6 @@ std::optional<Static_bounds> static_bounds(const std::vector<Contact_2>& contact
   if (!(rv > 1e-60 && rv < 1e60 && direction > 1e-30 && direction < 1e30)) return std::nullopt;
   Static_bounds bounds;
   bounds[static_cast<int>(Quantity::moment)] = 11.0 * 1.01 * u * rv;
-  bounds[static_cast<int>(Quantity::force_coordinate)] = 40.0 * 1.01 * u * rv * direction;
   bounds[static_cast<int>(Quantity::force_product)] = 720.0 * 1.01 * u * rv * rv * direction * direction;
   bounds[static_cast<int>(Quantity::direction_product)] = 13.0 * 1.01 * u * direction * direction;
   const double largest = bounds[static_cast<int>(Quantity::force_product)];
