@@ -421,11 +421,14 @@ Vector2 thesis_force(const Force_record& record, const Vector2& direction, const
     case Pair_configuration::c_parallel_same_sense:
     case Pair_configuration::e_collinear_same_sense: return unit[record.first] + unit[record.second];
     case Pair_configuration::b_concurrent_origin_between: {
-      // (u_j . d + u_k . d) d with d = direction / |direction|, without the square root; the
-      // direction is first brought to unit size, so that its square neither overflows nor
-      // underflows whatever the grasp's scale.
+      // (u_j . d + u_k . d) d with d = direction / |direction|, without the square root. A
+      // direction whose square could overflow or underflow is first brought to unit size.
+      const double square = direction.squaredNorm();
+      const Vector2 sum = unit[record.first] + unit[record.second];
+      if (square > 1e-280 && square < 1e280) [[likely]]
+        return (sum.dot(direction) / square) * direction;
       const Vector2 scaled = direction / direction.cwiseAbs().maxCoeff();
-      return ((unit[record.first] + unit[record.second]).dot(scaled) / scaled.squaredNorm()) * scaled;
+      return (sum.dot(scaled) / scaled.squaredNorm()) * scaled;
     }
     default: return direction.normalized();  // (d): v_j or v_k, a unit force
   }

@@ -5,6 +5,7 @@
 #include <poinsot/geometry/contact.h>
 
 #include <array>
+#include <cmath>
 #include <vector>
 
 namespace poinsot {
@@ -28,9 +29,11 @@ inline Cone_edges_2 cone_edges(const Contact_2& contact) {
 
 /// returns the planar cone edges as unit vectors (what measures such as `Q_G` use).
 inline Cone_edges_2 unit_cone_edges(const Contact_2& contact) {
-  Cone_edges_2 cone = cone_edges(contact);
-  for (int j = 0; j < cone.count; ++j) cone.edges[j].normalize();
-  return cone;
+  const Vector2& z = contact.normal;
+  const double mu = contact.mu;
+  const double inverse_length = 1.0 / std::sqrt(z.squaredNorm() * (1.0 + mu * mu));  // |z +- mu perp(z)|
+  if (mu == 0.0) return {{inverse_length * z, Vector2::Zero()}, 1};
+  return {{inverse_length * (z + mu * perp(z)), inverse_length * (z - mu * perp(z))}, 2};
 }
 
 /// Options of the inscribed friction pyramid in 3D (SPEC 1).
