@@ -309,10 +309,9 @@ template <class NT>
 void analyse(const std::vector<Contact_2>& contacts, const Vector2& origin, const Sign_test<NT>& sign,
              Force_records& forces, Exact_outcome& outcome) {
   using boost::container::default_init;
-  // Cone edges by the sign of their moment about o (Step I). Small inline buffers: grasps of
-  // up to 8 frictional contacts allocate nothing.
-  // Positive edges fill `edges` from the front, negative ones from the back (so that they are
-  // in reverse order).
+  // Cone edges by the sign of their moment about o (Step I): positive ones fill `edges` from
+  // the front, negative ones from the back (so in reverse order). Small inline buffers:
+  // grasps of up to 8 frictional contacts allocate nothing.
   std::size_t edge_count = 0;
   for (const Contact_2& contact : contacts) edge_count += contact.mu == 0.0 ? 1 : 2;
   boost::container::small_vector<Exact_edge<NT>, 16> edges(edge_count, default_init);
