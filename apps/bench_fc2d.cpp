@@ -6,6 +6,7 @@
 /// the thread's CPU time (robust on a shared machine), with the elapsed time beside them.
 
 #include "command_registry.h"
+#include "cpu_time.h"
 
 #include <poinsot/closure/planar_baselines.h>
 #include <poinsot/closure/planar_geometric.h>
@@ -16,7 +17,6 @@
 
 #include <array>
 #include <chrono>
-#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -47,13 +47,6 @@ struct Method_row {
 
 /// returns `count` ellipse grasps (SPEC 5): c = (2 cos t, sin t), inward unit normal
 /// -(cos t, 2 sin t)/|.|, t uniform in [0, 2 pi), o = (0, 0), r_max = 2.
-/// returns the CPU time consumed by the calling thread, in seconds.
-double thread_cpu_seconds() {
-  timespec now{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
-}
-
 std::vector<Grasp_2> ellipse_grasps(int count, int contacts, double mu, std::uint64_t seed) {
   Random random(seed);
   const double rx = 2.0, ry = 1.0;

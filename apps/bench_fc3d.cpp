@@ -7,6 +7,7 @@
 /// are slow, so they run on the first `--hull-grasps` / `--exact-grasps` grasps only.
 
 #include "command_registry.h"
+#include "cpu_time.h"
 
 #include <poinsot/closure/spatial.h>
 #include <poinsot/geometry/error.h>
@@ -17,7 +18,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <functional>
 #include <iostream>
 #include <memory>
@@ -35,12 +35,6 @@ struct Bench_fc3d_arguments {
   int exact_grasps = 50;
   bool json = false;
 };
-
-double fc3d_thread_cpu_seconds() {
-  timespec now{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
-}
 
 /// returns `count` ellipsoid grasps (SPEC 5): c = (R cos phi cos th, R cos phi sin th,
 /// r sin phi), inward normal -(r cos phi cos th, r cos phi sin th, R sin phi)/|.|, phi uniform
@@ -118,9 +112,9 @@ Fc3d_table run_one(const Bench_fc3d_arguments& arguments, int contacts) {
     using Clock = std::chrono::steady_clock;
     do {  // fast methods repeat until 0.2 s of CPU time so that the mean is not a clock artefact
       const auto start = Clock::now();
-      const double cpu_start = fc3d_thread_cpu_seconds();
+      const double cpu_start = thread_cpu_seconds();
       for (int i = 0; i < row.limit; ++i) verdicts[static_cast<std::size_t>(i)] = row.decide(grasps[i]) ? 1 : 0;
-      seconds += fc3d_thread_cpu_seconds() - cpu_start;
+      seconds += thread_cpu_seconds() - cpu_start;
       wall_seconds += std::chrono::duration<double>(Clock::now() - start).count();
       ++row.passes;
     } while (seconds < 0.2 && row.passes < 50);

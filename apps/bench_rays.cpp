@@ -5,14 +5,12 @@
 /// AABB_tree, with ratios; 1 against 2 threads; and contact generation throughput.
 
 #include "command_registry.h"
+#include "cpu_time.h"
 
 #include <poinsot/geometry/error.h>
 #include <poinsot/geometry/ray_scene.h>
 #include <poinsot/io/mesh_io.h>
 #include <poinsot/synthesis/contact_generation.h>
-
-#include <sys/resource.h>
-#include <time.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -56,18 +54,6 @@ std::vector<Ray> random_rays(const Box_3& box, std::size_t count, std::uint64_t 
     ray.direction = (target - ray.origin).normalized();
   }
   return rays;
-}
-
-double thread_cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
-
-double process_cpu_seconds() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec + 1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
 }
 
 struct Timing {

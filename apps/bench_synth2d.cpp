@@ -3,6 +3,7 @@
 /// the full default schedule) and on three non-convex polygons. Single-threaded.
 
 #include "command_registry.h"
+#include "cpu_time.h"
 
 #include <poinsot/geometry/ellipse_boundary.h>
 #include <poinsot/geometry/polygon_boundary.h>
@@ -10,7 +11,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -34,13 +34,6 @@ struct Run_figures {
   double best = -4.0;
   bool feasible = false;
 };
-
-/// returns the CPU time of the calling thread in seconds (robust to a loaded machine).
-double thread_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
 
 double median(std::vector<double> values) {
   std::sort(values.begin(), values.end());
@@ -89,9 +82,9 @@ int run_bench(int seeds) {
       options.seed = static_cast<std::uint64_t>(seed);
       if (c.full_schedule) options.schedule.stagnation_steps = 0;
       const auto start = std::chrono::steady_clock::now();
-      const double cpu_start = thread_seconds();
+      const double cpu_start = thread_cpu_seconds();
       const Planar_synthesis_result annealed = synthesise_planar(*c.boundary, options);
-      const double cpu = thread_seconds() - cpu_start;
+      const double cpu = thread_cpu_seconds() - cpu_start;
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const Run_figures a = figures(annealed, seconds);
       const Planar_synthesis_result random = random_search_planar(*c.boundary, options, std::max(1LL, a.evaluations));
