@@ -93,7 +93,6 @@ std::optional<Static_bounds> static_bounds(const std::vector<Contact_2>& contact
 template <class NT>
 struct Sign_test {
   CGAL::Sign operator()(const NT& value, Quantity) const { return CGAL::sign(value); }
-  static constexpr bool uncertain = false;
 };
 
 /// Intervals (upward rounding): certain when the interval excludes 0 or is exactly [0, 0].
@@ -128,11 +127,6 @@ struct Sign_test<double> {
     return value > 0.0 ? CGAL::POSITIVE : CGAL::NEGATIVE;
   }
 };
-
-template <class NT>
-double to_double_of(const NT& value) {
-  return CGAL::to_double(value);
-}
 
 /// runs `analysis(Sign_test<NT>)` with the cheapest number type whose signs are all certain,
 /// starting at stage `first`: the static filter (only when `bounds` are given: it covers the
@@ -384,7 +378,7 @@ void analyse(const std::vector<Contact_2>& contacts, const Vector2& origin, cons
   decide_span<NT>({directions.data(), directions.size()}, sign, outcome);
   outcome.directions.resize(directions.size());
   for (std::size_t i = 0; i < directions.size(); ++i)
-    outcome.directions[i] = {to_double_of(directions[i].x), to_double_of(directions[i].y)};
+    outcome.directions[i] = {CGAL::to_double(directions[i].x), CGAL::to_double(directions[i].y)};
 }
 
 /// runs the analysis with filtered arithmetic from stage `first` (run_filtered); returns the
