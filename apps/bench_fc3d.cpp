@@ -2,9 +2,10 @@
 /// the ellipsoid R = 2, r = 1 with 4 contacts at uniform (phi, theta), mu = 0.4, m = 12, o at
 /// the centre, r_max = R -- and the same with 10 and 18 contacts -- decided by every spatial
 /// method on the same grasps in one run. Per method: grasps evaluated, FC count, mean CPU time
-/// per grasp (the thread's, robust on a shared machine), ratio to FC_Test_1 (dense fast path,
-/// verdict only), elapsed time, and disagreements with FC_Test_1. Qhull and the exact mode
-/// are slow, so they run on the first `--hull-grasps` / `--exact-grasps` grasps only.
+/// per grasp (the thread's, robust on a shared machine), ratio to the thesis's floating-point
+/// FC_Test_1 (dense fast path, verdict only), elapsed time, disagreements with the exact
+/// (certified) FC_Test_1, and how many grasps needed the exact LP stage. Qhull is slow, so it
+/// runs on the first `--hull-grasps` grasps only.
 
 #include "command_registry.h"
 #include "cpu_time.h"
@@ -32,7 +33,6 @@ struct Bench_fc3d_arguments {
   std::uint64_t seed = 1;
   std::vector<int> contacts = {4, 10, 18};
   int hull_grasps = 100;
-  int exact_grasps = 50;
   bool json = false;
 };
 
@@ -65,7 +65,8 @@ struct Fc3d_method_row {
   std::string name;
   std::function<bool(const Grasp_3&)> decide;
   int limit = 0;  ///< grasps evaluated (a prefix of the set)
-  long long fc = 0, disagreements = 0;
+  std::shared_ptr<Spatial_checker> checker;  ///< to count the grasps that needed the exact LP stage
+  long long fc = 0, disagreements = 0, exact_stage = 0;
   double mean_microseconds = 0.0, mean_wall_microseconds = 0.0;
   int passes = 0;
 };
@@ -75,45 +76,57 @@ struct Fc3d_table {
   std::vector<Fc3d_method_row> rows;
 };
 
-Spatial_options options_for(Spatial_lp_solver solver, bool certificate, bool exact = false) {
+Spatial_options options_for(Spatial_lp_solver solver, bool certificate, bool certified = true) {
   Spatial_options options;
   options.solver = solver;
   options.certificate = certificate;
-  options.exact = exact;
+  options.certified = certified;
   options.compute_linf = false;
   return options;
 }
 
 Fc3d_table run_one(const Bench_fc3d_arguments& arguments, int contacts) {
   const std::vector<Grasp_3> grasps = ellipsoid_grasps(arguments.grasps, contacts, 0.4, arguments.seed);
-  auto dense = std::make_shared<Spatial_checker>(options_for(Spatial_lp_solver::dense, false));
-  auto dense_full = std::make_shared<Spatial_checker>(options_for(Spatial_lp_solver::dense, true));
-  auto glpk = std::make_shared<Spatial_checker>(options_for(Spatial_lp_solver::glpk, false));
-  auto exact = std::make_shared<Spatial_checker>(options_for(Spatial_lp_solver::glpk, false, true));
+  auto checker = [](Spatial_lp_solver solver, bool certificate, bool certified) {
+    return std::make_shared<Spatial_checker>(options_for(solver, certificate, certified));
+  };
+  const auto dense = Spatial_lp_solver::dense, glpk = Spatial_lp_solver::glpk;
   const int all = arguments.grasps;
-  const int hull_limit = std::min(all, arguments.hull_grasps), exact_limit = std::min(all, arguments.exact_grasps);
+  const int hull_limit = std::min(all, arguments.hull_grasps);
   Fc3d_table table;
   table.contacts = contacts;
   auto& rows = table.rows;
-  rows.push_back({"fc1 dense", [=](const Grasp_3& g) { return dense->fc1(g).force_closure(); }, all});
-  rows.push_back({"fc1 dense + certificate", [=](const Grasp_3& g) { return dense_full->fc1(g).force_closure(); }, all});
-  rows.push_back({"fc1 glpk", [=](const Grasp_3& g) { return glpk->fc1(g).force_closure(); }, all});
-  rows.push_back({"fc2 dense", [=](const Grasp_3& g) { return dense->fc2(g).force_closure(); }, all});
-  rows.push_back({"fc2 glpk", [=](const Grasp_3& g) { return glpk->fc2(g).force_closure(); }, all});
-  rows.push_back({"rayshoot glpk", [=](const Grasp_3& g) { return glpk->ray_shooting(g).force_closure(); }, all});
-  rows.push_back({"hull qhull (r_ball L1)", [=](const Grasp_3& g) { return dense->hull(g).force_closure(); }, hull_limit});
-  rows.push_back({"fc1 exact (glp_exact)", [=](const Grasp_3& g) { return exact->fc1(g).force_closure(); }, exact_limit});
+  // Row 0 is the reference of the disagreements (exact), row 1 the base of the ratios.
+  auto add = [&rows](std::string name, std::shared_ptr<Spatial_checker> c, Verdict (Spatial_checker::*method)(const Grasp_3&),
+                     int limit) {
+    rows.push_back({std::move(name), [c, method](const Grasp_3& g) { return ((*c).*method)(g).force_closure(); }, limit, c});
+  };
+  add("fc1 exact (default)", checker(dense, false, true), &Spatial_checker::fc1, all);
+  add("fc1 float (thesis)", checker(dense, false, false), &Spatial_checker::fc1, all);
+  add("fc1 exact + certificate", checker(dense, true, true), &Spatial_checker::fc1, all);
+  add("fc1 float + certificate", checker(dense, true, false), &Spatial_checker::fc1, all);
+  add("fc1 glpk float", checker(glpk, false, false), &Spatial_checker::fc1, all);
+  add("fc2 exact", checker(dense, false, true), &Spatial_checker::fc2, all);
+  add("fc2 glpk float", checker(glpk, false, false), &Spatial_checker::fc2, all);
+  add("rayshoot glpk float", checker(glpk, false, false), &Spatial_checker::ray_shooting, all);
+  add("rayshoot exact", checker(dense, false, true), &Spatial_checker::ray_shooting, all);
+  add("hull qhull (r_ball L1)", checker(dense, false, true), &Spatial_checker::hull, hull_limit);
 
   std::vector<char> reference;
   for (Fc3d_method_row& row : rows) {
     if (row.limit == 0) continue;
     std::vector<char> verdicts(static_cast<std::size_t>(row.limit));
     double seconds = 0.0, wall_seconds = 0.0;
+    long long exact_stage = 0;
     using Clock = std::chrono::steady_clock;
     do {  // fast methods repeat until 0.2 s of CPU time so that the mean is not a clock artefact
       const auto start = Clock::now();
       const double cpu_start = thread_cpu_seconds();
-      for (int i = 0; i < row.limit; ++i) verdicts[static_cast<std::size_t>(i)] = row.decide(grasps[i]) ? 1 : 0;
+      for (int i = 0; i < row.limit; ++i) {
+        const long before = row.checker->exact_fallbacks();
+        verdicts[static_cast<std::size_t>(i)] = row.decide(grasps[i]) ? 1 : 0;
+        exact_stage += row.checker->exact_fallbacks() > before;
+      }
       seconds += thread_cpu_seconds() - cpu_start;
       wall_seconds += std::chrono::duration<double>(Clock::now() - start).count();
       ++row.passes;
@@ -121,6 +134,7 @@ Fc3d_table run_one(const Bench_fc3d_arguments& arguments, int contacts) {
     const double evaluations = static_cast<double>(row.limit) * row.passes;
     row.mean_microseconds = 1e6 * seconds / evaluations;
     row.mean_wall_microseconds = 1e6 * wall_seconds / evaluations;
+    row.exact_stage = exact_stage / row.passes;
     if (reference.empty()) reference = verdicts;
     for (int i = 0; i < row.limit; ++i) {
       row.fc += verdicts[static_cast<std::size_t>(i)];
@@ -134,7 +148,7 @@ int run_bench_fc3d(const Bench_fc3d_arguments& arguments) {
   if (arguments.grasps < 1) throw Error("--grasps must be at least 1");
   for (int n : arguments.contacts)
     if (n < 2) throw Error("--contacts: every count must be at least 2, got " + std::to_string(n));
-  if (arguments.hull_grasps < 0 || arguments.exact_grasps < 0) throw Error("--hull-grasps and --exact-grasps must be >= 0");
+  if (arguments.hull_grasps < 0) throw Error("--hull-grasps must be >= 0");
   std::vector<Fc3d_table> tables;
   for (int n : arguments.contacts) tables.push_back(run_one(arguments, n));
 
@@ -150,15 +164,16 @@ int run_bench_fc3d(const Bench_fc3d_arguments& arguments) {
     bool agree = true;
     for (const Fc3d_table& table : tables) {
       nlohmann::ordered_json methods = nlohmann::ordered_json::array();
-      const double base = table.rows.front().mean_microseconds;
+      const double base = table.rows[1].mean_microseconds;
       for (const Fc3d_method_row& row : table.rows) {
         methods.push_back({{"method", row.name},
                            {"grasps", row.limit},
                            {"fc", row.fc},
                            {"mean_microseconds", row.mean_microseconds},
                            {"mean_wall_microseconds", row.mean_wall_microseconds},
-                           {"ratio_to_fc1", row.mean_microseconds / base},
-                           {"disagreements_with_fc1", row.disagreements},
+                           {"ratio_to_float_fc1", row.mean_microseconds / base},
+                           {"disagreements_with_exact_fc1", row.disagreements},
+                           {"exact_stage_grasps", row.exact_stage},
                            {"passes", row.passes}});
         agree = agree && row.disagreements == 0;
       }
@@ -172,13 +187,14 @@ int run_bench_fc3d(const Bench_fc3d_arguments& arguments) {
               arguments.grasps, static_cast<unsigned long long>(arguments.seed));
   for (const Fc3d_table& table : tables) {
     std::printf("\n%d contacts\n", table.contacts);
-    std::printf("%-26s %7s %6s %12s %10s %12s %14s\n", "method", "grasps", "FC", "us/grasp", "x fc1", "wall us",
-                "disagreements");
-    const double base = table.rows.front().mean_microseconds;
+    std::printf("%-26s %7s %6s %12s %12s %12s %14s %12s\n", "method", "grasps", "FC", "us/grasp", "x fc1 float",
+                "wall us", "disagreements", "exact stage");
+    const double base = table.rows[1].mean_microseconds;
     for (const Fc3d_method_row& row : table.rows)
       if (row.limit > 0)
-        std::printf("%-26s %7d %6lld %12.2f %10.2f %12.2f %14lld\n", row.name.c_str(), row.limit, row.fc,
-                  row.mean_microseconds, row.mean_microseconds / base, row.mean_wall_microseconds, row.disagreements);
+        std::printf("%-26s %7d %6lld %12.2f %12.2f %12.2f %14lld %12lld\n", row.name.c_str(), row.limit, row.fc,
+                    row.mean_microseconds, row.mean_microseconds / base, row.mean_wall_microseconds, row.disagreements,
+                    row.exact_stage);
   }
   return 0;
 }
@@ -193,16 +209,16 @@ const Command_registration registration(
       command.add_option("--contacts", arguments->contacts, "contact counts, one table each (default 4 10 18)");
       command.add_option("--hull-grasps", arguments->hull_grasps,
                          "Qhull runs on the first N grasps only (default 100; it is slow in R^6)");
-      command.add_option("--exact-grasps", arguments->exact_grasps,
-                         "the exact mode runs on the first N grasps only (default 50)");
       command.add_flag("--json", arguments->json, "print one JSON object instead of the tables");
       command.footer(
           "Every method decides the same grasps in one run. 'us/grasp' is the mean CPU time of the (single) "
-          "thread per grasp, 'wall us' the elapsed time, which a busy machine inflates; 'x fc1' divides by "
-          "FC_Test_1 with the dense simplex and no certificate (the planner's inner loop). 'dense' is the "
-          "specialised 6/7-row simplex, 'glpk' GLPK's simplex for every LP; '+ certificate' adds the spanning "
-          "wrenches or the unresisted wrench. 'disagreements' counts force-closure verdicts that differ from "
-          "fc1's.");
+          "thread per grasp, 'wall us' the elapsed time, which a busy machine inflates; 'x fc1 float' divides "
+          "by the thesis's floating-point FC_Test_1 with the dense simplex and no certificate. 'exact' rows "
+          "certify every LP's basis in exact arithmetic (the default verdicts); 'float' rows decide with a "
+          "tolerance. 'dense' is the specialised 6/7-row simplex, 'glpk' GLPK's simplex for every LP; "
+          "'+ certificate' adds the spanning wrenches or the unresisted wrench. 'disagreements' counts "
+          "force-closure verdicts that differ from the exact FC_Test_1's; 'exact stage' the grasps whose "
+          "verdict needed CGAL's exact LP solver (a basis the certification rejected).");
       return [arguments] { return run_bench_fc3d(*arguments); };
     });
 

@@ -22,8 +22,10 @@ struct Check3d_arguments {
   std::string file;
   std::string method = "fc1";
   std::optional<int> edges;
-  bool exact = false;
+  bool floating_point = false;
 };
+
+std::string source_name(const std::string& file) { return file == "-" ? std::string("<stdin>") : file; }
 
 int run_check3d(const Check3d_arguments& arguments) {
   if (arguments.edges && *arguments.edges < 3)
@@ -39,7 +41,7 @@ int run_check3d(const Check3d_arguments& arguments) {
   std::string output;
   for (const Grasp_problem& problem : problems) {
     Spatial_options options;
-    options.exact = arguments.exact;
+    options.certified = !arguments.floating_point;
     // --edges overrides the file's cone_edges, which overrides the default m = 12.
     if (problem.cone_edges) options.cone.edges = *problem.cone_edges;
     if (arguments.edges) options.cone.edges = *arguments.edges;
@@ -67,9 +69,10 @@ int run_check3d(const Check3d_arguments& arguments) {
         };
         output += verdicts_json(verdicts, grasp, context);
       }
+    } catch (const Solver_failure& failure) {
+      throw Solver_failure(source_name(arguments.file) + ": line " + std::to_string(problem.line) + ": " + failure.what());
     } catch (const Error& error) {
-      const std::string source = arguments.file == "-" ? std::string("<stdin>") : arguments.file;
-      throw Error(source + ": line " + std::to_string(problem.line) + ": " + error.what());
+      throw Error(source_name(arguments.file) + ": line " + std::to_string(problem.line) + ": " + error.what());
     }
     output += '\n';
   }
@@ -93,10 +96,12 @@ const Command_registration registration(
           ->check(CLI::IsMember({"fc1", "fc2", "rayshoot", "hull", "all"}));
       command.add_option("--edges", arguments->edges,
                          "friction pyramid edges m (>= 3); overrides the file's cone_edges (default 12)");
-      command.add_flag("--exact", arguments->exact,
-                       "fc1, fc2, rayshoot: re-solve the deciding LPs with GLPK's exact rational simplex (slow: "
-                       "milliseconds per grasp); the hull method has no exact mode");
+      command.add_flag("--float", arguments->floating_point,
+                       "floating-point verdicts with a tolerance (the thesis's tests as stated) instead of the "
+                       "default exact ones; for comparison");
       command.footer(
+          "Verdicts are exact by default: each LP's floating-point basis is certified in exact arithmetic, "
+          "with CGAL's exact LP solver as the fallback. "
           "Output: one JSON line per problem, in input order: force_closure, marginal, closure, method, exact, "
           "tolerance, quality (measured fields only), certificate (spanning wrenches for FC; the unresisted "
           "wrench otherwise). Exit status 0 when every problem was decided (FC or not), 2 for bad input or "

@@ -1,6 +1,6 @@
 /// The `poinsot` command line: subcommands register themselves (command_registry.h); main
 /// parses, runs, and maps errors to exit codes: 0 success, 2 bad input or usage (one line on
-/// stderr naming the problem), 1 an internal failure.
+/// stderr naming the problem), 1 an internal failure (a solver that failed on valid input).
 
 #include "command_registry.h"
 
@@ -52,6 +52,9 @@ int main(int argc, char** argv) {
   }
   try {
     return run ? run() : 2;
+  } catch (const poinsot::Solver_failure& e) {
+    std::cerr << "poinsot: solver failure: " << e.what() << "\n";
+    return 1;
   } catch (const poinsot::Error& e) {
     std::cerr << "poinsot: error: " << e.what() << "\n";
     return 2;

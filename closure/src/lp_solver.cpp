@@ -94,9 +94,16 @@ Lp_result Lp_solver::solve(const Lp_problem& p, const Lp_options& options) {
   if (options.exact) code = glp_exact(lp, &parameters);
   if (code != 0) return result;
 
+  auto read_basis = [&] {
+    for (int j = 0; j < columns; ++j)
+      if (glp_get_col_stat(lp, j + 1) == GLP_BS) result.basis.push_back(j);
+    for (int i = 0; i < rows; ++i)
+      if (glp_get_row_stat(lp, i + 1) == GLP_BS) result.basis.push_back(-1 - i);
+    if (static_cast<int>(result.basis.size()) != rows) result.basis.clear();
+  };
   switch (glp_get_status(lp)) {
-    case GLP_OPT: result.status = Lp_status::optimal; break;
-    case GLP_NOFEAS: result.status = Lp_status::infeasible; return result;
+    case GLP_OPT: result.status = Lp_status::optimal; read_basis(); break;
+    case GLP_NOFEAS: result.status = Lp_status::infeasible; read_basis(); return result;
     case GLP_UNBND: result.status = Lp_status::unbounded; return result;
     default: {
       // The primal status tells infeasibility even when the overall status is undefined.

@@ -8,6 +8,7 @@
 
 #include <limits>
 #include <memory>
+#include <vector>
 
 namespace poinsot::detail {
 
@@ -31,6 +32,9 @@ struct Lp_result {
   double objective = std::numeric_limits<double>::quiet_NaN();
   Eigen::VectorXd x;          ///< primal solution (when optimal)
   Eigen::VectorXd row_duals;  ///< dual values of the rows (when optimal)
+  /// the final basis, one entry per row (when optimal or infeasible): a basic column's index,
+  /// or `-1 - i` when row `i`'s auxiliary variable is basic (an artificial unit column)
+  std::vector<int> basis;
 };
 
 struct Lp_options {

@@ -126,7 +126,7 @@ Verdict check_lp(const Grasp_2& grasp, const Planar_lp_options& options) {
   auto optimum_at = [&](int k) -> std::optional<double> {
     if (!solved[k]) {
       const detail::Lp_result result = solver.solve(contact_problem(grasp, edges, k), lp_options);
-      if (result.status == detail::Lp_status::failed) throw Error("lp: GLPK failed at contact " + std::to_string(k));
+      if (result.status == detail::Lp_status::failed) throw Solver_failure("lp: GLPK failed at contact " + std::to_string(k));
       solved[k] = result.status == detail::Lp_status::optimal ? std::optional<double>(result.objective) : std::nullopt;
     }
     return *solved[k];

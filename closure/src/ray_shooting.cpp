@@ -35,7 +35,7 @@ Lp_problem polar_problem(const Eigen::MatrixXd& centred, const Eigen::VectorXd& 
 
 Lp_result solve_or_throw(Lp_solver& solver, const Lp_problem& problem, const Lp_options& options) {
   Lp_result result = solver.solve(problem, options);
-  if (result.status == Lp_status::failed) throw Error("ray shooting: GLPK failed to solve the polar LP");
+  if (result.status == Lp_status::failed) throw Solver_failure("ray shooting: GLPK failed to solve the polar LP");
   return result;
 }
 
@@ -86,12 +86,12 @@ Ray_shooting_result shoot_ray(const Eigen::MatrixXd& wrenches, Lp_solver& solver
     result.value = infinity;
     result.closure = Closure::not_in_equilibrium;
     lp = solve_or_throw(solver, polar_problem(centred, p, 2.0), options);
-    if (lp.status != Lp_status::optimal) throw Error("ray shooting: GLPK failed on the capped polar LP");
+    if (lp.status != Lp_status::optimal) throw Solver_failure("ray shooting: GLPK failed on the capped polar LP");
     result.separating_normal = lp.x.normalized();
     return result;
   }
   if (lp.status != Lp_status::optimal)  // x = 0 is always feasible: anything else is a failure
-    throw Error("ray shooting: GLPK reported the polar LP infeasible");
+    throw Solver_failure("ray shooting: GLPK reported the polar LP infeasible");
   result.value = lp.objective;
   if (result.value < 1.0 - options.tolerance) {
     // The origin is in the relative interior of the hull.

@@ -1,6 +1,8 @@
-// Spatial force closure (SPEC 3): FC_Test_1, FC_Test_2, ray shooting and the Qhull hull.
+// Spatial force closure (SPEC 3, 9): FC_Test_1, FC_Test_2, ray shooting and the Qhull hull,
+// with verdicts certified exactly (spatial_certify.h) unless the caller asks for floating point.
 #include "lp_solver.h"
 #include "ray_shooting.h"
+#include "spatial_certify.h"
 #include "spatial_dense_simplex.h"
 #include "spatial_exact.h"
 #include "spatial_hull.h"
@@ -11,6 +13,7 @@
 
 #include <Eigen/SVD>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -19,14 +22,20 @@
 namespace poinsot {
 namespace {
 
-/// The grasp laid out column by column: one column per cone edge.
+/// The grasp laid out column by column: one column per primitive wrench.
 struct Layout {
-  std::vector<Vector3> edge;     // v_ij, v . zhat = 1
-  std::vector<int> contact;      // contact index of each column
-  std::vector<Vector3> points;   // contact points
-  std::vector<Vector3> zhat;     // unit inward normals
+  std::vector<Primitive_wrench_3> sources;  // exact data of each column
+  std::vector<Vector3> points;              // contact points
+  std::vector<Vector3> zhat;                // unit inward normals
   std::vector<bool> frictionless;
-  Eigen::MatrixXd wrenches;      // 6 x N, torques about o divided by r_max
+  std::vector<std::vector<int>> own_edges;  // per contact: its pyramid edges (zero torque about itself)
+  Eigen::MatrixXd wrenches;                 // 6 x N, torques about o divided by r_max
+  /// The LPs scale torques by this power of two near 1 / r_max instead (exact in the certified
+  /// systems too, spatial_certify.h); LP solutions and verdicts do not depend on the scale.
+  double torque_scale = 1.0;
+  /// 6 x N, torques about o times `torque_scale` (the equilibrium LP's matrix)
+  Eigen::MatrixXd lp_wrenches;
+  int pyramid_edges = 0;  ///< columns whose exact direction is their force (the shifted ones)
 };
 
 void validate(const Grasp_3& grasp, const Spatial_options& options) {
@@ -42,33 +51,57 @@ void validate(const Grasp_3& grasp, const Spatial_options& options) {
 Layout lay_out(const Grasp_3& grasp, const Spatial_options& options) {
   Layout layout;
   const int n = static_cast<int>(grasp.contacts.size());
-  layout.points.reserve(n);
-  layout.zhat.reserve(n);
+  layout.sources = primitive_wrench_sources(grasp, options.cone);
+  layout.own_edges.resize(n);
   for (int i = 0; i < n; ++i) {
-    const Contact_3& contact = grasp.contacts[i];
-    layout.points.push_back(contact.point);
-    layout.zhat.push_back(contact.normal.normalized());
-    layout.frictionless.push_back(contact.mu == 0.0);
-    for (const Vector3& v : cone_edges(contact, options.cone)) {
-      layout.edge.push_back(v);
-      layout.contact.push_back(i);
-    }
+    layout.points.push_back(grasp.contacts[i].point);
+    layout.zhat.push_back(grasp.contacts[i].normal.normalized());
+    layout.frictionless.push_back(grasp.contacts[i].mu == 0.0);
   }
-  const Eigen::Index columns = static_cast<Eigen::Index>(layout.edge.size());
+  const Eigen::Index columns = static_cast<Eigen::Index>(layout.sources.size());
+  layout.torque_scale = std::ldexp(1.0, -std::ilogb(grasp.r_max));
   layout.wrenches.resize(6, columns);
+  layout.lp_wrenches.resize(6, columns);
   for (Eigen::Index j = 0; j < columns; ++j) {
-    const Vector3 lever = (layout.points[layout.contact[j]] - grasp.origin) / grasp.r_max;
-    layout.wrenches.col(j) << layout.edge[j], lever.cross(layout.edge[j]);
+    const Primitive_wrench_3& w = layout.sources[j];
+    if (w.pitch == 0.0) layout.own_edges[w.contact].push_back(static_cast<int>(j));
+    if (w.pitch == 0.0 && w.direction == w.force) ++layout.pyramid_edges;
+    const Vector3 torque = (w.point - grasp.origin).cross(w.force) + w.pitch * w.force;
+    layout.wrenches.col(j) << w.force, torque / grasp.r_max;
+    layout.lp_wrenches.col(j) << w.force, layout.torque_scale * torque;
   }
   return layout;
 }
 
-/// Wrench columns in grasp units (torque about o, not divided by r_max).
+/// returns the wrench column in grasp units (torque about o, not divided by r_max).
 Eigen::VectorXd grasp_units_wrench(const Eigen::VectorXd& scaled, double r_max) {
   Eigen::VectorXd wrench = scaled;
   wrench.tail(3) *= r_max;
   return wrench;
 }
+
+/// returns, for a separator `y` of the wrenches about `reference` in grasp units (`y . w >= 0`
+/// for every primitive wrench `w` taken about `reference`), the same separator for wrenches
+/// about `o`, normalised: the external wrench the grasp cannot resist (SPEC 1 certificates).
+Eigen::VectorXd unresisted_about_origin(const Eigen::VectorXd& y, const Vector3& reference, const Vector3& origin) {
+  // w_ref = (f, t_o - (reference - o) x f), so y . w_ref = (y_f + r x y_t) . f + y_t . t_o.
+  const Vector3 r = reference - origin;
+  const Vector3 y_force = y.head<3>(), y_torque = y.segment<3>(3);
+  Eigen::VectorXd about_origin(6);
+  about_origin << y_force + r.cross(y_torque), y_torque;
+  const double length = about_origin.norm();
+  if (length > 0.0) about_origin /= length;
+  return about_origin;
+}
+
+/// The closure decision of one method, before it becomes a Verdict.
+struct Decision {
+  Closure closure = Closure::not_in_equilibrium;
+  std::vector<int> spanning;              // FC: columns that positively span R^6
+  bool spanning_all = false;              // FC: the whole set (no smaller one was identified)
+  std::optional<Eigen::VectorXd> unresisted;  // not FC: unit external wrench about o, grasp units
+  std::string note;
+};
 
 }  // namespace
 
@@ -83,215 +116,349 @@ struct Spatial_checker::Impl {
     bool feasible = false;
     double objective = 0.0;
     Eigen::VectorXd x;
-    Eigen::VectorXd farkas;  // dense solver, infeasible: y^T A >= 0, y^T b < 0
+    Eigen::VectorXd farkas;  // dense solver, infeasible: y^T A >= 0, y^T b < 0 (scaled rows)
+    detail::Basis basis;     // dense solver: the final basis, for certification
   };
-  // The wrench matrix (about the contact of the failing spanning test) and the Farkas vector
-  // of the LP that failed there, when the dense solver gave one: it restricts the equilibrium
-  // LP to the wrenches on the separating hyperplane.
-  Eigen::MatrixXd farkas_frame;
-  Eigen::VectorXd farkas;
-
-  detail::Lp_options lp_options() const { return {options.exact, options.tolerance}; }
 
   /// solves `min c^T x, A x = b, x >= 0` (the workspace members) with the configured solver.
-  Lp_answer solve_standard(bool exact) {
+  Lp_answer solve_standard() {
     Lp_answer answer;
-    if (!exact && options.solver == Spatial_lp_solver::dense) {
+    if (options.solver == Spatial_lp_solver::dense) {
       detail::Dense_result dense_result = dense.solve(A, b, c, options.tolerance);
       if (dense_result.status != detail::Dense_status::failed) {
         answer.feasible = dense_result.status == detail::Dense_status::optimal;
         answer.objective = dense_result.objective;
         answer.x = std::move(dense_result.x);
         answer.farkas = std::move(dense_result.farkas);
+        answer.basis = {std::move(dense_result.basis), std::move(dense_result.basis_row_signs)};
         return answer;
       }
     }
-    const detail::Lp_result result =
-        glpk.solve(detail::Lp_problem::standard_form(A, b, c), {exact, options.tolerance});
-    if (result.status == detail::Lp_status::failed) throw Error("spatial LP: GLPK failed to solve a closure LP");
+    const detail::Lp_result result = glpk.solve(detail::Lp_problem::standard_form(A, b, c), {false, options.tolerance});
+    if (result.status == detail::Lp_status::failed) throw Solver_failure("spatial LP: GLPK failed to solve a closure LP");
     answer.feasible = result.status == detail::Lp_status::optimal;
     answer.objective = result.objective;
     answer.x = result.x;
+    answer.basis = {result.basis, {}};
     return answer;
   }
+
+  long exact_fallbacks = 0;
+
+  /// returns whether `A x = b, x >= 0` is feasible by CGAL's exact LP solver, unshifted.
+  bool exactly_feasible(detail::Exact_system system) {
+    ++exact_fallbacks;
+    system.shift = 0.0;  // the exact LP answers the question itself, without the shift
+    return detail::exactly_feasible(system);
+  }
+
+  /// The certified LPs at a contact ask for `x >= delta` on every column (spatial_certify.h):
+  /// a solution then certifies that the torques about c_k have a strictly positive null
+  /// combination over every column, so Proposition 4.4 needs only their exact rank, and a
+  /// Farkas certificate shows that the wrenches do not positively span R^6. `q1` is then
+  /// `min 1^T x` over `x >= delta`, which differs from the thesis's optimum by about 1e-10
+  /// relative.
+  static constexpr double certification_shift = 0x1p-40;
 
   /// Test (i) of Proposition 4.3 at contact k: do the forces through c_k positively span R^3?
   struct Span_at {
     bool spans = false;
-    double objective = 0.0;      // optimum of the LP with b = -zhat_k (the quality term)
-    Eigen::VectorXd support;     // sum of the LP solutions (a non-negative null torque combination)
+    /// the answer is exact (certified mode) or the floating-point one (float mode); false when
+    /// a floating-point infeasible LP still awaits its proof (`prove_not_spanning`)
+    bool settled = true;
+    double objective = 0.0;        // optimum of the LP with b = -zhat_k (the quality term)
+    bool support_known = true;     // false when the exact LP decided (no basis)
+    std::vector<int> support;      // columns of a non-negative null torque combination
+    std::optional<Eigen::VectorXd> farkas;  // when not: a separator about c_k, grasp units
+    Lp_answer pending;                      // the unproven infeasible LP and its system
+    std::optional<detail::Exact_system> pending_system;
   };
 
-  Span_at forces_span_at(const Layout& layout, const Grasp_3& grasp, int k) {
-    const Eigen::Index columns = static_cast<Eigen::Index>(layout.edge.size());
+  /// sets the LP at c_k into the workspace: forces and torques about c_k (times the layout's
+  /// torque scale).
+  void set_lp_at(const Layout& layout, int k) {
+    const Eigen::Index columns = static_cast<Eigen::Index>(layout.sources.size());
     A.resize(6, columns);
     for (Eigen::Index j = 0; j < columns; ++j) {
-      const int i = layout.contact[j];
-      const Vector3 torque =
-          i == k ? Vector3::Zero() : Vector3(((layout.points[i] - layout.points[k]) / grasp.r_max).cross(layout.edge[j]));
-      A.col(j) << layout.edge[j], torque;
+      const Primitive_wrench_3& w = layout.sources[j];
+      const Vector3 torque = (w.point - layout.points[k]).cross(w.force) + w.pitch * w.force;
+      A.col(j) << w.force, layout.torque_scale * torque;
     }
     c = Eigen::VectorXd::Ones(columns);
     b.resize(6);
-    b << -layout.zhat[k], 0.0, 0.0, 0.0;
-    Span_at span;
-    farkas.resize(0);
-    Lp_answer answer = solve_standard(options.exact);
-    if (!answer.feasible) {
-      if (answer.farkas.size() == 6) {
-        farkas_frame = A;
-        farkas = answer.farkas;
-      }
-      return span;
+    edge_sum = Eigen::VectorXd::Zero(6);
+    for (Eigen::Index j = 0; j < columns; ++j)
+      if (layout.sources[j].pitch == 0.0 && layout.sources[j].direction == layout.sources[j].force) edge_sum += A.col(j);
+  }
+  Eigen::VectorXd edge_sum;  // the LP's pyramid-edge columns summed (the certification shift)
+
+  /// returns a separator of the scaled LP rows as one in grasp units.
+  static Eigen::VectorXd grasp_units_separator(Eigen::VectorXd y, const Layout& layout) {
+    y.tail(3) *= layout.torque_scale;
+    return y;
+  }
+
+  /// one LP at c_k with force right-hand side `force`; merges its support into `span`. With
+  /// `exact_only` CGAL's exact LP decides directly.
+  bool forces_reach(const Layout& layout, int k, const Vector3& force, Span_at& span, bool first, bool exact_only) {
+    b << force, 0.0, 0.0, 0.0;
+    const double shift = options.certified ? certification_shift : 0.0;
+    const detail::Exact_system system{layout.sources, layout.points[k], false, b, shift, layout.torque_scale};
+    if (exact_only) {
+      span.support_known = false;
+      return exactly_feasible(system);
     }
-    span.objective = answer.objective;
-    span.support = answer.x;
-    if (layout.frictionless[k]) {
-      // The contact's own cone is the ray zhat_k: -zhat_k alone does not make the forces span
-      // R^3. zhat_k and these three directions positively span R^3 (3 zhat + sum = 0).
+    if (shift != 0.0) b -= shift * edge_sum;
+    Lp_answer answer = solve_standard();
+    answer.objective += shift * static_cast<double>(layout.pyramid_edges);
+    if (first) span.objective = answer.objective;
+    std::vector<int> support;
+    if (!options.certified) {
+      if (!answer.feasible) {
+        if (answer.farkas.size() == 6) span.farkas = grasp_units_separator(answer.farkas, layout);
+        return false;
+      }
+      for (Eigen::Index j = 0; j < answer.x.size(); ++j)
+        if (answer.x[j] > options.tolerance) support.push_back(static_cast<int>(j));
+    } else if (!answer.feasible) {
+      span.settled = false;
+      span.pending = std::move(answer);
+      span.pending_system = system;
+      return false;
+    } else if (answer.basis.empty() || !detail::is_feasible_basis(system, answer.basis, &support)) {
+      if (!exactly_feasible(system)) return false;
+      span.support_known = false;
+    }
+    span.support.insert(span.support.end(), support.begin(), support.end());
+    return true;
+  }
+
+  /// settles a span whose floating-point LP was infeasible: its phase-1 basis certified as a
+  /// Farkas separator, else CGAL's exact LP. Returns true when the LP is infeasible exactly.
+  bool prove_not_spanning(Span_at& span, const Layout& layout) {
+    if (span.settled) return !span.spans;
+    span.settled = true;
+    Eigen::VectorXd y;
+    if (!span.pending.basis.empty() && detail::proves_infeasible(*span.pending_system, span.pending.basis, &y)) {
+      span.farkas = grasp_units_separator(y, layout);
+      return true;
+    }
+    return !exactly_feasible(*span.pending_system);
+  }
+
+  Span_at forces_span_at(const Layout& layout, int k, bool exact_only = false) {
+    set_lp_at(layout, k);
+    Span_at span;
+    if (!forces_reach(layout, k, -layout.zhat[k], span, true, exact_only)) return span;
+    // Proposition 4.3's single LP suffices when zhat_k is strictly inside the contact's own
+    // pyramid (its edges have no torque about c_k); that is an exact test on the edges.
+    std::vector<Vector3> edges;
+    for (int j : layout.own_edges[k]) edges.push_back(layout.sources[j].direction);
+    if (layout.frictionless[k] || (options.certified && !detail::strictly_inside_pyramid(edges, layout.zhat[k]))) {
+      // The contact's own cone is (about) the ray zhat_k: -zhat_k alone does not make the
+      // forces span R^3. The contact's first edge and these three directions positively span
+      // R^3 (3 zhat + their sum = 0; checked exactly).
       const auto [t1, t2] = tangent_frame(layout.zhat[k]);
       const double root3 = std::sqrt(3.0);
       const Vector3 directions[3] = {-layout.zhat[k] + 2.0 * t1, -layout.zhat[k] - t1 + root3 * t2,
                                      -layout.zhat[k] - t1 - root3 * t2};
-      for (const Vector3& direction : directions) {
-        b << direction, 0.0, 0.0, 0.0;
-        answer = solve_standard(options.exact);
-        if (!answer.feasible) return span;
-        span.support += answer.x;
-      }
+      if (options.certified && !detail::positively_span_3(edges.front(), directions[0], directions[1], directions[2]))
+        throw Solver_failure("spatial LP: the frictionless test directions do not span R^3 (normal too small?)");
+      for (const Vector3& direction : directions)
+        if (!forces_reach(layout, k, direction, span, false, exact_only)) return span;
     }
     span.spans = true;
     return span;
   }
 
-  /// Test (ii) of Proposition 4.3 at c_k through Proposition 4.4 on the LP optimum's support.
-  /// Ranks and signs are evaluated exactly on the torques `(c_i - c_k) x v_ij` of the input
-  /// doubles (not on the rounded torques of the LP matrix: the torques of one contact about
-  /// another lie exactly in a plane, and rounding scatters them to both sides of it, which
-  /// would turn a marginal grasp -- no moment about the line c_k c_i in one sense -- into FC).
-  bool torques_span(const Span_at& span, int k, const Layout& layout, const Grasp_3& grasp,
-                    std::optional<double>& m_ball, std::string& note) {
-    std::vector<detail::Torque_source> support, all;
-    const double threshold = options.exact ? 0.0 : options.tolerance;
-    for (std::size_t j = 0; j < layout.edge.size(); ++j) {
-      const int i = layout.contact[j];
-      if (i == k) continue;
-      const detail::Torque_source torque{layout.points[k], layout.points[i], layout.edge[j]};
-      all.push_back(torque);
-      if (span.support[static_cast<Eigen::Index>(j)] > threshold) support.push_back(torque);
+  /// The torques about c_k that take part in (ii): every column but the contact's own pyramid
+  /// edges (whose torque about c_k is exactly zero).
+  static std::vector<detail::Torque_source> torques_about(const Layout& layout, int k, std::vector<int>* columns) {
+    std::vector<detail::Torque_source> torques;
+    for (std::size_t j = 0; j < layout.sources.size(); ++j) {
+      const Primitive_wrench_3& w = layout.sources[j];
+      if (w.contact == k && w.pitch == 0.0) continue;
+      torques.push_back({&w, layout.points[k]});
+      if (columns) columns->push_back(static_cast<int>(j));
     }
-    const int rank = detail::torque_rank(support);
-    if (rank == 3) return true;
+    return torques;
+  }
+
+  /// Test (ii) of Proposition 4.3 at c_k through Proposition 4.4 on the LP optimum's support.
+  /// Ranks and signs are evaluated exactly on the torques of the input doubles (not on the
+  /// rounded torques of the LP matrix: the torques of one contact about another lie exactly in
+  /// a plane, and rounding scatters them to both sides of it, which would turn a marginal grasp
+  /// -- no moment about the line c_k c_i in one sense -- into FC). On success `spanning`
+  /// receives torque columns that positively span R^3; on failure `separator` a unit `u` with
+  /// `u . t >= 0` for every torque about c_k.
+  bool torques_span(const Span_at& span, int k, const Layout& layout, const Grasp_3& grasp, Decision& decision,
+                    std::optional<double>& m_ball, std::optional<Vector3>& separator) {
+    std::vector<int> all_columns;
+    const std::vector<detail::Torque_source> all = torques_about(layout, k, &all_columns);
+    std::vector<detail::Torque_source> support;
+    std::vector<int> support_columns;
+    if (span.support_known) {
+      for (int j : span.support) {
+        const Primitive_wrench_3& w = layout.sources[j];
+        if (w.contact == k && w.pitch == 0.0) continue;
+        support.push_back({&w, layout.points[k]});
+        support_columns.push_back(j);
+      }
+    }
+    const int rank = span.support_known ? detail::torque_rank(support) : -1;
+    if (rank == 3) {
+      decision.spanning = support_columns;
+      return true;
+    }
     if (rank == 2) {
       // The support torques positively span a plane; FC iff some torque lies strictly on each side.
       std::size_t first = 0;
       while (detail::torque_rank(std::span(support).subspan(first, 1)) == 0) ++first;
       std::size_t second = first + 1;
       while (detail::torque_rank(std::vector<detail::Torque_source>{support[first], support[second]}) < 2) ++second;
-      bool above = false, below = false;
-      for (const detail::Torque_source& t : all) {
-        const int sign = detail::torque_triple_sign(support[first], support[second], t);
-        above = above || sign > 0;
-        below = below || sign < 0;
-        if (above && below) return true;
+      int above = -1, below = -1;
+      for (std::size_t t = 0; t < all.size() && (above < 0 || below < 0); ++t) {
+        const int sign = detail::torque_triple_sign(support[first], support[second], all[t]);
+        if (sign > 0 && above < 0) above = all_columns[t];
+        if (sign < 0 && below < 0) below = all_columns[t];
       }
+      if (above >= 0 && below >= 0) {
+        decision.spanning = support_columns;
+        decision.spanning.push_back(above);
+        decision.spanning.push_back(below);
+        return true;
+      }
+      const Vector3 normal = support[first].rounded().cross(support[second].rounded()).normalized();
+      separator = below < 0 ? normal : Vector3(-normal);
       return false;
     }
-    note = "support of rank " + std::to_string(rank) + ": torques decided by their exact hull";
+    decision.note = span.support_known ? "support of rank " + std::to_string(rank) + ": torques decided by their exact hull"
+                                 : "torques decided by their exact hull (the LP basis was not certified)";
     const detail::Torque_hull hull = detail::exact_torque_hull(all, grasp.r_max);
     m_ball = hull.m_ball;
-    return hull.spans;
-  }
-
-  /// Exact mode's guard against rounding artefacts. The exact simplex decides on the wrench
-  /// matrix as rounded to doubles; a wrench set that is flat in exact arithmetic (frictionless
-  /// contacts on a surface of revolution: no moment about its axis) is, once rounded, of full
-  /// rank by ~1e-16, and the exact LP may then find it FC. A relative singular value below
-  /// `rounding_guard` is indistinguishable from rounding: such a set is not FC.
-  static constexpr double rounding_guard = 1e-12;
-  bool flat_within_rounding(const Layout& layout, std::string& note) const {
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(layout.wrenches);
-    const Eigen::VectorXd& singular = svd.singularValues();
-    if (singular.size() == 6 && singular[5] > rounding_guard * singular[0]) return false;
-    note = "wrench set flat within rounding (relative singular value below " + std::to_string(rounding_guard) +
-           "): not FC although the exact LP on the rounded wrenches finds it so";
-    return true;
-  }
-
-  Verdict start(Method method) {
-    farkas.resize(0);
-    Verdict verdict;
-    verdict.method = method;
-    verdict.exact = options.exact;
-    verdict.tolerance = options.exact ? 0.0 : options.tolerance;
-    return verdict;
-  }
-
-  /// Status and certificate of a grasp the method found not FC: marginal or not in equilibrium.
-  /// Decided in floating point with `tolerance` in every mode: an exactly marginal grasp is
-  /// seldom exactly marginal once its wrenches are rounded, so only a tolerance can call it so.
-  void classify_not_fc(Verdict& verdict, const Layout& layout, const Grasp_3& grasp) {
-    if (options.certificate) {
-      const detail::Ray_shooting_result rays =
-          detail::shoot_ray(layout.wrenches, glpk, {false, options.tolerance});
-      verdict.closure = rays.closure == Closure::not_in_equilibrium ? Closure::not_in_equilibrium : Closure::marginal;
-      if (rays.separating_normal.size() == 6)
-        verdict.certificate.unresisted_wrench = -detail::grasp_units_normal(rays.separating_normal, grasp.r_max);
-      return;
+    if (hull.spans) {
+      decision.spanning = all_columns;
+      return true;
     }
-    // Equilibrium LP: is the origin a convex combination of the primitive wrenches? With a
-    // separating y (y^T w >= 0 for every wrench), only the wrenches with y^T w = 0 can take part.
-    Eigen::MatrixXd candidates;
-    if (farkas.size() == 6) {
-      std::vector<Eigen::Index> tight;
-      const double y_norm = farkas.norm();
-      bool separating = true;
-      for (Eigen::Index j = 0; j < farkas_frame.cols() && separating; ++j) {
-        const double slack = farkas.dot(farkas_frame.col(j)), scale = 1e-7 * y_norm * farkas_frame.col(j).norm();
-        if (slack < -scale) separating = false;  // not a valid separator: use every wrench
-        if (slack <= scale) tight.push_back(j);
-      }
-      if (!separating) tight.clear();
-      candidates.resize(6, static_cast<Eigen::Index>(tight.size()));
-      for (std::size_t t = 0; t < tight.size(); ++t) candidates.col(static_cast<Eigen::Index>(t)) = farkas_frame.col(tight[t]);
-      if (separating && candidates.cols() == 0) {
-        verdict.closure = Closure::not_in_equilibrium;
-        return;
-      }
-      if (!separating) candidates = layout.wrenches;
-    } else {
-      candidates = layout.wrenches;
+    separator = hull.separating;
+    return false;
+  }
+
+  std::string not_spanning_note(int k) const {
+    const std::string contact = "contact " + std::to_string(k);
+    return options.certified ? "the LP at " + contact + " is infeasible: the wrenches do not positively span R^6"
+                             : "the forces through " + contact + " do not positively span R^3";
+  }
+
+  /// FC_Test_1's decision (Proposition 4.3 at contact k), exact when `options.certified`.
+  Decision fc1_decision(const Layout& layout, const Grasp_3& grasp, int k, Quality& quality, bool exact_only = false) {
+    Decision decision;
+    Span_at span = forces_span_at(layout, k, exact_only);
+    if (!span.spans) {
+      decision.note = not_spanning_note(k);
+      classify_not_fc(decision, layout, grasp);
+      // A marginal verdict needs the proof that the grasp is not FC: the failed LP's, exactly.
+      if (decision.closure == Closure::marginal && !prove_not_spanning(span, layout))
+        return fc1_decision(layout, grasp, k, quality, true);
+      if (span.farkas && (!decision.unresisted || decision.closure == Closure::marginal))
+        decision.unresisted = unresisted_about_origin(*span.farkas, layout.points[k], grasp.origin);
+      return decision;
     }
-    const Eigen::Index columns = candidates.cols();
+    std::optional<Vector3> separator;
+    const bool fc = torques_span(span, k, layout, grasp, decision, quality.m_ball, separator);
+    if (layout.frictionless[k])
+      decision.note += std::string(decision.note.empty() ? "" : "; ") +
+                       "contact " + std::to_string(k) + " is frictionless: four LPs show the forces through it span R^3";
+    if (!fc) {
+      if (decision.note.empty()) decision.note = "the torques about contact " + std::to_string(k) + " do not positively span R^3";
+      if (separator) {
+        Eigen::VectorXd y = Eigen::VectorXd::Zero(6);
+        y.tail(3) = *separator;
+        decision.unresisted = unresisted_about_origin(y, layout.points[k], grasp.origin);
+      }
+      classify_not_fc(decision, layout, grasp);
+      return decision;
+    }
+    decision.closure = Closure::force_closure;
+    quality.q1 = span.objective;
+    // The torque columns with a positive null combination that span R^3, the LP's support and
+    // the contact's own pyramid: their forces through c_k and torques both span (Prop. 4.3).
+    if (span.support_known) decision.spanning.insert(decision.spanning.end(), span.support.begin(), span.support.end());
+    else decision.spanning_all = true;
+    decision.spanning.insert(decision.spanning.end(), layout.own_edges[k].begin(), layout.own_edges[k].end());
+    return decision;
+  }
+
+  /// Status of a grasp the method found not FC: marginal (the origin of wrench space in the
+  /// hull of the primitive wrenches) or not in equilibrium, by the equilibrium LP
+  /// `W lambda = 0, 1^T lambda = 1, lambda >= 0`. Certified: phase 1's separator `y` has a
+  /// margin (`y . w >= 1` for every wrench), so intervals prove it directly; a feasible basis is
+  /// solved exactly; otherwise CGAL's exact LP. Sets the unresisted wrench of a grasp not in
+  /// equilibrium when the decision has none yet.
+  void classify_not_fc(Decision& decision, const Layout& layout, const Grasp_3& grasp) {
+    const Eigen::Index columns = layout.wrenches.cols();
     A.resize(7, columns);
-    A.topRows(6) = candidates;
+    A.topRows(6) = layout.lp_wrenches;
     A.row(6).setOnes();
     b = Eigen::VectorXd::Zero(7);
     b[6] = 1.0;
     c = Eigen::VectorXd::Zero(columns);
-    verdict.closure = solve_standard(false).feasible ? Closure::marginal : Closure::not_in_equilibrium;
+    const Lp_answer answer = solve_standard();
+    const bool has_separator = !answer.feasible && answer.farkas.size() == 7;
+    if (!options.certified) {
+      decision.closure = answer.feasible ? Closure::marginal : Closure::not_in_equilibrium;
+    } else if (has_separator &&
+               detail::separates_strictly(layout.sources, grasp.origin, layout.torque_scale, answer.farkas.head(6))) {
+      decision.closure = Closure::not_in_equilibrium;
+    } else {
+      const detail::Exact_system system{layout.sources, grasp.origin, true, b, 0.0, layout.torque_scale};
+      const bool feasible = answer.feasible && !answer.basis.empty() ? detail::is_feasible_basis(system, answer.basis)
+                                                                     : false;
+      decision.closure = feasible || exactly_feasible(system) ? Closure::marginal : Closure::not_in_equilibrium;
+    }
+    if (decision.closure == Closure::not_in_equilibrium && has_separator && !decision.unresisted)
+      decision.unresisted = unresisted_about_origin(grasp_units_separator(answer.farkas.head(6), layout), grasp.origin,
+                                                    grasp.origin);
   }
 
-  /// Certificate of an FC grasp: wrenches (grasp units) whose cone holds the seven directions
-  /// e_1..e_6, -(e_1+..+e_6) of a positive basis, hence positively spanning R^6.
-  void spanning_certificate(Verdict& verdict, const Layout& layout, const Grasp_3& grasp) {
+  Verdict start(Method method) const {
+    Verdict verdict;
+    verdict.method = method;
+    verdict.exact = options.certified;
+    verdict.tolerance = options.certified ? 0.0 : options.tolerance;
+    return verdict;
+  }
+
+  /// writes the decision into the verdict (closure, note, certificate in grasp units).
+  void finish(Verdict& verdict, Decision decision, const Layout& layout, const Grasp_3& grasp) {
+    verdict.closure = decision.closure;
+    if (!decision.note.empty())
+      verdict.note += std::string(verdict.note.empty() ? "" : "; ") + decision.note;
     if (!options.certificate) return;
-    const Eigen::Index columns = layout.wrenches.cols();
-    std::vector<bool> used(columns, false);
-    bool complete = true;
-    for (int l = 0; l <= 6 && complete; ++l) {
-      const Eigen::VectorXd direction =
-          l < 6 ? Eigen::VectorXd(Eigen::VectorXd::Unit(6, l)) : Eigen::VectorXd(-Eigen::VectorXd::Ones(6));
-      const detail::Lp_result result = glpk.solve(
-          detail::Lp_problem::standard_form(layout.wrenches, direction, Eigen::VectorXd::Ones(columns)), {false, options.tolerance});
-      if (result.status != detail::Lp_status::optimal) {
-        complete = false;
-        break;
+    if (decision.closure == Closure::force_closure) {
+      std::vector<int>& columns = decision.spanning;
+      if (decision.spanning_all) {
+        columns.resize(layout.sources.size());
+        for (std::size_t j = 0; j < columns.size(); ++j) columns[j] = static_cast<int>(j);
       }
-      for (Eigen::Index j = 0; j < columns; ++j) used[j] = used[j] || result.x[j] > 0.0;
+      std::sort(columns.begin(), columns.end());
+      columns.erase(std::unique(columns.begin(), columns.end()), columns.end());
+      for (int j : columns) verdict.certificate.spanning.push_back(grasp_units_wrench(layout.wrenches.col(j), grasp.r_max));
+    } else if (decision.unresisted) {
+      verdict.certificate.unresisted_wrench = *decision.unresisted;
+    } else {
+      // No separator came out of the deciding LPs (an exact-LP fallback): ray shooting's.
+      const detail::Ray_shooting_result rays = detail::shoot_ray(layout.wrenches, glpk, {false, options.tolerance});
+      if (rays.separating_normal.size() == 6)
+        verdict.certificate.unresisted_wrench = -detail::grasp_units_normal(rays.separating_normal, grasp.r_max);
     }
-    for (Eigen::Index j = 0; j < columns; ++j)
-      if (used[j] || !complete) verdict.certificate.spanning.push_back(grasp_units_wrench(layout.wrenches.col(j), grasp.r_max));
+  }
+
+  /// The exact verdict of any method: FC_Test_1's certified decision (used by ray shooting and
+  /// the hull, whose own deciders are floating point).
+  Decision exact_decision(const Layout& layout, const Grasp_3& grasp) {
+    Quality unused;
+    return fc1_decision(layout, grasp, 0, unused);
   }
 };
 
@@ -302,32 +469,15 @@ Spatial_checker::~Spatial_checker() = default;
 Spatial_checker::Spatial_checker(Spatial_checker&&) noexcept = default;
 Spatial_checker& Spatial_checker::operator=(Spatial_checker&&) noexcept = default;
 
+long Spatial_checker::exact_fallbacks() const { return m_impl->exact_fallbacks; }
+
 Verdict Spatial_checker::fc1(const Grasp_3& grasp) {
   Impl& impl = *m_impl;
   validate(grasp, impl.options);
   const Layout layout = lay_out(grasp, impl.options);
   Verdict verdict = impl.start(Method::fc1);
-  const Impl::Span_at span = impl.forces_span_at(layout, grasp, 0);
-  bool fc = span.spans;
-  if (!fc) {
-    verdict.note = "the forces through contact 0 do not positively span R^3";
-  } else {
-    std::optional<double> m_ball;
-    fc = impl.torques_span(span, 0, layout, grasp, m_ball, verdict.note);
-    verdict.quality.m_ball = m_ball;
-    if (!fc && verdict.note.empty()) verdict.note = "the torques about contact 0 do not positively span R^3";
-  }
-  if (fc && impl.options.exact && impl.flat_within_rounding(layout, verdict.note)) fc = false;
-  if (layout.frictionless[0] && span.spans)
-    verdict.note += std::string(verdict.note.empty() ? "" : "; ") +
-                    "contact 0 is frictionless: four LPs show the forces through it span R^3";
-  if (fc) {
-    verdict.closure = Closure::force_closure;
-    verdict.quality.q1 = span.objective;
-    impl.spanning_certificate(verdict, layout, grasp);
-  } else {
-    impl.classify_not_fc(verdict, layout, grasp);
-  }
+  Decision decision = impl.fc1_decision(layout, grasp, 0, verdict.quality);
+  impl.finish(verdict, std::move(decision), layout, grasp);
   return verdict;
 }
 
@@ -337,46 +487,79 @@ Verdict Spatial_checker::fc2(const Grasp_3& grasp) {
   const Layout layout = lay_out(grasp, impl.options);
   Verdict verdict = impl.start(Method::fc2);
   const int n = static_cast<int>(grasp.contacts.size());
-  bool fc = true;
+  Decision decision;
+  bool fc = true, spanning_known = true, classified = false;
   double sum = 0.0;
   for (int k = 0; k < n && fc; ++k) {
-    const Impl::Span_at span = impl.forces_span_at(layout, grasp, k);
+    Impl::Span_at span = impl.forces_span_at(layout, k);
+    if (!span.spans && !span.settled) {
+      // Not FC in floating point: not in equilibrium needs no further proof; marginal needs
+      // this LP's infeasibility proven, and an LP that is feasible exactly is re-decided.
+      impl.classify_not_fc(decision, layout, grasp);
+      classified = true;
+      if (decision.closure == Closure::marginal && !impl.prove_not_spanning(span, layout)) {
+        span = impl.forces_span_at(layout, k, true);
+        classified = false;
+      }
+    }
     if (!span.spans) {
       fc = false;
-      verdict.note = "the forces through contact " + std::to_string(k) + " do not positively span R^3";
+      decision.note = impl.not_spanning_note(k);
+      if (span.farkas && (!decision.unresisted || decision.closure == Closure::marginal))
+        decision.unresisted = unresisted_about_origin(*span.farkas, layout.points[k], grasp.origin);
+      break;
     }
     sum += span.objective;
+    // Forces through three non-collinear contacts span R^6 (Prop. 4.5): each LP's support and
+    // the contact's own pyramid hold them.
+    if (span.support_known) decision.spanning.insert(decision.spanning.end(), span.support.begin(), span.support.end());
+    else spanning_known = false;
+    decision.spanning.insert(decision.spanning.end(), layout.own_edges[k].begin(), layout.own_edges[k].end());
   }
   if (fc && detail::all_collinear(layout.points)) {
     fc = false;
-    verdict.note = "the contacts lie on one line";
+    decision.note = "the contacts lie on one line";
   }
-  if (fc && impl.options.exact && impl.flat_within_rounding(layout, verdict.note)) fc = false;
   if (fc) {
-    verdict.closure = Closure::force_closure;
+    decision.closure = Closure::force_closure;
+    decision.spanning_all = !spanning_known;
     verdict.quality.q2 = sum / n;
-    impl.spanning_certificate(verdict, layout, grasp);
-  } else {
-    impl.classify_not_fc(verdict, layout, grasp);
+  } else if (!classified) {
+    impl.classify_not_fc(decision, layout, grasp);
   }
+  impl.finish(verdict, std::move(decision), layout, grasp);
   return verdict;
 }
+
+namespace {
+
+/// returns a note when a floating-point decider disagrees with the exact verdict.
+std::string disagreement_note(const char* method, Closure floating, Closure exact) {
+  if (floating == exact) return {};
+  return std::string(method) + " in floating point says " + std::string(closure_name(floating)) +
+         "; the exact verdict is " + std::string(closure_name(exact));
+}
+
+}  // namespace
 
 Verdict Spatial_checker::ray_shooting(const Grasp_3& grasp) {
   Impl& impl = *m_impl;
   validate(grasp, impl.options);
   const Layout layout = lay_out(grasp, impl.options);
   Verdict verdict = impl.start(Method::rayshoot);
-  verdict.exact = false;
-  verdict.tolerance = impl.options.tolerance;
-  const detail::Ray_shooting_result rays = detail::shoot_ray(layout.wrenches, impl.glpk, impl.lp_options());
-  verdict.closure = rays.closure;
-  if (rays.rank < 6) verdict.note = "flat wrench set (rank " + std::to_string(rays.rank) + " < 6)";
-  if (rays.closure == Closure::force_closure) {
-    impl.spanning_certificate(verdict, layout, grasp);
-  } else if (impl.options.certificate && rays.separating_normal.size() == 6) {
-    verdict.certificate.unresisted_wrench = -detail::grasp_units_normal(rays.separating_normal, grasp.r_max);
+  const detail::Ray_shooting_result rays = detail::shoot_ray(layout.wrenches, impl.glpk, {false, impl.options.tolerance});
+  if (rays.rank < 6) verdict.note = "flat wrench set (numerical rank " + std::to_string(rays.rank) + " < 6)";
+  Decision decision;
+  if (impl.options.certified) {
+    decision = impl.exact_decision(layout, grasp);
+    decision.note = disagreement_note("ray shooting", rays.closure, decision.closure);
+  } else {
+    decision.closure = rays.closure;
+    decision.spanning_all = true;
   }
+  if (!decision.unresisted && decision.closure != Closure::force_closure && rays.separating_normal.size() == 6)
+    decision.unresisted = -detail::grasp_units_normal(rays.separating_normal, grasp.r_max);
+  impl.finish(verdict, std::move(decision), layout, grasp);
   return verdict;
 }
 
@@ -385,7 +568,7 @@ namespace {
 /// The Linf grasp wrench space's points: one primitive wrench or nothing per contact, summed.
 Eigen::MatrixXd minkowski_points(const Layout& layout, int contacts) {
   std::vector<std::vector<int>> columns_of(contacts);
-  for (std::size_t j = 0; j < layout.contact.size(); ++j) columns_of[layout.contact[j]].push_back(static_cast<int>(j));
+  for (std::size_t j = 0; j < layout.sources.size(); ++j) columns_of[layout.sources[j].contact].push_back(static_cast<int>(j));
   long total = 1;
   for (const auto& columns : columns_of) total *= static_cast<long>(columns.size()) + 1;
   Eigen::MatrixXd points(6, total);
@@ -410,55 +593,59 @@ Verdict Spatial_checker::hull(const Grasp_3& grasp) {
   validate(grasp, impl.options);
   const Layout layout = lay_out(grasp, impl.options);
   Verdict verdict = impl.start(Method::hull);
-  verdict.exact = false;
-  verdict.tolerance = impl.options.tolerance;
   const double tolerance = impl.options.tolerance;
 
-  // Qhull fails on a flat point set: detect it first (affine rank of the wrenches).
+  // Qhull fails on a flat point set: detect it first (numerical affine rank of the wrenches).
   const Eigen::MatrixXd centred = layout.wrenches.colwise() - layout.wrenches.rowwise().mean();
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(centred);
   const Eigen::VectorXd& singular = svd.singularValues();
   int rank = 0;
   for (Eigen::Index i = 0; i < singular.size(); ++i)
     if (singular[i] > tolerance * singular[0] && singular[i] > 0.0) ++rank;
+  std::optional<detail::Qhull_ball> l1;
+  Closure floating = Closure::not_in_equilibrium;
   if (rank < 6) {
-    verdict.note = "flat wrench set (affine rank " + std::to_string(rank) + " < 6): no hull interior, Qhull not run";
-    impl.classify_not_fc(verdict, layout, grasp);
+    verdict.note = "flat wrench set (numerical affine rank " + std::to_string(rank) + " < 6): no hull interior, Qhull not run";
     verdict.quality.volume = 0.0;
-    if (verdict.closure == Closure::marginal) verdict.quality.r_ball_l1 = 0.0;
-    return verdict;
-  }
-  const detail::Qhull_ball l1 = detail::qhull_ball(layout.wrenches);
-  if (!l1.ok) {
-    // Never a silent answer: say Qhull failed and decide by ray shooting.
-    verdict.note = l1.error + "; verdict from ray shooting";
-    const detail::Ray_shooting_result rays = detail::shoot_ray(layout.wrenches, impl.glpk, impl.lp_options());
-    verdict.closure = rays.closure;
-    if (rays.closure == Closure::force_closure) impl.spanning_certificate(verdict, layout, grasp);
-    else if (impl.options.certificate && rays.separating_normal.size() == 6)
-      verdict.certificate.unresisted_wrench = -detail::grasp_units_normal(rays.separating_normal, grasp.r_max);
-    return verdict;
-  }
-  verdict.quality.r_ball_l1 = l1.r_ball;
-  verdict.quality.volume = l1.volume;
-  const int contacts = static_cast<int>(grasp.contacts.size());
-  if (impl.options.compute_linf) {
-    double points = 1.0;
-    for (int i = 0; i < contacts; ++i) points *= (layout.frictionless[i] ? 1.0 : impl.options.cone.edges) + 1.0;
-    if (points <= static_cast<double>(impl.options.linf_max_points)) {
-      const detail::Qhull_ball linf = detail::qhull_ball(minkowski_points(layout, contacts));
-      if (linf.ok) verdict.quality.r_ball_linf = linf.r_ball;
+  } else {
+    l1 = detail::qhull_ball(layout.wrenches);
+    if (!l1->ok) {
+      verdict.note = l1->error + "; no hull measures";
+      l1.reset();
+    } else {
+      verdict.quality.r_ball_l1 = l1->r_ball;
+      verdict.quality.volume = l1->volume;
+      floating = l1->r_ball > tolerance ? Closure::force_closure
+                 : l1->r_ball >= -tolerance ? Closure::marginal
+                                            : Closure::not_in_equilibrium;
+      const int contacts = static_cast<int>(grasp.contacts.size());
+      if (impl.options.compute_linf) {
+        double points = 1.0;
+        for (int i = 0; i < contacts; ++i) {
+          long own = 0;
+          for (const Primitive_wrench_3& w : layout.sources) own += w.contact == i;
+          points *= static_cast<double>(own) + 1.0;
+        }
+        if (points <= static_cast<double>(impl.options.linf_max_points)) {
+          const detail::Qhull_ball linf = detail::qhull_ball(minkowski_points(layout, contacts));
+          if (linf.ok) verdict.quality.r_ball_linf = linf.r_ball;
+        }
+      }
     }
   }
-  if (l1.r_ball > tolerance) {
-    verdict.closure = Closure::force_closure;
-    impl.spanning_certificate(verdict, layout, grasp);
-    return verdict;
+  Decision decision;
+  if (impl.options.certified || !l1) {
+    // Without a hull the floating-point verdict would be a guess: the exact decision always.
+    decision = impl.exact_decision(layout, grasp);
+    decision.note = l1 ? disagreement_note("the Qhull hull", floating, decision.closure) : std::string();
+  } else {
+    decision.closure = floating;
+    decision.spanning_all = true;
   }
-  // The origin is on or outside the hull: the facet nearest the origin separates it.
-  verdict.closure = l1.r_ball >= -tolerance ? Closure::marginal : Closure::not_in_equilibrium;
-  if (impl.options.certificate)
-    verdict.certificate.unresisted_wrench = -detail::grasp_units_normal(l1.worst_normal, grasp.r_max);
+  if (decision.closure == Closure::marginal && rank < 6) verdict.quality.r_ball_l1 = 0.0;
+  if (!decision.unresisted && decision.closure != Closure::force_closure && l1 && floating != Closure::force_closure)
+    decision.unresisted = -detail::grasp_units_normal(l1->worst_normal, grasp.r_max);
+  impl.finish(verdict, std::move(decision), layout, grasp);
   return verdict;
 }
 

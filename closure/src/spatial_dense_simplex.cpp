@@ -70,6 +70,12 @@ bool Dense_simplex::pivot_loop(int cost_row, int allowed_columns, bool& unbounde
   return false;
 }
 
+std::vector<int> Dense_simplex::basis() const {
+  std::vector<int> entries(m_rows);
+  for (int i = 0; i < m_rows; ++i) entries[i] = m_basis[i] < m_columns ? m_basis[i] : -1 - (m_basis[i] - m_columns);
+  return entries;
+}
+
 Dense_result Dense_simplex::solve(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& c,
                                   double tolerance) {
   Dense_result result;
@@ -100,6 +106,8 @@ Dense_result Dense_simplex::solve(const Eigen::MatrixXd& A, const Eigen::VectorX
     result.farkas.resize(m_rows);
     for (int i = 0; i < m_rows; ++i)
       result.farkas[i] = -(b[i] < 0.0 ? -1.0 : 1.0) * (1.0 - at(m_rows, m_columns + i));
+    result.basis = basis();
+    for (int i = 0; i < m_rows; ++i) result.basis_row_signs.push_back(b[i] < 0.0 ? -1 : 1);
     return result;
   }
   // Drive the remaining artificials out of the basis (a row with no usable pivot is redundant).
@@ -133,6 +141,8 @@ Dense_result Dense_simplex::solve(const Eigen::MatrixXd& A, const Eigen::VectorX
   if ((A * result.x - b).lpNorm<Eigen::Infinity>() > 1e3 * tolerance * b_scale) return result;
   result.objective = c.dot(result.x);
   result.status = Dense_status::optimal;
+  result.basis = basis();
+  for (int i = 0; i < m_rows; ++i) result.basis_row_signs.push_back(b[i] < 0.0 ? -1 : 1);
   return result;
 }
 

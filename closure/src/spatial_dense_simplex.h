@@ -21,6 +21,11 @@ struct Dense_result {
   /// when infeasible: a Farkas vector `y` with `y^T A >= 0` (up to rounding) and `y^T b < 0`,
   /// read off the phase-1 simplex multipliers.
   Eigen::VectorXd farkas;
+  /// the final basis, one entry per row (optimal: phase 2's; infeasible: phase 1's): a
+  /// column index, or `-1 - i` for the artificial column `basis_row_signs[i] e_i` of row `i`,
+  /// so that the answer can be certified exactly (spatial_certify.h).
+  std::vector<int> basis;
+  std::vector<int> basis_row_signs;  ///< phase 1's row signs: -1 where `b_i < 0`, else +1
 };
 
 /// Reusable workspace (one per thread): solving allocates nothing once warm.
@@ -34,6 +39,7 @@ class Dense_simplex {
  private:
   bool pivot_loop(int cost_row, int allowed_columns, bool& unbounded);
   void pivot(int row, int column);
+  std::vector<int> basis() const;
 
   int m_rows = 0, m_columns = 0, m_width = 0;  // width = columns + rows (artificials) + 1 (rhs)
   std::vector<double> m_tableau;               // (rows + 1) x width, row-major; last row = costs

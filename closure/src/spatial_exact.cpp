@@ -24,10 +24,18 @@ const Point origin_point{0.0, 0.0, 0.0};
 
 template <class Number>
 std::array<Number, 3> exact_torque(const Torque_source& s) {
-  const Number e0 = Number(s.to.x()) - Number(s.from.x()), e1 = Number(s.to.y()) - Number(s.from.y()),
-               e2 = Number(s.to.z()) - Number(s.from.z());
-  const Number v0(s.edge.x()), v1(s.edge.y()), v2(s.edge.z());
-  return {e1 * v2 - e2 * v1, e2 * v0 - e0 * v2, e0 * v1 - e1 * v0};
+  const Primitive_wrench_3& w = *s.wrench;
+  const Number e0 = Number(w.point.x()) - Number(s.reference.x()), e1 = Number(w.point.y()) - Number(s.reference.y()),
+               e2 = Number(w.point.z()) - Number(s.reference.z());
+  const Number v0(w.direction.x()), v1(w.direction.y()), v2(w.direction.z());
+  std::array<Number, 3> t{e1 * v2 - e2 * v1, e2 * v0 - e0 * v2, e0 * v1 - e1 * v0};
+  if (w.pitch != 0.0) {
+    const Number pitch(w.pitch);
+    t[0] += pitch * v0;
+    t[1] += pitch * v1;
+    t[2] += pitch * v2;
+  }
+  return t;
 }
 
 template <class Number>
@@ -46,24 +54,28 @@ int filtered_sign(const Evaluate& evaluate) {
   return static_cast<int>(CGAL::sign(evaluate(CGAL::Exact_rational())));
 }
 
-// Floating-point torques with a static error bound: a computed torque component differs from
-// the exact one by at most 4 u |e| |v| (u = 2^-53; one subtraction per lever component, two
-// products and a difference), so a sign is certain when the computed value exceeds the bound
-// (taken 4 times larger for safety); otherwise the interval filter and rationals decide.
+// Floating-point torques with a static error bound. With e = point - reference and d the
+// direction, each computed lever component has relative error <= u (u = 2^-53, one
+// subtraction), each product of the cross product another u, the difference another u, and the
+// pitch term `pitch d` and its sum two more: a computed component differs from the exact one by
+// at most 4 u (|e| + |pitch|) |d| + O(u^2). The filters below test against 4 times (one torque)
+// and 16 times (products of torques) larger multiples of these scales; what they cannot
+// certify goes to intervals and then to exact rationals.
 constexpr double unit_roundoff = 0x1.0p-53;
 
 struct Rounded_torque {
   Vector3 t;
-  double scale;  // |e| |v|, bounding every component's magnitude
+  double scale;  // (|e| + |pitch|) |d|, bounding every component's magnitude
 };
 
-Rounded_torque rounded(const Torque_source& s) {
-  const Vector3 e = s.to - s.from;
-  return {e.cross(s.edge), e.norm() * s.edge.norm()};
+Rounded_torque rounded_with_scale(const Torque_source& s) {
+  const Primitive_wrench_3& w = *s.wrench;
+  const Vector3 e = w.point - s.reference;
+  return {e.cross(w.direction) + w.pitch * w.direction, (e.norm() + std::abs(w.pitch)) * w.direction.norm()};
 }
 
 int triple_sign(const Torque_source& a, const Torque_source& b, const Torque_source& c) {
-  const Rounded_torque ta = rounded(a), tb = rounded(b), tc = rounded(c);
+  const Rounded_torque ta = rounded_with_scale(a), tb = rounded_with_scale(b), tc = rounded_with_scale(c);
   const double det = ta.t.dot(tb.t.cross(tc.t));
   // 3 torques with relative error 4 u sqrt(3) each, and the determinant's own rounding.
   const double bound = 64.0 * unit_roundoff * ta.scale * tb.scale * tc.scale;
@@ -76,7 +88,7 @@ int triple_sign(const Torque_source& a, const Torque_source& b, const Torque_sou
 }
 
 bool is_zero_torque(const Torque_source& a) {
-  const Rounded_torque ta = rounded(a);
+  const Rounded_torque ta = rounded_with_scale(a);
   if (ta.t.lpNorm<Eigen::Infinity>() > 16.0 * unit_roundoff * ta.scale) return false;
   for (int axis = 0; axis < 3; ++axis)
     if (filtered_sign([&](auto zero) -> decltype(zero) { return exact_torque<decltype(zero)>(a)[axis]; }) != 0) return false;
@@ -84,7 +96,7 @@ bool is_zero_torque(const Torque_source& a) {
 }
 
 bool independent(const Torque_source& a, const Torque_source& b) {
-  const Rounded_torque ta = rounded(a), tb = rounded(b);
+  const Rounded_torque ta = rounded_with_scale(a), tb = rounded_with_scale(b);
   if (ta.t.cross(tb.t).lpNorm<Eigen::Infinity>() > 64.0 * unit_roundoff * ta.scale * tb.scale) return true;
   for (int axis = 0; axis < 3; ++axis) {
     const int sign = filtered_sign([&](auto zero) -> decltype(zero) {
@@ -98,6 +110,19 @@ bool independent(const Torque_source& a, const Torque_source& b) {
   return false;
 }
 
+/// returns a unit `u` with `u . p >= 0` (the torques all equal p).
+Vector3 separating_of_point(const Vector3& p) {
+  return p.norm() > 0.0 ? Vector3(p.normalized()) : Vector3(Vector3::UnitX());
+}
+
+/// returns a unit `u` with `u . x >= 0` for every x on the line p + s d.
+Vector3 separating_of_line(const Vector3& p, const Vector3& d) {
+  const Vector3 unit = d.normalized();
+  const Vector3 off = p - p.dot(unit) * unit;  // the line's point nearest the origin
+  if (off.norm() > 0.0) return off.normalized();
+  return unit.unitOrthogonal();
+}
+
 /// returns whether the origin lies strictly inside the convex hull of `points` (exact in the
 /// points' kernel; a hull that is not 3-dimensional never holds it) and, if so, the smallest
 /// distance from the origin to a hull face divided by `scale` as `m_ball`.
@@ -105,25 +130,35 @@ template <class Point>
 Torque_hull origin_in_hull(const std::vector<Point>& points, double scale) {
   Torque_hull result;
   const Point origin(0, 0, 0);
-  if (points.size() < 4) return result;
+  auto to_vector = [](const Point& p) {
+    return Vector3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  };
+  if (points.empty()) return result;
   {
     const Point& p = points[0];
     std::size_t q = 1;
     while (q < points.size() && points[q] == p) ++q;
-    if (q == points.size()) return result;
+    if (q == points.size()) {
+      result.separating = separating_of_point(to_vector(p));
+      return result;
+    }
     std::size_t r = q + 1;
     while (r < points.size() && CGAL::collinear(p, points[q], points[r])) ++r;
-    if (r == points.size()) return result;
+    if (r == points.size()) {
+      result.separating = separating_of_line(to_vector(p), to_vector(points[q]) - to_vector(p));
+      return result;
+    }
     std::size_t s = r + 1;
     while (s < points.size() && CGAL::coplanar(p, points[q], points[r], points[s])) ++s;
-    if (s == points.size()) return result;
+    if (s == points.size()) {
+      const Vector3 a = to_vector(p), normal = (to_vector(points[q]) - a).cross(to_vector(points[r]) - a).normalized();
+      result.separating = normal.dot(a) >= 0.0 ? normal : Vector3(-normal);
+      return result;
+    }
   }
   CGAL::Surface_mesh<Point> hull;
   CGAL::convex_hull_3(points.begin(), points.end(), hull);
   double nearest = std::numeric_limits<double>::infinity();
-  auto to_vector = [](const Point& p) {
-    return Vector3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-  };
   for (auto face : hull.faces()) {
     auto h = hull.halfedge(face);
     const Point& p = hull.point(hull.source(h));
@@ -131,9 +166,13 @@ Torque_hull origin_in_hull(const std::vector<Point>& points, double scale) {
     const Point& r = hull.point(hull.target(hull.next(h)));
     // Faces are oriented outward (counterclockwise seen from outside): an interior point is
     // on the negative side of every face.
-    if (CGAL::orientation(p, q, r, origin) != CGAL::NEGATIVE) return result;
     const Vector3 a = to_vector(p), b = to_vector(q), c = to_vector(r);
     const Vector3 normal = (b - a).cross(c - a);
+    if (CGAL::orientation(p, q, r, origin) != CGAL::NEGATIVE) {
+      // The origin is on or beyond this outward face: every hull point x has n.x <= n.a <= 0.
+      result.separating = Vector3(-normal.normalized());
+      return result;
+    }
     nearest = std::min(nearest, a.dot(normal) / normal.norm() / scale);
   }
   result.spans = true;
@@ -148,14 +187,28 @@ int torque_triple_sign(const Torque_source& a, const Torque_source& b, const Tor
 }
 
 int torque_rank(std::span<const Torque_source> torques) {
+  // The torques of one contact's edges about another point all lie in the plane normal to the
+  // lever: exactly coplanar, so a triple of them has determinant exactly 0, which only exact
+  // arithmetic can tell. Trying torques of other contacts first keeps the filters certain.
+  auto contact_of = [&](std::size_t i) { return torques[i].wrench->contact; };
   std::size_t first = 0;
   while (first < torques.size() && is_zero_torque(torques[first])) ++first;
   if (first == torques.size()) return 0;
-  std::size_t second = first + 1;
-  while (second < torques.size() && !independent(torques[first], torques[second])) ++second;
-  if (second >= torques.size()) return 1;
-  for (std::size_t i = second + 1; i < torques.size(); ++i)
-    if (triple_sign(torques[first], torques[second], torques[i]) != 0) return 3;
+  std::size_t second = torques.size();
+  for (int pass = 0; pass < 2 && second == torques.size(); ++pass)
+    for (std::size_t i = first + 1; i < torques.size(); ++i)
+      if ((pass == 1 || contact_of(i) != contact_of(first)) && independent(torques[first], torques[i])) {
+        second = i;
+        break;
+      }
+  if (second == torques.size()) return 1;
+  for (int pass = 0; pass < 2; ++pass)
+    for (std::size_t i = 0; i < torques.size(); ++i) {
+      if (i == first || i == second) continue;
+      const bool other_contact = contact_of(i) != contact_of(first) && contact_of(i) != contact_of(second);
+      if ((pass == 0) != other_contact) continue;
+      if (triple_sign(torques[first], torques[second], torques[i]) != 0) return 3;
+    }
   return 2;
 }
 
@@ -171,32 +224,6 @@ Torque_hull exact_torque_hull(std::span<const Torque_source> torques, double r_m
   return origin_in_hull(points, r_max);
 }
 
-int triple_product_sign(const Vector3& a, const Vector3& b, const Vector3& c) {
-  return static_cast<int>(CGAL::orientation(origin_point, to_point(a), to_point(b), to_point(c)));
-}
-
-int exact_rank_3(std::span<const Vector3> vectors) {
-  int first = -1;
-  for (std::size_t i = 0; i < vectors.size(); ++i)
-    if (!(vectors[i].array() == 0.0).all()) {
-      first = static_cast<int>(i);
-      break;
-    }
-  if (first < 0) return 0;
-  const Point a = to_point(vectors[first]);
-  int second = -1;
-  for (std::size_t i = first + 1; i < vectors.size(); ++i)
-    if (!CGAL::collinear(origin_point, a, to_point(vectors[i]))) {
-      second = static_cast<int>(i);
-      break;
-    }
-  if (second < 0) return 1;
-  const Point b = to_point(vectors[second]);
-  for (std::size_t i = second + 1; i < vectors.size(); ++i)
-    if (CGAL::orientation(origin_point, a, b, to_point(vectors[i])) != CGAL::COPLANAR) return 3;
-  return 2;
-}
-
 bool all_collinear(std::span<const Vector3> points) {
   if (points.size() < 3) return true;
   const Point a = to_point(points[0]);
@@ -209,37 +236,29 @@ bool all_collinear(std::span<const Vector3> points) {
   return true;
 }
 
-Torque_hull torque_hull(std::span<const Vector3> vectors) {
-  std::vector<Point> points;
-  points.reserve(vectors.size());
-  for (const Vector3& v : vectors) points.push_back(to_point(v));
-  return origin_in_hull(points, 1.0);
+Vector3 Torque_source::rounded() const { return rounded_with_scale(*this).t; }
+
+bool strictly_inside_pyramid(std::span<const Vector3> edges, const Vector3& zhat) {
+  const std::size_t m = edges.size();
+  if (m < 3) return false;
+  const Point axis = to_point(zhat);
+  for (std::size_t j = 0; j < m; ++j)
+    if (CGAL::orientation(origin_point, to_point(edges[j]), to_point(edges[(j + 1) % m]), axis) != CGAL::POSITIVE)
+      return false;
+  return true;
 }
 
-int exact_rank(const Eigen::MatrixXd& matrix) {
-  using Rational = CGAL::Exact_rational;
-  const int rows = static_cast<int>(matrix.rows()), columns = static_cast<int>(matrix.cols());
-  std::vector<std::vector<Rational>> a(rows, std::vector<Rational>(columns));
-  for (int i = 0; i < rows; ++i)
-    for (int j = 0; j < columns; ++j) a[i][j] = Rational(matrix(i, j));
-  int rank = 0;
-  for (int j = 0; j < columns && rank < rows; ++j) {
-    int pivot = -1;
-    for (int i = rank; i < rows; ++i)
-      if (!CGAL::is_zero(a[i][j])) {
-        pivot = i;
-        break;
-      }
-    if (pivot < 0) continue;
-    std::swap(a[pivot], a[rank]);
-    for (int i = rank + 1; i < rows; ++i) {
-      if (CGAL::is_zero(a[i][j])) continue;
-      const Rational factor = a[i][j] / a[rank][j];
-      for (int k = j; k < columns; ++k) a[i][k] -= factor * a[rank][k];
-    }
-    ++rank;
+bool positively_span_3(const Vector3& a, const Vector3& b, const Vector3& c, const Vector3& d) {
+  const Point p[4] = {to_point(a), to_point(b), to_point(c), to_point(d)};
+  const CGAL::Orientation whole = CGAL::orientation(p[0], p[1], p[2], p[3]);
+  if (whole == CGAL::COPLANAR) return false;
+  // The origin is strictly inside iff replacing any vertex by it keeps the orientation.
+  for (int replaced = 0; replaced < 4; ++replaced) {
+    Point q[4] = {p[0], p[1], p[2], p[3]};
+    q[replaced] = origin_point;
+    if (CGAL::orientation(q[0], q[1], q[2], q[3]) != whole) return false;
   }
-  return rank;
+  return true;
 }
 
 }  // namespace poinsot::detail

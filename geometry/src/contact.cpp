@@ -18,6 +18,14 @@ void validate_any(const Contact& contact, const std::string& where) {
 }  // namespace
 
 void validate_contact(const Contact_2& contact, const std::string& where) { validate_any(contact, where); }
-void validate_contact(const Contact_3& contact, const std::string& where) { validate_any(contact, where); }
+void validate_contact(const Contact_3& contact, const std::string& where) {
+  validate_any(contact, where);
+  if (contact.model == Contact_model::soft && !(std::isfinite(contact.torsion) && contact.torsion > 0.0))
+    throw Error(where + ": a soft contact needs a finite torsion > 0 (a length)");
+}
+
+std::string_view contact_model_name(Contact_model model) {
+  return model == Contact_model::soft ? "soft" : "hard";
+}
 
 }  // namespace poinsot

@@ -15,18 +15,32 @@ Wrenches_2 primitive_wrenches(const Grasp_2& grasp) {
   return wrenches;
 }
 
-Wrenches_3 primitive_wrenches(const Grasp_3& grasp, const Cone_options_3& options) {
-  std::vector<Vector6> columns;
-  for (const Contact_3& contact : grasp.contacts) {
-    const Vector3 lever = (contact.point - grasp.origin) / grasp.r_max;
-    for (const Vector3& edge : cone_edges(contact, options)) {
-      Vector6 wrench;
-      wrench << edge, lever.cross(edge);
-      columns.push_back(wrench);
+std::vector<Primitive_wrench_3> primitive_wrench_sources(const Grasp_3& grasp, const Cone_options_3& options) {
+  std::vector<Primitive_wrench_3> sources;
+  for (int i = 0; i < static_cast<int>(grasp.contacts.size()); ++i) {
+    const Contact_3& contact = grasp.contacts[i];
+    const Vector3 zhat = contact.normal.normalized();
+    if (contact.mu == 0.0) {
+      sources.push_back({i, contact.point, zhat, contact.normal, 0.0});
+    } else {
+      for (const Vector3& edge : cone_edges(contact, options)) sources.push_back({i, contact.point, edge, edge, 0.0});
+    }
+    if (contact.model == Contact_model::soft) {
+      sources.push_back({i, contact.point, zhat, contact.normal, contact.torsion});
+      sources.push_back({i, contact.point, zhat, contact.normal, -contact.torsion});
     }
   }
-  Wrenches_3 wrenches(6, columns.size());
-  for (std::size_t i = 0; i < columns.size(); ++i) wrenches.col(i) = columns[i];
+  return sources;
+}
+
+Wrenches_3 primitive_wrenches(const Grasp_3& grasp, const Cone_options_3& options) {
+  const std::vector<Primitive_wrench_3> sources = primitive_wrench_sources(grasp, options);
+  Wrenches_3 wrenches(6, static_cast<Eigen::Index>(sources.size()));
+  for (std::size_t j = 0; j < sources.size(); ++j) {
+    const Primitive_wrench_3& w = sources[j];
+    const Vector3 lever = (w.point - grasp.origin) / grasp.r_max;
+    wrenches.col(static_cast<Eigen::Index>(j)) << w.force, lever.cross(w.force) + (w.pitch / grasp.r_max) * w.force;
+  }
   return wrenches;
 }
 

@@ -29,11 +29,12 @@ std::vector<Method_case> every_method() {
           {"hull", [](Spatial_checker& c, const Grasp_3& g) { return c.hull(g); }}};
 }
 
+/// The exact default with either solver, and the floating-point verdicts.
 std::vector<Spatial_options> every_mode() {
-  Spatial_options dense, glpk, exact;
+  Spatial_options dense, glpk, floating;
   glpk.solver = Spatial_lp_solver::glpk;
-  exact.exact = true;
-  return {dense, glpk, exact};
+  floating.certified = false;
+  return {dense, glpk, floating};
 }
 
 /// The seven frictionless box contacts (cube [-1, 1]^3) in form closure: one locator per face
@@ -51,11 +52,11 @@ TEST(SpatialKnownAnswers, LiuFourContactsEveryMethodEveryMode) {
     for (const Method_case& method : every_method()) {
       for (double mu : {0.2, 0.3}) {
         const Verdict verdict = method.run(checker, liu_grasp(mu));
-        EXPECT_FALSE(verdict.force_closure()) << method.name << " mu " << mu << " exact " << options.exact;
+        EXPECT_FALSE(verdict.force_closure()) << method.name << " mu " << mu << " certified " << options.certified;
       }
       for (double mu : {0.4, 0.5, 0.6}) {
         const Verdict verdict = method.run(checker, liu_grasp(mu));
-        EXPECT_TRUE(verdict.force_closure()) << method.name << " mu " << mu << " exact " << options.exact;
+        EXPECT_TRUE(verdict.force_closure()) << method.name << " mu " << mu << " certified " << options.certified;
       }
     }
   }

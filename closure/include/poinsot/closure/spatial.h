@@ -7,25 +7,33 @@
 /// one edge `zhat_i` for a frictionless contact; torques about the grasp's origin `o` divided
 /// by `r_max`, so every verdict and quality is invariant under scaling the object.
 ///
-/// What is exact. Every sign and rank decision on vectors (support rank, triple products,
-/// collinearity, the torque hull) uses CGAL's exact predicates on the computed doubles. The
-/// LPs are floating point with `tolerance` unless `exact` is set, in which case the deciding
-/// LPs of fc1, fc2 and ray shooting are re-solved with GLPK's exact rational simplex and the
-/// verdict of fc1 / fc2 is exact for the wrenches as computed in double (the cone edges
-/// themselves come from `cos`/`sin`). Two caveats of the exact mode, both consequences of the
-/// rounded wrenches: a wrench set whose smallest relative singular value is below 1e-12 is
-/// reported not FC (frictionless contacts on a surface of revolution are flat in exact
-/// arithmetic but of full rank by ~1e-16 once rounded), and the marginal / not-in-equilibrium
-/// split of a non-FC grasp always uses `tolerance`. Qhull has no exact mode: the hull verdict
-/// is never exact.
+/// Contact models (SPEC 9): a soft contact adds two torsional wrenches
+/// `(zhat, (c - o) x zhat +- gamma zhat)` to its pyramid (`primitive_wrench_sources`); every
+/// method accepts both models per contact. Two soft antipodal contacts within their cones are
+/// FC; two hard ones are at best marginal.
+///
+/// What is exact (SPEC 9). With `certified` (the default) every method's verdict -- FC,
+/// marginal or not in equilibrium -- is exact for the primitive wrenches as the project
+/// computes them: the cone edges are doubles (square roots, sines and cosines), while the
+/// contact points, the origin and a frictionless or torsional wrench's input normal enter as
+/// given, and every torque `(c - p) x v + pitch v` is formed exactly from those doubles. Each
+/// LP is solved by the floating-point simplex; its final basis is then certified by solving
+/// the basis system exactly (intervals, then rationals) and checking its signs exactly
+/// (a feasible basis, or a Farkas separator from phase 1); a basis that fails goes to CGAL's
+/// exact LP solver. The ranks and signs of torques and the torque hull are exact predicates.
+/// Ray shooting and the Qhull hull compute their values in floating point; their verdict is
+/// the certified FC_Test_1 decision, and a `note` says when the floating-point decider
+/// disagreed. Qualities (`q1`, `q2`, `r_ball`, volume) are floating point. With
+/// `certified = false` the verdicts are the floating-point ones with `tolerance` (the
+/// thesis's FC_Test_1), for comparison.
 ///
 /// A correction to the thesis's FC_Test_1: ranks and signs of the torques in Proposition 4.4
-/// are evaluated on `(c_i - c_1) x v_ij` from the input doubles, not on the rounded torques
-/// of the LP matrix. The torques of one contact about another lie exactly in a plane; rounded,
-/// they scatter to both sides of it, and the rank-2 / rank-3 tests then call FC a grasp that
-/// is marginal (no moment about the line through two contacts in one sense; about 0.4 % of
-/// random 4-contact ellipsoid grasps at mu = 0.4). FC_Test_1 also handles a frictionless
-/// first contact (its cone is a ray, so the one LP is only necessary) with three more LPs.
+/// are evaluated on the exact torques, not on the rounded torques of the LP matrix. The
+/// torques of one contact about another lie exactly in a plane; rounded, they scatter to both
+/// sides of it, and the rank-2 / rank-3 tests then call FC a grasp that is marginal (no moment
+/// about the line through two contacts in one sense; about 0.4 % of random 4-contact
+/// ellipsoid grasps at mu = 0.4). FC_Test_1 also handles a frictionless first contact (its
+/// cone is a ray, so the one LP is only necessary) with three more LPs.
 
 #include <poinsot/closure/verdict.h>
 #include <poinsot/geometry/friction_cone.h>
@@ -43,11 +51,12 @@ enum class Spatial_lp_solver {
 
 struct Spatial_options {
   Cone_options_3 cone;          ///< pyramid edges `m` (default 12, >= 3) and phase
-  bool exact = false;           ///< re-solve deciding LPs with GLPK's exact rational simplex (always GLPK)
-  double tolerance = 1e-9;      ///< feasibility / rank / boundary tolerance of the default mode
+  bool certified = true;        ///< exact verdicts (see the file comment); false: floating point with `tolerance`
+  double tolerance = 1e-9;      ///< feasibility tolerance of the floating-point simplex (and the verdict's when not certified)
   Spatial_lp_solver solver = Spatial_lp_solver::dense;  ///< LP solver of the default mode
-  /// compute the certificate (spanning wrenches or unresisted wrench); costs extra LPs, so a
-  /// planner's inner loop turns it off (the closure status, marginal included, is unaffected).
+  /// compute the certificate (spanning wrenches or unresisted wrench). It comes from the LPs
+  /// that decide the verdict, so it costs little; a planner's inner loop may still turn it
+  /// off (the closure status, marginal included, is unaffected).
   bool certificate = true;
   bool compute_linf = true;     ///< hull: also the Linf r_ball (Minkowski sum)
   /// hull: the Linf r_ball is computed only when the Minkowski sum has at most this many
@@ -59,10 +68,11 @@ struct Spatial_options {
 
 /// A reusable spatial checker: keeps its LP workspaces between grasps. One per thread.
 /// Every method validates the grasp and throws `Error` on bad input (no contact, a contact
-/// that fails `validate_contact`, `r_max` not finite and positive, fewer than 3 pyramid edges).
+/// that fails `validate_contact`, `r_max` not finite and positive, fewer than 3 pyramid edges),
+/// and `Solver_failure` when GLPK fails on valid input.
 /// The closure status is three-valued (SPEC 1): a grasp that is not FC is `marginal` when
-/// the origin of wrench space is in the hull of the primitive wrenches (within `tolerance`),
-/// otherwise `not_in_equilibrium`.
+/// the origin of wrench space is in the hull of the primitive wrenches, otherwise
+/// `not_in_equilibrium` (exact when `certified`).
 class Spatial_checker {
  public:
   explicit Spatial_checker(Spatial_options options = {});
@@ -77,20 +87,26 @@ class Spatial_checker {
   /// the LP optimum's support (exact rank 3: FC; rank 2: FC iff the torques have both strict
   /// signs along the plane's normal; otherwise the exact CGAL hull of all torques, `m_ball`).
   /// Quality `q1 = 1^T x*` (smaller is better), only for FC grasps.
-  Verdict fc1(const Grasp_3& grasp);
+  [[nodiscard]] Verdict fc1(const Grasp_3& grasp);
   /// FC_Test_2 (Proposition 4.5, figure 4.9): the forces through every contact positively span
   /// R^3 (the LP at each contact, three more at a frictionless one) and the contacts are not
   /// all on one line (exact). Quality `q2`: mean of the LP optima over the contacts.
-  Verdict fc2(const Grasp_3& grasp);
+  [[nodiscard]] Verdict fc2(const Grasp_3& grasp);
   /// ray shooting (Liu 1999 / Zheng-Qian 2005, SPEC 3) on the primitive wrenches, GLPK;
-  /// qualitative. The full-dimension test is numerical (singular values), so never exact.
-  Verdict ray_shooting(const Grasp_3& grasp);
+  /// qualitative. Its own decision is floating point (the LP and a singular-value rank test);
+  /// when `certified` the verdict is the exact one (see the file comment).
+  [[nodiscard]] Verdict ray_shooting(const Grasp_3& grasp);
   /// Ferrari-Canny with Qhull in R^6: `r_ball_l1` (min `-offset` over the facets of the hull
-  /// of the primitive wrenches; FC iff it exceeds `tolerance`), `volume`, and `r_ball_linf`
-  /// (Minkowski sum, see `linf_max_points`). A flat (rank < 6) wrench set is detected before
-  /// Qhull runs (it would fail): not FC, `volume = 0`, `r_ball_l1 = 0` when marginal. When
-  /// Qhull itself fails the verdict comes from ray shooting and `note` says so.
-  Verdict hull(const Grasp_3& grasp);
+  /// of the primitive wrenches; in floating point FC iff it exceeds `tolerance`), `volume`, and
+  /// `r_ball_linf` (Minkowski sum, see `linf_max_points`). A flat (numerical rank < 6) wrench
+  /// set is detected before Qhull runs (it would fail): `volume = 0`, `r_ball_l1 = 0` when
+  /// marginal. When `certified`, or when Qhull fails (`note` says so), the verdict is the
+  /// exact one.
+  [[nodiscard]] Verdict hull(const Grasp_3& grasp);
+
+  /// returns how many LPs so far needed CGAL's exact LP solver because the floating-point
+  /// basis could not be certified (a measure of the exact stage's share).
+  [[nodiscard]] long exact_fallbacks() const;
 
  private:
   struct Impl;
