@@ -1,10 +1,15 @@
-// Cross-validation of the planar deciders (issue 2): on 100 000 seeded random grasps — the
-// ellipse rx = 2, ry = 1 of SPEC 5 and random star-shaped (often non-convex) polygons, 2 to 8
-// contacts, frictionless, one random mu, or mixed per contact — the exact geometric test and
-// the exact hull agree on every closure status (FC, marginal, not in equilibrium), and the LP
-// variant agrees with them on FC yes/no. Ray shooting and the LP by Proposition 3.3 run on
-// every tenth grasp (GLPK costs tens of microseconds per LP; the split keeps the suite under
-// a minute). Also SPEC 5's ellipse statistics at alpha = 20 deg.
+// Cross-validation of the planar deciders (issue 2) on three seeded families of grasps:
+// - 100 000 random grasps on the ellipse rx = 2, ry = 1 of SPEC 5 or on random star-shaped
+//   (often non-convex) polygons, 2 to 8 contacts, frictionless, one random mu, or mixed per
+//   contact: the exact geometric test, the exact hull and ray shooting agree on every closure
+//   status (FC, marginal, not in equilibrium), and the LP by Proposition 3.2 and by
+//   Proposition 3.3 agree with them on FC yes/no, on every grasp;
+// - 20 000 degenerate integer grasps (concurrent and parallel lines of action, coincident
+//   contacts, exactly marginal grasps): the geometric test and the hull agree on every status,
+//   marginal included, and the LP (Proposition 3.2) on FC yes/no;
+// - SPEC 5's ellipse statistics at alpha = 20 deg: the fraction of FC grasps with 3, 4 and 5
+//   contacts at random angles is within 0.03 of 22 %, 46 % and 66 %, and the geometric test,
+//   the hull and the LP agree on each grasp.
 
 #include "planar_baselines_test_grasps.h"
 

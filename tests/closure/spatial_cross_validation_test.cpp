@@ -1,6 +1,12 @@
 // Cross-validation of the spatial force-closure tests on seeded random ellipsoid grasps
-// (SPEC 5: R = 2, r = 1; 3 to 8 contacts; mu in [0, 1], every tenth grasp frictionless), and
-// scale invariance.
+// (SPEC 5: R = 2, r = 1; 3 to 8 contacts at uniform (phi, theta); one mu in [0, 1] per grasp,
+// every tenth grasp frictionless):
+// - on 20 000 grasps FC_Test_1 (dense fast path and GLPK), FC_Test_2 and ray shooting agree on
+//   the three-valued status and FC_Test_1's q1 on both solvers; the Qhull hull agrees on every
+//   50th grasp and the exact mode on every 100th (up to bounded rounding ties, see below);
+// - verdicts and qualities are unchanged when the grasp is scaled by 1000 (Liu's grasp at mu = 0.3
+//   and 0.5, and 300 random ones);
+// - a checker reused across grasps gives the verdicts of a fresh one (no state kept).
 #include "spatial_test_grasps.h"
 
 #include <poinsot/closure/spatial.h>
