@@ -1,7 +1,7 @@
 #include <poinsot/geometry/friction_cone.h>
+#include <poinsot/geometry/wrench_axis.h>
 #include <poinsot/io/grasp_svg.h>
 #include <poinsot/io/svg.h>
-#include <poinsot/io/wrench_axis.h>
 
 #include <algorithm>
 #include <cmath>

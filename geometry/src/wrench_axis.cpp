@@ -1,4 +1,4 @@
-#include <poinsot/io/wrench_axis.h>
+#include <poinsot/geometry/wrench_axis.h>
 
 #include <Eigen/Geometry>
 
