@@ -5,4 +5,4 @@
 find_package(tinyxml2 REQUIRED)
 poinsot_add_library(io
   PUBLIC_DEPS poinsot::closure poinsot::geometry
-  PRIVATE_DEPS nlohmann_json::nlohmann_json dxflib::dxflib assimp::assimp CGAL::CGAL tinyxml2::tinyxml2)
+  PRIVATE_DEPS nlohmann_json::nlohmann_json dxflib::dxflib assimp::assimp tinyxml2::tinyxml2)

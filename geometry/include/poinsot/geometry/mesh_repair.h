@@ -1,0 +1,75 @@
+#pragma once
+/// \file mesh_repair.h
+/// Validation and repair of an in-memory triangle mesh before the grasp tests use it:
+/// finite coordinates, triangles with a repeated vertex, unused vertices, zero-area
+/// triangles, boundary and non-manifold edges, components, consistent and outward
+/// orientation, self-intersections, and the mass properties that give the default origin
+/// `o` and `r_max` (SPEC 1). io's `load_mesh` runs it on every file it reads.
+
+#include <poinsot/geometry/mesh.h>
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace poinsot {
+
+/// Options of `prepare_mesh`.
+struct Mesh_repair_options {
+  bool fix_orientation = true;                   ///< make orientation consistent and closed components outward
+  bool check_self_intersections = true;          ///< CGAL PMP self-intersection test (exact predicates)
+  std::size_t self_intersection_limit = 300000;  ///< skip that test above this many triangles (it is slow)
+};
+
+/// What validation found (and fixed). Counts refer to the mesh after welding vertices with
+/// identical coordinates across all of the file's meshes.
+struct Mesh_report {
+  std::size_t vertices = 0;
+  std::size_t triangles = 0;
+  std::size_t ignored_primitives = 0;       ///< points and lines in the file (not surfaces); set by io's `load_mesh`
+  std::size_t removed_triangles = 0;        ///< triangles with a repeated vertex index (dropped)
+  std::size_t degenerate_triangles = 0;     ///< zero-area triangles (collinear corners, exact test); kept, never hit
+  std::size_t boundary_edges = 0;           ///< edges used by one triangle (open mesh)
+  std::size_t non_manifold_edges = 0;       ///< edges used by more than two triangles
+  std::size_t components = 0;               ///< edge-connected components
+  std::size_t closed_components = 0;        ///< components without boundary or non-manifold edges
+  bool closed = false;                      ///< no boundary and no non-manifold edge
+  bool orientable = true;                   ///< every component can be oriented consistently
+  bool consistently_oriented = true;        ///< as loaded: every manifold edge is traversed once each way
+  std::size_t flipped_triangles = 0;        ///< triangles reversed by orientation fixing
+  bool outward = false;                     ///< every closed component bounds its volume outward (after fixing)
+  std::optional<bool> self_intersecting;    ///< empty when the test was skipped
+  std::vector<std::string> warnings;        ///< one line each, for the user
+};
+
+/// A validated mesh with the quantities the grasp tests need (what `prepare_mesh` and io's
+/// `load_mesh` return).
+struct Loaded_mesh {
+  Triangle_mesh mesh;
+  Mesh_report report;
+  Mesh_properties properties;
+  double volume = 0.0;              ///< volume enclosed by the closed components (0 when there is none)
+  Vector3 origin = Vector3::Zero();  ///< default origin `o`: volume centroid of the closed components, else the area centroid (with a warning)
+  double r_max = 1.0;               ///< largest distance from `origin` to a vertex (SPEC 1), > 0
+};
+
+/// returns `mesh` validated and repaired (see `Mesh_report`) with its mass properties.
+/// Steps, in order: every coordinate must be finite; triangles with a repeated vertex index
+/// are dropped; vertices no triangle uses are dropped; zero-area triangles are counted
+/// (exact predicate) and kept; edges are classified (boundary, manifold, non-manifold) and
+/// edge-connected components found. Orientation (when `options.fix_orientation`): triangles
+/// are flipped to agree with their edge neighbours (keeping each component's majority
+/// orientation); then closed components are turned outward — with CGAL's
+/// `orient_to_bound_a_volume` (exact predicates, nested shells bound their volume) when the
+/// whole mesh is a closed polygon mesh, else per closed component with CGAL's
+/// `is_outward_oriented` (exact), falling back to the sign of the component's signed volume
+/// (floating point) when a component is not a polygon mesh (non-manifold vertex). Then the
+/// optional self-intersection test (exact predicates; touching at a shared vertex or edge is
+/// not an intersection). The volume and origin come from the closed components (floating
+/// point). `where` names the mesh in messages. Throws `Error` when a coordinate is not
+/// finite, a triangle index is out of range, or no triangle with three distinct vertices is
+/// left.
+Loaded_mesh prepare_mesh(Triangle_mesh mesh, const Mesh_repair_options& options, const std::string& where);
+
+}  // namespace poinsot
