@@ -45,7 +45,7 @@ struct Ray_scene::Impl {
   Ray_backend backend;
   std::vector<Triangle_mesh> meshes;
   std::unique_ptr<detail::Ray_backend_engine> engine;
-  double magnitude = 0.0;
+  double magnitude = 0.0;  // largest absolute coordinate of the vertices (scales offsets)
   bool committed = false;
 };
 
@@ -79,12 +79,10 @@ void Ray_scene::commit() {
 }
 
 bool Ray_scene::committed() const { return m_impl->committed; }
-Ray_backend Ray_scene::backend() const { return m_impl->backend; }
 const Triangle_mesh& Ray_scene::mesh(std::uint32_t geometry) const {
   if (geometry >= m_impl->meshes.size()) throw Error("ray scene: unknown geometry id " + std::to_string(geometry));
   return m_impl->meshes[geometry];
 }
-double Ray_scene::magnitude() const { return m_impl->magnitude; }
 
 namespace {
 void require_committed(bool committed) {

@@ -22,8 +22,6 @@ class Trial_random {
       : m_state(mix(seed ^ mix(0x5DEECE66Dull + static_cast<std::uint64_t>(index)))) {}
   /// returns a uniform double in [0, 1)
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-  /// returns a uniform integer in [0, n)
-  std::size_t below(std::size_t n) { return static_cast<std::size_t>(uniform() * static_cast<double>(n)) % n; }
 
  private:
   static std::uint64_t mix(std::uint64_t z) {

@@ -80,12 +80,10 @@ class Ray_scene {
   /// builds the acceleration structure (BVH). Throws `Error` when the scene is empty.
   void commit();
 
+  /// returns whether `commit` has run.
   bool committed() const;
-  Ray_backend backend() const;
   /// returns the mesh of a geometry id; throws `Error` for an id `add_mesh` did not return.
   const Triangle_mesh& mesh(std::uint32_t geometry) const;
-  /// returns the largest absolute coordinate of the scene's vertices (scales offsets).
-  double magnitude() const;
 
   /// returns the nearest hit with `t_near <= t <= t_far`, or nothing when the ray misses.
   /// \pre committed.
