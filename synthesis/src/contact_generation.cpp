@@ -1,6 +1,7 @@
 #include <poinsot/geometry/error.h>
 #include <poinsot/geometry/grasp.h>
 #include <poinsot/synthesis/contact_generation.h>
+#include <poinsot/synthesis/random.h>
 
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
@@ -15,26 +16,13 @@
 namespace poinsot {
 namespace {
 
-/// SplitMix64: the per-trial random stream, seeded from (seed, trial index) only.
-class Trial_random {
- public:
-  Trial_random(std::uint64_t seed, std::size_t index)
-      : m_state(mix(seed ^ mix(0x5DEECE66Dull + static_cast<std::uint64_t>(index)))) {}
-  /// returns a uniform double in [0, 1)
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-
- private:
-  static std::uint64_t mix(std::uint64_t z) {
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  std::uint64_t next() { return mix(m_state += 0x9E3779B97F4A7C15ull); }
-  std::uint64_t m_state;
-};
+/// returns trial `index`'s random stream, seeded from (seed, trial index) only.
+Split_mix trial_random(std::uint64_t seed, std::size_t index) {
+  return Split_mix(Split_mix::mix(seed ^ Split_mix::mix(0x5DEECE66Dull + static_cast<std::uint64_t>(index))));
+}
 
 /// a uniformly random rotation (Shoemake's quaternion from three uniforms)
-Eigen::Matrix3d random_rotation(Trial_random& random) {
+Eigen::Matrix3d random_rotation(Split_mix& random) {
   const double u1 = random.uniform(), u2 = random.uniform(), u3 = random.uniform();
   const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
   const Eigen::Quaterniond q(a * std::sin(2 * std::numbers::pi * u2), a * std::cos(2 * std::numbers::pi * u2),
@@ -121,7 +109,7 @@ Grasp_3 Contact_generator::grasp(const std::vector<Contact_3>& contacts) const {
 }
 
 Contact_proposal Contact_generator::propose(std::size_t index) const {
-  Trial_random random(m_options.seed, index);
+  Split_mix random = trial_random(m_options.seed, index);
   Contact_proposal proposal;
   proposal.status = Candidate_status::ray_missed;
   const double mu = m_options.mu;

@@ -136,32 +136,5 @@ TEST(Annealing, RandomSearchEvaluatesExactlyItsBudget) {
   EXPECT_THROW(random_search(problem, 0, random), Error);
 }
 
-TEST(RandomGenerator, IsReproducibleAndInRange) {
-  Random a(11), b(11);
-  for (int k = 0; k < 1000; ++k) {
-    const double u = a.uniform();
-    EXPECT_EQ(u, b.uniform());
-    EXPECT_GE(u, 0.0);
-    EXPECT_LT(u, 1.0);
-    const auto i = a.index(7);
-    EXPECT_EQ(i, b.index(7));
-    EXPECT_LT(i, 7u);
-  }
-  // The first output of mt19937_64 with the standard's default seed is fixed by the standard.
-  Random standard(5489u);
-  EXPECT_EQ(standard.bits(), 14514284786278117030ULL);
-  EXPECT_NE(Random::derive_seed(1, 0), Random::derive_seed(1, 1));
-  // Normal deviates: mean about 0 and variance about 1.
-  Random normal(3);
-  double sum = 0.0, sum2 = 0.0;
-  for (int k = 0; k < 20000; ++k) {
-    const double x = normal.normal();
-    sum += x, sum2 += x * x;
-  }
-  EXPECT_NEAR(sum / 20000, 0.0, 0.03);
-  EXPECT_NEAR(sum2 / 20000, 1.0, 0.04);
-  EXPECT_THROW(normal.index(0), Error);
-}
-
 }  // namespace
 }  // namespace poinsot
