@@ -4,11 +4,10 @@ project(poinsot VERSION 0.1.0 LANGUAGES C CXX)
 # poinsot: exact-geometry toolkit for grasp and fixture analysis and synthesis.
 # Four libraries, dependencies pointing one way:
 #   geometry  <-  closure  <-  synthesis
-#   geometry  <-  io
+#   geometry  <-  closure  <-  io
 #   apps (the `poinsot` executable) links all of them.
+# Every target asks for C++20 itself (target_compile_features); no GNU extensions.
 
-set(CMAKE_CXX_STANDARD 20)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

@@ -10,6 +10,10 @@ find_package(Qhull REQUIRED)
 find_package(TBB REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(assimp REQUIRED)
+find_package(tinyxml2 REQUIRED)  # Debian libtinyxml2-dev: SVG outlines (io/src/outline_svg.cpp)
+if(POINSOT_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
 
 # GLPK ships no CMake package: an imported target from its header and library.
 find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
@@ -28,7 +32,8 @@ target_link_libraries(poinsot_dxflib INTERFACE ${DXFLIB_LIBRARY})
 add_library(dxflib::dxflib ALIAS poinsot_dxflib)
 
 # poinsot_add_library(NAME PUBLIC_DEPS ... PRIVATE_DEPS ...): one library per top-level
-# folder, sources globbed from src/, public headers in include/poinsot/<name>/.
+# folder, sources globbed from src/, public headers in include/poinsot/<name>/, C++20 for
+# the library and whoever links it.
 function(poinsot_add_library name)
   cmake_parse_arguments(ARG "" "" "PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
@@ -41,4 +46,5 @@ function(poinsot_add_library name)
     PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(poinsot_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  target_compile_features(poinsot_${name} PUBLIC cxx_std_20)
 endfunction()

@@ -1,3 +1,3 @@
 poinsot_add_library(geometry
   PUBLIC_DEPS Eigen3::Eigen
-  PRIVATE_DEPS CGAL::CGAL embree assimp::assimp TBB::tbb)
+  PRIVATE_DEPS CGAL::CGAL embree)

@@ -1,5 +1,5 @@
-# One GoogleTest executable per module (tests/<module>/*_test.cpp), discovered by ctest.
-find_package(GTest REQUIRED)
+# One GoogleTest executable per module (tests/<module>/*_test.cpp), discovered by ctest;
+# each links the libraries its files include.
 include(GoogleTest)
 
 function(poinsot_add_test_suite module)
@@ -9,6 +9,7 @@ function(poinsot_add_test_suite module)
   endif()
   add_executable(${module}_tests ${sources})
   target_link_libraries(${module}_tests PRIVATE ${ARGN} GTest::gtest GTest::gtest_main GTest::gmock)
+  target_compile_features(${module}_tests PRIVATE cxx_std_20)
   target_include_directories(${module}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_dependencies(${module}_tests poinsot)
   target_compile_definitions(${module}_tests PRIVATE
@@ -18,7 +19,7 @@ function(poinsot_add_test_suite module)
 endfunction()
 
 poinsot_add_test_suite(geometry poinsot::geometry)
-poinsot_add_test_suite(closure poinsot::closure poinsot::geometry)
-poinsot_add_test_suite(synthesis poinsot::synthesis poinsot::closure poinsot::geometry)
-poinsot_add_test_suite(io poinsot::io poinsot::geometry nlohmann_json::nlohmann_json)
-poinsot_add_test_suite(apps poinsot::io nlohmann_json::nlohmann_json)
+poinsot_add_test_suite(closure poinsot::closure poinsot::geometry CGAL::CGAL)
+poinsot_add_test_suite(synthesis poinsot::synthesis poinsot::closure poinsot::geometry nlohmann_json::nlohmann_json)
+poinsot_add_test_suite(io poinsot::io poinsot::closure poinsot::geometry nlohmann_json::nlohmann_json)
+poinsot_add_test_suite(apps nlohmann_json::nlohmann_json)
