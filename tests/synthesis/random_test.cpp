@@ -11,13 +11,21 @@
 namespace poinsot {
 namespace {
 
-TEST(RandomGenerator, IsReproducibleAndInRange) {
-  Random a(11), b(11);
+/// expects two generators seeded alike to give the same 1000 uniforms, all in [0, 1).
+template <class Generator>
+void expect_same_uniforms_in_range(Generator& a, Generator& b) {
   for (int k = 0; k < 1000; ++k) {
     const double u = a.uniform();
     EXPECT_EQ(u, b.uniform());
     EXPECT_GE(u, 0.0);
     EXPECT_LT(u, 1.0);
+  }
+}
+
+TEST(RandomGenerator, IsReproducibleAndInRange) {
+  Random a(11), b(11);
+  expect_same_uniforms_in_range(a, b);
+  for (int k = 0; k < 1000; ++k) {
     const auto i = a.index(7);
     EXPECT_EQ(i, b.index(7));
     EXPECT_LT(i, 7u);
@@ -48,12 +56,7 @@ TEST(SplitMix, MatchesTheReferenceSequence) {
   EXPECT_EQ(Random::derive_seed(1, 0), 10451216379200822465ull);
   EXPECT_EQ(Random::derive_seed(42, 7), 14769051326987775908ull);
   Split_mix a(5), b(5);
-  for (int k = 0; k < 1000; ++k) {
-    const double u = a.uniform();
-    EXPECT_EQ(u, b.uniform());
-    EXPECT_GE(u, 0.0);
-    EXPECT_LT(u, 1.0);
-  }
+  expect_same_uniforms_in_range(a, b);
 }
 
 }  // namespace
