@@ -2,7 +2,7 @@
 // closed forms, orientation fixing, nested shells, open meshes, self-intersections,
 // non-manifold edges and degenerate triangles, each on a small mesh built inline.
 
-#include "support/box_mesh.h"
+#include "support/test_meshes.h"
 
 #include <poinsot/geometry/mesh_repair.h>
 

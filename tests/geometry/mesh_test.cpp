@@ -1,5 +1,7 @@
 // Triangle mesh helpers: bounding box, mass properties, midpoint subdivision, sampling.
 
+#include "support/test_meshes.h"
+
 #include <poinsot/geometry/error.h>
 #include <poinsot/geometry/mesh.h>
 
@@ -11,13 +13,7 @@
 namespace poinsot {
 namespace {
 
-Triangle_mesh unit_cube() {
-  Triangle_mesh mesh;
-  mesh.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
-  mesh.triangles = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
-                    {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
-  return mesh;
-}
+using testing::unit_cube;
 
 TEST(Mesh, CubePropertiesAreClosedForms) {
   const Mesh_properties p = mesh_properties(unit_cube());

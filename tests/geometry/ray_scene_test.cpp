@@ -1,6 +1,8 @@
 // Ray_scene: Embree and CGAL AABB_tree backends agree on hits, normals, all-hits, occlusion
 // and closest points; packets equal single rays; concurrent tracing is safe (issue 5).
 
+#include "support/test_meshes.h"
+
 #include <poinsot/geometry/error.h>
 #include <poinsot/geometry/ray_scene.h>
 
@@ -14,6 +16,8 @@
 
 namespace poinsot {
 namespace {
+
+using testing::unit_cube;
 
 /// reads a triangle/quad OFF file (the shipped assimp test models), fanning polygons
 Triangle_mesh read_off(const std::string& path) {
@@ -35,14 +39,6 @@ Triangle_mesh read_off(const std::string& path) {
     for (auto& index : polygon) in >> index;
     for (std::size_t k = 1; k + 1 < n; ++k) mesh.triangles.push_back({polygon[0], polygon[k], polygon[k + 1]});
   }
-  return mesh;
-}
-
-Triangle_mesh unit_cube() {
-  Triangle_mesh mesh;
-  mesh.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
-  mesh.triangles = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
-                    {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
   return mesh;
 }
 

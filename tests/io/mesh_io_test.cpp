@@ -2,7 +2,7 @@
 // one-line errors, and written markers that reload. Validation and repair of the loaded
 // mesh are tested in tests/geometry/mesh_repair_test.cpp.
 
-#include "support/box_mesh.h"
+#include "support/test_meshes.h"
 
 #include <poinsot/geometry/error.h>
 #include <poinsot/io/mesh_io.h>

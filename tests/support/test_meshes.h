@@ -1,6 +1,6 @@
 #pragma once
-/// \file box_mesh.h
-/// A small closed mesh shared by the mesh tests.
+/// \file test_meshes.h
+/// Small closed meshes shared by the mesh, mesh repair, ray scene and mesh io tests.
 
 #include <poinsot/geometry/mesh.h>
 
@@ -14,5 +14,8 @@ inline Triangle_mesh box(double a, double b, double c) {
                     {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
   return mesh;
 }
+
+/// the unit cube [0,1]^3, outward triangles
+inline Triangle_mesh unit_cube() { return box(1.0, 1.0, 1.0); }
 
 }  // namespace poinsot::testing
