@@ -44,7 +44,8 @@ void check_finite_coordinates(const Triangle_mesh& mesh, const std::string& wher
 void remove_repeated_index_triangles(Triangle_mesh& mesh, const std::string& where, Mesh_report& report) {
   std::erase_if(mesh.triangles, [&](const Mesh_triangle& t) {
     for (std::uint32_t index : t)
-      if (index >= mesh.vertices.size()) throw Error(where + ": triangle index " + std::to_string(index) + " out of range");
+      if (index >= mesh.vertices.size())
+        throw Error(where + ": triangle index " + std::to_string(index) + " out of range");
     const bool repeated = t[0] == t[1] || t[1] == t[2] || t[2] == t[0];
     report.removed_triangles += repeated;
     return repeated;
@@ -90,9 +91,9 @@ struct Union_find {
 };
 
 struct Half_edge {
-  std::uint64_t key;      // (min vertex << 32) | max vertex
+  std::uint64_t key;  // (min vertex << 32) | max vertex
   std::uint32_t triangle;
-  bool forward;           // traversed from the smaller to the larger index
+  bool forward;  // traversed from the smaller to the larger index
 };
 
 struct Neighbour {
@@ -120,8 +121,9 @@ Edge_adjacency analyse_edges(const Triangle_mesh& mesh, Mesh_report& report) {
       half_edges.push_back({(static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b), i, a < b});
     }
   }
-  std::sort(half_edges.begin(), half_edges.end(),
-            [](const Half_edge& x, const Half_edge& y) { return std::tie(x.key, x.triangle) < std::tie(y.key, y.triangle); });
+  std::sort(half_edges.begin(), half_edges.end(), [](const Half_edge& x, const Half_edge& y) {
+    return std::tie(x.key, x.triangle) < std::tie(y.key, y.triangle);
+  });
   Edge_adjacency edges{std::vector<std::vector<Neighbour>>(n), std::vector<bool>(n, false), Union_find(n)};
   for (std::size_t begin = 0; begin < half_edges.size();) {
     std::size_t end = begin + 1;
@@ -142,7 +144,8 @@ Edge_adjacency analyse_edges(const Triangle_mesh& mesh, Mesh_report& report) {
     }
     if (uses != 2)
       for (std::size_t i = begin; i < end; ++i) edges.on_bad_edge[half_edges[i].triangle] = true;
-    for (std::size_t i = begin + 1; i < end; ++i) edges.connected.unite(half_edges[begin].triangle, half_edges[i].triangle);
+    for (std::size_t i = begin + 1; i < end; ++i)
+      edges.connected.unite(half_edges[begin].triangle, half_edges[i].triangle);
     begin = end;
   }
   report.closed = report.boundary_edges == 0 && report.non_manifold_edges == 0;
@@ -171,7 +174,8 @@ Components find_components(Edge_adjacency& edges, Mesh_report& report) {
     if (edges.on_bad_edge[i]) components.closed[components.of[i]] = false;
   }
   report.components = components.closed.size();
-  report.closed_components = static_cast<std::size_t>(std::count(components.closed.begin(), components.closed.end(), true));
+  report.closed_components =
+      static_cast<std::size_t>(std::count(components.closed.begin(), components.closed.end(), true));
   return components;
 }
 
@@ -417,10 +421,9 @@ void warn_about_counted_defects(bool fixed_orientation, Mesh_report& report) {
   if (report.non_manifold_edges > 0)
     report.warnings.push_back(std::to_string(report.non_manifold_edges) + " non-manifold edges");
   if (!report.consistently_oriented)
-    report.warnings.push_back(fixed_orientation
-                                  ? "inconsistent orientation fixed (" + std::to_string(report.flipped_triangles) +
-                                        " triangles flipped)"
-                                  : "inconsistent orientation");
+    report.warnings.push_back(fixed_orientation ? "inconsistent orientation fixed (" +
+                                                      std::to_string(report.flipped_triangles) + " triangles flipped)"
+                                                : "inconsistent orientation");
 }
 
 /// sets the mass properties, the volume and the origin `o` of `loaded` (whose `mesh` and
@@ -453,10 +456,9 @@ void set_volume_and_origin(const Components& components, Loaded_mesh& loaded) {
     }
   } else {
     loaded.origin = loaded.properties.area_centroid;
-    report.warnings.push_back(report.boundary_edges > 0
-                                  ? "open mesh (" + std::to_string(report.boundary_edges) +
-                                        " boundary edges): origin is the area centroid"
-                                  : "mesh does not bound a volume: origin is the area centroid");
+    report.warnings.push_back(report.boundary_edges > 0 ? "open mesh (" + std::to_string(report.boundary_edges) +
+                                                              " boundary edges): origin is the area centroid"
+                                                        : "mesh does not bound a volume: origin is the area centroid");
   }
   loaded.r_max = max_distance_from(mesh, loaded.origin);
   if (!(loaded.r_max > 0.0)) loaded.r_max = 1.0;

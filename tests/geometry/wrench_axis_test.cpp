@@ -30,7 +30,8 @@ TEST(WrenchAxis, PlanarPushReproducesTheWrench) {
   EXPECT_TRUE(torque.pure_torque);
   EXPECT_EQ(torque.torque, -2.0);
   EXPECT_EQ(describe_unresisted(torque), "a pure clockwise torque is not resisted");
-  EXPECT_EQ(describe_unresisted(planar_push(Vector3(1, 0, 0), Vector2(2, 3))), "a push along (1, 0) at (2, 3) is not resisted");
+  EXPECT_EQ(describe_unresisted(planar_push(Vector3(1, 0, 0), Vector2(2, 3))),
+            "a push along (1, 0) at (2, 3) is not resisted");
 }
 
 TEST(WrenchAxis, SpatialScrewReproducesTheWrench) {

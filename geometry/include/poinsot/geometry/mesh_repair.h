@@ -22,36 +22,38 @@ struct Mesh_repair_options {
   std::size_t self_intersection_limit = 300000;  ///< skip that test above this many triangles (it is slow)
 };
 
-/// What validation found (and fixed). Counts refer to the mesh after welding vertices with
-/// identical coordinates across all of the file's meshes.
+/// What validation found (and fixed). Counts refer to the mesh given to `prepare_mesh` (io's
+/// `load_mesh` first welds the vertices with identical coordinates across all of a file's
+/// meshes).
 struct Mesh_report {
-  std::size_t vertices = 0;
-  std::size_t triangles = 0;
-  std::size_t ignored_primitives = 0;       ///< points and lines in the file (not surfaces); set by io's `load_mesh`
-  std::size_t removed_triangles = 0;        ///< triangles with a repeated vertex index (dropped)
-  std::size_t degenerate_triangles = 0;     ///< zero-area triangles (collinear corners, exact test); kept, never hit
-  std::size_t boundary_edges = 0;           ///< edges used by one triangle (open mesh)
-  std::size_t non_manifold_edges = 0;       ///< edges used by more than two triangles
-  std::size_t components = 0;               ///< edge-connected components
-  std::size_t closed_components = 0;        ///< components without boundary or non-manifold edges
-  bool closed = false;                      ///< no boundary and no non-manifold edge
-  bool orientable = true;                   ///< every component can be oriented consistently
-  bool consistently_oriented = true;        ///< as loaded: every manifold edge is traversed once each way
-  std::size_t flipped_triangles = 0;        ///< triangles reversed by orientation fixing
-  bool outward = false;                     ///< every closed component bounds its volume outward (after fixing)
-  std::optional<bool> self_intersecting;    ///< empty when the test was skipped
-  std::vector<std::string> warnings;        ///< one line each, for the user
+  std::size_t vertices = 0;               ///< after repair (unused vertices dropped)
+  std::size_t triangles = 0;              ///< after repair (repeated-index triangles dropped)
+  std::size_t ignored_primitives = 0;     ///< points and lines in the file (not surfaces); set by io's `load_mesh`
+  std::size_t removed_triangles = 0;      ///< triangles with a repeated vertex index (dropped)
+  std::size_t degenerate_triangles = 0;   ///< zero-area triangles (collinear corners, exact test); kept, never hit
+  std::size_t boundary_edges = 0;         ///< edges used by one triangle (open mesh)
+  std::size_t non_manifold_edges = 0;     ///< edges used by more than two triangles
+  std::size_t components = 0;             ///< edge-connected components
+  std::size_t closed_components = 0;      ///< components without boundary or non-manifold edges
+  bool closed = false;                    ///< no boundary and no non-manifold edge
+  bool orientable = true;                 ///< every component can be oriented consistently
+  bool consistently_oriented = true;      ///< as loaded: every manifold edge is traversed once each way
+  std::size_t flipped_triangles = 0;      ///< triangles reversed by orientation fixing
+  bool outward = false;                   ///< every closed component bounds its volume outward (after fixing)
+  std::optional<bool> self_intersecting;  ///< empty when the test was skipped
+  std::vector<std::string> warnings;      ///< one line each, for the user
 };
 
 /// A validated mesh with the quantities the grasp tests need (what `prepare_mesh` and io's
 /// `load_mesh` return).
 struct Loaded_mesh {
-  Triangle_mesh mesh;
-  Mesh_report report;
-  Mesh_properties properties;
-  double volume = 0.0;              ///< volume enclosed by the closed components (0 when there is none)
-  Vector3 origin = Vector3::Zero();  ///< default origin `o`: volume centroid of the closed components, else the area centroid (with a warning)
-  double r_max = 1.0;               ///< largest distance from `origin` to a vertex (SPEC 1), > 0
+  Triangle_mesh mesh;                ///< the repaired mesh (outward when `report.outward`)
+  Mesh_report report;                ///< what validation found and fixed
+  Mesh_properties properties;        ///< mass properties of the whole repaired mesh
+  double volume = 0.0;               ///< volume enclosed by the closed components (0 when there is none)
+  Vector3 origin = Vector3::Zero();  ///< default origin `o`: volume centroid of the closed components, else the area
+                                     ///< centroid (with a warning)
+  double r_max = 1.0;                ///< largest distance from `origin` to a vertex (SPEC 1), > 0
 };
 
 /// returns `mesh` validated and repaired (see `Mesh_report`) with its mass properties.

@@ -31,7 +31,7 @@ std::string describe_unresisted(const Planar_push& push);
 /// The central axis (screw) of a spatial wrench `(f, t)` about `o`: the line through `point`
 /// along `direction`, with pitch `t . f / |f|^2`; a pure torque when `f = 0`.
 struct Spatial_screw {
-  bool pure_torque = false;
+  bool pure_torque = false;             ///< f = 0: `direction` is the torque's (zero if none)
   Vector3 direction = Vector3::Zero();  ///< f / |f|
   Vector3 point = Vector3::Zero();      ///< `o + f x t / |f|^2`, the axis point nearest to `o`
   double pitch = 0.0;                   ///< length units (torque per force along the axis)
