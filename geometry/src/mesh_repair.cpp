@@ -28,7 +28,11 @@ using Point_3 = Kernel::Point_3;
 using Surface_mesh = CGAL::Surface_mesh<Point_3>;
 using Polygon = std::array<std::size_t, 3>;
 
-void flip(Mesh_triangle& t) { std::swap(t[1], t[2]); }
+/// reverses triangle `t` and counts it in `report.flipped_triangles`.
+void flip(Mesh_triangle& t, Mesh_report& report) {
+  std::swap(t[1], t[2]);
+  ++report.flipped_triangles;
+}
 
 // ---------------------------------------------------------------------------------------
 // Cleaning the index arrays
@@ -218,10 +222,7 @@ void orient_consistently(Triangle_mesh& mesh, const Edge_adjacency& edges, bool 
   }
   if (fix) {
     for (std::uint32_t i = 0; i < n; ++i)
-      if (flipped[i] == 1) {
-        flip(mesh.triangles[i]);
-        ++report.flipped_triangles;
-      }
+      if (flipped[i] == 1) flip(mesh.triangles[i], report);
   }
 }
 
@@ -265,10 +266,7 @@ bool orient_mesh_to_bound_a_volume(Triangle_mesh& mesh, const std::vector<Point_
   if (!sm) return false;
   PMP::orient_to_bound_a_volume(*sm);
   for (std::uint32_t i = 0; i < mesh.triangles.size(); ++i)
-    if (!same_cycle(*sm, Surface_mesh::Face_index(i), mesh.triangles[i], points)) {
-      flip(mesh.triangles[i]);
-      ++report.flipped_triangles;
-    }
+    if (!same_cycle(*sm, Surface_mesh::Face_index(i), mesh.triangles[i], points)) flip(mesh.triangles[i], report);
   return true;
 }
 
@@ -309,10 +307,7 @@ void orient_components_outward(Triangle_mesh& mesh, const std::vector<Point_3>& 
   for (std::uint32_t c = 0; c < components.closed.size(); ++c) {
     if (!components.closed[c]) continue;
     if (is_component_outward(mesh, points, members_of[c], c, report)) continue;
-    for (std::uint32_t i : members_of[c]) {
-      flip(mesh.triangles[i]);
-      ++report.flipped_triangles;
-    }
+    for (std::uint32_t i : members_of[c]) flip(mesh.triangles[i], report);
   }
 }
 
