@@ -295,7 +295,7 @@ bool separates_strictly(std::span<const Primitive_wrench_3> wrenches, const Vect
 }
 
 bool exactly_feasible(const Exact_system& system) {
-  using Number = CGAL::Gmpzf;
+  using Number = CGAL::Gmpzf;  // exact +, -, * on binary floating point, as CGAL advises for double input
   if (system.shift != 0.0) throw std::logic_error("exactly_feasible: the exact LP takes unshifted systems");
   CGAL::Quadratic_program<Number> program(CGAL::EQUAL, true, Number(0), false, Number(0));
   const int k = system.rows();

@@ -118,6 +118,7 @@ struct Spatial_checker::Impl {
     Eigen::VectorXd x;
     Eigen::VectorXd farkas;  // dense solver, infeasible: y^T A >= 0, y^T b < 0 (scaled rows)
     detail::Basis basis;     // dense solver: the final basis, for certification
+    bool solved = true;      // false: both solvers failed (certified mode: the exact LP decides)
   };
 
   /// solves `min c^T x, A x = b, x >= 0` (the workspace members) with the configured solver.
@@ -135,7 +136,11 @@ struct Spatial_checker::Impl {
       }
     }
     const detail::Lp_result result = glpk.solve(detail::Lp_problem::standard_form(A, b, c), {false, options.tolerance});
-    if (result.status == detail::Lp_status::failed) throw Solver_failure("spatial LP: GLPK failed to solve a closure LP");
+    if (result.status == detail::Lp_status::failed) {
+      if (!options.certified) throw Solver_failure("spatial LP: GLPK failed to solve a closure LP");
+      answer.solved = false;
+      return answer;
+    }
     answer.feasible = result.status == detail::Lp_status::optimal;
     answer.objective = result.objective;
     answer.x = result.x;
@@ -213,6 +218,11 @@ struct Spatial_checker::Impl {
     answer.objective += shift * static_cast<double>(layout.pyramid_edges);
     if (first) span.objective = answer.objective;
     std::vector<int> support;
+    if (!answer.solved) {
+      if (!exactly_feasible(system)) return false;
+      span.support_known = false;
+      return true;
+    }
     if (!options.certified) {
       if (!answer.feasible) {
         if (answer.farkas.size() == 6) span.farkas = grasp_units_separator(answer.farkas, layout);
@@ -404,7 +414,7 @@ struct Spatial_checker::Impl {
     b[6] = 1.0;
     c = Eigen::VectorXd::Zero(columns);
     const Lp_answer answer = solve_standard();
-    const bool has_separator = !answer.feasible && answer.farkas.size() == 7;
+    const bool has_separator = answer.solved && !answer.feasible && answer.farkas.size() == 7;
     if (!options.certified) {
       decision.closure = answer.feasible ? Closure::marginal : Closure::not_in_equilibrium;
     } else if (has_separator &&
@@ -412,8 +422,8 @@ struct Spatial_checker::Impl {
       decision.closure = Closure::not_in_equilibrium;
     } else {
       const detail::Exact_system system{layout.sources, grasp.origin, true, b, 0.0, layout.torque_scale};
-      const bool feasible = answer.feasible && !answer.basis.empty() ? detail::is_feasible_basis(system, answer.basis)
-                                                                     : false;
+      const bool feasible = answer.solved && answer.feasible && !answer.basis.empty() &&
+                            detail::is_feasible_basis(system, answer.basis);
       decision.closure = feasible || exactly_feasible(system) ? Closure::marginal : Closure::not_in_equilibrium;
     }
     if (decision.closure == Closure::not_in_equilibrium && has_separator && !decision.unresisted)

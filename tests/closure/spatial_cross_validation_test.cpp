@@ -98,7 +98,11 @@ Grasp_3 scaled(const Grasp_3& grasp, double factor) {
   return result;
 }
 
-// Scaling the object by 1000 (contacts, origin, r_max) leaves verdicts and qualities unchanged.
+// Scaling the object by a power of two (contacts, origin, r_max: exactly, so the exact data
+// scale exactly) leaves the exact verdicts identical and the qualities unchanged. (Scaling by
+// 1000 rounds the points: grasps that are degenerate in exact arithmetic -- frictionless
+// contacts on the ellipsoid, a surface of revolution, cannot resist a moment about its axis --
+// may then change verdict, as they may under any rounding of their input.)
 TEST(SpatialCrossValidation, ScaleInvariance) {
   Spatial_options options = fast();
   Spatial_checker checker(options);
@@ -107,9 +111,9 @@ TEST(SpatialCrossValidation, ScaleInvariance) {
   for (int g = 0; g < 300; ++g) cases.push_back(grasps.next());
   for (std::size_t g = 0; g < cases.size(); ++g) {
     const Grasp_3& grasp = cases[g];
-    const Grasp_3 big = scaled(grasp, 1000.0);
+    const Grasp_3 big = scaled(grasp, g % 2 == 0 ? 1024.0 : 0x1p-20);
     const Verdict a = checker.fc1(grasp), b = checker.fc1(big);
-    ASSERT_EQ(a.closure, b.closure) << g;
+    ASSERT_EQ(a.closure, b.closure) << g << ": " << a.note << " / " << b.note;
     if (a.quality.q1) { EXPECT_TRUE(near(*a.quality.q1, *b.quality.q1, 1e-6)) << g; }
     if (a.quality.m_ball) { EXPECT_TRUE(near(*a.quality.m_ball, *b.quality.m_ball, 1e-6)) << g; }
     const Verdict a2 = checker.fc2(grasp), b2 = checker.fc2(big);
