@@ -527,8 +527,22 @@ Verdict Spatial_checker::fc2(const Grasp_3& grasp) {
     decision.spanning.insert(decision.spanning.end(), layout.own_edges[k].begin(), layout.own_edges[k].end());
   }
   if (fc && detail::all_collinear(layout.points)) {
-    fc = false;
-    decision.note = "the contacts lie on one line";
+    // Proposition 4.5 needs three non-collinear contacts. Pure forces through points of one
+    // line resist no torque about it: hard contacts there are never FC; soft ones may resist
+    // it by torsion, which Proposition 4.3 decides.
+    const bool any_soft = std::any_of(grasp.contacts.begin(), grasp.contacts.end(),
+                                      [](const Contact_3& contact) { return contact.model == Contact_model::soft; });
+    if (!any_soft) {
+      fc = false;
+      decision.note = "the contacts lie on one line";
+    } else {
+      Quality fc1_quality;
+      Decision fc1 = impl.fc1_decision(layout, grasp, 0, fc1_quality);
+      fc1.note = "the contacts lie on one line: decided by FC_Test_1 (torsion of soft contacts)";
+      if (fc1.closure == Closure::force_closure) verdict.quality.q2 = sum / n;
+      impl.finish(verdict, std::move(fc1), layout, grasp);
+      return verdict;
+    }
   }
   if (fc) {
     decision.closure = Closure::force_closure;

@@ -102,7 +102,8 @@ std::vector<Contact> read_contacts(const Json& problem, std::optional<double> mu
     const Location at = where.index(i);
     const Json& entry = contacts[i];
     if (!entry.is_object()) at.fail("expected a contact object, got " + type_name(entry));
-    reject_unknown_fields(entry, {"point", "normal", "mu"}, at);
+    if constexpr (dimension == 3) reject_unknown_fields(entry, {"point", "normal", "mu", "model", "torsion"}, at);
+    else reject_unknown_fields(entry, {"point", "normal", "mu"}, at);
     Contact contact;
     contact.point = read_vector<dimension>(require(entry, "point", at), at.field("point"));
     contact.normal = read_vector<dimension>(require(entry, "normal", at), at.field("normal"));
@@ -117,6 +118,45 @@ std::vector<Contact> read_contacts(const Json& problem, std::optional<double> mu
     result.push_back(contact);
   }
   return result;
+}
+
+/// The contact model fields of a spatial problem (SPEC 9): `"model": "hard" | "soft"` and
+/// `"torsion": gamma` (a length > 0, required by a soft contact), each at the top level as the
+/// default and per contact.
+struct Contact_model_fields {
+  std::optional<Contact_model> model;
+  std::optional<double> torsion;
+};
+
+Contact_model_fields read_model_fields(const Json& object, const Location& at) {
+  Contact_model_fields fields;
+  if (const Json* value = optional_field(object, "model")) {
+    if (!value->is_string() || (*value != "hard" && *value != "soft"))
+      at.field("model").fail("expected \"hard\" or \"soft\", got " + value->dump());
+    fields.model = *value == "soft" ? Contact_model::soft : Contact_model::hard;
+  }
+  if (const Json* value = optional_field(object, "torsion")) {
+    const double torsion = read_number(*value, at.field("torsion"));
+    if (!(torsion > 0.0)) at.field("torsion").fail("torsion must be a length > 0, got " + value->dump());
+    fields.torsion = torsion;
+  }
+  return fields;
+}
+
+/// applies the model fields (the contact's own, else the problem's) to each contact.
+void apply_contact_models(std::vector<Contact_3>& contacts, const Json& problem, const Location& top) {
+  const Contact_model_fields defaults = read_model_fields(problem, top);
+  const Json& entries = problem.at("contacts");
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const Location at = top.field("contacts").index(i);
+    const Contact_model_fields own = read_model_fields(entries[i], at);
+    contacts[i].model = own.model.value_or(defaults.model.value_or(Contact_model::hard));
+    const std::optional<double> torsion = own.torsion ? own.torsion : defaults.torsion;
+    if (contacts[i].model == Contact_model::soft) {
+      if (!torsion) at.fail("a soft contact needs \"torsion\" (a length), in the contact or at the top level");
+      contacts[i].torsion = *torsion;
+    }
+  }
 }
 
 Grasp_problem read_problem(const Json& problem, const std::string& prefix, std::size_t line) {
@@ -134,7 +174,8 @@ Grasp_problem read_problem(const Json& problem, const std::string& prefix, std::
     reject_unknown_fields(problem, {"dimension", "mu", "origin", "r_max", "object", "contacts", "name", "comment"}, top);
   } else {
     reject_unknown_fields(problem,
-                          {"dimension", "mu", "origin", "r_max", "contacts", "cone_edges", "cone_phase", "name", "comment"},
+                          {"dimension", "mu", "origin", "r_max", "contacts", "cone_edges", "cone_phase", "model", "torsion",
+                           "name", "comment"},
                           top);
   }
   if (const Json* name = optional_field(problem, "name")) {
@@ -203,6 +244,7 @@ Grasp_problem read_problem(const Json& problem, const std::string& prefix, std::
     if (const Json* value = optional_field(problem, "cone_phase"))
       result.cone_phase = read_number(*value, top.field("cone_phase"));
     std::vector<Contact_3> contacts = read_contacts<3, Contact_3>(problem, mu, top);
+    apply_contact_models(contacts, problem, top);
     result.spatial = with_prefix([&] { return make_grasp(std::move(contacts), origin, r_max); });
   }
   return result;

@@ -9,7 +9,8 @@
 ///    "contacts": [{"point": [x, y], "normal": [nx, ny], "mu": 0.5}, ...]}
 ///
 ///   {"dimension": 3, "mu": 0.4, "cone_edges": 12, "cone_phase": 0.0,
-///    "contacts": [{"point": [x, y, z], "normal": [nx, ny, nz]}, ...]}
+///    "model": "soft", "torsion": 0.005,
+///    "contacts": [{"point": [x, y, z], "normal": [nx, ny, nz], "model": "hard"}, ...]}
 ///
 /// Required: `dimension` (2 or 3) and `contacts` (at least 2, each with `point` and inward
 /// `normal`, any non-zero length). `mu` (>= 0) is required at the top level unless every
@@ -17,8 +18,11 @@
 /// reference point `o`; default the polygon's area centroid, else the contact centroid),
 /// `r_max` (> 0; default SPEC 1), `name` (a string echoed in the output), `comment` (ignored),
 /// 2D only `object.polygon` (a simple polygon, either orientation; every contact must then lie
-/// on its boundary), 3D only `cone_edges` (pyramid edges `m`, integer >= 3) and `cone_phase`
-/// (radians). Any other field is rejected, so that a misspelt field is not silently ignored.
+/// on its boundary), 3D only `cone_edges` (pyramid edges `m`, integer >= 3), `cone_phase`
+/// (radians) and the contact model (SPEC 9): `model` ("hard", the default, or "soft") and
+/// `torsion` (the soft contact's torsional friction `gamma`, a length > 0 in the problem's
+/// units, required for a soft contact), at the top level as the default for every contact
+/// and in a contact for that contact. Any other field is rejected, so that a misspelt field is not silently ignored.
 ///
 /// An input is either one such object (it may span many lines) or JSON Lines: one object per
 /// line, blank lines skipped. Bad input throws `Error` with a one-line message naming the
