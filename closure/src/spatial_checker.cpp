@@ -236,8 +236,15 @@ struct Spatial_checker::Impl {
       span.pending_system = system;
       return false;
     } else if (answer.basis.empty() || !detail::is_feasible_basis(system, answer.basis, &support)) {
-      if (!exactly_feasible(system)) return false;
-      span.support_known = false;
+      // Near the boundary the shift can make the LP infeasible although the unshifted one is
+      // not: the same basis solved for b itself (its positive columns are then the support).
+      detail::Exact_system unshifted = system;
+      unshifted.shift = 0.0;
+      support.clear();
+      if (answer.basis.empty() || !detail::is_feasible_basis(unshifted, answer.basis, &support)) {
+        if (!exactly_feasible(system)) return false;
+        span.support_known = false;
+      }
     }
     span.support.insert(span.support.end(), support.begin(), support.end());
     return true;
