@@ -57,8 +57,9 @@ int run_contacts(const Contacts_arguments& args) {
   else if (args.kind == "antipodal") options.kind = Contact_kind::antipodal;
   else throw Error("--kind: '" + args.kind + "' is not three-ray, four-ray or antipodal");
   if (args.rank == "q1") options.ranking = Contact_ranking::q1;
+  else if (args.rank == "q2") options.ranking = Contact_ranking::q2;
   else if (args.rank == "r_ball") options.ranking = Contact_ranking::r_ball;
-  else throw Error("--rank: '" + args.rank + "' is not q1 or r_ball");
+  else throw Error("--rank: '" + args.rank + "' is not q1, q2 or r_ball");
   if (!(std::isfinite(args.mu) && args.mu >= 0.0)) throw Error("--mu must be finite and >= 0");
   if (args.edges < 3) throw Error("--edges must be at least 3");
   if (args.count == 0) throw Error("--count must be positive");
@@ -119,6 +120,7 @@ int run_contacts(const Contacts_arguments& args) {
     line["kind"] = contact_kind_name(options.kind);
     line["closure"] = closure_name(candidate.fc1.closure);
     put_quality(line, "q1", candidate.fc1.quality.q1);
+    if (candidate.fc2) put_quality(line, "q2", candidate.fc2->quality.q2);
     if (candidate.hull) {
       line["hull_closure"] = closure_name(candidate.hull->closure);
       put_quality(line, "r_ball_l1", candidate.hull->quality.r_ball_l1);
@@ -182,7 +184,8 @@ const Command_registration registration{
       command.add_option("--best", args->best, "force-closure grasps drawn in --out")->capture_default_str();
       command.add_option("--scale", args->scale, "multiply coordinates (unit change)")->capture_default_str();
       command.add_option("--edges", args->edges, "friction pyramid edges m")->capture_default_str();
-      command.add_option("--rank", args->rank, "q1 (FC_Test_1) or r_ball (Ferrari-Canny, slower)")->capture_default_str();
+      command.add_option("--rank", args->rank, "q1 (FC_Test_1, contacts in canonical order), q2 (FC_Test_2: mean over every contact, "
+                         "order-free, n LPs) or r_ball (Ferrari-Canny, Qhull: slowest)")->capture_default_str();
       command.add_option("--hull-count", args->hull_count, "with --rank q1: r_ball measured on this many best")
           ->capture_default_str();
       command.add_option("--min-spacing", args->min_spacing, "smallest distance between two contacts")

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace poinsot {
@@ -478,6 +479,25 @@ struct Spatial_checker::Impl {
     return fc1_decision(layout, grasp, 0, unused);
   }
 };
+
+std::vector<std::size_t> canonical_contact_permutation(const std::vector<Contact_3>& contacts) {
+  auto key = [&](std::size_t i) {
+    const Contact_3& c = contacts[i];
+    return std::tuple(c.point.x(), c.point.y(), c.point.z(), c.normal.x(), c.normal.y(), c.normal.z(), c.mu,
+                      c.model, c.torsion);
+  };
+  std::vector<std::size_t> order(contacts.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+  return order;
+}
+
+Grasp_3 canonical_contact_order(Grasp_3 grasp) {
+  const std::vector<Contact_3> contacts = std::move(grasp.contacts);
+  grasp.contacts.clear();
+  for (std::size_t i : canonical_contact_permutation(contacts)) grasp.contacts.push_back(contacts[i]);
+  return grasp;
+}
 
 Spatial_checker::Spatial_checker(Spatial_options options) : m_impl(std::make_unique<Impl>()) {
   m_impl->options = options;

@@ -56,6 +56,19 @@ Contact_3 contact_at(const Ray_hit& hit, double mu) {
   return contact;
 }
 
+/// sorts a proposal's contacts (and their triangles) into the canonical order, so that `Q1`
+/// is a function of the contact set (SPEC 3).
+void put_in_canonical_order(Contact_proposal& proposal) {
+  std::vector<Contact_3> contacts;
+  std::vector<std::uint32_t> triangles;
+  for (std::size_t i : canonical_contact_permutation(proposal.contacts)) {
+    contacts.push_back(proposal.contacts[i]);
+    triangles.push_back(proposal.triangles[i]);
+  }
+  proposal.contacts = std::move(contacts);
+  proposal.triangles = std::move(triangles);
+}
+
 bool better(const Contact_candidate& a, const Contact_candidate& b, Contact_ranking ranking) {
   if (a.fc1.force_closure() != b.fc1.force_closure()) return a.fc1.force_closure();
   if (a.fc1.force_closure()) {
@@ -63,6 +76,10 @@ bool better(const Contact_candidate& a, const Contact_candidate& b, Contact_rank
       const double ra = a.hull && a.hull->quality.r_ball_l1 ? *a.hull->quality.r_ball_l1 : -INFINITY;
       const double rb = b.hull && b.hull->quality.r_ball_l1 ? *b.hull->quality.r_ball_l1 : -INFINITY;
       if (ra != rb) return ra > rb;
+    }
+    if (ranking == Contact_ranking::q2 && a.fc2 && b.fc2) {
+      const double qa = a.fc2->quality.q2.value_or(INFINITY), qb = b.fc2->quality.q2.value_or(INFINITY);
+      if (qa != qb) return qa < qb;
     }
     const double qa = a.fc1.quality.q1.value_or(INFINITY), qb = b.fc1.quality.q1.value_or(INFINITY);
     if (qa != qb) return qa < qb;
@@ -184,6 +201,7 @@ Contact_proposal Contact_generator::propose(std::size_t index) const {
       }
     }
   proposal.status = Candidate_status::accepted;
+  put_in_canonical_order(proposal);
   return proposal;
 }
 
@@ -193,11 +211,10 @@ Contact_generation_result Contact_generator::generate() const {
   Spatial_options spatial;
   spatial.cone = m_options.cone;
   spatial.compute_linf = false;
-  // Ranking needs verdicts and qualities only: the certificate costs several extra LPs per
-  // candidate (about 18 times FC_Test_1 itself, bench fc3d).
+  // Ranking needs verdicts and qualities only.
   spatial.certificate = false;
   std::vector<Contact_proposal> proposals(count);
-  std::vector<std::optional<Verdict>> verdicts(count);
+  std::vector<std::optional<Verdict>> verdicts(count), second_verdicts(count);
   // GLPK keeps its environment in thread-local storage: an LP object must be freed on the
   // thread that made it. So each worker is one long TBB task that owns its checker from
   // creation to destruction and pulls blocks of trials from a shared counter; results are
@@ -217,7 +234,9 @@ Contact_generation_result Contact_generator::generate() const {
           const std::size_t end = std::min(count, begin + block);
           for (std::size_t i = begin; i < end; ++i) {
             proposals[i] = propose(i);
-            if (proposals[i].status == Candidate_status::accepted) verdicts[i] = checker.fc1(grasp(proposals[i].contacts));
+            if (proposals[i].status != Candidate_status::accepted) continue;
+            verdicts[i] = checker.fc1(grasp(proposals[i].contacts));
+            if (m_options.ranking == Contact_ranking::q2) second_verdicts[i] = checker.fc2(grasp(proposals[i].contacts));
           }
           const std::size_t finished = done += end - begin;
           if (m_options.progress && std::this_thread::get_id() == caller) m_options.progress(finished);
@@ -237,6 +256,7 @@ Contact_generation_result Contact_generator::generate() const {
         candidate.contacts = std::move(proposal.contacts);
         candidate.triangles = std::move(proposal.triangles);
         candidate.fc1 = std::move(*verdicts[i]);
+        candidate.fc2 = std::move(second_verdicts[i]);
         result.force_closure += candidate.fc1.force_closure();
         result.candidates.push_back(std::move(candidate));
         break;

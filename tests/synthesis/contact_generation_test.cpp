@@ -267,3 +267,36 @@ TEST(ContactGeneration, BadInputIsAnError) {
 
 }  // namespace
 }  // namespace poinsot
+
+namespace poinsot {
+namespace {
+
+// SPEC 3: `Q1` depends on which contact is first. Candidates come in canonical order, so
+// their `Q1` is a function of the contact set; `q2` ranking uses FC_Test_2's mean over every
+// contact, which is the same in any order.
+TEST(ContactGeneration, CanonicalOrderAndOrderFreeRanking) {
+  const Fixture f(long_box());
+  Contact_generation_options options;
+  options.count = 200;
+  options.mu = 0.5;
+  options.seed = 4;
+  options.ranking = Contact_ranking::q2;
+  const Contact_generation_result result = Contact_generator(f.scene, f.object, f.origin, f.r_max, options).generate();
+  ASSERT_GT(result.force_closure, 5u);
+  Spatial_checker checker;
+  double previous = 0.0;
+  for (std::size_t r = 0; r < result.force_closure; ++r) {
+    const Contact_candidate& candidate = result.candidates[r];
+    ASSERT_TRUE(candidate.fc2 && candidate.fc2->quality.q2);
+    EXPECT_GE(*candidate.fc2->quality.q2, previous);  // best (smallest) first
+    previous = *candidate.fc2->quality.q2;
+    Grasp_3 grasp{candidate.contacts, f.origin, f.r_max};
+    EXPECT_EQ(canonical_contact_order(grasp).contacts[0].point, grasp.contacts[0].point);
+    std::reverse(grasp.contacts.begin(), grasp.contacts.end());
+    EXPECT_NEAR(*checker.fc2(grasp).quality.q2, *candidate.fc2->quality.q2, 1e-9 * previous);
+    EXPECT_EQ(*checker.fc1(canonical_contact_order(grasp)).quality.q1, *candidate.fc1.quality.q1);
+  }
+}
+
+}  // namespace
+}  // namespace poinsot

@@ -73,6 +73,20 @@ struct Spatial_options {
 /// The closure status is three-valued (SPEC 1): a grasp that is not FC is `marginal` when
 /// the origin of wrench space is in the hull of the primitive wrenches, otherwise
 /// `not_in_equilibrium` (exact when `certified`).
+/// returns the grasp with its contacts in the canonical order (point, then normal,
+/// lexicographically by coordinate; exact comparisons of the doubles), for the tests whose
+/// quality depends on which contact comes first: FC_Test_1's `Q1` is the LP optimum at
+/// contact 0, and the same three contacts of a mesh give `Q1` = 0.95, 1.31 or 41.9 by order
+/// (SPEC 3). Wherever poinsot ranks or scores by `Q1` it uses this order, so that `Q1` is a
+/// function of the contact set; `check3d` keeps the user's order (the thesis's contact 1).
+/// For an order-free measure use FC_Test_2's `q2` (the mean of the LP optima over every
+/// contact).
+Grasp_3 canonical_contact_order(Grasp_3 grasp);
+
+/// returns the permutation that `canonical_contact_order` applies: entry `i` is the index of
+/// the contact that comes `i`-th.
+std::vector<std::size_t> canonical_contact_permutation(const std::vector<Contact_3>& contacts);
+
 class Spatial_checker {
  public:
   explicit Spatial_checker(Spatial_options options = {});

@@ -34,7 +34,12 @@ std::string_view contact_kind_name(Contact_kind kind);
 
 /// How candidates are ordered, best first (force-closure candidates always come first).
 enum class Contact_ranking {
-  q1,      ///< FC_Test_1 `Q1` ascending (smaller is better); `r_ball` measured on the best `hull_count`
+  /// FC_Test_1 `Q1` ascending (smaller is better), with the contacts in canonical order
+  /// (`canonical_contact_order`); `r_ball` measured on the best `hull_count`
+  q1,
+  /// FC_Test_2 `q2` ascending: the mean LP optimum over every contact, which does not depend
+  /// on the contacts' order (n LPs per candidate instead of one); `r_ball` on the best `hull_count`
+  q2,
   r_ball,  ///< Ferrari-Canny L1 `r_ball` descending, measured on every FC candidate (Qhull; slower)
 };
 
@@ -83,9 +88,10 @@ struct Contact_proposal {
 /// An evaluated candidate.
 struct Contact_candidate {
   std::size_t index = 0;   ///< trial index (its random stream)
-  std::vector<Contact_3> contacts;
-  std::vector<std::uint32_t> triangles;
+  std::vector<Contact_3> contacts;       ///< in canonical order (`canonical_contact_order`)
+  std::vector<std::uint32_t> triangles;  ///< the triangle of each contact
   Verdict fc1;             ///< FC_Test_1 verdict, `Q1` in `fc1.quality.q1`
+  std::optional<Verdict> fc2;   ///< FC_Test_2 (`q2`) with `q2` ranking
   std::optional<Verdict> hull;  ///< Ferrari-Canny (`r_ball_l1`) when measured
 };
 
@@ -110,7 +116,8 @@ class Contact_generator {
   Contact_generator(const Ray_scene& scene, std::uint32_t object, const Vector3& origin, double r_max,
                     Contact_generation_options options);
 
-  /// returns trial `index`'s proposal: deterministic in `(seed, index)`, filters applied.
+  /// returns trial `index`'s proposal: deterministic in `(seed, index)`, filters applied; an
+  /// accepted proposal's contacts are in canonical order (`canonical_contact_order`).
   /// Floating point (ray casts). Thread-safe.
   Contact_proposal propose(std::size_t index) const;
 
