@@ -12,6 +12,7 @@
 #include <poinsot/io/verdict_json.h>
 
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
 
@@ -37,8 +38,10 @@ int run_check3d(const Check3d_arguments& arguments) {
       throw Error(arguments.file + ": line " + std::to_string(problem.line) +
                   ": a dimension 2 problem (use poinsot check2d)");
 
-  // 2. Compute every verdict and its JSON line.
+  // 2. Compute every verdict and its JSON line, with one checker (its LP workspaces) per
+  // pyramid: a file of many grasps does not pay a solver set-up per grasp.
   std::string output;
+  std::map<std::pair<int, double>, Spatial_checker> checkers;
   for (const Grasp_problem& problem : problems) {
     Spatial_options options;
     options.certified = !arguments.floating_point;
@@ -46,7 +49,8 @@ int run_check3d(const Check3d_arguments& arguments) {
     if (problem.cone_edges) options.cone.edges = *problem.cone_edges;
     if (arguments.edges) options.cone.edges = *arguments.edges;
     if (problem.cone_phase) options.cone.phase = *problem.cone_phase;
-    Spatial_checker checker(options);
+    Spatial_checker& checker =
+        checkers.try_emplace({options.cone.edges, options.cone.phase}, options).first->second;
     const Grasp_3& grasp = problem.spatial;
     Verdict_json_context context;
     context.line = problem.line;

@@ -1,5 +1,7 @@
 #include "spatial_certify.h"
 
+#include "exact_wrench.h"
+
 #include <CGAL/Exact_rational.h>
 #include <CGAL/Gmpzf.h>
 #include <CGAL/Interval_nt.h>
@@ -31,22 +33,11 @@ Column<Number> basis_column(const Exact_system& system, int entry, int artificia
     return column;
   }
   const Primitive_wrench_3& w = system.wrenches[entry];
-  const Number e0 = Number(w.point.x()) - Number(system.reference.x());
-  const Number e1 = Number(w.point.y()) - Number(system.reference.y());
-  const Number e2 = Number(w.point.z()) - Number(system.reference.z());
-  const Number d0(w.direction.x()), d1(w.direction.y()), d2(w.direction.z());
-  column[0] = d0;
-  column[1] = d1;
-  column[2] = d2;
-  column[3] = e1 * d2 - e2 * d1;
-  column[4] = e2 * d0 - e0 * d2;
-  column[5] = e0 * d1 - e1 * d0;
-  if (w.pitch != 0.0) {
-    const Number pitch(w.pitch);
-    column[3] = column[3] + pitch * d0;
-    column[4] = column[4] + pitch * d1;
-    column[5] = column[5] + pitch * d2;
-  }
+  const std::array<Number, 3> torque = exact_torque<Number>(w, system.reference);
+  column[0] = Number(w.direction.x());
+  column[1] = Number(w.direction.y());
+  column[2] = Number(w.direction.z());
+  for (int i = 0; i < 3; ++i) column[3 + i] = torque[i];
   if (system.torque_scale != 1.0) {
     const Number scale(system.torque_scale);
     for (int i = 3; i < 6; ++i) column[i] = column[i] * scale;

@@ -1,5 +1,7 @@
 #include "spatial_exact.h"
 
+#include "exact_wrench.h"
+
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Interval_nt.h>
@@ -24,18 +26,7 @@ const Point origin_point{0.0, 0.0, 0.0};
 
 template <class Number>
 std::array<Number, 3> exact_torque(const Torque_source& s) {
-  const Primitive_wrench_3& w = *s.wrench;
-  const Number e0 = Number(w.point.x()) - Number(s.reference.x()), e1 = Number(w.point.y()) - Number(s.reference.y()),
-               e2 = Number(w.point.z()) - Number(s.reference.z());
-  const Number v0(w.direction.x()), v1(w.direction.y()), v2(w.direction.z());
-  std::array<Number, 3> t{e1 * v2 - e2 * v1, e2 * v0 - e0 * v2, e0 * v1 - e1 * v0};
-  if (w.pitch != 0.0) {
-    const Number pitch(w.pitch);
-    t[0] += pitch * v0;
-    t[1] += pitch * v1;
-    t[2] += pitch * v2;
-  }
-  return t;
+  return detail::exact_torque<Number>(*s.wrench, s.reference);
 }
 
 template <class Number>
