@@ -16,17 +16,8 @@
 namespace poinsot {
 namespace {
 
-struct Method_case {
-  std::string name;
-  std::function<Verdict(Spatial_checker&, const Grasp_3&)> run;
-};
-
-std::vector<Method_case> every_method() {
-  return {{"fc1", [](Spatial_checker& c, const Grasp_3& g) { return c.fc1(g); }},
-          {"fc2", [](Spatial_checker& c, const Grasp_3& g) { return c.fc2(g); }},
-          {"rayshoot", [](Spatial_checker& c, const Grasp_3& g) { return c.ray_shooting(g); }},
-          {"hull", [](Spatial_checker& c, const Grasp_3& g) { return c.hull(g); }}};
-}
+using testing::every_method;
+using testing::Method_case;
 
 /// expects every method's certified verdict to be `expected`, and exact.
 void expect_every_method(const Grasp_3& grasp, Closure expected, const std::string& what) {

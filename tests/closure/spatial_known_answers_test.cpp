@@ -17,17 +17,8 @@ namespace {
 
 using testing::liu_grasp;
 
-struct Method_case {
-  std::string name;
-  std::function<Verdict(Spatial_checker&, const Grasp_3&)> run;
-};
-
-std::vector<Method_case> every_method() {
-  return {{"fc1", [](Spatial_checker& c, const Grasp_3& g) { return c.fc1(g); }},
-          {"fc2", [](Spatial_checker& c, const Grasp_3& g) { return c.fc2(g); }},
-          {"rayshoot", [](Spatial_checker& c, const Grasp_3& g) { return c.ray_shooting(g); }},
-          {"hull", [](Spatial_checker& c, const Grasp_3& g) { return c.hull(g); }}};
-}
+using testing::every_method;
+using testing::Method_case;
 
 /// The exact default with either solver, and the floating-point verdicts.
 std::vector<Spatial_options> every_mode() {

@@ -1,13 +1,30 @@
 #pragma once
 // Grasps shared by the spatial closure tests (SPEC 5).
 
+#include <poinsot/closure/spatial.h>
 #include <poinsot/geometry/grasp.h>
 
 #include <cmath>
+#include <functional>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace poinsot::testing {
+
+/// One spatial method, by name, for tests that run every method on the same grasp.
+struct Method_case {
+  std::string name;
+  std::function<Verdict(Spatial_checker&, const Grasp_3&)> run;
+};
+
+/// returns FC_Test_1, FC_Test_2, ray shooting and the Qhull hull.
+inline std::vector<Method_case> every_method() {
+  return {{"fc1", [](Spatial_checker& c, const Grasp_3& g) { return c.fc1(g); }},
+          {"fc2", [](Spatial_checker& c, const Grasp_3& g) { return c.fc2(g); }},
+          {"rayshoot", [](Spatial_checker& c, const Grasp_3& g) { return c.ray_shooting(g); }},
+          {"hull", [](Spatial_checker& c, const Grasp_3& g) { return c.hull(g); }}};
+}
 
 /// Liu's four contacts (SPEC 5, thesis lines 1290-1300) with friction `mu`.
 inline Grasp_3 liu_grasp(double mu) {
