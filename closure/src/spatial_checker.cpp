@@ -700,4 +700,15 @@ Verdict Spatial_checker::hull(const Grasp_3& grasp) {
   return verdict;
 }
 
+Verdict check_spatial(const Grasp_3& grasp, Method method, const Spatial_options& options) {
+  Spatial_checker checker(options);
+  switch (method) {
+    case Method::fc1: return checker.fc1(grasp);
+    case Method::fc2: return checker.fc2(grasp);
+    case Method::rayshoot: return checker.ray_shooting(grasp);
+    case Method::hull: return checker.hull(grasp);
+    default: throw Error("check_spatial: " + std::string(method_name(method)) + " is a planar method");
+  }
+}
+
 }  // namespace poinsot

@@ -150,3 +150,18 @@ TEST(SpatialExact, SoftContactNeedsPositiveTorsion) {
 
 }  // namespace
 }  // namespace poinsot
+
+namespace poinsot {
+namespace {
+
+TEST(SpatialExact, OneShotFormsEqualTheChecker) {
+  Spatial_checker checker;
+  const Grasp_3 grasp = testing::liu_grasp(0.5);
+  EXPECT_EQ(check_spatial(grasp, Method::fc1).quality.q1, checker.fc1(grasp).quality.q1);
+  EXPECT_EQ(check_spatial(grasp, Method::fc2).quality.q2, checker.fc2(grasp).quality.q2);
+  EXPECT_EQ(check_spatial(grasp, Method::rayshoot).closure, Closure::force_closure);
+  EXPECT_THROW((void)check_spatial(grasp, Method::geometric), Error);
+}
+
+}  // namespace
+}  // namespace poinsot

@@ -189,7 +189,7 @@ TEST(ContactGeneration, AntipodalPairsOnASphereAreOpposed) {
     EXPECT_GE(line.dot(a.normal), std::cos(std::atan(0.2)) - 1e-12);
     EXPECT_GE((-line).dot(b.normal), std::cos(std::atan(0.2)) - 1e-12);
     EXPECT_NEAR((b.point - a.point).norm(), 4.0, 0.05);
-    as_result.candidates.push_back({0, proposal.contacts, proposal.triangles, {}, {}});
+    as_result.candidates.push_back({0, proposal.contacts, proposal.triangles, {}, {}, {}});
   }
   expect_on_surface_with_inward_normals(f, as_result);
 }

@@ -66,7 +66,7 @@ struct Planar_lp_options {
 /// positive and negative moment about `c_k` (3.2), or the forces through two contacts (3.3);
 /// when the hull decided, primitive wrenches that positively span R^3. Otherwise the exact
 /// hull's unresisted wrench.
-Verdict check_lp(const Grasp_2& grasp, const Planar_lp_options& options = {});
+[[nodiscard]] Verdict check_lp(const Grasp_2& grasp, const Planar_lp_options& options = {});
 
 /// Options of `check_ray_shooting`.
 struct Ray_shooting_options {
@@ -86,7 +86,7 @@ struct Ray_shooting_options {
 /// quality. Not exact (`tolerance` in the verdict). Certificate: for FC the primitive wrenches
 /// (grasp units); otherwise the unresisted wrench `-n` from the LP's optimal direction `n`,
 /// which has `n^T w <= 0` for every primitive wrench.
-Verdict check_ray_shooting(const Grasp_2& grasp, const Ray_shooting_options& options = {});
+[[nodiscard]] Verdict check_ray_shooting(const Grasp_2& grasp, const Ray_shooting_options& options = {});
 
 /// Options of `check_hull`.
 struct Hull_options {
@@ -124,6 +124,6 @@ struct Hull_options {
 /// the measured hull (they positively span R^3; every primitive wrench when measures are
 /// off); otherwise `-n` for the outward normal `n` of a
 /// supporting plane through or separating the origin (all `n^T w <= 0`, grasp units).
-Verdict check_hull(const Grasp_2& grasp, const Hull_options& options = {});
+[[nodiscard]] Verdict check_hull(const Grasp_2& grasp, const Hull_options& options = {});
 
 }  // namespace poinsot

@@ -81,11 +81,11 @@ struct Spatial_options {
 /// function of the contact set; `check3d` keeps the user's order (the thesis's contact 1).
 /// For an order-free measure use FC_Test_2's `q2` (the mean of the LP optima over every
 /// contact).
-Grasp_3 canonical_contact_order(Grasp_3 grasp);
+[[nodiscard]] Grasp_3 canonical_contact_order(Grasp_3 grasp);
 
 /// returns the permutation that `canonical_contact_order` applies: entry `i` is the index of
 /// the contact that comes `i`-th.
-std::vector<std::size_t> canonical_contact_permutation(const std::vector<Contact_3>& contacts);
+[[nodiscard]] std::vector<std::size_t> canonical_contact_permutation(const std::vector<Contact_3>& contacts);
 
 class Spatial_checker {
  public:
@@ -126,5 +126,10 @@ class Spatial_checker {
   struct Impl;
   std::unique_ptr<Impl> m_impl;
 };
+
+/// one-shot forms of the checker's methods (a checker per call: in a loop, keep a
+/// `Spatial_checker` instead). `method` is `fc1`, `fc2`, `rayshoot` or `hull`; throws `Error`
+/// for a planar method.
+[[nodiscard]] Verdict check_spatial(const Grasp_3& grasp, Method method, const Spatial_options& options = {});
 
 }  // namespace poinsot

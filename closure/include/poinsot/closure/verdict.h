@@ -30,10 +30,10 @@ enum class Method {
 };
 
 /// returns the method's name as used on the command line and in JSON ("geometric", "lp" ...).
-std::string_view method_name(Method method);
+[[nodiscard]] std::string_view method_name(Method method);
 
 /// returns the closure status's name: "force_closure", "marginal" or "not_in_equilibrium".
-std::string_view closure_name(Closure closure);
+[[nodiscard]] std::string_view closure_name(Closure closure);
 
 /// Qualities a method measured; a field is empty when the method does not compute it or it is
 /// undefined (e.g. `Q_G` of a non-FC grasp).
