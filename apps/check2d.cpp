@@ -48,7 +48,7 @@ int run_check2d(const Check2d_arguments& arguments) {
   // 1. Parse everything (throws Error on the first bad problem: nothing has been written).
   const std::vector<Grasp_problem> problems = read_grasp_problems(arguments.file);
   for (const Grasp_problem& problem : problems)
-    if (problem.dimension != 2)
+    if (problem.dimension() != 2)
       throw Error(arguments.file + ": line " + std::to_string(problem.line) +
                   ": a dimension 3 problem (use poinsot check3d)");
   if (!arguments.svg.empty()) {
@@ -75,7 +75,7 @@ int run_check2d(const Check2d_arguments& arguments) {
   std::string output;
   std::vector<std::pair<std::string, std::string>> pictures;
   for (const Grasp_problem& problem : problems) {
-    const Grasp_2& grasp = problem.planar;
+    const Grasp_2& grasp = problem.planar().grasp;
     Verdict_json_context context;
     context.line = problem.line;
     context.name = problem.name;
@@ -109,7 +109,7 @@ int run_check2d(const Check2d_arguments& arguments) {
       svg_options.title = source + " line " + std::to_string(problem.line) +
                           (problem.name.empty() ? std::string() : ": " + problem.name);
       pictures.emplace_back(svg_path(arguments.svg, problem, problems.size()),
-                            grasp_svg(grasp, problem.polygon ? &*problem.polygon : nullptr, geometric, svg_options));
+                            grasp_svg(grasp, problem.planar().polygon ? &*problem.planar().polygon : nullptr, geometric, svg_options));
     }
   }
 

@@ -34,7 +34,7 @@ int run_check3d(const Check3d_arguments& arguments) {
   // 1. Parse everything (throws Error on the first bad problem: nothing has been printed).
   const std::vector<Grasp_problem> problems = read_grasp_problems(arguments.file);
   for (const Grasp_problem& problem : problems)
-    if (problem.dimension != 3)
+    if (problem.dimension() != 3)
       throw Error(arguments.file + ": line " + std::to_string(problem.line) +
                   ": a dimension 2 problem (use poinsot check2d)");
 
@@ -46,12 +46,11 @@ int run_check3d(const Check3d_arguments& arguments) {
     Spatial_options options;
     options.certified = !arguments.floating_point;
     // --edges overrides the file's cone_edges, which overrides the default m = 12.
-    if (problem.cone_edges) options.cone.edges = *problem.cone_edges;
+    options.cone = problem.spatial().cone;
     if (arguments.edges) options.cone.edges = *arguments.edges;
-    if (problem.cone_phase) options.cone.phase = *problem.cone_phase;
     Spatial_checker& checker =
         checkers.try_emplace({options.cone.edges, options.cone.phase}, options).first->second;
-    const Grasp_3& grasp = problem.spatial;
+    const Grasp_3& grasp = problem.spatial().grasp;
     Verdict_json_context context;
     context.line = problem.line;
     context.name = problem.name;

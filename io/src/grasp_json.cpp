@@ -169,8 +169,8 @@ Grasp_problem read_problem(const Json& problem, const std::string& prefix, std::
   const double dimension_value = dimension.get<double>();
   if (dimension_value != 2.0 && dimension_value != 3.0)
     top.field("dimension").fail("unknown dimension " + dimension.dump() + " (expected 2 or 3)");
-  result.dimension = static_cast<int>(dimension_value);
-  if (result.dimension == 2) {
+  const int dimension_number = static_cast<int>(dimension_value);
+  if (dimension_number == 2) {
     reject_unknown_fields(problem, {"dimension", "mu", "origin", "r_max", "object", "contacts", "name", "comment"}, top);
   } else {
     reject_unknown_fields(problem,
@@ -199,7 +199,8 @@ Grasp_problem read_problem(const Json& problem, const std::string& prefix, std::
     }
   };
 
-  if (result.dimension == 2) {
+  if (dimension_number == 2) {
+    Planar_problem planar;
     std::optional<Vector2> origin;
     if (const Json* value = optional_field(problem, "origin")) origin = read_vector<2>(*value, top.field("origin"));
     if (const Json* object = optional_field(problem, "object")) {
@@ -212,16 +213,16 @@ Grasp_problem read_problem(const Json& problem, const std::string& prefix, std::
       std::vector<Vector2> vertices;
       for (std::size_t i = 0; i < polygon.size(); ++i) vertices.push_back(read_vector<2>(polygon[i], polygon_where.index(i)));
       try {
-        result.polygon.emplace(std::move(vertices));
+        planar.polygon.emplace(std::move(vertices));
       } catch (const Error& error) {
         polygon_where.fail(error.what());
       }
     }
     std::vector<Contact_2> contacts = read_contacts<2, Contact_2>(problem, mu, top);
-    if (result.polygon) {
-      const double tolerance = 1e-9 * result.polygon->size_scale();
+    if (planar.polygon) {
+      const double tolerance = 1e-9 * planar.polygon->size_scale();
       for (std::size_t i = 0; i < contacts.size(); ++i) {
-        const double distance = result.polygon->distance_to_boundary(contacts[i].point);
+        const double distance = planar.polygon->distance_to_boundary(contacts[i].point);
         if (distance > tolerance) {
           std::ostringstream message;
           message << "point (" << contacts[i].point.x() << ", " << contacts[i].point.y()
@@ -230,22 +231,25 @@ Grasp_problem read_problem(const Json& problem, const std::string& prefix, std::
         }
       }
     }
-    result.planar = with_prefix([&] {
-      return make_grasp(std::move(contacts), result.polygon ? &*result.polygon : nullptr, origin, r_max);
+    planar.grasp = with_prefix([&] {
+      return make_grasp(std::move(contacts), planar.polygon ? &*planar.polygon : nullptr, origin, r_max);
     });
+    result.content = std::move(planar);
   } else {
+    Spatial_problem spatial;
     std::optional<Vector3> origin;
     if (const Json* value = optional_field(problem, "origin")) origin = read_vector<3>(*value, top.field("origin"));
     if (const Json* value = optional_field(problem, "cone_edges")) {
       const int edges = read_integer(*value, top.field("cone_edges"));
       if (edges < 3) top.field("cone_edges").fail("a friction pyramid needs at least 3 edges, got " + value->dump());
-      result.cone_edges = edges;
+      spatial.cone.edges = edges;
     }
     if (const Json* value = optional_field(problem, "cone_phase"))
-      result.cone_phase = read_number(*value, top.field("cone_phase"));
+      spatial.cone.phase = read_number(*value, top.field("cone_phase"));
     std::vector<Contact_3> contacts = read_contacts<3, Contact_3>(problem, mu, top);
     apply_contact_models(contacts, problem, top);
-    result.spatial = with_prefix([&] { return make_grasp(std::move(contacts), origin, r_max); });
+    spatial.grasp = with_prefix([&] { return make_grasp(std::move(contacts), origin, r_max); });
+    result.content = std::move(spatial);
   }
   return result;
 }
@@ -297,6 +301,18 @@ bool is_blank(std::string_view line) {
 }
 
 }  // namespace
+
+int Grasp_problem::dimension() const { return std::holds_alternative<Planar_problem>(content) ? 2 : 3; }
+
+const Planar_problem& Grasp_problem::planar() const {
+  if (const Planar_problem* planar = std::get_if<Planar_problem>(&content)) return *planar;
+  throw Error("line " + std::to_string(line) + ": a dimension 3 problem where a planar one was expected");
+}
+
+const Spatial_problem& Grasp_problem::spatial() const {
+  if (const Spatial_problem* spatial = std::get_if<Spatial_problem>(&content)) return *spatial;
+  throw Error("line " + std::to_string(line) + ": a dimension 2 problem where a spatial one was expected");
+}
 
 std::vector<Grasp_problem> parse_grasp_problems(std::string_view text, const std::string& source) {
   const std::string prefix = source + ": ";

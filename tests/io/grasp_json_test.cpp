@@ -42,19 +42,19 @@ TEST(GraspJson, PlanarProblemWithPolygonResolvesOriginAndRmaxFromTheObject) {
   const auto problems = read_grasp_problems(data + "trinkle_fc.json");
   ASSERT_EQ(problems.size(), 1u);
   const Grasp_problem& problem = problems.front();
-  EXPECT_EQ(problem.dimension, 2);
+  EXPECT_EQ(problem.dimension(), 2);
   EXPECT_EQ(problem.line, 1u);
   EXPECT_THAT(problem.name, HasSubstr("Trinkle"));
-  ASSERT_TRUE(problem.polygon.has_value());
-  EXPECT_EQ(problem.polygon->size(), 4u);
-  ASSERT_EQ(problem.planar.contacts.size(), 4u);
+  ASSERT_TRUE(problem.planar().polygon.has_value());
+  EXPECT_EQ(problem.planar().polygon->size(), 4u);
+  ASSERT_EQ(problem.planar().grasp.contacts.size(), 4u);
   // o defaults to the rectangle's area centroid, r_max to its farthest vertex.
-  EXPECT_DOUBLE_EQ(problem.planar.origin.x(), -0.75);
-  EXPECT_DOUBLE_EQ(problem.planar.origin.y(), -1.0);
-  EXPECT_DOUBLE_EQ(problem.planar.r_max, std::hypot(0.75, 1.0));
+  EXPECT_DOUBLE_EQ(problem.planar().grasp.origin.x(), -0.75);
+  EXPECT_DOUBLE_EQ(problem.planar().grasp.origin.y(), -1.0);
+  EXPECT_DOUBLE_EQ(problem.planar().grasp.r_max, std::hypot(0.75, 1.0));
   // Normals are kept exactly as given (not normalised): the exact test needs the doubles.
-  EXPECT_EQ(problem.planar.contacts[3].normal, Vector2(-1, -3));
-  for (const Contact_2& contact : problem.planar.contacts) EXPECT_EQ(contact.mu, 0.0);
+  EXPECT_EQ(problem.planar().grasp.contacts[3].normal, Vector2(-1, -3));
+  for (const Contact_2& contact : problem.planar().grasp.contacts) EXPECT_EQ(contact.mu, 0.0);
 }
 
 TEST(GraspJson, ExplicitOriginRmaxAndPerContactMuOverride) {
@@ -63,25 +63,25 @@ TEST(GraspJson, ExplicitOriginRmaxAndPerContactMuOverride) {
       R"({"point": [0, 0], "normal": [0, 2]}, {"point": [0, 4], "normal": [0, -1], "mu": 0.75}]})",
       "inline");
   ASSERT_EQ(problems.size(), 1u);
-  const Grasp_2& grasp = problems[0].planar;
+  const Grasp_2& grasp = problems[0].planar().grasp;
   EXPECT_EQ(grasp.origin, Vector2(1, 2));
   EXPECT_EQ(grasp.r_max, 3.5);
   EXPECT_EQ(grasp.contacts[0].mu, 0.25);
   EXPECT_EQ(grasp.contacts[1].mu, 0.75);
-  EXPECT_FALSE(problems[0].polygon.has_value());
+  EXPECT_FALSE(problems[0].planar().polygon.has_value());
 }
 
 TEST(GraspJson, BareContactSetDefaultsToTheContactCentroid) {
   const auto problems = parse_grasp_problems(planar(R"([{"point": [0, 0], "normal": [1, 0]}, {"point": [4, 2], "normal": [-1, 0]}])"), "inline");
-  EXPECT_EQ(problems[0].planar.origin, Vector2(2, 1));
-  EXPECT_DOUBLE_EQ(problems[0].planar.r_max, std::hypot(2.0, 1.0));
+  EXPECT_EQ(problems[0].planar().grasp.origin, Vector2(2, 1));
+  EXPECT_DOUBLE_EQ(problems[0].planar().grasp.r_max, std::hypot(2.0, 1.0));
 }
 
 TEST(GraspJson, MuOnlyPerContactIsEnough) {
   const auto problems = parse_grasp_problems(
       R"({"dimension": 2, "contacts": [{"point": [0, 0], "normal": [0, 1], "mu": 0.1}, {"point": [0, 1], "normal": [0, -1], "mu": 0.2}]})",
       "inline");
-  EXPECT_EQ(problems[0].planar.contacts[1].mu, 0.2);
+  EXPECT_EQ(problems[0].planar().grasp.contacts[1].mu, 0.2);
 }
 
 TEST(GraspJson, JsonLinesGivesOneProblemPerLineWithLineNumbersAndSkipsBlankLines) {
@@ -107,16 +107,16 @@ TEST(GraspJson, SpatialProblemWithConeOptions) {
       R"({"point": [0, 0, 2], "normal": [0, 0, 1]}, {"point": [1.2, -2, 0], "normal": [0, -1, 0]}]})",
       "liu.json");
   ASSERT_EQ(problems.size(), 1u);
-  EXPECT_EQ(problems[0].dimension, 3);
-  EXPECT_EQ(problems[0].cone_edges, 8);
-  EXPECT_EQ(problems[0].cone_phase, 0.5);
-  ASSERT_EQ(problems[0].spatial.contacts.size(), 4u);
-  EXPECT_EQ(problems[0].spatial.contacts[3].point, Vector3(1.2, -2, 0));
-  EXPECT_NEAR(problems[0].spatial.origin.x(), 0.8, 1e-15);
+  EXPECT_EQ(problems[0].dimension(), 3);
+  EXPECT_EQ(problems[0].spatial().cone.edges, 8);
+  EXPECT_EQ(problems[0].spatial().cone.phase, 0.5);
+  ASSERT_EQ(problems[0].spatial().grasp.contacts.size(), 4u);
+  EXPECT_EQ(problems[0].spatial().grasp.contacts[3].point, Vector3(1.2, -2, 0));
+  EXPECT_NEAR(problems[0].spatial().grasp.origin.x(), 0.8, 1e-15);
   const auto without = parse_grasp_problems(
       R"({"dimension": 3, "mu": 0.4, "contacts": [{"point": [1, 0, 0], "normal": [1, 0, 0]}, {"point": [0, 1, 0], "normal": [0, 1, 0]}]})",
       "inline");
-  EXPECT_FALSE(without[0].cone_edges.has_value());
+  EXPECT_EQ(without[0].spatial().cone.edges, Cone_options_3{}.edges);  // the default m
 }
 
 TEST(GraspJson, MalformedJsonNamesTheSourceAndByte) {
@@ -214,7 +214,7 @@ TEST(GraspJson, EveryBundledPlanarProblemReads) {
                            "fixture_form_closure.json", "fixture_rotation_free.json", "fixture_no_clamp.json"}) {
     const auto problems = read_grasp_problems(data + name);
     ASSERT_EQ(problems.size(), 1u) << name;
-    EXPECT_TRUE(problems[0].polygon.has_value()) << name;
+    EXPECT_TRUE(problems[0].planar().polygon.has_value()) << name;
     EXPECT_FALSE(problems[0].name.empty()) << name;
   }
 }

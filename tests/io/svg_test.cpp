@@ -105,11 +105,11 @@ Grasp_problem problem_from(const std::string& file) {
 
 TEST(GraspSvg, ForceClosurePictureShowsTheForcesThroughOAndNoPush) {
   const Grasp_problem problem = problem_from("three_finger_bracket.json");
-  const Geometric_result result = check_geometric(problem.planar);
+  const Geometric_result result = check_geometric(problem.planar().grasp);
   ASSERT_TRUE(result.verdict.force_closure());
   Grasp_svg_options options;
   options.title = "bracket";
-  const std::string document = grasp_svg(problem.planar, &*problem.polygon, result, options);
+  const std::string document = grasp_svg(problem.planar().grasp, &*problem.planar().polygon, result, options);
   EXPECT_THAT(document, HasSubstr("FORCE CLOSURE"));
   EXPECT_THAT(document, HasSubstr("Q_G = "));
   EXPECT_THAT(document, HasSubstr("class=\"forces-through-o\""));
@@ -117,15 +117,15 @@ TEST(GraspSvg, ForceClosurePictureShowsTheForcesThroughOAndNoPush) {
   EXPECT_THAT(document, Not(HasSubstr("class=\"unresisted\"")));
   // One arrow per force through o, one per contact normal.
   const std::size_t arrows = count(document, "<g><line");
-  EXPECT_EQ(arrows, result.forces.size() + problem.planar.contacts.size());
+  EXPECT_EQ(arrows, result.forces.size() + problem.planar().grasp.contacts.size());
   EXPECT_EQ(count(document, "<g"), count(document, "</g>"));
 }
 
 TEST(GraspSvg, NotForceClosurePictureDrawsTheUnresistedPush) {
   const Grasp_problem problem = problem_from("trinkle_end_exact.json");
-  const Geometric_result result = check_geometric(problem.planar);
+  const Geometric_result result = check_geometric(problem.planar().grasp);
   ASSERT_TRUE(result.verdict.marginal());
-  const std::string document = grasp_svg(problem.planar, &*problem.polygon, result);
+  const std::string document = grasp_svg(problem.planar().grasp, &*problem.planar().polygon, result);
   EXPECT_THAT(document, HasSubstr("NOT force closure (marginal equilibrium)"));
   EXPECT_THAT(document, HasSubstr("class=\"unresisted\""));
   EXPECT_THAT(document, HasSubstr("a push along"));
@@ -133,9 +133,9 @@ TEST(GraspSvg, NotForceClosurePictureDrawsTheUnresistedPush) {
 
 TEST(GraspSvg, PureTorqueAndBareContactSets) {
   const Grasp_problem problem = problem_from("fixture_rotation_free.json");
-  const Geometric_result result = check_geometric(problem.planar);
+  const Geometric_result result = check_geometric(problem.planar().grasp);
   ASSERT_FALSE(result.verdict.force_closure());
-  const std::string document = grasp_svg(problem.planar, nullptr, result);
+  const std::string document = grasp_svg(problem.planar().grasp, nullptr, result);
   EXPECT_THAT(document, HasSubstr("torque is not resisted"));
   EXPECT_THAT(document, Not(HasSubstr("class=\"object\"")));
   EXPECT_THAT(document, HasSubstr("<polyline"));  // the circular arrow

@@ -23,12 +23,12 @@ Grasp_problem problem_from(const std::string& file) {
 
 TEST(VerdictJson, ForceClosureLineHasTheForcesThroughO) {
   const Grasp_problem problem = problem_from("trinkle_fc.json");
-  const Geometric_result result = check_geometric(problem.planar);
+  const Geometric_result result = check_geometric(problem.planar().grasp);
   Verdict_json_context context;
   context.line = 7;
   context.name = "trinkle";
   context.forces = &result.forces;
-  const std::string line = verdict_json(result.verdict, problem.planar, context);
+  const std::string line = verdict_json(result.verdict, problem.planar().grasp, context);
   EXPECT_EQ(line.find('\n'), std::string::npos);
   const Json json = Json::parse(line);
   EXPECT_EQ(json["name"], "trinkle");
@@ -54,8 +54,8 @@ TEST(VerdictJson, ForceClosureLineHasTheForcesThroughO) {
 
 TEST(VerdictJson, MarginalLineHasTheUnresistedPush) {
   const Grasp_problem problem = problem_from("trinkle_end_exact.json");
-  const Geometric_result result = check_geometric(problem.planar);
-  const Json json = Json::parse(verdict_json(result.verdict, problem.planar));
+  const Geometric_result result = check_geometric(problem.planar().grasp);
+  const Json json = Json::parse(verdict_json(result.verdict, problem.planar().grasp));
   EXPECT_FALSE(json.contains("line"));
   EXPECT_FALSE(json.contains("name"));
   EXPECT_EQ(json["force_closure"], false);
@@ -67,17 +67,17 @@ TEST(VerdictJson, MarginalLineHasTheUnresistedPush) {
   const Vector3 wrench(certificate["wrench"][0], certificate["wrench"][1], certificate["wrench"][2]);
   const Vector2 point(certificate["point"][0], certificate["point"][1]);
   const Vector2 direction(certificate["direction"][0], certificate["direction"][1]);
-  EXPECT_NEAR(cross(point - problem.planar.origin, direction * wrench.head<2>().norm()), wrench[2], 1e-12);
+  EXPECT_NEAR(cross(point - problem.planar().grasp.origin, direction * wrench.head<2>().norm()), wrench[2], 1e-12);
   EXPECT_THAT(certificate["text"].get<std::string>(), HasSubstr("is not resisted"));
 }
 
 TEST(VerdictJson, SeveralMethodsListEachAndSayWhetherTheyAgree) {
   const Grasp_problem problem = problem_from("three_finger_bracket.json");
-  const Geometric_result geometric = check_geometric(problem.planar);
+  const Geometric_result geometric = check_geometric(problem.planar().grasp);
   std::vector<Named_verdict> verdicts = {{"geometric", geometric.verdict},
-                                         {"lp", check_lp(problem.planar)},
-                                         {"hull", check_hull(problem.planar)}};
-  Json json = Json::parse(verdicts_json(verdicts, problem.planar));
+                                         {"lp", check_lp(problem.planar().grasp)},
+                                         {"hull", check_hull(problem.planar().grasp)}};
+  Json json = Json::parse(verdicts_json(verdicts, problem.planar().grasp));
   EXPECT_EQ(json["method"], "geometric");
   EXPECT_EQ(json["agree"], true);
   ASSERT_EQ(json["methods"].size(), 3u);
@@ -87,9 +87,9 @@ TEST(VerdictJson, SeveralMethodsListEachAndSayWhetherTheyAgree) {
   EXPECT_TRUE(json["methods"]["hull"]["quality"].contains("r_ball_l1"));
   // A contradicting verdict makes them disagree.
   verdicts[2].verdict.closure = Closure::not_in_equilibrium;
-  json = Json::parse(verdicts_json(verdicts, problem.planar));
+  json = Json::parse(verdicts_json(verdicts, problem.planar().grasp));
   EXPECT_EQ(json["agree"], false);
-  EXPECT_THROW(verdicts_json(std::span<const Named_verdict>(), problem.planar), Error);
+  EXPECT_THROW(verdicts_json(std::span<const Named_verdict>(), problem.planar().grasp), Error);
 }
 
 TEST(VerdictJson, SpatialLineAndMissingCertificate) {

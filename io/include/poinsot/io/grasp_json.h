@@ -30,6 +30,7 @@
 /// "grasps.jsonl: line 3: contacts[1]: normal is zero",
 /// "grasp.json: malformed JSON at byte 41 (line 2, column 7): ...".
 
+#include <poinsot/geometry/friction_cone.h>
 #include <poinsot/geometry/grasp.h>
 #include <poinsot/geometry/polygon.h>
 
@@ -37,20 +38,37 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 namespace poinsot {
 
+/// A planar problem (`"dimension": 2`).
+struct Planar_problem {
+  Grasp_2 grasp;
+  std::optional<Polygon_2> polygon;  ///< the object outline, if given
+};
+
+/// A spatial problem (`"dimension": 3`).
+struct Spatial_problem {
+  Grasp_3 grasp;
+  /// the friction pyramid: `cone_edges` and `cone_phase` when given, the defaults otherwise
+  /// (a command-line `--edges` may still override them)
+  Cone_options_3 cone;
+};
+
 /// One grasp problem read from JSON, with every field resolved (`make_grasp`).
 struct Grasp_problem {
-  int dimension = 2;        ///< 2 or 3
   std::size_t line = 1;     ///< 1-based line of the input where the problem's object starts
   std::string name;         ///< the optional `name` field, empty if absent
-  Grasp_2 planar;           ///< the planar grasp (dimension 2)
-  std::optional<Polygon_2> polygon;  ///< the planar object outline, if given (dimension 2)
-  Grasp_3 spatial;          ///< the spatial grasp (dimension 3)
-  std::optional<int> cone_edges;     ///< pyramid edge count `m` if given (dimension 3)
-  std::optional<double> cone_phase;  ///< pyramid phase in radians if given (dimension 3)
+  std::variant<Planar_problem, Spatial_problem> content;
+
+  /// returns 2 or 3.
+  [[nodiscard]] int dimension() const;
+  /// returns the planar problem; throws `Error` naming the line for a spatial one.
+  [[nodiscard]] const Planar_problem& planar() const;
+  /// returns the spatial problem; throws `Error` naming the line for a planar one.
+  [[nodiscard]] const Spatial_problem& spatial() const;
 };
 
 /// parses `text` (one JSON object, or JSON Lines) into its problems in input order. `source`
