@@ -9,15 +9,14 @@
 /// equilibrium and every sign decided on them are those of the grasp itself. Epeck numbers are
 /// lazy: intervals first, exact rationals only when a sign is uncertain.
 
-#include <poinsot/geometry/grasp.h>
+#include "exact_numbers.h"
 
-#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <poinsot/geometry/grasp.h>
 
 #include <vector>
 
 namespace poinsot::detail {
 
-using Exact_kernel = CGAL::Exact_predicates_exact_constructions_kernel;
 using Exact_number = Exact_kernel::FT;
 
 /// An exact planar cone edge: the contact it belongs to and its direction.

@@ -9,8 +9,8 @@
 #include <poinsot/closure/planar_baselines.h>
 #include <poinsot/geometry/wrench.h>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Interval_nt.h>
+#include "exact_numbers.h"
+
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/convex_hull_2.h>
 #include <CGAL/convex_hull_3.h>
@@ -182,7 +182,7 @@ struct Float_hull {
 };
 
 Float_hull float_hull(const std::vector<Eigen::Vector3d>& input, bool keep_vertices) {
-  using Point = CGAL::Exact_predicates_inexact_constructions_kernel::Point_3;
+  using Point = detail::Kernel::Point_3;
   std::vector<Point> points;
   points.reserve(input.size());
   for (const Eigen::Vector3d& p : input) points.emplace_back(p.x(), p.y(), p.z());
@@ -236,7 +236,7 @@ std::optional<Exact_hull_decision> filtered_decision(const Grasp_2& grasp) {
   // Unprotected intervals under one rounding-mode guard for the whole filter (the plain
   // doubles computed under it only build a candidate normal that is then checked rigorously).
   CGAL::Protect_FPU_rounding<true> upward;
-  using Interval = CGAL::Interval_nt<false>;
+  using detail::Interval;
   using Point = std::array<Interval, 3>;
   std::vector<Point> points;
   points.reserve(2 * grasp.contacts.size());

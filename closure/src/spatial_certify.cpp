@@ -2,9 +2,8 @@
 
 #include "exact_wrench.h"
 
-#include <CGAL/Exact_rational.h>
-#include <CGAL/Gmpzf.h>
-#include <CGAL/Interval_nt.h>
+#include "exact_numbers.h"
+
 #include <CGAL/QP_functions.h>
 #include <CGAL/QP_models.h>
 
@@ -15,8 +14,6 @@
 namespace poinsot::detail {
 namespace {
 
-using Interval = CGAL::Interval_nt<false>;  // callers hold a Protect_FPU_rounding guard
-using Rational = CGAL::Exact_rational;
 
 constexpr int max_rows = 7;
 template <class Number>
@@ -233,7 +230,7 @@ std::optional<bool> farkas_holds(const Exact_system& system, const Basis& basis,
 
 std::optional<std::vector<int>> basic_solution_signs(const Exact_system& system, const Basis& basis) {
   {
-    CGAL::Protect_FPU_rounding<true> upward;
+    Protect_rounding upward;
     if (std::optional<std::vector<int>> signs = solution_signs<Interval>(system, basis)) return signs;
   }
   return solution_signs<Rational>(system, basis);
@@ -257,7 +254,7 @@ bool is_feasible_basis(const Exact_system& system, const Basis& basis, std::vect
 
 bool proves_infeasible(const Exact_system& system, const Basis& basis, Eigen::VectorXd* farkas) {
   {
-    CGAL::Protect_FPU_rounding<true> upward;
+    Protect_rounding upward;
     if (const std::optional<bool> holds = farkas_holds<Interval>(system, basis, farkas)) return *holds;
   }
   return farkas_holds<Rational>(system, basis, farkas).value_or(false);
@@ -279,14 +276,14 @@ bool separates_strictly(std::span<const Primitive_wrench_3> wrenches, const Vect
     return true;
   };
   {
-    CGAL::Protect_FPU_rounding<true> upward;
+    Protect_rounding upward;
     if (const std::optional<bool> result = holds(Interval())) return *result;
   }
   return holds(Rational()).value_or(false);
 }
 
 bool exactly_feasible(const Exact_system& system) {
-  using Number = CGAL::Gmpzf;  // exact +, -, * on binary floating point, as CGAL advises for double input
+  using Number = Exact_lp_number;
   if (system.shift != 0.0) throw std::logic_error("exactly_feasible: the exact LP takes unshifted systems");
   CGAL::Quadratic_program<Number> program(CGAL::EQUAL, true, Number(0), false, Number(0));
   const int k = system.rows();

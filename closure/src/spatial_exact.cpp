@@ -2,10 +2,8 @@
 
 #include "exact_wrench.h"
 
-#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Interval_nt.h>
-#include <CGAL/Exact_rational.h>
+#include "exact_numbers.h"
+
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/convex_hull_3.h>
 
@@ -17,7 +15,6 @@
 namespace poinsot::detail {
 namespace {
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
 
 Point to_point(const Vector3& v) { return {v.x(), v.y(), v.z()}; }
@@ -38,11 +35,13 @@ Number determinant(const std::array<Number, 3>& a, const std::array<Number, 3>& 
 /// interval contains zero.
 template <class Evaluate>
 int filtered_sign(const Evaluate& evaluate) {
-  using Interval = CGAL::Interval_nt<>;
-  const Interval interval = evaluate(Interval());
-  if (interval.inf() > 0.0) return 1;
-  if (interval.sup() < 0.0) return -1;
-  return static_cast<int>(CGAL::sign(evaluate(CGAL::Exact_rational())));
+  {
+    const Protect_rounding upward;
+    const Interval interval = evaluate(Interval());
+    if (interval.inf() > 0.0) return 1;
+    if (interval.sup() < 0.0) return -1;
+  }
+  return static_cast<int>(CGAL::sign(evaluate(Rational())));
 }
 
 // Floating-point torques with a static error bound. With e = point - reference and d the
@@ -204,7 +203,6 @@ int torque_rank(std::span<const Torque_source> torques) {
 }
 
 Torque_hull exact_torque_hull(std::span<const Torque_source> torques, double r_max) {
-  using Exact_kernel = CGAL::Exact_predicates_exact_constructions_kernel;
   using Exact_point = Exact_kernel::Point_3;
   using FT = Exact_kernel::FT;
   std::vector<Exact_point> points;
