@@ -40,11 +40,7 @@ struct Layout {
 };
 
 void validate(const Grasp_3& grasp, const Spatial_options& options) {
-  if (grasp.contacts.empty()) throw Error("grasp has no contacts");
-  for (std::size_t i = 0; i < grasp.contacts.size(); ++i)
-    validate_contact(grasp.contacts[i], "contact " + std::to_string(i));
-  if (!grasp.origin.allFinite()) throw Error("origin has a coordinate that is not finite");
-  if (!(std::isfinite(grasp.r_max) && grasp.r_max > 0.0)) throw Error("r_max must be finite and positive");
+  validate_grasp(grasp, {});
   if (options.cone.edges < 3) throw Error("a friction pyramid needs at least 3 edges, got " + std::to_string(options.cone.edges));
   if (!std::isfinite(options.cone.phase)) throw Error("pyramid phase is not finite");
 }

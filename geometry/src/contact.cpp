@@ -15,7 +15,19 @@ void validate_any(const Contact& contact, const std::string& where) {
   if (contact.mu < 0.0) throw Error(where + ": mu is negative");
 }
 
+template <class Contact>
+bool is_valid_any(const Contact& contact) {
+  return contact.point.allFinite() && contact.normal.allFinite() && !(contact.normal.array() == 0.0).all() &&
+         std::isfinite(contact.mu) && contact.mu >= 0.0;
+}
+
 }  // namespace
+
+bool is_valid_contact(const Contact_2& contact) { return is_valid_any(contact); }
+bool is_valid_contact(const Contact_3& contact) {
+  return is_valid_any(contact) &&
+         (contact.model != Contact_model::soft || (std::isfinite(contact.torsion) && contact.torsion > 0.0));
+}
 
 void validate_contact(const Contact_2& contact, const std::string& where) { validate_any(contact, where); }
 void validate_contact(const Contact_3& contact, const std::string& where) {

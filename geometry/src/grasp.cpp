@@ -28,6 +28,23 @@ double largest_distance(const std::vector<Contact>& contacts, const Vector& orig
 
 }  // namespace
 
+namespace {
+
+template <class Grasp>
+void validate_any_grasp(const Grasp& grasp, std::string_view method) {
+  const std::string prefix = method.empty() ? std::string() : std::string(method) + ": ";
+  if (grasp.contacts.empty()) throw Error(prefix + "grasp has no contacts");
+  for (std::size_t i = 0; i < grasp.contacts.size(); ++i)
+    if (!is_valid_contact(grasp.contacts[i])) validate_contact(grasp.contacts[i], prefix + "contact " + std::to_string(i));
+  if (!grasp.origin.allFinite()) throw Error(prefix + "origin has a coordinate that is not finite");
+  if (!(std::isfinite(grasp.r_max) && grasp.r_max > 0.0)) throw Error(prefix + "r_max must be finite and positive");
+}
+
+}  // namespace
+
+void validate_grasp(const Grasp_2& grasp, std::string_view method) { validate_any_grasp(grasp, method); }
+void validate_grasp(const Grasp_3& grasp, std::string_view method) { validate_any_grasp(grasp, method); }
+
 Grasp_2 make_grasp(std::vector<Contact_2> contacts, const Polygon_2* object,
                    std::optional<Vector2> origin, std::optional<double> r_max) {
   if (contacts.empty()) throw Error("grasp has no contacts");

@@ -49,4 +49,9 @@ struct Contact_3 {
 void validate_contact(const Contact_2& contact, const std::string& where);
 void validate_contact(const Contact_3& contact, const std::string& where);
 
+/// returns whether `validate_contact` would accept the contact, without building a message
+/// (hot loops check every grasp).
+[[nodiscard]] bool is_valid_contact(const Contact_2& contact);
+[[nodiscard]] bool is_valid_contact(const Contact_3& contact);
+
 }  // namespace poinsot

@@ -6,6 +6,7 @@
 #include <poinsot/geometry/polygon.h>
 
 #include <optional>
+#include <string_view>
 #include <vector>
 
 namespace poinsot {
@@ -32,6 +33,13 @@ struct Grasp_3 {
 Grasp_2 make_grasp(std::vector<Contact_2> contacts, const Polygon_2* object = nullptr,
                    std::optional<Vector2> origin = std::nullopt,
                    std::optional<double> r_max = std::nullopt);
+
+/// checks a grasp built by hand (not through `make_grasp`): throws `Error` with a one-line
+/// message prefixed by `method` ("fc1: contact 2: normal is zero") when it has no contact, a
+/// contact fails `validate_contact`, the origin is not finite or `r_max` is not finite and
+/// positive. Builds no message for a valid grasp. The one grasp validation of every method.
+void validate_grasp(const Grasp_2& grasp, std::string_view method);
+void validate_grasp(const Grasp_3& grasp, std::string_view method);
 
 /// returns the spatial grasp with `o` the contact centroid unless given and `r_max` the
 /// largest distance from `o` to a contact unless given. Validates every contact.
