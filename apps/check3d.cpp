@@ -38,6 +38,11 @@ int run_check3d(const Check3d_arguments& arguments) {
       throw Error(arguments.file + ": line " + std::to_string(problem.line) +
                   ": a dimension 2 problem (use poinsot check2d)");
 
+  // `all` is every method; CLI11 has checked the name.
+  const std::optional<Method> method =
+      arguments.method == "all" ? std::nullopt
+                                : std::optional<Method>(*method_from_name(arguments.method));
+
   // 2. Compute every verdict and its JSON line, with one checker (its LP workspaces) per
   // pyramid: a file of many grasps does not pay a solver set-up per grasp.
   std::string output;
@@ -55,21 +60,12 @@ int run_check3d(const Check3d_arguments& arguments) {
     context.line = problem.line;
     context.name = problem.name;
     try {
-      if (arguments.method == "fc1") {
-        output += verdict_json(checker.fc1(grasp), grasp, context);
-      } else if (arguments.method == "fc2") {
-        output += verdict_json(checker.fc2(grasp), grasp, context);
-      } else if (arguments.method == "rayshoot") {
-        output += verdict_json(checker.ray_shooting(grasp), grasp, context);
-      } else if (arguments.method == "hull") {
-        output += verdict_json(checker.hull(grasp), grasp, context);
+      if (method) {
+        output += verdict_json(checker.check(grasp, *method), grasp, context);
       } else {
-        const std::vector<Named_verdict> verdicts = {
-            {"fc1", checker.fc1(grasp)},
-            {"fc2", checker.fc2(grasp)},
-            {"rayshoot", checker.ray_shooting(grasp)},
-            {"hull", checker.hull(grasp)},
-        };
+        std::vector<Named_verdict> verdicts;
+        for (Method each : {Method::fc1, Method::fc2, Method::rayshoot, Method::hull})
+          verdicts.push_back({std::string(method_name(each)), checker.check(grasp, each)});
         output += verdicts_json(verdicts, grasp, context);
       }
     } catch (const Solver_failure& failure) {

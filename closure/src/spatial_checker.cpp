@@ -696,15 +696,18 @@ Verdict Spatial_checker::hull(const Grasp_3& grasp) {
   return verdict;
 }
 
-Verdict check_spatial(const Grasp_3& grasp, Method method, const Spatial_options& options) {
-  Spatial_checker checker(options);
+Verdict Spatial_checker::check(const Grasp_3& grasp, Method method) {
   switch (method) {
-    case Method::fc1: return checker.fc1(grasp);
-    case Method::fc2: return checker.fc2(grasp);
-    case Method::rayshoot: return checker.ray_shooting(grasp);
-    case Method::hull: return checker.hull(grasp);
-    default: throw Error("check_spatial: " + std::string(method_name(method)) + " is a planar method");
+    case Method::fc1: return fc1(grasp);
+    case Method::fc2: return fc2(grasp);
+    case Method::rayshoot: return ray_shooting(grasp);
+    case Method::hull: return hull(grasp);
+    default: throw Error("spatial check: " + std::string(method_name(method)) + " is a planar method");
   }
+}
+
+Verdict check_spatial(const Grasp_3& grasp, Method method, const Spatial_options& options) {
+  return Spatial_checker(options).check(grasp, method);
 }
 
 }  // namespace poinsot

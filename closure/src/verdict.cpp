@@ -14,6 +14,12 @@ std::string_view method_name(Method method) {
   return "unknown";
 }
 
+std::optional<Method> method_from_name(std::string_view name) {
+  for (Method method : {Method::geometric, Method::lp, Method::rayshoot, Method::hull, Method::fc1, Method::fc2})
+    if (method_name(method) == name) return method;
+  return std::nullopt;
+}
+
 std::string_view closure_name(Closure closure) {
   switch (closure) {
     case Closure::force_closure: return "force_closure";

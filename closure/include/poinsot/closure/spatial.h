@@ -118,6 +118,9 @@ class Spatial_checker {
   /// exact one.
   [[nodiscard]] Verdict hull(const Grasp_3& grasp);
 
+  /// runs `method` (`fc1`, `fc2`, `rayshoot` or `hull`); throws `Error` for a planar method.
+  [[nodiscard]] Verdict check(const Grasp_3& grasp, Method method);
+
   /// returns how many LPs so far needed CGAL's exact LP solver because the floating-point
   /// basis could not be certified (a measure of the exact stage's share).
   [[nodiscard]] long exact_fallbacks() const;

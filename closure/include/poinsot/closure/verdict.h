@@ -32,6 +32,9 @@ enum class Method {
 /// returns the method's name as used on the command line and in JSON ("geometric", "lp" ...).
 [[nodiscard]] std::string_view method_name(Method method);
 
+/// returns the method called `name` on the command line and in JSON, if there is one.
+[[nodiscard]] std::optional<Method> method_from_name(std::string_view name);
+
 /// returns the closure status's name: "force_closure", "marginal" or "not_in_equilibrium".
 [[nodiscard]] std::string_view closure_name(Closure closure);
 
