@@ -19,12 +19,6 @@
 namespace poinsot {
 namespace {
 
-/// The solver of the calling thread (GLPK workspaces are not shared between threads).
-detail::Lp_solver& thread_solver() {
-  thread_local detail::Lp_solver solver;
-  return solver;
-}
-
 /// The unit cone edges of every contact in `cone_edges` order, with their contact.
 struct Unit_edge {
   int contact = 0;
@@ -105,7 +99,20 @@ void apply_hull(const Grasp_2& grasp, const detail::Exact_hull_decision& decisio
 
 }  // namespace
 
-Verdict check_lp(const Grasp_2& grasp, const Planar_lp_options& options) {
+struct Planar_lp_checker::Impl {
+  detail::Lp_solver solver;
+};
+
+Planar_lp_checker::Planar_lp_checker(Planar_lp_options options)
+    : m_options(options), m_impl(std::make_unique<Impl>()) {}
+Planar_lp_checker::~Planar_lp_checker() = default;
+Planar_lp_checker::Planar_lp_checker(Planar_lp_checker&&) noexcept = default;
+Planar_lp_checker& Planar_lp_checker::operator=(Planar_lp_checker&&) noexcept = default;
+
+Verdict check_lp(const Grasp_2& grasp, const Planar_lp_options& options) { return Planar_lp_checker(options).check(grasp); }
+
+Verdict Planar_lp_checker::check(const Grasp_2& grasp) {
+  const Planar_lp_options& options = m_options;
   detail::validate_planar_grasp(grasp, "lp");
   const std::vector<Unit_edge> edges = unit_edges(grasp);
   const std::vector<detail::Exact_cone_edge> exact_edges = detail::exact_cone_edges(grasp);
@@ -119,7 +126,7 @@ Verdict check_lp(const Grasp_2& grasp, const Planar_lp_options& options) {
   verdict.exact = false;
   verdict.tolerance = options.tolerance;
   const detail::Lp_options lp_options{options.exact, options.tolerance};
-  detail::Lp_solver& solver = thread_solver();
+  detail::Lp_solver& solver = m_impl->solver;
 
   // The LP at each contact, solved on demand: optimum, or nullopt when infeasible.
   std::vector<std::optional<std::optional<double>>> solved(n);

@@ -12,9 +12,24 @@
 
 namespace poinsot {
 
+struct Planar_ray_shooting_checker::Impl {
+  detail::Lp_solver solver;
+};
+
+Planar_ray_shooting_checker::Planar_ray_shooting_checker(Ray_shooting_options options)
+    : m_options(options), m_impl(std::make_unique<Impl>()) {}
+Planar_ray_shooting_checker::~Planar_ray_shooting_checker() = default;
+Planar_ray_shooting_checker::Planar_ray_shooting_checker(Planar_ray_shooting_checker&&) noexcept = default;
+Planar_ray_shooting_checker& Planar_ray_shooting_checker::operator=(Planar_ray_shooting_checker&&) noexcept = default;
+
 Verdict check_ray_shooting(const Grasp_2& grasp, const Ray_shooting_options& options) {
+  return Planar_ray_shooting_checker(options).check(grasp);
+}
+
+Verdict Planar_ray_shooting_checker::check(const Grasp_2& grasp) {
+  const Ray_shooting_options& options = m_options;
   detail::validate_planar_grasp(grasp, "rayshoot");
-  thread_local detail::Lp_solver solver;  // GLPK workspaces are not shared between threads
+  detail::Lp_solver& solver = m_impl->solver;
   const Wrenches_2 wrenches = primitive_wrenches(grasp);
   const detail::Ray_shooting_result result =
       detail::shoot_ray(wrenches, solver, detail::Lp_options{options.exact, options.tolerance});

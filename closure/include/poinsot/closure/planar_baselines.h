@@ -11,6 +11,8 @@
 #include <poinsot/closure/verdict.h>
 #include <poinsot/geometry/grasp.h>
 
+#include <memory>
+
 namespace poinsot {
 
 /// Which proposition the planar LP variant decides by (SPEC 2).
@@ -68,6 +70,23 @@ struct Planar_lp_options {
 /// hull's unresisted wrench.
 [[nodiscard]] Verdict check_lp(const Grasp_2& grasp, const Planar_lp_options& options = {});
 
+/// The reusable form of `check_lp` for loops: keeps its GLPK workspace between grasps (no
+/// hidden per-thread state). One per thread; `check_lp` makes one per call.
+class Planar_lp_checker {
+ public:
+  explicit Planar_lp_checker(Planar_lp_options options = {});
+  ~Planar_lp_checker();
+  Planar_lp_checker(Planar_lp_checker&&) noexcept;
+  Planar_lp_checker& operator=(Planar_lp_checker&&) noexcept;
+  /// as `check_lp` with this checker's options.
+  [[nodiscard]] Verdict check(const Grasp_2& grasp);
+
+ private:
+  Planar_lp_options m_options;
+  struct Impl;
+  std::unique_ptr<Impl> m_impl;
+};
+
 /// Options of `check_ray_shooting`.
 struct Ray_shooting_options {
   /// GLPK's feasibility tolerance, the band `|value - 1| <= tolerance` counted as marginal,
@@ -87,6 +106,23 @@ struct Ray_shooting_options {
 /// (grasp units); otherwise the unresisted wrench `-n` from the LP's optimal direction `n`,
 /// which has `n^T w <= 0` for every primitive wrench.
 [[nodiscard]] Verdict check_ray_shooting(const Grasp_2& grasp, const Ray_shooting_options& options = {});
+
+/// The reusable form of `check_ray_shooting` for loops (keeps its GLPK workspace). One per
+/// thread; `check_ray_shooting` makes one per call.
+class Planar_ray_shooting_checker {
+ public:
+  explicit Planar_ray_shooting_checker(Ray_shooting_options options = {});
+  ~Planar_ray_shooting_checker();
+  Planar_ray_shooting_checker(Planar_ray_shooting_checker&&) noexcept;
+  Planar_ray_shooting_checker& operator=(Planar_ray_shooting_checker&&) noexcept;
+  /// as `check_ray_shooting` with this checker's options.
+  [[nodiscard]] Verdict check(const Grasp_2& grasp);
+
+ private:
+  Ray_shooting_options m_options;
+  struct Impl;
+  std::unique_ptr<Impl> m_impl;
+};
 
 /// Options of `check_hull`.
 struct Hull_options {
