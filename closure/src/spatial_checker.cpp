@@ -370,7 +370,7 @@ struct Spatial_checker::Impl {
     Span_at span = forces_span_at(layout, k, exact_only);
     if (!span.spans) {
       decision.note = not_spanning_note(k);
-      classify_not_fc(decision, layout, grasp);
+      classify_not_fc(decision, layout, grasp, separator_hint(span, layout, k, grasp));
       // A marginal verdict needs the proof that the grasp is not FC: the failed LP's, exactly.
       if (decision.closure == Closure::marginal && !prove_not_spanning(span, layout))
         return fc1_decision(layout, grasp, k, quality, true);
@@ -409,7 +409,9 @@ struct Spatial_checker::Impl {
   /// margin (`y . w >= 1` for every wrench), so intervals prove it directly; a feasible basis is
   /// solved exactly; otherwise CGAL's exact LP. Sets the unresisted wrench of a grasp not in
   /// equilibrium when the decision has none yet.
-  void classify_not_fc(Decision& decision, const Layout& layout, const Grasp_3& grasp) {
+  void classify_not_fc(Decision& decision, const Layout& layout, const Grasp_3& grasp,
+                       const std::optional<Eigen::VectorXd>& hint = std::nullopt) {
+    if (hint && classify_by_separator(decision, layout, grasp, *hint)) return;
     const Eigen::Index columns = layout.wrenches.cols();
     A.resize(7, columns);
     A.topRows(6) = layout.lp_wrenches;
@@ -433,6 +435,72 @@ struct Spatial_checker::Impl {
     if (decision.closure == Closure::not_in_equilibrium && has_separator && !decision.unresisted)
       decision.unresisted = unresisted_about_origin(grasp_units_separator(answer.farkas.head(6), layout), grasp.origin,
                                                     grasp.origin);
+  }
+
+  /// returns the separator of a failed LP at c_k (`y . w >= 0` for every wrench, floating
+  /// point) about `o` in the equilibrium LP's rows, if the LP gave one.
+  static std::optional<Eigen::VectorXd> separator_hint(const Span_at& span, const Layout& layout, int k,
+                                                       const Grasp_3& grasp) {
+    Eigen::VectorXd y;
+    if (span.farkas) y = *span.farkas;
+    else if (span.pending.farkas.size() == 6) y = grasp_units_separator(span.pending.farkas, layout);
+    else return std::nullopt;
+    Eigen::VectorXd about_origin = unresisted_about_origin(y, layout.points[k], grasp.origin);
+    about_origin.tail(3) /= layout.torque_scale;
+    return about_origin;
+  }
+
+  /// The equilibrium question with a separator `y` in hand (`y . w >= 0` for every wrench, in
+  /// floating point): a null combination can only use the wrenches on the hyperplane, so the
+  /// equilibrium LP runs on those few columns. Infeasible there, its separator tilts `y` into
+  /// one that is strictly positive on every wrench, proven by intervals; feasible, its basis is
+  /// certified. Returns false when anything is not certified (the full LP then decides).
+  bool classify_by_separator(Decision& decision, const Layout& layout, const Grasp_3& grasp, const Eigen::VectorXd& y) {
+    const Eigen::RowVectorXd values = y.transpose() * layout.lp_wrenches;
+    const double y_norm = y.norm();
+    std::vector<int> tight;
+    double least_slack = std::numeric_limits<double>::infinity();
+    for (Eigen::Index j = 0; j < values.size(); ++j) {
+      const double scale = 1e-9 * y_norm * layout.lp_wrenches.col(j).norm();
+      if (values[j] < -scale) return false;  // not a separator after all
+      if (values[j] <= scale) tight.push_back(static_cast<int>(j));
+      else least_slack = std::min(least_slack, values[j]);
+    }
+    Eigen::VectorXd separator = y;
+    if (!tight.empty()) {
+      const Eigen::Index count = static_cast<Eigen::Index>(tight.size());
+      A.resize(7, count);
+      for (Eigen::Index t = 0; t < count; ++t) A.col(t) << layout.lp_wrenches.col(tight[t]), 1.0;
+      b = Eigen::VectorXd::Zero(7);
+      b[6] = 1.0;
+      c = Eigen::VectorXd::Zero(count);
+      const Lp_answer answer = solve_standard();
+      if (!answer.solved) return false;
+      if (answer.feasible) {
+        if (options.certified) {
+          std::vector<Primitive_wrench_3> subset;
+          for (int j : tight) subset.push_back(layout.sources[j]);
+          const detail::Exact_system system{subset, grasp.origin, true, b, 0.0, layout.torque_scale};
+          if (answer.basis.empty() || !detail::is_feasible_basis(system, answer.basis)) return false;
+        }
+        decision.closure = Closure::marginal;
+        return true;
+      }
+      if (answer.farkas.size() != 7) return false;
+      const Eigen::VectorXd tilt = answer.farkas.head(6);  // tilt . w >= -farkas_7 > 0 on the tight wrenches
+      const double largest = (tilt.transpose() * layout.lp_wrenches).cwiseAbs().maxCoeff();
+      const double weight = std::isfinite(least_slack) && largest > 0.0 ? 0.5 * least_slack / largest : 1.0;
+      separator = y + weight * tilt;
+    }
+    if (options.certified && !detail::separates_strictly(layout.sources, grasp.origin, layout.torque_scale, separator))
+      return false;
+    decision.closure = Closure::not_in_equilibrium;
+    if (!decision.unresisted) {
+      Eigen::VectorXd in_grasp_units = separator;
+      in_grasp_units.tail(3) *= layout.torque_scale;
+      decision.unresisted = unresisted_about_origin(in_grasp_units, grasp.origin, grasp.origin);
+    }
+    return true;
   }
 
   Verdict start(Method method) const {
@@ -528,7 +596,7 @@ Verdict Spatial_checker::fc2(const Grasp_3& grasp) {
     if (!span.spans && !span.settled) {
       // Not FC in floating point: not in equilibrium needs no further proof; marginal needs
       // this LP's infeasibility proven, and an LP that is feasible exactly is re-decided.
-      impl.classify_not_fc(decision, layout, grasp);
+      impl.classify_not_fc(decision, layout, grasp, impl.separator_hint(span, layout, k, grasp));
       classified = true;
       if (decision.closure == Closure::marginal && !impl.prove_not_spanning(span, layout)) {
         span = impl.forces_span_at(layout, k, true);
