@@ -260,8 +260,37 @@ bool proves_infeasible(const Exact_system& system, const Basis& basis, Eigen::Ve
   return farkas_holds<Rational>(system, basis, farkas).value_or(false);
 }
 
+namespace {
+
+/// returns whether `y . w > 0` is certain for every wrench from doubles with an a-priori error
+/// bound (u = 2^-53): the torque components are within 4 u |e|_inf |d|_1 + 2 u |pitch| |d|_inf
+/// of the exact ones times the exact power-of-two scale (as in `right_hand_side`), so `y . w`
+/// is within |y_t|_1 times that bound plus the six-term dot product's own rounding, at most
+/// 7 u sum |y_i w_i|; the bounds are doubled for the O(u^2) terms. A false answer is "not
+/// certain", never "not separated".
+bool separates_by_static_filter(std::span<const Primitive_wrench_3> wrenches, const Vector3& reference,
+                                double torque_scale, const Eigen::VectorXd& y) {
+  constexpr double u = 0x1p-53;
+  const Vector3 y_force = y.head<3>(), y_torque = y.tail<3>();
+  const double y_torque_norm = y_torque.lpNorm<1>();
+  for (const Primitive_wrench_3& w : wrenches) {
+    const Vector3 e = w.point - reference;
+    const Vector3 torque = torque_scale * (e.cross(w.direction) + w.pitch * w.direction);
+    const double value = y_force.dot(w.direction) + y_torque.dot(torque);
+    const double magnitude = y_force.cwiseAbs().dot(w.direction.cwiseAbs()) + y_torque.cwiseAbs().dot(torque.cwiseAbs());
+    const double torque_error = torque_scale * (4.0 * u * e.lpNorm<Eigen::Infinity>() * w.direction.lpNorm<1>() +
+                                                2.0 * u * std::abs(w.pitch) * w.direction.lpNorm<Eigen::Infinity>());
+    const double bound = 2.0 * (y_torque_norm * torque_error + 7.0 * u * magnitude) + 0x1p-1000;
+    if (!(value > bound)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 bool separates_strictly(std::span<const Primitive_wrench_3> wrenches, const Vector3& reference, double torque_scale,
                          const Eigen::VectorXd& y) {
+  if (y.allFinite() && separates_by_static_filter(wrenches, reference, torque_scale, y)) return true;
   const Exact_system system{wrenches, reference, false, Eigen::VectorXd::Zero(6), 0.0, torque_scale};
   auto holds = [&](auto zero) -> std::optional<bool> {
     using Number = decltype(zero);
