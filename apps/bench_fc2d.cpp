@@ -109,14 +109,14 @@ int run_bench_fc2d(const Bench_fc2d_arguments& arguments) {
                                               : rectangle_grasps(arguments.grasps, arguments.contacts, mu, arguments.seed);
 
   // The geometric test as a verdict with its certificate (what ray shooting also gives), with
-  // Q_G (what the LP variant's mean optimum is to it), and with the forces through o kept for
-  // the report (what check2d prints).
+  // Q_G (what the LP variant's mean optimum is to it), and with Q_G's polygon kept for a
+  // picture (what check2d --svg draws).
   Geometric_options verdict_options;
   verdict_options.compute_quality = false;
-  verdict_options.keep_forces = false;
+  verdict_options.keep_polygon = false;
   Geometric_checker verdict(verdict_options);
   Geometric_options quality_options;
-  quality_options.keep_forces = false;
+  quality_options.keep_polygon = false;
   Geometric_checker with_quality(quality_options);
   Geometric_checker full_report;
   Planar_lp_options lp_3_2;
@@ -127,7 +127,7 @@ int run_bench_fc2d(const Bench_fc2d_arguments& arguments) {
   rows.push_back({"geometric", [&](const Grasp_2& g) { return verdict.check(g).verdict.force_closure(); }});
   rows.push_back({"geometric + Q_G", [&](const Grasp_2& g) { return with_quality.check(g).verdict.force_closure(); }});
   rows.push_back(
-      {"geometric + Q_G + forces", [&](const Grasp_2& g) { return full_report.check(g).verdict.force_closure(); }});
+      {"geometric + Q_G + polygon", [&](const Grasp_2& g) { return full_report.check(g).verdict.force_closure(); }});
   rows.push_back({"lp 3.2", [&](const Grasp_2& g) { return check_lp(g, lp_3_2).force_closure(); }});
   rows.push_back({"lp 3.3", [&](const Grasp_2& g) { return check_lp(g, lp_3_3).force_closure(); }});
   rows.push_back({"rayshoot", [&](const Grasp_2& g) { return check_ray_shooting(g).force_closure(); }});

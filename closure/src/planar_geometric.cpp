@@ -1,20 +1,32 @@
-/// The planar central-axis test (SPEC 2). The exact part is one algorithm templated on the
-/// number type: it runs first on plain doubles with a semi-static error bound per tested
-/// quantity, then, if any sign is uncertain, on CGAL intervals (upward rounding), and last on
-/// exact multiprecision numbers (CGAL::Mpzf). Its output is combinatorial (signs, which pairs
-/// give a force through o, whether those forces positively span the plane, and which forces
-/// are the extreme ones); the floating-point part afterwards computes the forces' magnitudes,
-/// Q_G and the certificate from it.
+/// The planar central-axis test (SPEC 2).
+///
+/// Exact part. A pair of cone edges p, n with moments t_p > 0 > t_n about o gives the force
+/// through o F = |t_n| v_p + |t_p| v_n (SPEC 2, the unifying rule), which is |t_p| |t_n| times
+/// the sum of the two edges' *poles* v_p / |t_p| and v_n / |t_n| (a pole depends only on the
+/// edge's line of action). So the forces through o of all pairs are, up to positive factors,
+/// the Minkowski sum of the positive edges' poles and the negative edges' poles, and the cone
+/// they generate — all the verdict needs — is the cone of the Minkowski sum of the two poles'
+/// convex hulls, whose vertices are at most |hull 1| + |hull 2| pair forces. The analysis
+/// builds both hulls (Andrew's monotone chain on poles in homogeneous coordinates (v, |t|)),
+/// merges them into the sum's vertices, adds the edges through o, and decides how these
+/// forces sit around o from the extreme ones in angular order: O(n log n), not O(n^2). It is
+/// templated on the number type and runs first on doubles with a static error bound per kind
+/// of quantity, then, if any sign is uncertain, on CGAL intervals, and last on CGAL::Mpzf.
+///
+/// Floating-point part. The deciding forces get the thesis's magnitudes; Q_G's polygon is the
+/// exact convex hull of the tips of all forces through o, built from the pairs whose tip can
+/// lie outside the disc about o that the polygon found so far contains.
+
+#include "planar_grasp_validation.h"
 
 #include <poinsot/closure/planar_geometric.h>
 #include <poinsot/geometry/friction_cone.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Mpzf.h>
 #include <CGAL/Interval_nt.h>
+#include <CGAL/Mpzf.h>
 
 #include <boost/container/small_vector.hpp>
-#include <boost/container/vector.hpp>
 
 #include <algorithm>
 #include <array>
@@ -22,7 +34,6 @@
 #include <limits>
 #include <numbers>
 #include <optional>
-#include <ranges>
 #include <span>
 
 namespace poinsot {
@@ -44,25 +55,50 @@ std::string_view configuration_name(Pair_configuration configuration) {
 
 namespace {
 
-/// The kinds of quantity whose sign the analysis tests. The static filter holds an a-priori
-/// rounding-error bound for each of the first three (see `static_bounds`); `uncovered` marks a
-/// test no bound was derived for, which the static filter never certifies.
+/// The kinds of quantity whose sign the analysis tests, by degree (in levers, in edge
+/// coordinates); the static filter holds an a-priori rounding-error bound for each.
 enum class Quantity {
-  moment,             ///< t = r x v, r = c - o a lever, v a cone edge: degree (1, 1)
-  force_product,      ///< cross or dot product of two forces |t_k| v_j + |t_j| v_k: degree (2, 4)
-  direction_product,  ///< cross or dot product of two cone edges: degree (0, 2)
-  uncovered,
+  moment,              ///< t = r x v, r = c - o a lever, v a cone edge: (1, 1)
+  direction_product,   ///< cross or dot product of two cone edges: (0, 2)
+  force_coordinate,    ///< a coordinate of |t_k| v_j +- |t_j| v_k (force, pole comparison, pole-hull edge): (1, 2)
+  force_edge_product,  ///< cross or dot product of such a force and a cone edge: (1, 3)
+  pole_orientation,    ///< orientation of three poles, |t_a| (v_b x v_c) - |t_b| (v_a x v_c) + |t_c| (v_a x v_b): (1, 3)
+  force_product,       ///< cross or dot product of two such forces: (2, 4)
 };
+constexpr int quantity_kinds = 6;
 
 /// The static filter's error bounds, indexed by Quantity.
-using Static_bounds = std::array<double, 3>;
+using Static_bounds = std::array<double, quantity_kinds>;
 
-/// returns the static bounds for the grasp: with R = max |c - o| and V = max |z| (1 + mu)
-/// (coordinates) and u = 2^-53: moment 11 u R V, force product 720 u R^2 V^4, direction
-/// product 13 u V^2 (each with a 1% margin over its derivation; a force's coordinates are
-/// within 40 u R V^2 of the exact ones, which the force-product bound builds on).
-/// Returns nothing when magnitudes are so large or small that overflow or underflow could
-/// void them (then intervals take over).
+// Derivation of the static bounds: standard first-order forward error analysis, u = 2^-53,
+// each operation rounding once (|fl(a op b) - (a op b)| <= u |fl(a op b)|, O(u^2) dropped).
+// R bounds every coordinate of the levers r = fl(c - o) and V every coordinate of the exact
+// cone edges (|z_x| + mu |z_y| and |z_y| + mu |z_x| bound both coordinates of both edges). A
+// quantity computed with error e and magnitude m is written (e | m).
+//   lever      r = fl(c - o): one rounding:                              (u R | R)
+//   edge       v_x = fl(z_x - fl(mu z_y)): mu z_y rounds by u V, the difference by u V
+//              (mu = 0: v = z exactly):                                   (2 u V | V)
+//   moment     fl(fl(r_x v_y) - fl(r_y v_x)): a product inherits R 2uV + uR V = 3 u R V and
+//              rounds by u R V; two products 8 u R V, the difference (<= 2 R V) 2 u R V:
+//                                                                         (10 u R V | 2 R V)
+//   direction product  fl(fl(v_x w_y) -+ fl(v_y w_x)): a product inherits 2 * V 2uV = 4 u V^2
+//              and rounds by u V^2; two 10 u V^2, the sum (<= 2 V^2) 2 u V^2:  (12 u V^2 | 2 V^2)
+//   force coordinate  fl(fl(|t_k| v_jx) +- fl(|t_j| v_kx)): a product inherits 2RV 2uV +
+//              10uRV V = 14 u R V^2 and rounds by 2 u R V^2; two 32 u R V^2, the sum
+//              (<= 4 R V^2) 4 u R V^2:                                    (36 u R V^2 | 4 R V^2)
+//   force product  two forces: a product inherits 2 * 4RV^2 36uRV^2 = 288 u R^2 V^4 and rounds
+//              by 16 u R^2 V^4; two 608, the sum (<= 32 R^2 V^4) 32:       640 u R^2 V^4
+//   force-edge product  a force and an edge: a product inherits 4RV^2 2uV + 36uRV^2 V =
+//              44 u R V^3 and rounds by 4 u R V^3; two 96, the sum (<= 8 R V^3) 8:  104 u R V^3
+//   pole orientation  three terms |t| (v x w): each inherits 2RV 12uV^2 + 10uRV 2V^2 =
+//              44 u R V^3 and rounds by 4 u R V^3; three 144, the first sum (<= 8 R V^3) 8,
+//              the second (<= 12 R V^3) 12:                                164 u R V^3
+// The constants below round each coefficient up (11, 13, 37, 720, 105, 165), which covers the
+// dropped O(u^2) terms, and a 1% margin covers the rounding of R and V themselves.
+
+/// returns the static bounds for the grasp (derived above). Returns nothing when magnitudes
+/// are so large or small that overflow or underflow could void them (then intervals take
+/// over).
 std::optional<Static_bounds> static_bounds(const std::vector<Contact_2>& contacts, const Vector2& origin) {
   double lever = 0.0, direction = 0.0;
   for (const Contact_2& contact : contacts) {
@@ -71,16 +107,16 @@ std::optional<Static_bounds> static_bounds(const std::vector<Contact_2>& contact
     const double zx = std::abs(contact.normal.x()), zy = std::abs(contact.normal.y());
     direction = std::max({direction, zx + contact.mu * zy, zy + contact.mu * zx});
   }
-  constexpr double u = 0x1p-53;
   const double rv = lever * direction;
   if (!(rv > 1e-60 && rv < 1e60 && direction > 1e-30 && direction < 1e30)) return std::nullopt;
+  const double margin = 1.01 * 0x1p-53, v2 = direction * direction;
   Static_bounds bounds;
-  bounds[static_cast<int>(Quantity::moment)] = 11.0 * 1.01 * u * rv;
-  bounds[static_cast<int>(Quantity::force_product)] = 720.0 * 1.01 * u * rv * rv * direction * direction;
-  bounds[static_cast<int>(Quantity::direction_product)] = 13.0 * 1.01 * u * direction * direction;
-  const double largest = bounds[static_cast<int>(Quantity::force_product)];
-  if (!std::isfinite(largest) || largest < 1e-280 || bounds[static_cast<int>(Quantity::direction_product)] < 1e-280)
-    return std::nullopt;
+  bounds[static_cast<int>(Quantity::moment)] = 11.0 * margin * rv;
+  bounds[static_cast<int>(Quantity::direction_product)] = 13.0 * margin * v2;
+  bounds[static_cast<int>(Quantity::force_coordinate)] = 37.0 * margin * rv * direction;
+  bounds[static_cast<int>(Quantity::force_edge_product)] = 105.0 * margin * rv * v2;
+  bounds[static_cast<int>(Quantity::pole_orientation)] = 165.0 * margin * rv * v2;
+  bounds[static_cast<int>(Quantity::force_product)] = 720.0 * margin * rv * rv * v2;
   return bounds;
 }
 
@@ -88,11 +124,13 @@ std::optional<Static_bounds> static_bounds(const std::vector<Contact_2>& contact
 /// floating-point stage marks a sign it cannot certify as `uncertain` and returns an arbitrary
 /// one: the analysis runs to its end on any sign pattern (its loops are bounded by the edge
 /// counts), and `run_filtered` then discards the result and moves to the next stage. (No
-/// exceptions: fixtures with parallel faces reach the last stage often, and a throw costs
-/// more than the whole static analysis.)
+/// exceptions: fixtures with parallel faces reach the later stages often, and a throw costs
+/// more than the whole static analysis.) `nonzero` tells whether a value is certainly not
+/// zero without marking anything.
 template <class NT>
 struct Sign_test {
   CGAL::Sign operator()(const NT& value, Quantity) const { return CGAL::sign(value); }
+  bool nonzero(const NT& value, Quantity) const { return !CGAL::is_zero(value); }
 };
 
 /// Intervals (upward rounding): certain when the interval excludes 0 or is exactly [0, 0].
@@ -105,27 +143,23 @@ struct Sign_test<CGAL::Interval_nt<false>> {
     uncertain |= !(value.inf() == 0.0 && value.sup() == 0.0);  // NaN too
     return CGAL::ZERO;
   }
+  bool nonzero(const CGAL::Interval_nt<false>& value, Quantity) const { return value.inf() > 0.0 || value.sup() < 0.0; }
 };
 
 /// The static filter: the analysis runs in plain doubles and each sign test compares the
 /// value with the bound of its kind of quantity. A value within its bound — in particular
 /// every exact zero — is uncertain, and the analysis moves on to intervals, then exact
 /// numbers. The bounds cover the rounding of the analysis's expressions as written, from
-/// input doubles: an edge-through-origin direction or a lever difference never reaches a
-/// certified test, because both follow an exactly zero sign, which this filter never
-/// certifies.
+/// input doubles.
 template <>
 struct Sign_test<double> {
   Static_bounds bounds;
   mutable bool uncertain = false;
   CGAL::Sign operator()(double value, Quantity quantity) const {
-    if (quantity == Quantity::uncovered) {
-      uncertain = true;
-      return CGAL::ZERO;
-    }
-    uncertain |= !(std::abs(value) > bounds[static_cast<int>(quantity)]);  // NaN too
+    uncertain |= !nonzero(value, quantity);  // NaN too
     return value > 0.0 ? CGAL::POSITIVE : CGAL::NEGATIVE;
   }
+  bool nonzero(double value, Quantity quantity) const { return std::abs(value) > bounds[static_cast<int>(quantity)]; }
 };
 
 /// runs `analysis(Sign_test<NT>)` with the cheapest number type whose signs are all certain,
@@ -160,63 +194,74 @@ auto run_filtered(const Analysis& analysis, Geometric_arithmetic first = Geometr
   return analysis(Sign_test<CGAL::Mpzf>{});
 }
 
-/// A cone edge in number type NT: lever r = c - o, direction v, moment t = r x v about o.
+/// A cone edge in number type NT: direction v, |t| with t = r x v its moment about o
+/// (r = c - o), and the moment's sign.
 template <class NT>
 struct Exact_edge {
-  NT rx, ry, vx, vy, t, abs_t;
+  NT vx, vy, abs_t;
   CGAL::Sign moment_sign;
   int index = -1;  // among the grasp's cone edges
 };
 
-/// returns the edge with lever (rx, ry) and direction (vx, vy), its moment and the moment's sign.
+/// returns the edge with lever (rx, ry) and direction (vx, vy), with its moment's sign.
 template <class NT>
-Exact_edge<NT> make_edge(NT rx, NT ry, NT vx, NT vy, const Sign_test<NT>& sign) {
+Exact_edge<NT> make_edge(const NT& rx, const NT& ry, NT vx, NT vy, const Sign_test<NT>& sign) {
   NT t = rx * vy - ry * vx;
   const CGAL::Sign moment_sign = sign(t, Quantity::moment);
   NT abs_t = moment_sign == CGAL::NEGATIVE ? NT(-t) : t;
-  return {std::move(rx), std::move(ry), std::move(vx), std::move(vy), std::move(t), std::move(abs_t), moment_sign, -1};
-}
-
-/// returns the edge through `point` along `direction`, about `origin`, in NT.
-template <class NT>
-Exact_edge<NT> make_edge(const Vector2& point, const Vector2& direction, const Vector2& origin,
-                         const Sign_test<NT>& sign) {
-  return make_edge<NT>(NT(point.x()) - NT(origin.x()), NT(point.y()) - NT(origin.y()), NT(direction.x()),
-                       NT(direction.y()), sign);
+  return {std::move(vx), std::move(vy), std::move(abs_t), moment_sign, -1};
 }
 
 /// returns the cone edge of `contact` on side `side` (0: z + mu perp(z), 1: z - mu perp(z))
 /// as an exact expression in NT, about `origin`.
 template <class NT>
 Exact_edge<NT> make_cone_edge(const Contact_2& contact, int side, const Vector2& origin, const Sign_test<NT>& sign) {
+  const NT rx = NT(contact.point.x()) - NT(origin.x()), ry = NT(contact.point.y()) - NT(origin.y());
   const Vector2 z = contact.normal;
-  if (contact.mu == 0.0) return make_edge<NT>(contact.point, z, origin, sign);
+  if (contact.mu == 0.0) return make_edge<NT>(rx, ry, NT(z.x()), NT(z.y()), sign);
   const NT zx(z.x()), zy(z.y()), mu(contact.mu);
   const NT mu_zx = mu * zx, mu_zy = mu * zy;
-  return make_edge<NT>(NT(contact.point.x()) - NT(origin.x()), NT(contact.point.y()) - NT(origin.y()),
-                       side == 0 ? NT(zx - mu_zy) : NT(zx + mu_zy), side == 0 ? NT(zy + mu_zx) : NT(zy - mu_zx), sign);
+  return make_edge<NT>(rx, ry, side == 0 ? NT(zx - mu_zy) : NT(zx + mu_zy), side == 0 ? NT(zy + mu_zx) : NT(zy - mu_zx),
+                       sign);
 }
 
-/// classifies a pair of edges whose moments about o have strictly opposite signs (SPEC 2
-/// table: b, c, d or a balanced pair), exactly in NT.
+/// A force through o found by the exact analysis: which edges and which configuration.
+struct Force_record {
+  int first = -1, second = -1;  // edge indices, first < second (second -1 for a single edge)
+  Pair_configuration configuration = Pair_configuration::no_force_through_origin;
+  int along = -1;  // (d): the edge whose direction the force has
+  bool present() const { return first >= 0; }
+};
+
+/// returns the record of a pair of edges whose moments about o have strictly opposite signs
+/// (SPEC 2 table: b, c, d or a balanced pair), exactly in NT. Their force is
+/// F = |t_k| v_j + |t_j| v_k; parallel edges in opposite senses balance when F = 0 (one line)
+/// and otherwise give a force along the edge F points along (d).
 template <class NT>
-inline Pair_configuration classify_opposite(const Exact_edge<NT>& j, const Exact_edge<NT>& k,
-                                            const Sign_test<NT>& sign) {
-  const bool parallel = sign(j.vx * k.vy - j.vy * k.vx, Quantity::direction_product) == CGAL::ZERO;
-  if (!parallel) return Pair_configuration::b_concurrent_origin_between;
-  if (sign(j.vx * k.vx + j.vy * k.vy, Quantity::direction_product) == CGAL::POSITIVE)
-    return Pair_configuration::c_parallel_same_sense;
-  // Opposite senses: outside the strip, or on one line (they cancel). (A difference of
-  // levers: no static bound; only reached after an exactly zero product.)
-  const bool collinear = sign((k.rx - j.rx) * j.vy - (k.ry - j.ry) * j.vx, Quantity::uncovered) == CGAL::ZERO;
-  return collinear ? Pair_configuration::collinear_opposite_balanced : Pair_configuration::d_parallel_opposite_outside;
+Force_record opposite_pair_record(const Exact_edge<NT>& j, const Exact_edge<NT>& k, const Sign_test<NT>& sign) {
+  Force_record record{std::min(j.index, k.index), std::max(j.index, k.index),
+                      Pair_configuration::b_concurrent_origin_between};
+  if (sign(j.vx * k.vy - j.vy * k.vx, Quantity::direction_product) != CGAL::ZERO) return record;
+  if (sign(j.vx * k.vx + j.vy * k.vy, Quantity::direction_product) == CGAL::POSITIVE) {
+    record.configuration = Pair_configuration::c_parallel_same_sense;
+    return record;
+  }
+  const NT fx = k.abs_t * j.vx + j.abs_t * k.vx, fy = k.abs_t * j.vy + j.abs_t * k.vy;
+  if (sign(fx, Quantity::force_coordinate) == CGAL::ZERO && sign(fy, Quantity::force_coordinate) == CGAL::ZERO) {
+    record.configuration = Pair_configuration::collinear_opposite_balanced;
+    return record;
+  }
+  record.configuration = Pair_configuration::d_parallel_opposite_outside;
+  const bool along_j = sign(fx * j.vx + fy * j.vy, Quantity::force_edge_product) == CGAL::POSITIVE;
+  record.along = along_j ? j.index : k.index;
+  return record;
 }
 
 /// classifies a pair of edges whose lines of action both pass through o (SPEC 2 table: a, e
 /// or f), exactly in NT.
 template <class NT>
-inline Pair_configuration classify_through_origin(const Exact_edge<NT>& j, const Exact_edge<NT>& k,
-                                                  const Sign_test<NT>& sign) {
+Pair_configuration classify_through_origin(const Exact_edge<NT>& j, const Exact_edge<NT>& k,
+                                           const Sign_test<NT>& sign) {
   if (sign(j.vx * k.vy - j.vy * k.vx, Quantity::direction_product) != CGAL::ZERO)
     return Pair_configuration::a_concurrent_at_origin;
   return sign(j.vx * k.vx + j.vy * k.vy, Quantity::direction_product) == CGAL::POSITIVE
@@ -229,9 +274,225 @@ template <class NT>
 Pair_configuration classify(const Exact_edge<NT>& j, const Exact_edge<NT>& k, const Sign_test<NT>& sign) {
   const CGAL::Sign sj = j.moment_sign, sk = k.moment_sign;
   if (sj == CGAL::ZERO && sk == CGAL::ZERO) return classify_through_origin(j, k, sign);
-  if (sj != CGAL::ZERO && sk == -sj) return classify_opposite(j, k, sign);
+  if (sj != CGAL::ZERO && sk == -sj) return opposite_pair_record(j, k, sign).configuration;
   return Pair_configuration::no_force_through_origin;
 }
+
+// ---- Cone edges in floating point ---------------------------------------------------------------
+
+/// A cone edge in floating point: its direction and |moment| evaluated as the static stage
+/// evaluates them (so that a pair's force |t_n| v_p + |t_p| v_n is the exact analysis's,
+/// rounded), its rounded pole v / |t| (finite; what orders the poles before exact
+/// comparisons, the same in every stage), and, once the analysis has run, the exact sign of
+/// its moment and its unit direction (what the thesis's magnitudes use).
+struct Floating_edge {
+  Vector2 direction = Vector2::Zero(), pole = Vector2::Zero(), unit = Vector2::Zero();
+  double abs_moment = 0.0;
+  CGAL::Sign moment_sign = CGAL::ZERO;
+  int contact = 0, side = 0;
+};
+
+/// The grasp's cone edges in floating point, with what their exact fallbacks need.
+struct Floating_grasp {
+  const Grasp_2* grasp = nullptr;
+  std::optional<Static_bounds> bounds;  // of the static filter (none at extreme scales)
+  std::vector<Floating_edge> edges;
+};
+
+/// A rounded moment or force coordinate at most this times its error bound (below) is taken
+/// from exact numbers instead, rounded: then the rounded value has fewer than 20 correct bits.
+constexpr double accurate_bits = 0x1p20;
+
+/// computes the grasp's cone edges in floating point (without signs and unit directions), in
+/// the analysis's numbering. An inaccurate moment (`accurate_bits`: a line of action through o
+/// or near it) is taken from exact numbers, rounded. If one is then below the doubles' range
+/// (a line within about 1e-308 of o), every moment is scaled by one power of 2 first: only
+/// their ratios matter, to the forces' directions and to the poles' order.
+void floating_edges(const Grasp_2& grasp, const std::optional<Static_bounds>& bounds, Floating_grasp& floating) {
+  floating.grasp = &grasp;
+  floating.bounds = bounds;
+  std::vector<Floating_edge>& edges = floating.edges;
+  edges.clear();
+  const auto exact_moment = [&](const Floating_edge& edge) {
+    return make_cone_edge<CGAL::Mpzf>(grasp.contacts[edge.contact], edge.side, grasp.origin, Sign_test<CGAL::Mpzf>{}).abs_t;
+  };
+  const double inaccurate = bounds ? accurate_bits * (*bounds)[static_cast<int>(Quantity::moment)]
+                                   : std::numeric_limits<double>::infinity();
+  bool below_range = false;
+  for (std::size_t i = 0; i < grasp.contacts.size(); ++i) {
+    const Contact_2& contact = grasp.contacts[i];
+    const Vector2 r = contact.point - grasp.origin, z = contact.normal;
+    const double mu_zx = contact.mu * z.x(), mu_zy = contact.mu * z.y();
+    for (int side = 0; side < (contact.mu == 0.0 ? 1 : 2); ++side) {
+      Floating_edge edge;
+      edge.direction = contact.mu == 0.0 ? z
+                       : side == 0       ? Vector2(z.x() - mu_zy, z.y() + mu_zx)
+                                         : Vector2(z.x() + mu_zy, z.y() - mu_zx);
+      edge.contact = static_cast<int>(i);
+      edge.side = side;
+      edge.abs_moment = std::abs(r.x() * edge.direction.y() - r.y() * edge.direction.x());
+      if (!(edge.abs_moment > inaccurate)) [[unlikely]] {
+        const CGAL::Mpzf exact = exact_moment(edge);
+        edge.abs_moment = CGAL::to_double(exact);
+        below_range |= edge.abs_moment == 0.0 && !CGAL::is_zero(exact);
+      }
+      edges.push_back(edge);
+    }
+  }
+  if (below_range) [[unlikely]] {
+    double largest = 0.0;
+    for (const Floating_edge& edge : edges) largest = std::max(largest, edge.abs_moment);
+    const int shift = 900 - (largest > 0.0 ? std::ilogb(largest) : -1074);  // the largest to about 2^900
+    for (Floating_edge& edge : edges)  // (2^shift in two exact factors: shift can exceed 1023)
+      edge.abs_moment = CGAL::to_double(exact_moment(edge) * CGAL::Mpzf(std::ldexp(1.0, shift / 2)) *
+                                        CGAL::Mpzf(std::ldexp(1.0, shift - shift / 2)));
+  }
+  for (Floating_edge& edge : edges) {
+    edge.pole = edge.direction / edge.abs_moment;
+    if (!edge.pole.allFinite()) edge.pole = Vector2::Zero();  // a line through o
+  }
+}
+
+/// sets the edges' exact moment signs, and the unit directions of every edge (`all_units`)
+/// or only of those `records` use.
+template <class Records>
+void complete_floating_edges(const std::vector<CGAL::Sign>& moment_signs, const Records& records, bool all_units,
+                             Floating_grasp& floating) {
+  const Grasp_2& grasp = *floating.grasp;
+  std::vector<Floating_edge>& edges = floating.edges;
+  for (std::size_t i = 0; i < edges.size(); ++i) edges[i].moment_sign = moment_signs[i];
+  const auto set_unit = [&](int i) {
+    if (i >= 0) edges[i].unit = unit_cone_edges(grasp.contacts[edges[i].contact]).edges[edges[i].side];
+  };
+  if (!all_units) {
+    for (const auto& record : records)
+      for (const int i : {record.first, record.second, record.along}) set_unit(i);
+    return;
+  }
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const Cone_edges_2 unit = unit_cone_edges(grasp.contacts[edges[i].contact]);  // (both edges of a contact at once)
+    for (int side = 0; side < unit.count; ++side) edges[i + side].unit = unit.edges[side];
+    i += unit.count - 1;
+  }
+}
+
+// ---- Poles and their convex hulls ------------------------------------------------------------
+
+/// Edges by pointer (the analysis's edges stay in place; Mpzf edges are not cheap to move).
+/// Small inline buffers: grasps of up to 8 frictional contacts allocate nothing.
+template <class NT>
+using Edge_list = boost::container::small_vector<const Exact_edge<NT>*, 16>;
+
+/// returns whether edge a's pole v_a / |t_a| comes before edge b's: by x, then y, then edge
+/// index (a total order). Exact in NT.
+template <class NT>
+bool pole_before(const Exact_edge<NT>& a, const Exact_edge<NT>& b, const Sign_test<NT>& sign) {
+  const CGAL::Sign x = sign(a.vx * b.abs_t - b.vx * a.abs_t, Quantity::force_coordinate);
+  if (x != CGAL::ZERO) return x == CGAL::NEGATIVE;
+  const CGAL::Sign y = sign(a.vy * b.abs_t - b.vy * a.abs_t, Quantity::force_coordinate);
+  if (y != CGAL::ZERO) return y == CGAL::NEGATIVE;
+  return a.index < b.index;
+}
+
+/// sorts edges by `pole_before`: by their rounded poles first (the same doubles in every
+/// stage), then by a guarded insertion sort with the exact comparison, which moves only the
+/// edges the rounding misplaced and stays within bounds whatever signs an uncertain stage
+/// returns. Exact in NT.
+template <class NT>
+void sort_by_pole(Edge_list<NT>& edges, const std::vector<Floating_edge>& rounded, const Sign_test<NT>& sign) {
+  const auto key = [&](const Exact_edge<NT>* edge) { return rounded[edge->index].pole; };
+  std::sort(edges.begin(), edges.end(), [&](const Exact_edge<NT>* a, const Exact_edge<NT>* b) {
+    const Vector2 p = key(a), q = key(b);
+    return p.x() < q.x() || (p.x() == q.x() && p.y() < q.y());
+  });
+  for (std::size_t i = 1; i < edges.size(); ++i)
+    for (std::size_t j = i; j > 0 && pole_before(*edges[j], *edges[j - 1], sign); --j) std::swap(edges[j], edges[j - 1]);
+}
+
+/// returns the orientation of the poles of a, b, c: the sign of (p_b - p_a) x (p_c - p_a)
+/// times the positive |t_a| |t_b| |t_c|. Exact in NT.
+template <class NT>
+CGAL::Sign pole_orientation(const Exact_edge<NT>& a, const Exact_edge<NT>& b, const Exact_edge<NT>& c,
+                            const Sign_test<NT>& sign) {
+  const NT bc = b.vx * c.vy - b.vy * c.vx, ac = a.vx * c.vy - a.vy * c.vx, ab = a.vx * b.vy - a.vy * b.vx;
+  return sign(a.abs_t * bc - b.abs_t * ac + c.abs_t * ab, Quantity::pole_orientation);
+}
+
+/// computes the vertices of the convex hull of the poles of `sorted` (sorted by
+/// `sort_by_pole`), counterclockwise from the first pole, without points inside edges
+/// (Andrew's monotone chain). Exact in NT.
+template <class NT>
+void pole_hull(const Edge_list<NT>& sorted, const Sign_test<NT>& sign, Edge_list<NT>& hull) {
+  hull.clear();
+  if (sorted.size() <= 2) {
+    hull.assign(sorted.begin(), sorted.end());
+    return;
+  }
+  const auto push = [&](const Exact_edge<NT>* pole, std::size_t keep) {
+    while (hull.size() > keep && pole_orientation(*hull[hull.size() - 2], *hull.back(), *pole, sign) != CGAL::POSITIVE)
+      hull.pop_back();
+    hull.push_back(pole);
+  };
+  for (const Exact_edge<NT>* pole : sorted) push(pole, 1);  // lower chain
+  const std::size_t lower = hull.size();
+  for (std::size_t i = sorted.size() - 1; i-- > 0;) push(sorted[i], lower);  // upper chain
+  hull.pop_back();  // the first pole again
+}
+
+/// A force through o in NT: a pair's F = |t_n| v_p + |t_p| v_n, or an edge through o
+/// (`second` null), whose direction is of another degree (see Quantity).
+template <class NT>
+struct Exact_force {
+  NT x, y;
+  const Exact_edge<NT>* first;
+  const Exact_edge<NT>* second;
+};
+
+template <class NT>
+Exact_force<NT> pair_force(const Exact_edge<NT>& p, const Exact_edge<NT>& n) {
+  return {n.abs_t * p.vx + p.abs_t * n.vx, n.abs_t * p.vy + p.abs_t * n.vy, &p, &n};
+}
+
+template <class NT>
+using Force_list = boost::container::small_vector<Exact_force<NT>, 32>;
+
+/// appends the vertices of the Minkowski sum of two pole hulls (each counterclockwise from
+/// its smallest pole by `pole_before`), as the forces of the pairs of poles they sum: the
+/// hulls' edges are merged by direction (their cross products; parallel edges advance both).
+/// The sum's vertices are among the appended points, and every appended point is a pair's
+/// force, so they generate the cone of all pairs' forces. Exact in NT.
+template <class NT>
+void append_minkowski_vertices(const Edge_list<NT>& a, const Edge_list<NT>& b, const Sign_test<NT>& sign,
+                               Force_list<NT>& forces) {
+  // Edge i of a hull, from pole i to pole i + 1, times the positive |t_i| |t_i+1|.
+  using Hull_edge = std::array<NT, 2>;
+  const auto edges_of = [](const Edge_list<NT>& hull) {
+    boost::container::small_vector<Hull_edge, 16> edges;
+    if (hull.size() >= 2)
+      for (std::size_t i = 0; i < hull.size(); ++i) {
+        const Exact_edge<NT>&from = *hull[i], &to = *hull[(i + 1) % hull.size()];
+        edges.push_back({from.abs_t * to.vx - to.abs_t * from.vx, from.abs_t * to.vy - to.abs_t * from.vy});
+      }
+    return edges;
+  };
+  const auto edges_a = edges_of(a), edges_b = edges_of(b);
+  std::size_t i = 0, j = 0;
+  forces.push_back(pair_force(*a[0], *b[0]));
+  while (i < edges_a.size() || j < edges_b.size()) {
+    bool advance_a = j == edges_b.size(), advance_b = i == edges_a.size();
+    if (!advance_a && !advance_b) {
+      const Hull_edge &ea = edges_a[i], &eb = edges_b[j];
+      const CGAL::Sign turn = sign(ea[0] * eb[1] - ea[1] * eb[0], Quantity::force_product);
+      advance_a = turn != CGAL::NEGATIVE;
+      advance_b = turn != CGAL::POSITIVE;
+    }
+    i += advance_a;
+    j += advance_b;
+    if (i < edges_a.size() || j < edges_b.size()) forces.push_back(pair_force(*a[i % a.size()], *b[j % b.size()]));
+  }
+}
+
+// ---- The verdict ---------------------------------------------------------------------------------
 
 /// How a set of planar directions sits around the origin.
 enum class Span { positive, boundary, open_half_plane };
@@ -239,192 +500,293 @@ enum class Span { positive, boundary, open_half_plane };
 /// The combinatorial outcome of the exact analysis.
 struct Exact_outcome {
   bool has_positive_moment = false, has_negative_moment = false;
-  bool balanced_pair = false;   // a pair cancels exactly: equilibrium by itself
+  bool balanced_pair = false;  // a pair cancels exactly: equilibrium by itself
   Span span = Span::open_half_plane;
-  // Indices (into the forces) that witness the span outcome, for the certificate.
-  int reference = -1, most_counterclockwise = -1, most_clockwise = -1, opposite = -1;
-  std::vector<Eigen::Vector2d> directions;  // force directions (NT rounded to double)
+  // The span's witnesses: a reference force, the most counterclockwise and the most clockwise
+  // forces on either side of it, and one exactly opposite to it (absent ones not present).
+  std::array<Force_record, 4> deciding;
+  std::vector<CGAL::Sign> moment_signs;  // per cone edge, in the grasp's numbering
 };
+enum Witness { reference, most_counterclockwise, most_clockwise, opposite };
 
+/// returns the kind of the cross or dot product of two forces through o.
 template <class NT>
-struct Exact_direction {
-  NT x, y;
-};
+Quantity product_kind(const Exact_force<NT>& f, const Exact_force<NT>& g) {
+  const bool f_edge = f.second == nullptr, g_edge = g.second == nullptr;
+  if (f_edge && g_edge) return Quantity::direction_product;
+  return f_edge || g_edge ? Quantity::force_edge_product : Quantity::force_product;
+}
 
-/// decides how the directions sit around the origin (exact in NT): positively spanning the
-/// plane, in a closed but no open half-plane (the origin on the boundary of their hull), or
-/// inside an open half-plane. O(n): orientation tests against the first direction.
+/// decides how the (non-zero) forces sit around the origin, exactly in NT: positively
+/// spanning the plane, in a closed but no open half-plane (the origin on the boundary of their
+/// hull), or inside an open half-plane; returns the indices of the witnesses (-1 if absent).
+/// O(n): orientation tests against the first force.
 template <class NT>
-void decide_span(std::span<const Exact_direction<NT>> directions, const Sign_test<NT>& sign, Exact_outcome& outcome) {
-  outcome.span = Span::open_half_plane;
-  outcome.reference = outcome.most_counterclockwise = outcome.most_clockwise = outcome.opposite = -1;
-  if (directions.empty()) return;
-  const Exact_direction<NT>& f0 = directions.front();
-  auto orientation = [&](const Exact_direction<NT>& u, const Exact_direction<NT>& v) {
-    return sign(u.x * v.y - u.y * v.x, Quantity::force_product);
+std::array<int, 4> decide_span(std::span<const Exact_force<NT>> forces, const Sign_test<NT>& sign, Span& span) {
+  span = Span::open_half_plane;
+  std::array<int, 4> witness{-1, -1, -1, -1};
+  if (forces.empty()) return witness;
+  const Exact_force<NT>& f0 = forces.front();
+  auto orientation = [&](const Exact_force<NT>& u, const Exact_force<NT>& v) {
+    return sign(u.x * v.y - u.y * v.x, product_kind(u, v));
   };
-  outcome.reference = 0;
-  int left = -1, right = -1, opposite = -1;
-  const int count = static_cast<int>(directions.size());
-  for (int i = 1; i < count; ++i) {
-    const Exact_direction<NT>& f = directions[i];
+  int left = -1, right = -1, opposite_index = -1;
+  for (int i = 1; i < static_cast<int>(forces.size()); ++i) {
+    const Exact_force<NT>& f = forces[i];
     const CGAL::Sign side = orientation(f0, f);
     if (side == CGAL::POSITIVE) {
-      if (left < 0 || orientation(directions[left], f) == CGAL::POSITIVE) left = i;
+      if (left < 0 || orientation(forces[left], f) == CGAL::POSITIVE) left = i;
     } else if (side == CGAL::NEGATIVE) {
-      if (right < 0 || orientation(directions[right], f) == CGAL::NEGATIVE) right = i;
-    } else if (opposite < 0 && sign(f0.x * f.x + f0.y * f.y, Quantity::force_product) == CGAL::NEGATIVE) {
-      opposite = i;
+      if (right < 0 || orientation(forces[right], f) == CGAL::NEGATIVE) right = i;
+    } else if (opposite_index < 0 && sign(f0.x * f.x + f0.y * f.y, product_kind(f0, f)) == CGAL::NEGATIVE) {
+      opposite_index = i;
     }
   }
-  outcome.most_counterclockwise = left;
-  outcome.most_clockwise = right;
-  outcome.opposite = opposite;
-  if (opposite >= 0) {
-    outcome.span = (left >= 0 && right >= 0) ? Span::positive : Span::boundary;
+  if (opposite_index >= 0) {
+    span = (left >= 0 && right >= 0) ? Span::positive : Span::boundary;
   } else if (left >= 0 && right >= 0) {
-    const CGAL::Sign gap = orientation(directions[left], directions[right]);
-    outcome.span = gap == CGAL::POSITIVE ? Span::positive : gap == CGAL::ZERO ? Span::boundary : Span::open_half_plane;
+    const CGAL::Sign gap = orientation(forces[left], forces[right]);
+    span = gap == CGAL::POSITIVE ? Span::positive : gap == CGAL::ZERO ? Span::boundary : Span::open_half_plane;
+  }
+  witness[reference] = 0;
+  witness[most_counterclockwise] = left;
+  witness[most_clockwise] = right;
+  witness[opposite] = opposite_index;
+  return witness;
+}
+
+/// appends to `forces` the forces of candidate pairs for a quick certificate: for each of six
+/// directions h, the positive and the negative edge whose rounded poles lie farthest along h,
+/// so that their force is (up to rounding) the vertex of the Minkowski sum farthest along h.
+/// They positively span the plane when o lies well inside the sum, as in most FC grasps with
+/// many contacts. The choice is floating point (the same in every stage); the forces are exact.
+template <class NT>
+void append_candidate_forces(const Edge_list<NT>& positive, const Edge_list<NT>& negative,
+                             const std::vector<Floating_edge>& rounded, Force_list<NT>& forces) {
+  constexpr int count = 6;
+  constexpr double c = 0.5, s = 0.8660254037844386;  // cos and sin of 60 degrees
+  static constexpr std::array<std::array<double, 2>, count> along = {{{1, 0}, {c, s}, {-c, s}, {-1, 0}, {-c, -s}, {c, -s}}};
+  using Choice = std::array<const Exact_edge<NT>*, count>;
+  const auto farthest = [&](const Edge_list<NT>& edges) {
+    Choice best;
+    best.fill(edges.front());
+    std::array<double, count> value;
+    value.fill(-std::numeric_limits<double>::infinity());
+    for (const Exact_edge<NT>* edge : edges) {
+      const Vector2 pole = rounded[edge->index].pole;
+      for (int k = 0; k < count; ++k) {
+        const double extent = along[k][0] * pole.x() + along[k][1] * pole.y();
+        if (extent > value[k]) {
+          value[k] = extent;
+          best[k] = edge;
+        }
+      }
+    }
+    return best;
+  };
+  const Choice p = farthest(positive), n = farthest(negative);
+  for (int k = 0; k < count; ++k) {
+    bool repeated = false;
+    for (int l = 0; l < k; ++l) repeated |= p[l] == p[k] && n[l] == n[k];
+    if (!repeated) forces.push_back(pair_force(*p[k], *n[k]));
   }
 }
 
-/// A force through o found by the exact analysis: which edges and which configuration.
-struct Force_record {
-  int first, second;
-  Pair_configuration configuration;
-};
-
-/// The forces through o, in the order of `Exact_outcome::directions` (a boost vector: it can
-/// grow without zero-filling).
-using Force_records = boost::container::vector<Force_record>;
-
-/// The exact part of the test in number type NT (SPEC 2 Steps I and II).
+/// removes the zero forces from `forces[first...]` and returns whether there were any: a zero
+/// pair force is a balanced pair (two edges on one line in opposite senses). Exact in NT.
 template <class NT>
-void analyse(const std::vector<Contact_2>& contacts, const Vector2& origin, const Sign_test<NT>& sign,
-             Force_records& forces, Exact_outcome& outcome) {
-  using boost::container::default_init;
-  // Cone edges by the sign of their moment about o (Step I): positive ones fill `edges` from
-  // the front, negative ones from the back (so in reverse order). Small inline buffers:
-  // grasps of up to 8 frictional contacts allocate nothing.
-  std::size_t edge_count = 0;
-  for (const Contact_2& contact : contacts) edge_count += contact.mu == 0.0 ? 1 : 2;
-  boost::container::small_vector<Exact_edge<NT>, 16> edges(edge_count, default_init);
-  boost::container::small_vector<Exact_edge<NT>, 4> through_origin;
-  Exact_edge<NT>* positive_end = edges.data();
-  Exact_edge<NT>* negative_begin = edges.data() + edge_count;
-  int index = 0;
+bool remove_zero_forces(Force_list<NT>& forces, std::size_t first, const Sign_test<NT>& sign) {
+  const auto is_zero = [&](const Exact_force<NT>& f) {
+    if (sign.nonzero(f.x, Quantity::force_coordinate) || sign.nonzero(f.y, Quantity::force_coordinate)) return false;
+    return sign(f.x, Quantity::force_coordinate) == CGAL::ZERO && sign(f.y, Quantity::force_coordinate) == CGAL::ZERO;
+  };
+  const auto zeros = std::remove_if(forces.begin() + static_cast<std::ptrdiff_t>(first), forces.end(), is_zero);
+  const bool any = zeros != forces.end();
+  forces.erase(zeros, forces.end());
+  return any;
+}
+
+/// The exact part of the test in number type NT (SPEC 2 Steps I and II and the verdict);
+/// `rounded` holds the edges' rounded poles, which only order them.
+template <class NT>
+void analyse(const std::vector<Contact_2>& contacts, const Vector2& origin, const std::vector<Floating_edge>& rounded,
+             const Sign_test<NT>& sign, Exact_outcome& outcome) {
+  // Step I: the cone edges' moments about o.
+  boost::container::small_vector<Exact_edge<NT>, 16> edges;
+  edges.reserve(rounded.size());
   for (const Contact_2& contact : contacts)
     for (int side = 0; side < (contact.mu == 0.0 ? 1 : 2); ++side) {
-      Exact_edge<NT> edge = make_cone_edge<NT>(contact, side, origin, sign);
-      edge.index = index++;
-      if (edge.moment_sign == CGAL::POSITIVE)
-        *positive_end++ = std::move(edge);
-      else if (edge.moment_sign == CGAL::NEGATIVE)
-        *--negative_begin = std::move(edge);
-      else
-        through_origin.push_back(std::move(edge));
+      edges.push_back(make_cone_edge<NT>(contact, side, origin, sign));
+      edges.back().index = static_cast<int>(edges.size()) - 1;
     }
-  const std::span<const Exact_edge<NT>> positive(edges.data(), positive_end);
-  const std::span<const Exact_edge<NT>> negative(negative_begin, edges.data() + edge_count);
+  Edge_list<NT> positive, negative;
+  Force_list<NT> forces;  // forces through o generating the cone of all of them
+  outcome.moment_signs.resize(edges.size());
+  for (const Exact_edge<NT>& edge : edges) {
+    outcome.moment_signs[edge.index] = edge.moment_sign;
+    if (edge.moment_sign == CGAL::POSITIVE) positive.push_back(&edge);
+    if (edge.moment_sign == CGAL::NEGATIVE) negative.push_back(&edge);
+    if (edge.moment_sign == CGAL::ZERO) forces.push_back({edge.vx, edge.vy, &edge, nullptr});  // through o
+  }
   outcome.has_positive_moment = !positive.empty();
   outcome.has_negative_moment = !negative.empty();
-  outcome.balanced_pair = false;
 
-  boost::container::small_vector<Exact_direction<NT>, 64> directions;
-  forces.clear();
-  // Step II. An edge through o is itself a force through o; two of them on one line in the
-  // same sense (case e) add the thesis's summed force v_j + v_k, which Q_G's polygon uses
-  // (cases a and f need nothing more).
-  for (std::size_t a = 0; a < through_origin.size(); ++a) {
-    const Exact_edge<NT>& ej = through_origin[a];
-    forces.push_back({ej.index, -1, Pair_configuration::edge_through_origin});
-    directions.push_back({ej.vx, ej.vy});
-    for (std::size_t b = a + 1; b < through_origin.size(); ++b)
-      if (classify_through_origin(ej, through_origin[b], sign) == Pair_configuration::e_collinear_same_sense) {
-        forces.push_back({ej.index, through_origin[b].index, Pair_configuration::e_collinear_same_sense});
-        directions.push_back({ej.vx, ej.vy});
-      }
-  }
-  // Pairs with strictly opposite moments (cases b, c, d, or a balanced pair).
-  const std::size_t first_pair = forces.size();
-  forces.resize(first_pair + positive.size() * negative.size(), default_init);
-  directions.resize(forces.size(), default_init);
-  Force_record* record = forces.data() + first_pair;
-  Exact_direction<NT>* direction = directions.data() + first_pair;
-  for (const Exact_edge<NT>& ej : positive) {
-    for (const Exact_edge<NT>& ek : std::views::reverse(negative)) {  // by increasing index
-      const Pair_configuration configuration = classify_opposite(ej, ek, sign);
-      if (configuration == Pair_configuration::collinear_opposite_balanced) {
-        outcome.balanced_pair = true;
-        continue;
-      }
-      // |t_k| v_j + |t_j| v_k has zero moment about o (SPEC 2, the unifying rule). For
-      // parallel edges (c, d) it is a positive multiple of v_j or of v_k (the one it points
-      // along), which is stored instead: an exact input expression, so that forces along one
-      // edge direction are exactly parallel to each other without an exact stage (fixtures'
-      // opposite faces give many).
-      *record++ = {std::min(ej.index, ek.index), std::max(ej.index, ek.index), configuration};
-      if (configuration == Pair_configuration::b_concurrent_origin_between) {
-        *direction++ = {ek.abs_t * ej.vx + ej.abs_t * ek.vx, ek.abs_t * ej.vy + ej.abs_t * ek.vy};
-      } else {
-        const NT along_j = ek.abs_t * (ej.vx * ej.vx + ej.vy * ej.vy) + ej.abs_t * (ek.vx * ej.vx + ek.vy * ej.vy);
-        const bool towards_j = sign(along_j, Quantity::uncovered) == CGAL::POSITIVE;  // (never 0: not balanced)
-        *direction++ = towards_j ? Exact_direction<NT>{ej.vx, ej.vy} : Exact_direction<NT>{ek.vx, ek.vy};
-      }
+  // Step II without listing the pairs: a quick certificate first (candidate pairs that, with
+  // the edges through o, positively span the plane); failing it, the vertices of the
+  // Minkowski sum of the pole hulls, which generate the cone of all pairs' forces.
+  outcome.balanced_pair = false;
+  std::array<int, 4> witness{};
+  bool decided = false;
+  if (!positive.empty() && !negative.empty()) {
+    const std::size_t first_pair = forces.size();
+    append_candidate_forces(positive, negative, rounded, forces);
+    outcome.balanced_pair = remove_zero_forces(forces, first_pair, sign);
+    witness = decide_span<NT>({forces.data(), forces.size()}, sign, outcome.span);
+    decided = outcome.span == Span::positive;
+    if (!decided) {
+      forces.erase(forces.begin() + static_cast<std::ptrdiff_t>(first_pair), forces.end());
+      sort_by_pole(positive, rounded, sign);
+      sort_by_pole(negative, rounded, sign);
+      Edge_list<NT> positive_hull, negative_hull;
+      pole_hull(positive, sign, positive_hull);
+      pole_hull(negative, sign, negative_hull);
+      append_minkowski_vertices(positive_hull, negative_hull, sign, forces);
+      outcome.balanced_pair |= remove_zero_forces(forces, first_pair, sign);
     }
   }
-  forces.resize(static_cast<std::size_t>(record - forces.data()));
-  directions.resize(forces.size());
-  decide_span<NT>({directions.data(), directions.size()}, sign, outcome);
-  outcome.directions.resize(directions.size());
-  for (std::size_t i = 0; i < directions.size(); ++i)
-    outcome.directions[i] = {CGAL::to_double(directions[i].x), CGAL::to_double(directions[i].y)};
+  if (!decided) witness = decide_span<NT>({forces.data(), forces.size()}, sign, outcome.span);
+
+  // The witnesses, with their configurations.
+  for (int role = 0; role < 4; ++role) {
+    Force_record& record = outcome.deciding[role];
+    record = {};
+    if (witness[role] < 0) continue;
+    const Exact_force<NT>& force = forces[witness[role]];
+    record = force.second ? opposite_pair_record(*force.first, *force.second, sign)
+                          : Force_record{force.first->index, -1, Pair_configuration::edge_through_origin};
+  }
 }
 
 /// runs the analysis with filtered arithmetic from stage `first` (run_filtered); returns the
 /// stage that decided. Exact.
-Geometric_arithmetic analyse_exactly(const std::vector<Contact_2>& contacts, const Vector2& origin,
-                                     Geometric_arithmetic first, Force_records& forces, Exact_outcome& outcome) {
+Geometric_arithmetic analyse_exactly(const Grasp_2& grasp, const std::vector<Floating_edge>& rounded,
+                                     Geometric_arithmetic first, const std::optional<Static_bounds>& bounds,
+                                     Exact_outcome& outcome) {
   Geometric_arithmetic decided_by = first;
   run_filtered(
       [&]<class NT>(const Sign_test<NT>& sign) {
-        analyse<NT>(contacts, origin, sign, forces, outcome);
+        analyse<NT>(grasp.contacts, grasp.origin, rounded, sign, outcome);
         return 0;
       },
-      first, static_bounds(contacts, origin), &decided_by);
+      first, bounds, &decided_by);
   return decided_by;
 }
 
-/// The floating-point unit cone edges, in the order of the exact analysis.
-void unit_edges_of(const std::vector<Contact_2>& contacts, std::vector<Vector2>& edges) {
-  edges.resize(2 * contacts.size());
-  std::size_t count = 0;
-  for (const Contact_2& contact : contacts) {
-    const Cone_edges_2 cone = unit_cone_edges(contact);
-    for (int j = 0; j < cone.count; ++j) edges[count++] = cone.edges[j];
+// ---- Floating point: the forces' magnitudes, Q_G's polygon, the certificate ------------------
+
+/// returns the exact direction of the force |t_k| v_j + |t_j| v_k of edges j and k, rounded
+/// (after exact scaling by powers of 2 if it is below the doubles' range). Zero for a balanced
+/// pair.
+[[gnu::noinline]] Vector2 exact_pair_direction(const Floating_grasp& floating, int j, int k) {
+  using NT = CGAL::Mpzf;
+  const Sign_test<NT> sign;
+  const Grasp_2& grasp = *floating.grasp;
+  const Floating_edge &a = floating.edges[j], &b = floating.edges[k];
+  const Exact_edge<NT> ej = make_cone_edge<NT>(grasp.contacts[a.contact], a.side, grasp.origin, sign);
+  const Exact_edge<NT> ek = make_cone_edge<NT>(grasp.contacts[b.contact], b.side, grasp.origin, sign);
+  NT x = ek.abs_t * ej.vx + ej.abs_t * ek.vx, y = ek.abs_t * ej.vy + ej.abs_t * ek.vy;
+  for (int scaled = 0;; ++scaled) {
+    const Vector2 direction(CGAL::to_double(x), CGAL::to_double(y));
+    if (direction.cwiseAbs().maxCoeff() > 0x1p-900 || scaled == 3 || (CGAL::is_zero(x) && CGAL::is_zero(y)))
+      return direction;
+    x = x * NT(0x1p1000);
+    y = y * NT(0x1p1000);
   }
-  edges.resize(count);
 }
 
-/// returns the force through o with the thesis's magnitude (unit edges, SPEC 2 table), from
-/// the force's exact direction rounded to doubles. Floating point.
-Vector2 thesis_force(const Force_record& record, const Vector2& direction, const std::vector<Vector2>& unit) {
-  switch (record.configuration) {
-    case Pair_configuration::edge_through_origin: return unit[record.first];
-    case Pair_configuration::c_parallel_same_sense:
-    case Pair_configuration::e_collinear_same_sense: return unit[record.first] + unit[record.second];
-    case Pair_configuration::b_concurrent_origin_between: {
-      // (u_j . d + u_k . d) d with d = direction / |direction|, without the square root. A
-      // direction whose square could overflow or underflow is first brought to unit size.
-      const double square = direction.squaredNorm();
-      const Vector2 sum = unit[record.first] + unit[record.second];
-      if (square > 1e-280 && square < 1e280) [[likely]]
-        return (sum.dot(direction) / square) * direction;
-      const Vector2 scaled = direction / direction.cwiseAbs().maxCoeff();
-      return (sum.dot(scaled) / scaled.squaredNorm()) * scaled;
-    }
-    default: return direction.normalized();  // (d): v_j or v_k, a unit force
+/// returns the direction of the force |t_k| v_j + |t_j| v_k of edges j and k, rounded; exact,
+/// rounded, if the rounded one is inaccurate (`accurate_bits`). Floating point.
+inline Vector2 pair_direction(const Floating_grasp& floating, int j, int k) {
+  const Floating_edge &a = floating.edges[j], &b = floating.edges[k];
+  const Vector2 direction = b.abs_moment * a.direction + a.abs_moment * b.direction;
+  const double inaccurate = floating.bounds ? accurate_bits * (*floating.bounds)[static_cast<int>(Quantity::force_coordinate)]
+                                            : std::numeric_limits<double>::infinity();
+  if (std::abs(direction.x()) > inaccurate || std::abs(direction.y()) > inaccurate) [[likely]]
+    return direction;
+  return exact_pair_direction(floating, j, k);
+}
+
+/// returns the direction of a recorded force: the edge's for a single edge, else the pair's
+/// (`pair_direction`). Floating point.
+Vector2 force_direction(const Floating_grasp& floating, const Force_record& record) {
+  if (record.second < 0) return floating.edges[record.first].direction;
+  return pair_direction(floating, record.first, record.second);
+}
+
+/// returns the tip of the force through o of edges j and k as in case (b): (u_j . d + u_k . d) d
+/// with d the unit direction of their force (`pair_direction`), without the square root.
+/// Floating point.
+inline Vector2 concurrent_tip(const Floating_grasp& floating, int j, int k) {
+  Vector2 direction = pair_direction(floating, j, k);
+  double square = direction.squaredNorm();
+  if (!(square > 1e-280 && square < 1e280)) [[unlikely]] {  // brought to unit size first
+    direction /= direction.cwiseAbs().maxCoeff();
+    square = direction.squaredNorm();
   }
+  return ((floating.edges[j].unit + floating.edges[k].unit).dot(direction) / square) * direction;
+}
+
+/// returns the force through o with the thesis's magnitude (unit edges, SPEC 2 table).
+/// Floating point.
+Vector2 thesis_force(const Floating_grasp& floating, const Force_record& record) {
+  const std::vector<Floating_edge>& edges = floating.edges;
+  switch (record.configuration) {
+    case Pair_configuration::edge_through_origin: return edges[record.first].unit;
+    case Pair_configuration::c_parallel_same_sense:
+    case Pair_configuration::e_collinear_same_sense: return edges[record.first].unit + edges[record.second].unit;
+    case Pair_configuration::d_parallel_opposite_outside: return edges[record.along].unit;
+    default: return concurrent_tip(floating, record.first, record.second);
+  }
+}
+
+/// returns whether two edges are the same expression (the same normal, mu and side): then
+/// they are exactly parallel in the same sense, with no arithmetic.
+bool same_expression(const Floating_grasp& floating, const Floating_edge& a, const Floating_edge& b) {
+  const Contact_2 &p = floating.grasp->contacts[a.contact], &q = floating.grasp->contacts[b.contact];
+  return a.side == b.side && p.mu == q.mu && p.normal == q.normal;
+}
+
+/// returns the record of the pair of edges j, k with strictly opposite moments (SPEC 2
+/// table), exact: the static bound settles edges that are certainly not parallel (b), equal
+/// expressions are parallel in one sense (c), and the filter chain decides the rest.
+Force_record opposite_pair(const Floating_grasp& floating, int j, int k) {
+  const Floating_edge &a = floating.edges[j], &b = floating.edges[k];
+  const std::optional<Static_bounds>& bounds = floating.bounds;
+  if (bounds && std::abs(cross(a.direction, b.direction)) > (*bounds)[static_cast<int>(Quantity::direction_product)])
+    return {std::min(j, k), std::max(j, k), Pair_configuration::b_concurrent_origin_between};
+  if (same_expression(floating, a, b)) return {std::min(j, k), std::max(j, k), Pair_configuration::c_parallel_same_sense};
+  const Grasp_2& grasp = *floating.grasp;
+  return run_filtered([&]<class NT>(const Sign_test<NT>& sign) {
+    Exact_edge<NT> ej = make_cone_edge<NT>(grasp.contacts[a.contact], a.side, grasp.origin, sign);
+    Exact_edge<NT> ek = make_cone_edge<NT>(grasp.contacts[b.contact], b.side, grasp.origin, sign);
+    ej.index = j;
+    ek.index = k;
+    return opposite_pair_record(ej, ek, sign);
+  });
+}
+
+/// returns the configuration of two edges through o (a, e or f), exact as `opposite_pair`.
+Pair_configuration through_origin_pair(const Floating_grasp& floating, int j, int k) {
+  const Floating_edge &a = floating.edges[j], &b = floating.edges[k];
+  const std::optional<Static_bounds>& bounds = floating.bounds;
+  if (bounds && std::abs(cross(a.direction, b.direction)) > (*bounds)[static_cast<int>(Quantity::direction_product)])
+    return Pair_configuration::a_concurrent_at_origin;
+  if (same_expression(floating, a, b)) return Pair_configuration::e_collinear_same_sense;
+  const Grasp_2& grasp = *floating.grasp;
+  return run_filtered([&]<class NT>(const Sign_test<NT>& sign) {
+    return classify_through_origin(make_cone_edge<NT>(grasp.contacts[a.contact], a.side, grasp.origin, sign),
+                                   make_cone_edge<NT>(grasp.contacts[b.contact], b.side, grasp.origin, sign), sign);
+  });
 }
 
 /// returns the orientation of (a, b, c) by CGAL's filtered predicate. Exact.
@@ -454,118 +816,345 @@ class Orientation_2 {
   double m_bound;  // above the largest rounding error of the determinant (underflow included)
 };
 
-/// returns twice the area of the convex hull of `points` and the sum whose division by three
-/// times that gives the hull's area centroid (shoelace); no coordinate of the points exceeds
-/// `largest_coordinate` in magnitude. Andrew's monotone chain, with the
-/// points split first by the line through the leftmost and rightmost ones so that each chain
-/// sorts and scans only its own side. Reorders `points`; `hull` is a work buffer. The hull is
-/// exactly that of the doubles (exact orientations: nearly coincident forces, which grasps
-/// produce, defeat rounded ones); its area and centroid are floating point. (CGAL's
-/// ch_graham_andrew allocates on every call, which the hot loop cannot afford.)
-std::pair<double, Vector2> convex_hull_moments(std::vector<Vector2>& points, double largest_coordinate,
-                                               std::vector<Vector2>& hull) {
-  const std::size_t n = points.size();
-  if (n < 3) return {0.0, Vector2::Zero()};
-  // (Selections by index and branch-free partitions: a grasp's forces come in random order.)
-  std::size_t left_index = 0, right_index = 0;
-  for (std::size_t i = 1; i < n; ++i) {
-    const Vector2 &p = points[i], &l = points[left_index], &r = points[right_index];
-    left_index = (p.x() < l.x() || (p.x() == l.x() && p.y() < l.y())) ? i : left_index;
-    right_index = (p.x() > r.x() || (p.x() == r.x() && p.y() > r.y())) ? i : right_index;
-  }
-  const Vector2 left = points[left_index], right = points[right_index];
-  const Orientation_2 orientation(largest_coordinate);
-  // The points below the chord left -> right go to hull[0, below), those above it to
-  // hull[n, n + above); the points on it (left and right among them) are not hull vertices
-  // of either chain.
-  if (hull.size() < 3 * n + 3) hull.resize(3 * n + 3);  // (grows only: no refilling)
-  Vector2* below = hull.data();
-  Vector2* above = hull.data() + n;
-  std::size_t below_count = 0, above_count = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (i == left_index || i == right_index) continue;
-    const Vector2& p = points[i];
-    const CGAL::Orientation side = orientation(left, right, p);
-    below[below_count] = p;
-    above[above_count] = p;
-    below_count += side == CGAL::RIGHT_TURN;
-    above_count += side == CGAL::LEFT_TURN;
-  }
-  const auto before = [](const Vector2& a, const Vector2& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  };
-  std::sort(below, below + below_count, before);
-  std::sort(above, above + above_count, [&](const Vector2& a, const Vector2& b) { return before(b, a); });
-  // One scan over left, the lower points by increasing x, right, the upper points by
-  // decreasing x, and left again, keeping left turns only (Andrew's monotone chain).
-  Vector2* chain = hull.data() + 2 * n;
-  std::size_t k = 0;
-  const auto push = [&](const Vector2& p) {
-    while (k >= 2 && orientation(chain[k - 2], chain[k - 1], p) != CGAL::LEFT_TURN) --k;
-    chain[k++] = p;
-  };
-  push(left);
-  std::for_each(below, below + below_count, push);
-  push(right);
-  std::for_each(above, above + above_count, push);
-  push(left);
-  double twice_area = 0.0;
-  Vector2 weighted = Vector2::Zero();
-  for (std::size_t i = 0; i + 1 < k; ++i) {  // chain[k - 1] is chain[0] again
-    const double w = cross(chain[i], chain[i + 1]);
-    twice_area += w;
-    weighted += w * (chain[i] + chain[i + 1]);
-  }
-  return {twice_area, weighted};
+/// The tip of a force through o (thesis magnitude) and where the force comes from.
+struct Tip {
+  Vector2 point;
+  Force_record source;
+};
+
+/// returns a function of a non-zero vector's angle in [0, 2 pi), increasing, with values in
+/// [0, 4).
+double pseudo_angle(const Vector2& v) {
+  const double x = v.x() / (std::abs(v.x()) + std::abs(v.y()));
+  return v.y() >= 0.0 ? 1.0 - x : 3.0 + x;
 }
 
-/// returns Q_G = w1 S / (4 pi) - w2 |g_c|^2 of the forces' tips (eq. 3.7); sorts `tips`,
-/// `hull` is a work buffer. Floating point.
-double quality_q_g(std::vector<Vector2>& tips, std::vector<Vector2>& hull, const Geometric_options& options) {
+/// The convex hull of the tips of forces through o, with exact orientations (nearly
+/// coincident forces, which grasps produce, defeat rounded ones): the hull of the doubles.
+/// Until o is strictly inside, tips are only collected and `merge` builds the hull (Andrew's
+/// monotone chain). From then on the vertices are kept in increasing angle about o: a tip the
+/// hull certainly contains is dropped, a tip that sees the edge in its direction replaces the
+/// vertices it hides, and the rare tip too close to a vertex's direction to tell is collected
+/// for the next merge. (CGAL's hull functions allocate on every call, which the hot loop
+/// cannot afford.)
+class Tip_hull {
+ public:
+  void clear() {
+    m_hull.clear();
+    m_angles.clear();
+    m_pending.clear();
+    m_radius_squared = 0.0;
+  }
+  /// adds a tip (see the class comment); `outside`: `contains` is known to be false for it.
+  void add(const Tip& tip, bool outside = false) {
+    if (m_pending.size() > 4096) merge();  // (bounded memory)
+    if (m_radius_squared == 0.0) {
+      m_pending.push_back(tip);
+      return;
+    }
+    if (!outside && contains(tip.point)) return;
+    const double angle = pseudo_angle(tip.point);
+    const std::size_t n = m_hull.size(), k = find(angle);
+    std::size_t before = k == 0 ? n - 1 : k - 1, after = k == n ? 0 : k;
+    const Vector2 &a = m_hull[before].point, &b = m_hull[after].point, &t = tip.point;
+    if (m_orientation(a, b, t) != CGAL::RIGHT_TURN) {
+      // Inside or on the edge if the tip lies in the edge's wedge (then it is no vertex).
+      const Vector2 o = Vector2::Zero();
+      if (m_orientation(o, a, t) == CGAL::RIGHT_TURN || m_orientation(o, t, b) == CGAL::RIGHT_TURN)
+        m_pending.push_back(tip);
+      return;
+    }
+    // The vertices between the two tangents from the tip give way to it (at least two stay).
+    std::size_t hidden = 0;
+    while (hidden + 2 < n && m_orientation(t, m_hull[after].point, m_hull[(after + 1) % n].point) != CGAL::LEFT_TURN) {
+      after = (after + 1) % n;
+      ++hidden;
+    }
+    while (hidden + 2 < n && m_orientation(m_hull[(before + n - 1) % n].point, m_hull[before].point, t) != CGAL::LEFT_TURN) {
+      before = (before + n - 1) % n;
+      ++hidden;
+    }
+    // Remove the hidden vertices (indices strictly between `before` and `after`, cyclically),
+    // then insert the tip where its angle belongs: both keep the angles increasing.
+    const auto erase = [&](std::size_t from, std::size_t to) {  // [from, to)
+      m_hull.erase(m_hull.begin() + static_cast<std::ptrdiff_t>(from), m_hull.begin() + static_cast<std::ptrdiff_t>(to));
+      m_angles.erase(m_angles.begin() + static_cast<std::ptrdiff_t>(from), m_angles.begin() + static_cast<std::ptrdiff_t>(to));
+    };
+    const std::size_t first_hidden = (before + 1) % n;
+    if (hidden > 0 && first_hidden + hidden > n) {  // the hidden run wraps around
+      erase(first_hidden, n);
+      erase(0, hidden - (n - first_hidden));
+    } else if (hidden > 0) {
+      erase(first_hidden, first_hidden + hidden);
+    }
+    const auto at = std::upper_bound(m_angles.begin(), m_angles.end(), angle) - m_angles.begin();
+    m_hull.insert(m_hull.begin() + at, tip);
+    m_angles.insert(m_angles.begin() + at, angle);
+    if (++m_insertions % 32 == 0) update_disc();
+  }
+  /// returns the square of a radius r such that the disc |x| < r lies inside the hull (0 until
+  /// o is strictly inside).
+  double radius_squared() const { return m_radius_squared; }
+  /// returns whether the hull certainly contains `point`: inside the disc, or strictly inside
+  /// the triangle of o and the hull edge in its direction by more than the rounding of the
+  /// three orientations (coordinates at most 2; the bound of `Orientation_2`). False for NaN.
+  bool contains(const Vector2& point) const {
+    if (point.squaredNorm() < m_radius_squared) return true;
+    if (m_radius_squared == 0.0) return false;
+    const std::size_t n = m_hull.size(), k = find(pseudo_angle(point));
+    const Vector2 &a = m_hull[k == 0 ? n - 1 : k - 1].point, &b = m_hull[k == n ? 0 : k].point;
+    constexpr double bound = 34.0 * 0x1p-53 * 4.5;
+    return cross(a, point) > bound && cross(point, b) > bound && cross(b - a, point - a) > bound;
+  }
+  /// returns the hull's vertices, counterclockwise from the lexicographically smallest.
+  const std::vector<Tip>& vertices() {
+    merge();
+    const auto lowest = std::min_element(m_hull.begin(), m_hull.end(), [](const Tip& a, const Tip& b) {
+      return a.point.x() < b.point.x() || (a.point.x() == b.point.x() && a.point.y() < b.point.y());
+    });
+    std::rotate(m_hull.begin(), lowest, m_hull.end());
+    m_angles.clear();  // (no longer in angular order)
+    m_radius_squared = 0.0;
+    return m_hull;
+  }
+  /// builds the hull of its vertices and the collected tips (Andrew's monotone chain), and,
+  /// when o is strictly inside, the vertices' angular order and the disc.
+  void merge() {
+    if (m_pending.empty() && m_radius_squared > 0.0) return;
+    m_pending.insert(m_pending.end(), m_hull.begin(), m_hull.end());
+    std::sort(m_pending.begin(), m_pending.end(), [](const Tip& a, const Tip& b) {
+      return a.point.x() < b.point.x() || (a.point.x() == b.point.x() && a.point.y() < b.point.y());
+    });
+    m_hull.clear();
+    const auto push = [&](const Tip& tip, std::size_t keep) {
+      while (m_hull.size() > keep &&
+             m_orientation(m_hull[m_hull.size() - 2].point, m_hull.back().point, tip.point) != CGAL::LEFT_TURN)
+        m_hull.pop_back();
+      m_hull.push_back(tip);
+    };
+    for (const Tip& tip : m_pending) push(tip, 1);
+    const std::size_t lower = m_hull.size();
+    for (std::size_t i = m_pending.size() - 1; m_pending.size() >= 2 && i-- > 0;) push(m_pending[i], lower);
+    if (m_hull.size() > 1) m_hull.pop_back();  // the first point again
+    m_pending.clear();
+    update_disc();
+    if (m_radius_squared == 0.0) return;
+    const auto first = std::min_element(m_hull.begin(), m_hull.end(),
+                                        [](const Tip& a, const Tip& b) { return pseudo_angle(a.point) < pseudo_angle(b.point); });
+    std::rotate(m_hull.begin(), first, m_hull.end());
+    m_angles.clear();
+    for (const Tip& tip : m_hull) m_angles.push_back(pseudo_angle(tip.point));
+  }
+
+ private:
+  /// returns the number of vertices whose angle is at most `angle` (the angles increase), by
+  /// a branch-free binary search.
+  std::size_t find(double angle) const {
+    const double* base = m_angles.data();
+    std::size_t n = m_angles.size();
+    while (n > 1) {
+      const std::size_t half = n / 2;
+      base = base[half] <= angle ? base + half : base;
+      n -= half;
+    }
+    return static_cast<std::size_t>(base - m_angles.data()) + (*base <= angle ? 1 : 0);
+  }
+  /// sets the disc: the smallest distance from o to an edge's line (0 if o is not strictly
+  /// inside), less a relative margin far above the rounding of the distances.
+  void update_disc() {
+    const std::size_t n = m_hull.size();
+    double smallest = n >= 3 ? std::numeric_limits<double>::infinity() : 0.0;  // squared
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vector2 &a = m_hull[i].point, &b = m_hull[(i + 1) % n].point;
+      const double w = cross(a, b);
+      smallest = w > 0.0 ? std::min(smallest, w * w / (b - a).squaredNorm()) : 0.0;
+      if (smallest == 0.0) break;
+    }
+    m_radius_squared = smallest * (1.0 - 1e-9);
+  }
+
   // The thesis's forces are at most 2 long (unit edges; a few ulps of rounding on top).
-  constexpr double largest_force = 2.0 + 0x1p-30;
-  const auto [twice_area, weighted] = convex_hull_moments(tips, largest_force, hull);
+  Orientation_2 m_orientation{2.0 + 0x1p-30};
+  std::vector<Tip> m_hull;        // the vertices (in increasing angle about o once it is inside)
+  std::vector<double> m_angles;   // their pseudo-angles
+  std::vector<Tip> m_pending;     // tips for the next merge
+  std::size_t m_insertions = 0;
+  double m_radius_squared = 0.0;
+};
+
+/// Work buffers of the polygon's construction.
+struct Polygon_work {
+  std::vector<int> positive, negative, through_origin;  // edge indices
+  std::vector<double> angle;                            // pseudo-angle of each edge's direction
+  std::vector<Vector2> sorted_negative;                 // the negative edges' unit directions in angular order
+};
+
+/// adds to `hull` the tips of every force through o that can be a vertex of Q_G's polygon
+/// (SPEC 2 table, thesis magnitudes); `hull` already holds the deciding forces' tips, which
+/// have o strictly inside. Edges through o give their unit edge, and two of them on one line in
+/// the same sense (e) their sum. A pair with opposite moments gives a tip at most |u_p + u_n|
+/// long (exactly 1 for d), so once the hull holds a disc of radius r > 1 only pairs with
+/// u_p . u_n >= r^2 / 2 - 1 can add a vertex: with both sides sorted by angle these form a
+/// window about each positive edge's angle, which a walk visits, after each positive edge's
+/// nearest negative edges have grown the hull. In the window a pair is first tried as (b), in
+/// floating point, and classified only if that tip may lie outside the hull (the tip of a c
+/// pair is the same up to rounding, and a d pair's unit tip is inside the disc). Few pairs
+/// (small grasps) are all visited, without sorting. Configurations are exact; the tips are
+/// floating point.
+void add_polygon_tips(const Floating_grasp& floating, Polygon_work& work, Tip_hull& hull) {
+  const std::vector<Floating_edge>& edges = floating.edges;
+  work.positive.clear();
+  work.negative.clear();
+  work.through_origin.clear();
+  for (int i = 0; i < static_cast<int>(edges.size()); ++i) {
+    const CGAL::Sign sign = edges[i].moment_sign;
+    (sign == CGAL::POSITIVE ? work.positive : sign == CGAL::NEGATIVE ? work.negative : work.through_origin).push_back(i);
+  }
+  const std::vector<int>& through = work.through_origin;
+  for (std::size_t a = 0; a < through.size(); ++a) {
+    const int j = through[a];
+    hull.add({edges[j].unit, {j, -1, Pair_configuration::edge_through_origin}});
+    for (std::size_t b = a + 1; b < through.size(); ++b) {
+      const int k = through[b];
+      const Vector2 sum = edges[j].unit + edges[k].unit;
+      if (hull.contains(sum)) continue;
+      if (through_origin_pair(floating, j, k) == Pair_configuration::e_collinear_same_sense)
+        hull.add({sum, {j, k, Pair_configuration::e_collinear_same_sense}});
+    }
+  }
+
+  std::vector<int>&positive = work.positive, &negative = work.negative;
+  constexpr double slack = 1e-9;  // far above the rounding of |u|^2, of dot products and of tips
+  const auto disc_covers_units = [&] { return hull.radius_squared() > 1.0 + slack; };
+  // A pair is tried as (b) in floating point first, once the disc holds every unit tip (then a
+  // c pair's tip is the same up to rounding, and a d pair's is inside), and classified only if
+  // that tip may lie outside the hull.
+  const auto visit = [&](int p, int n) {
+    Tip tip{};
+    const bool tried = disc_covers_units();
+    if (tried) {
+      tip.point = concurrent_tip(floating, p, n);
+      if (hull.contains(tip.point)) return;
+    }
+    tip.source = opposite_pair(floating, p, n);
+    if (tip.source.configuration == Pair_configuration::collinear_opposite_balanced) return;
+    const bool concurrent = tip.source.configuration == Pair_configuration::b_concurrent_origin_between;
+    if (!tried || !concurrent) tip.point = thesis_force(floating, tip.source);
+    hull.add(tip, tried && concurrent);
+  };
+  constexpr std::size_t few_pairs = 64;
+  if (positive.size() * negative.size() <= few_pairs) {
+    for (const int p : positive)
+      for (const int n : negative) visit(p, n);
+    return;
+  }
+
+  work.angle.resize(edges.size());
+  for (std::size_t i = 0; i < edges.size(); ++i) work.angle[i] = pseudo_angle(edges[i].unit);
+  const auto by_angle = [&](int a, int b) { return work.angle[a] < work.angle[b]; };
+  std::sort(positive.begin(), positive.end(), by_angle);
+  std::sort(negative.begin(), negative.end(), by_angle);
+  std::vector<Vector2>& sorted = work.sorted_negative;  // their unit directions, contiguous for the walks
+  sorted.clear();
+  for (const int n : negative) sorted.push_back(edges[n].unit);
+  const std::size_t m = negative.size();
+  const auto next = [m](std::size_t k) { return k + 1 == m ? 0 : k + 1; };
+  const auto previous = [m](std::size_t k) { return k == 0 ? m - 1 : k - 1; };
+  const auto for_each_positive = [&](const auto& walk) {
+    std::size_t position = 0;  // the first negative edge at or after the positive edge's angle
+    for (const int p : positive) {
+      while (position < m && work.angle[negative[position]] < work.angle[p]) ++position;
+      walk(p, position == m ? 0 : position);
+    }
+  };
+  for_each_positive([&](int p, std::size_t k) {  // the seeds: the nearest by angle, on either side
+    visit(p, negative[k]);
+    if (m > 1) visit(p, negative[previous(k)]);
+  });
+  hull.merge();
+  for_each_positive([&](int p, std::size_t seed) {  // the windows u_p . u_n >= r^2 / 2 - 1, from the seeds
+    const Vector2 u = edges[p].unit;
+    const double lowest = disc_covers_units() ? 0.5 * hull.radius_squared() - 1.0 - slack
+                                              : -std::numeric_limits<double>::infinity();
+    std::size_t visited = std::min<std::size_t>(2, m);
+    for (std::size_t k = next(seed); visited < m && u.dot(sorted[k]) >= lowest; k = next(k), ++visited)
+      visit(p, negative[k]);
+    for (std::size_t k = previous(previous(seed)); visited < m && u.dot(sorted[k]) >= lowest; k = previous(k), ++visited)
+      visit(p, negative[k]);
+  });
+}
+
+/// returns Q_G = w1 S / (4 pi) - w2 |g_c|^2 of the polygon with these vertices (eq. 3.7),
+/// counterclockwise. Floating point.
+double quality_q_g(const std::vector<Tip>& polygon, const Geometric_options& options) {
+  double twice_area = 0.0;
+  Vector2 weighted = Vector2::Zero();
+  for (std::size_t i = 0; i < polygon.size(); ++i) {  // shoelace
+    const Vector2 &a = polygon[i].point, &b = polygon[(i + 1) % polygon.size()].point;
+    const double w = cross(a, b);
+    twice_area += w;
+    weighted += w * (a + b);
+  }
   if (twice_area <= 0.0) return 0.0;
   const Vector2 centroid = weighted / (3.0 * twice_area);
   return options.w1 * (0.5 * twice_area) / (4.0 * std::numbers::pi) - options.w2 * centroid.squaredNorm();
 }
 
-/// returns a unit direction d with d . f <= 0 for every force (the contacts cannot push o
-/// along d), from the span witnesses. Floating point.
-Vector2 blocked_direction(const Exact_outcome& outcome) {
-  const auto& d = outcome.directions;
-  const Vector2 reference = d[outcome.reference].normalized();
+/// returns the unit direction halfway from `from` counterclockwise to `to` (unit vectors less
+/// than a half-turn apart), from whichever sum is well conditioned. Floating point.
+Vector2 halfway(const Vector2& from, const Vector2& to) {
+  return (from.dot(to) >= 0.0 ? Vector2(from + to) : Vector2(perp(from) - perp(to))).normalized();
+}
+
+/// returns a unit direction d with d . f <= 0 for every force through o (the contacts cannot
+/// push o along d), from the span witnesses of a grasp whose forces do not positively span
+/// the plane. Floating point.
+Vector2 blocked_direction(const Exact_outcome& outcome, const Floating_grasp& floating) {
+  const auto& d = outcome.deciding;
+  if (!d[reference].present()) return Vector2::UnitX();  // no force through o at all
+  const auto unit = [&](Witness role) { return force_direction(floating, d[role]).normalized(); };
+  const Vector2 reference_force = unit(reference);
   Vector2 middle;  // a direction every force leans towards (f . middle >= 0)
-  if (outcome.opposite >= 0) {
-    middle = outcome.most_counterclockwise >= 0 ? perp(reference) : -perp(reference);
-  } else if (outcome.most_counterclockwise >= 0 && outcome.most_clockwise >= 0) {
-    const Vector2 ccw = d[outcome.most_counterclockwise].normalized(), cw = d[outcome.most_clockwise].normalized();
-    middle = outcome.span == Span::boundary ? Vector2(-perp(ccw)) : Vector2(ccw + cw);
-  } else if (outcome.most_counterclockwise >= 0) {
-    middle = reference + d[outcome.most_counterclockwise].normalized();
-  } else if (outcome.most_clockwise >= 0) {
-    middle = reference + d[outcome.most_clockwise].normalized();
+  if (d[opposite].present()) {
+    middle = d[most_counterclockwise].present() ? perp(reference_force) : Vector2(-perp(reference_force));
+  } else if (d[most_counterclockwise].present() && d[most_clockwise].present()) {
+    const Vector2 ccw = unit(most_counterclockwise), cw = unit(most_clockwise);
+    middle = outcome.span == Span::boundary ? Vector2(-perp(ccw)) : halfway(cw, ccw);
+  } else if (d[most_counterclockwise].present()) {
+    middle = halfway(reference_force, unit(most_counterclockwise));
+  } else if (d[most_clockwise].present()) {
+    middle = halfway(unit(most_clockwise), reference_force);
   } else {
-    middle = reference;
+    middle = reference_force;
   }
   return -middle.normalized();
+}
+
+Force_through_origin reported(const Tip& tip) {
+  return {tip.point, tip.source.first, tip.source.second, tip.source.configuration};
 }
 
 }  // namespace
 
 Pair_configuration classify_pair(const Cone_edge_2& first, const Cone_edge_2& second, const Vector2& origin) {
   return run_filtered([&]<class NT>(const Sign_test<NT>& sign) {
-    return classify(make_edge<NT>(first.point, first.direction, origin, sign),
-                    make_edge<NT>(second.point, second.direction, origin, sign), sign);
+    const auto edge = [&](const Cone_edge_2& e, int index) {
+      Exact_edge<NT> made = make_edge<NT>(NT(e.point.x()) - NT(origin.x()), NT(e.point.y()) - NT(origin.y()),
+                                          NT(e.direction.x()), NT(e.direction.y()), sign);
+      made.index = index;
+      return made;
+    };
+    return classify(edge(first, 0), edge(second, 1), sign);
   });
 }
 
 struct Geometric_checker::Impl {
   Geometric_options options;
   Geometric_result result;
-  Force_records records;
   Exact_outcome outcome;
-  std::vector<Vector2> unit_edges, tips, hull;  // work buffers
+  Floating_grasp floating;  // work buffers
+  Polygon_work polygon_work;
+  Tip_hull hull;
 };
 
 Geometric_checker::Geometric_checker(Geometric_options options) : m_impl(std::make_unique<Impl>()) {
@@ -576,9 +1165,13 @@ Geometric_checker::Geometric_checker(Geometric_checker&&) noexcept = default;
 Geometric_checker& Geometric_checker::operator=(Geometric_checker&&) noexcept = default;
 
 const Geometric_result& Geometric_checker::check(const Grasp_2& grasp) {
+  detail::validate_planar_grasp(grasp, "geometric");
   Impl& impl = *m_impl;
+  const Geometric_options& options = impl.options;
   Geometric_result& result = impl.result;
-  result.decided_by = analyse_exactly(grasp.contacts, grasp.origin, impl.options.first_stage, impl.records, impl.outcome);
+  const std::optional<Static_bounds> bounds = static_bounds(grasp.contacts, grasp.origin);
+  floating_edges(grasp, bounds, impl.floating);
+  result.decided_by = analyse_exactly(grasp, impl.floating.edges, options.first_stage, bounds, impl.outcome);
   const Exact_outcome& outcome = impl.outcome;
   result.moments_of_both_signs = outcome.has_positive_moment && outcome.has_negative_moment;
 
@@ -595,42 +1188,43 @@ const Geometric_result& Geometric_checker::check(const Grasp_2& grasp) {
   verdict.closure = (result.moments_of_both_signs && spans) ? Closure::force_closure
                     : equilibrium                          ? Closure::marginal
                                                            : Closure::not_in_equilibrium;
-
-  // The forces through o with the thesis's magnitudes: reported, and the tips of Q_G's polygon.
   result.forces.clear();
-  const bool quality_wanted = verdict.force_closure() && impl.options.compute_quality;
-  if (impl.options.keep_forces || quality_wanted) {
-    unit_edges_of(grasp.contacts, impl.unit_edges);
-    impl.tips.resize(impl.records.size());
-    for (std::size_t i = 0; i < impl.records.size(); ++i)
-      impl.tips[i] = thesis_force(impl.records[i], outcome.directions[i], impl.unit_edges);
-    if (impl.options.keep_forces)
-      for (std::size_t i = 0; i < impl.records.size(); ++i) {
-        const Force_record& record = impl.records[i];
-        result.forces.push_back({impl.tips[i], record.first, record.second, record.configuration});
-      }
-    if (quality_wanted) verdict.quality.q_g = quality_q_g(impl.tips, impl.hull, impl.options);  // reorders tips
-  }
+  result.polygon.clear();
+  const bool fc = verdict.force_closure();
+  const bool polygon_wanted = fc && (options.compute_quality || options.keep_polygon);
+  if (!options.compute_certificate && !polygon_wanted) return result;
+  complete_floating_edges(outcome.moment_signs, outcome.deciding, polygon_wanted, impl.floating);
 
-  if (!impl.options.compute_certificate && !verdict.force_closure()) return result;
-  if (verdict.force_closure()) {
-    if (impl.options.keep_forces)
-      for (const Force_through_origin& force : result.forces) verdict.certificate.spanning.emplace_back(force.force);
+  // The deciding forces with the thesis's magnitudes: the FC certificate, and Q_G's first tips.
+  impl.hull.clear();
+  for (const Force_record& record : outcome.deciding) {
+    if (!record.present()) continue;
+    const Tip tip{thesis_force(impl.floating, record), record};
+    if (options.compute_certificate) result.forces.push_back(reported(tip));
+    if (polygon_wanted) impl.hull.add(tip);
+  }
+  if (polygon_wanted) {
+    impl.hull.merge();  // o is now strictly inside: the hull starts dropping tips
+    add_polygon_tips(impl.floating, impl.polygon_work, impl.hull);
+    const std::vector<Tip>& polygon = impl.hull.vertices();
+    if (options.compute_quality) verdict.quality.q_g = quality_q_g(polygon, options);
+    if (options.keep_polygon)
+      for (const Tip& tip : polygon) result.polygon.push_back(reported(tip));
+  }
+  if (!options.compute_certificate) return result;
+
+  if (fc) {
+    for (const Force_through_origin& force : result.forces) verdict.certificate.spanning.emplace_back(force.force);
+  } else if (!result.moments_of_both_signs) {
+    // Contact moments about o have one sign (or none): a pure torque of the other sign
+    // cannot be produced, so an external torque of this sign is not resisted.
+    const bool only_negative = outcome.has_negative_moment && !outcome.has_positive_moment;
+    verdict.certificate.unresisted_wrench = Eigen::Vector3d(0, 0, only_negative ? -1.0 : 1.0);
   } else {
-    // An external wrench (force, torque about o) the contacts cannot balance.
-    Eigen::Vector3d unresisted;
-    if (!result.moments_of_both_signs) {
-      // Contact moments about o have one sign (or none): a pure torque of the other sign
-      // cannot be produced, so an external torque of this sign is not resisted.
-      const bool only_negative = outcome.has_negative_moment && !outcome.has_positive_moment;
-      unresisted = Eigen::Vector3d(0, 0, only_negative ? -1.0 : 1.0);
-    } else {
-      // The forces through o miss a direction d: the contacts cannot push o along d, so an
-      // external push along -d through o is not resisted.
-      const Vector2 blocked = outcome.directions.empty() ? Vector2::UnitX() : blocked_direction(outcome);
-      unresisted = Eigen::Vector3d(-blocked.x(), -blocked.y(), 0.0);
-    }
-    verdict.certificate.unresisted_wrench = unresisted;
+    // The forces through o miss a direction d: the contacts cannot push o along d, so an
+    // external push along -d through o is not resisted.
+    const Vector2 blocked = blocked_direction(outcome, impl.floating);
+    verdict.certificate.unresisted_wrench = Eigen::Vector3d(-blocked.x(), -blocked.y(), 0.0);
   }
   return result;
 }

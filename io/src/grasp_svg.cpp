@@ -153,10 +153,13 @@ std::string grasp_svg(const Grasp_2& grasp, const Polygon_2* object, const Geome
 
   // Forces through o and the convex polygon of their tips.
   const char* const force_colour = verdict.force_closure() ? fc_colour : not_fc_colour;
-  svg.begin_group("forces-through-o", "forces through o (Step II) and the convex polygon of their tips");
+  // (The deciding forces, and for FC the vertices of Q_G's polygon: the other forces through
+  // o, one per pair of cone edges, lie inside it and are not listed.)
+  svg.begin_group("forces-through-o", "deciding forces through o (Step II) and the convex polygon of the tips");
   svg.circle(o, 2.0 * unit_force, stroked("#aaaaaa", 0.8).with_dash("5 4"));
   std::vector<Vector2> tips;
-  for (const Force_through_origin& force : result.forces) tips.push_back(o + unit_force * force.force);
+  for (const auto* list : {&result.forces, &result.polygon})
+    for (const Force_through_origin& force : *list) tips.push_back(o + unit_force * force.force);
   const std::vector<Vector2> hull = convex_hull(tips);
   if (hull.size() >= 3) {
     svg.polygon(hull, filled(force_colour, 0.25));

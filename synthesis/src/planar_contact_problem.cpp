@@ -62,7 +62,7 @@ Planar_contact_problem::Planar_contact_problem(const Planar_boundary& boundary, 
         Geometric_options geometric = options.geometric;
         // The hot loop needs the verdict, and Q_G only when it is the objective.
         geometric.compute_quality = options.objective == Planar_objective::q_g;
-        geometric.keep_forces = false;
+        geometric.keep_polygon = false;
         geometric.compute_certificate = false;
         return geometric;
       }()) {

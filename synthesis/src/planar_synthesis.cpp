@@ -101,7 +101,7 @@ Planar_synthesis_result finish(const Planar_boundary& boundary, const Planar_syn
     layout.objective = archived.objective;
     Geometric_options geometric = options.geometric;
     geometric.compute_quality = true;
-    geometric.keep_forces = true;
+    geometric.compute_certificate = true;
     layout.geometric = check_geometric(layout.grasp, geometric).verdict;
     layout.lp = check_lp(layout.grasp);
     layout.hull = check_hull(layout.grasp);

@@ -97,7 +97,7 @@ std::string describe(const Grasp_2& grasp) {
 
 TEST(planar_cross_validation, geometric_hull_lp_and_ray_shooting_agree_on_100000_random_grasps) {
   Uniform uniform(20261213);
-  Geometric_checker geometric({.compute_quality = false, .keep_forces = false});
+  Geometric_checker geometric({.compute_quality = false, .keep_polygon = false});
   const Planar_lp_options lp_3_2{.rule = Planar_lp_rule::proposition_3_2, .compute_quality = false};
   const Planar_lp_options lp_3_3{.rule = Planar_lp_rule::proposition_3_3, .compute_quality = false};
   // Ray shooting's boundary band |value - 1| <= 1e-9 is what lets it call exact ends
@@ -138,7 +138,7 @@ TEST(planar_cross_validation, exact_deciders_agree_on_degenerate_integer_grasps)
   // exactly marginal grasps are frequent here. The two exact tests must agree on all of them
   // (marginal included) and the LP on FC yes/no.
   Uniform uniform(404);
-  Geometric_checker geometric({.compute_quality = false, .keep_forces = false});
+  Geometric_checker geometric({.compute_quality = false, .keep_polygon = false});
   int failures = 0, marginal = 0, fc = 0;
   constexpr double frictions[] = {0.0, 0.25, 0.5, 1.0};
   for (int trial = 0; trial < 20000 && failures < 10; ++trial) {
@@ -174,7 +174,7 @@ TEST(planar_cross_validation, ellipse_statistics_at_20_degrees_match_spec_5) {
   // SPEC 5: about 22 % / 46 % / 66 % of 3- / 4- / 5-contact grasps at uniformly random angles
   // are FC with alpha = 20 deg; the three deciders agree on each of them.
   const double mu = std::tan(20.0 * std::numbers::pi / 180.0);
-  Geometric_checker geometric({.compute_quality = false, .keep_forces = false});
+  Geometric_checker geometric({.compute_quality = false, .keep_polygon = false});
   const struct {
     int contacts;
     double expected;

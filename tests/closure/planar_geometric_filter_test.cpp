@@ -1,13 +1,13 @@
 // The geometric test's filter chain and its Q_G hull, audited: every stage of the chain
 // (static error bounds, intervals, exact numbers) must give what exact numbers alone give,
 // on generic, nearly degenerate and exactly degenerate grasps; and Q_G must be the area and
-// centroid of the exact convex hull of the reported forces (CGAL, exact constructions).
+// centroid of the exact convex hull of the tips of all forces through o (CGAL, exact
+// constructions; planar_geometric_reference.h).
+
+#include "planar_geometric_reference.h"
 
 #include <poinsot/closure/planar_geometric.h>
 #include <poinsot/geometry/grasp.h>
-
-#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
-#include <CGAL/convex_hull_2.h>
 
 #include <gtest/gtest.h>
 
@@ -76,14 +76,17 @@ TEST(planar_geometric_filters, every_stage_agrees_with_exact) {
       ++decided_by[static_cast<int>(result.decided_by)];
       ASSERT_EQ(result.verdict.closure, reference.verdict.closure) << "grasp " << g;
       ASSERT_EQ(result.moments_of_both_signs, reference.moments_of_both_signs) << "grasp " << g;
-      ASSERT_EQ(result.forces.size(), reference.forces.size()) << "grasp " << g;
-      for (std::size_t i = 0; i < result.forces.size(); ++i) {
-        const Force_through_origin &f = result.forces[i], &r = reference.forces[i];
-        ASSERT_TRUE(f.force.allFinite()) << "grasp " << g;
-        EXPECT_EQ(f.first_edge, r.first_edge);
-        EXPECT_EQ(f.second_edge, r.second_edge);
-        EXPECT_EQ(f.configuration, r.configuration);
-        EXPECT_LE((f.force - r.force).norm(), 1e-12 * std::max(1.0, r.force.norm())) << "grasp " << g;
+      // The deciding forces and the polygon are the same forces, from the same edges.
+      for (const auto list : {&Geometric_result::forces, &Geometric_result::polygon}) {
+        ASSERT_EQ((result.*list).size(), (reference.*list).size()) << "grasp " << g;
+        for (std::size_t i = 0; i < (result.*list).size(); ++i) {
+          const Force_through_origin &f = (result.*list)[i], &r = (reference.*list)[i];
+          ASSERT_TRUE(f.force.allFinite()) << "grasp " << g;
+          EXPECT_EQ(f.first_edge, r.first_edge);
+          EXPECT_EQ(f.second_edge, r.second_edge);
+          EXPECT_EQ(f.configuration, r.configuration);
+          EXPECT_EQ(f.force, r.force) << "grasp " << g;  // (the same doubles: tips never depend on the stage)
+        }
       }
       ASSERT_EQ(result.verdict.quality.q_g.has_value(), reference.verdict.quality.q_g.has_value());
       if (reference.verdict.quality.q_g) {
@@ -130,35 +133,15 @@ TEST(planar_geometric_filters, exact_zeros_go_past_the_static_filter) {
   EXPECT_EQ(through.decided_by, Geometric_arithmetic::exact);
 }
 
-/// returns Q_G (w1 = w2 = 1) of the exact convex hull of the forces' tips.
-double exact_hull_q_g(const std::vector<Force_through_origin>& forces) {
-  using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
-  std::vector<Kernel::Point_2> tips, hull;
-  for (const Force_through_origin& f : forces) tips.emplace_back(f.force.x(), f.force.y());
-  CGAL::convex_hull_2(tips.begin(), tips.end(), std::back_inserter(hull));
-  Kernel::FT twice_area = 0, weighted_x = 0, weighted_y = 0;
-  for (std::size_t i = 0; i < hull.size(); ++i) {
-    const Kernel::Point_2 &p = hull[i], &q = hull[(i + 1) % hull.size()];
-    const Kernel::FT w = p.x() * q.y() - p.y() * q.x();
-    twice_area += w;
-    weighted_x += w * (p.x() + q.x());
-    weighted_y += w * (p.y() + q.y());
-  }
-  if (!(twice_area > 0)) return 0.0;
-  const double gx = CGAL::to_double(weighted_x / (3 * twice_area)), gy = CGAL::to_double(weighted_y / (3 * twice_area));
-  return CGAL::to_double(twice_area) / 2 / (4 * std::numbers::pi) - (gx * gx + gy * gy);
-}
-
-TEST(planar_geometric_filters, q_g_is_that_of_the_exact_hull_of_the_forces) {
+TEST(planar_geometric_filters, q_g_is_that_of_the_exact_hull_of_every_force) {
   Geometric_checker checker;
   int fc = 0;
   for (const Grasp_2& grasp : audit_grasps(13, 20000)) {
     const Geometric_result& result = checker.check(grasp);
     if (!result.verdict.force_closure()) continue;
     ++fc;
-    const double expected = exact_hull_q_g(result.forces);
     // The tips are at most 2 long: Q_G's terms are O(1), and rounding is far below 1e-12.
-    EXPECT_NEAR(*result.verdict.quality.q_g, expected, 1e-12);
+    EXPECT_NEAR(*result.verdict.quality.q_g, test::reference_q_g(test::reference_forces(grasp)), 1e-12);
   }
   EXPECT_GT(fc, 2000);
 }

@@ -77,7 +77,6 @@ TEST(planar_geometric, forces_through_origin_have_zero_moment_and_thesis_magnitu
       {{contact(0, 1, 1, 0), contact(1, 0, 0, 1)}, Pair_configuration::b_concurrent_origin_between, {1, 1}},
       {{contact(0, 1, 1, 0), contact(0, -1, 1, 0)}, Pair_configuration::c_parallel_same_sense, {2, 0}},
       {{contact(0, 1, 1, 0), contact(0, 2, -1, 0)}, Pair_configuration::d_parallel_opposite_outside, {1, 0}},
-      {{contact(1, 0, 1, 0), contact(2, 0, 1, 0)}, Pair_configuration::e_collinear_same_sense, {2, 0}},
   };
   for (const Expected& e : cases) {
     const Geometric_result result = check_geometric(grasp_about(e.contacts, Vector2::Zero()));
@@ -94,6 +93,33 @@ TEST(planar_geometric, forces_through_origin_have_zero_moment_and_thesis_magnitu
   const Geometric_result b = check_geometric(grasp_about({contact(0, 1, 1, 0), contact(1, 0, 0, 1)}, Vector2::Zero()));
   ASSERT_FALSE(b.forces.empty());
   EXPECT_NEAR(b.forces[0].force.norm(), 2 * r, 1e-12);
+}
+
+// Q_G's polygon lists the forces at its vertices with their configurations: here two fingers
+// on the x axis pushing +x (an e pair: 2 u), two on the lines y = +-1 pushing -x (a c pair:
+// 2 u) and two on the y axis (single edges through o).
+TEST(planar_geometric, polygon_vertices_carry_their_configurations) {
+  const Geometric_result result = check_geometric(grasp_about(
+      {contact(-1, 0, 1, 0), contact(-2, 0, 1, 0), contact(1, 1, -1, 0), contact(1, -1, -1, 0), contact(0, 2, 0, -1),
+       contact(0, -2, 0, 1)},
+      Vector2::Zero()));
+  ASSERT_TRUE(result.verdict.force_closure());
+  ASSERT_EQ(result.polygon.size(), 4u);
+  const auto vertex = [&](Vector2 at) {
+    for (const Force_through_origin& f : result.polygon)
+      if ((f.force - at).norm() < 1e-12) return f;
+    ADD_FAILURE() << "no vertex at " << at.transpose();
+    return Force_through_origin{};
+  };
+  const Force_through_origin e = vertex({2, 0}), c = vertex({-2, 0}), up = vertex({0, 1}), down = vertex({0, -1});
+  EXPECT_EQ(e.configuration, Pair_configuration::e_collinear_same_sense);
+  EXPECT_EQ(e.first_edge, 0);
+  EXPECT_EQ(e.second_edge, 1);
+  EXPECT_EQ(c.configuration, Pair_configuration::c_parallel_same_sense);
+  EXPECT_EQ(up.configuration, Pair_configuration::edge_through_origin);
+  EXPECT_EQ(down.configuration, Pair_configuration::edge_through_origin);
+  // Q_G of the rhombus (2, 0), (0, 1), (-2, 0), (0, -1): area 4, centroid o.
+  EXPECT_NEAR(*result.verdict.quality.q_g, 4.0 / (4.0 * std::numbers::pi), 1e-15);
 }
 
 // ---- Trinkle's rectangle (SPEC 5) -----------------------------------------------------------

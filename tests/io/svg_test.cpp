@@ -115,9 +115,11 @@ TEST(GraspSvg, ForceClosurePictureShowsTheForcesThroughOAndNoPush) {
   EXPECT_THAT(document, HasSubstr("class=\"forces-through-o\""));
   EXPECT_THAT(document, HasSubstr("class=\"object\""));
   EXPECT_THAT(document, Not(HasSubstr("class=\"unresisted\"")));
-  // One arrow per force through o, one per contact normal.
+  // One arrow per deciding force and per vertex of Q_G's polygon (not one per pair of cone
+  // edges), one per contact normal.
+  ASSERT_FALSE(result.polygon.empty());
   const std::size_t arrows = count(document, "<g><line");
-  EXPECT_EQ(arrows, result.forces.size() + problem.planar.contacts.size());
+  EXPECT_EQ(arrows, result.forces.size() + result.polygon.size() + problem.planar.contacts.size());
   EXPECT_EQ(count(document, "<g"), count(document, "</g>"));
 }
 

@@ -2,14 +2,20 @@
 /// \file planar_geometric.h
 /// The planar central-axis force-closure test (SPEC 2; thesis ch. 3, Propositions 3.2/3.3).
 ///
-/// Exactness: every decision (moment signs, the configuration of each pair of cone edges,
-/// the positive span of the forces through `o`) is made exactly on the input doubles — the
-/// contact points, normals, `mu` and the origin `o` as doubles — by a filter chain: doubles
-/// with a-priori error bounds, then CGAL intervals, then exact multiprecision numbers
-/// (CGAL::Mpzf: exact sums and products, all the test computes), each used only
-/// when the cheaper one cannot certify a sign. The cone edges
-/// `z +- mu perp(z)` enter the predicates as exact expressions, so Trinkle's end points are
-/// decided as marginal. Only the quality `Q_G` is computed in floating point.
+/// Exactness: every decision (moment signs, which forces through `o` decide, whether they
+/// positively span the plane, the configuration of a pair of cone edges) is made exactly on
+/// the input doubles — the contact points, normals, `mu` and the origin `o` as doubles — by a
+/// filter chain: doubles with a-priori error bounds, then CGAL intervals, then exact
+/// multiprecision numbers (CGAL::Mpzf: exact sums and products, all the test computes), each
+/// used only when the cheaper one cannot certify a sign. The cone edges `z +- mu perp(z)`
+/// enter the predicates as exact expressions, so Trinkle's end points are decided as
+/// marginal. Only the quality `Q_G` and the forces' magnitudes are floating point.
+///
+/// Cost: the forces through `o` of all pairs of cone edges (SPEC 2, Step II) are never listed.
+/// Up to a positive factor they are the sums of two point sets (one point per cone edge, see
+/// planar_geometric.cpp), so the cone they generate is that of the Minkowski sum of two convex
+/// polygons: the verdict takes O(n log n) for n contacts. `Q_G` visits only the pairs whose
+/// force can reach beyond the polygon found so far.
 
 #include <poinsot/closure/verdict.h>
 #include <poinsot/geometry/grasp.h>
@@ -65,17 +71,28 @@ struct Geometric_options {
   double w1 = 1.0;  ///< weight of the polygon area in `Q_G` (eq. 3.7)
   double w2 = 1.0;  ///< weight of the squared centroid distance in `Q_G`
   bool compute_quality = true;      ///< compute `Q_G` for FC grasps
-  bool keep_forces = true;          ///< report the forces through `o` (result and FC certificate)
-  bool compute_certificate = true;  ///< report the unresisted wrench of a non-FC grasp
+  bool keep_polygon = true;         ///< report the vertices of Q_G's polygon of an FC grasp (`Geometric_result::polygon`)
+  bool compute_certificate = true;  ///< report the deciding forces (`Geometric_result::forces`) and the certificate
   Geometric_arithmetic first_stage = Geometric_arithmetic::static_filter;  ///< where the filter chain starts
   // With all three false the checker decides the verdict only: the hot-loop form for
   // samplers that need no explanation.
 };
 
-/// The full result: the verdict plus the forces through `o` (thesis figure 3.8).
+/// The full result: the verdict and the forces through `o` that explain it (thesis figure 3.8).
+/// Both lists are bounded by the grasp's size, never by its number of pairs of cone edges.
 struct Geometric_result {
   Verdict verdict;
+  /// With `compute_certificate`: the at most four forces through `o` that decide the verdict,
+  /// chosen exactly among all of them (SPEC 2): a reference force, the most counterclockwise
+  /// and the most clockwise force on either side of it, and one exactly opposite to it, those
+  /// that exist. For an FC grasp they positively span the plane and are the certificate
+  /// (`verdict.certificate.spanning`, same order); otherwise every force through `o` lies
+  /// between the extreme ones, in a half-plane the unresisted push points out of.
   std::vector<Force_through_origin> forces;
+  /// With `keep_polygon`, for an FC grasp: the forces through `o` whose tips are the vertices
+  /// of Q_G's polygon (the convex hull of the tips of all of them), counterclockwise from the
+  /// lowest-leftmost. The polygon is the exact hull of the floating-point tips.
+  std::vector<Force_through_origin> polygon;
   bool moments_of_both_signs = false;  ///< Step I (eq. 3.6), exact
   Geometric_arithmetic decided_by = Geometric_arithmetic::static_filter;  ///< the stage that certified every sign
 };
@@ -89,7 +106,10 @@ class Geometric_checker {
   Geometric_checker& operator=(Geometric_checker&&) noexcept;
 
   /// decides force closure of the grasp (any number of contacts >= 1, with or without
-  /// friction). Exact; see the file comment. \pre the grasp's contacts are valid.
+  /// friction) in O(n log n) for n contacts. Exact; see the file comment. `Q_G` and the
+  /// polygon are floating point. Throws `Error` with a one-line message naming the contact
+  /// when the grasp is invalid (no contact, a coordinate or `mu` not finite, a zero normal, a
+  /// negative `mu`, a non-finite origin or `r_max`), as the other planar methods do.
   const Geometric_result& check(const Grasp_2& grasp);
 
  private:

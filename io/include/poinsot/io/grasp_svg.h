@@ -7,10 +7,13 @@
 /// index (0-based, as `contacts[i]` in the JSON) and its friction cone (the cone edges drawn
 /// as a wedge from the contact into the object, the direction the finger pushes) or, for a
 /// frictionless contact, its normal; the lines of action of the cone edges, faint; the
-/// reference point `o`; the forces through `o` (Step II, `Geometric_result::forces`) as
-/// arrows from `o`, with the convex polygon of their tips, filled, and the circle of radius 2
-/// (the largest possible polygon, the normaliser of `Q_G`) dashed. FC is exactly "o strictly
-/// inside that polygon". For a non-FC grasp the certificate's unresisted push is drawn as a
+/// reference point `o`; the deciding forces through `o` (Step II, `Geometric_result::forces`)
+/// and, for an FC grasp, those at the vertices of Q_G's polygon (`Geometric_result::polygon`,
+/// computed with `Geometric_options::keep_polygon`) as arrows from `o`, with the convex polygon
+/// of their tips, filled (for FC: Q_G's polygon), and the circle of radius 2 (the largest
+/// possible polygon, the normaliser of `Q_G`) dashed. FC is exactly "o strictly inside that
+/// polygon". The picture's size is bounded by the grasp's, whatever its number of pairs of
+/// cone edges. For a non-FC grasp the certificate's unresisted push is drawn as a
 /// red arrow on its line of action (or a red circular arrow for a pure torque). A caption
 /// states the verdict, `Q_G` and the certificate sentence.
 
