@@ -834,8 +834,8 @@ double pseudo_angle(const Vector2& v) {
 /// Until o is strictly inside, tips are only collected and `merge` builds the hull (Andrew's
 /// monotone chain). From then on the vertices are kept in increasing angle about o: a tip the
 /// hull certainly contains is dropped, a tip that sees the edge in its direction replaces the
-/// vertices it hides, and the rare tip too close to a vertex's direction to tell is collected
-/// for the next merge. (CGAL's hull functions allocate on every call, which the hot loop
+/// vertices it hides (in a large hull: is collected for a merge), and the rare tip too close
+/// to a vertex's direction to tell is collected for the next merge. (CGAL's hull functions allocate on every call, which the hot loop
 /// cannot afford.)
 class Tip_hull {
  public:
@@ -864,14 +864,23 @@ class Tip_hull {
         m_pending.push_back(tip);
       return;
     }
+    // A large hull takes its new vertices in batches (a merge costs O(n log n), an insertion
+    // moves O(n) vertices).
+    if (n > 256) {
+      m_pending.push_back(tip);
+      if (m_pending.size() > n / 2) merge();
+      return;
+    }
     // The vertices between the two tangents from the tip give way to it (at least two stay).
+    const auto next = [n](std::size_t i) { return i + 1 == n ? 0 : i + 1; };
+    const auto previous = [n](std::size_t i) { return i == 0 ? n - 1 : i - 1; };
     std::size_t hidden = 0;
-    while (hidden + 2 < n && m_orientation(t, m_hull[after].point, m_hull[(after + 1) % n].point) != CGAL::LEFT_TURN) {
-      after = (after + 1) % n;
+    while (hidden + 2 < n && m_orientation(t, m_hull[after].point, m_hull[next(after)].point) != CGAL::LEFT_TURN) {
+      after = next(after);
       ++hidden;
     }
-    while (hidden + 2 < n && m_orientation(m_hull[(before + n - 1) % n].point, m_hull[before].point, t) != CGAL::LEFT_TURN) {
-      before = (before + n - 1) % n;
+    while (hidden + 2 < n && m_orientation(m_hull[previous(before)].point, m_hull[before].point, t) != CGAL::LEFT_TURN) {
+      before = previous(before);
       ++hidden;
     }
     // Remove the hidden vertices (indices strictly between `before` and `after`, cyclically),
@@ -880,7 +889,7 @@ class Tip_hull {
       m_hull.erase(m_hull.begin() + static_cast<std::ptrdiff_t>(from), m_hull.begin() + static_cast<std::ptrdiff_t>(to));
       m_angles.erase(m_angles.begin() + static_cast<std::ptrdiff_t>(from), m_angles.begin() + static_cast<std::ptrdiff_t>(to));
     };
-    const std::size_t first_hidden = (before + 1) % n;
+    const std::size_t first_hidden = next(before);
     if (hidden > 0 && first_hidden + hidden > n) {  // the hidden run wraps around
       erase(first_hidden, n);
       erase(0, hidden - (n - first_hidden));
@@ -987,6 +996,7 @@ struct Polygon_work {
   std::vector<int> positive, negative, through_origin;  // edge indices
   std::vector<double> angle;                            // pseudo-angle of each edge's direction
   std::vector<Vector2> sorted_negative;                 // the negative edges' unit directions in angular order
+  std::vector<bool> same_sense_added;                   // by positive edge (see `add_polygon_tips`)
 };
 
 /// adds to `hull` the tips of every force through o that can be a vertex of Q_G's polygon
@@ -1029,7 +1039,16 @@ void add_polygon_tips(const Floating_grasp& floating, Polygon_work& work, Tip_hu
   // A pair is tried as (b) in floating point first, once the disc holds every unit tip (then a
   // c pair's tip is the same up to rounding, and a d pair's is inside), and classified only if
   // that tip may lie outside the hull.
+  // Parallel edges of the same expression (fixtures' faces) give one c tip, u_p + u_n = 2 u_p,
+  // for every pair: it is added once per positive edge.
+  work.same_sense_added.assign(edges.size(), false);
   const auto visit = [&](int p, int n) {
+    if (same_expression(floating, edges[p], edges[n])) {
+      if (!work.same_sense_added[p])
+        hull.add({edges[p].unit + edges[n].unit, {std::min(p, n), std::max(p, n), Pair_configuration::c_parallel_same_sense}});
+      work.same_sense_added[p] = true;
+      return;
+    }
     Tip tip{};
     const bool tried = disc_covers_units();
     if (tried) {

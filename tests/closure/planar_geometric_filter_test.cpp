@@ -141,7 +141,7 @@ TEST(planar_geometric_filters, q_g_is_that_of_the_exact_hull_of_every_force) {
     if (!result.verdict.force_closure()) continue;
     ++fc;
     // The tips are at most 2 long: Q_G's terms are O(1), and rounding is far below 1e-12.
-    EXPECT_NEAR(*result.verdict.quality.q_g, test::reference_q_g(test::reference_forces(grasp)), 1e-12);
+    EXPECT_Q_G_NEAR(*result.verdict.quality.q_g, test::reference_q_g(test::reference_forces(grasp)));
   }
   EXPECT_GT(fc, 2000);
 }

@@ -216,8 +216,15 @@ inline std::vector<Vector2> reference_polygon(const Reference& reference) {
   return result;
 }
 
+/// Q_G (w1 = w2 = 1) of the exact hull of the tips, and the hull's doubled area: where that is
+/// tiny (a sliver of nearly collinear tips) the centroid, and so Q_G, is ill-conditioned, and
+/// a floating-point Q_G may differ in any digit.
+struct Reference_quality {
+  double q_g, twice_area;
+};
+
 /// returns Q_G (w1 = w2 = 1) of the exact hull of the tips.
-inline double reference_q_g(const Reference& reference) {
+inline Reference_quality reference_q_g(const Reference& reference) {
   std::vector<Exact_kernel::Point_2> tips, hull;
   for (const Reference_force& f : reference.forces) tips.emplace_back(f.tip.force.x(), f.tip.force.y());
   CGAL::convex_hull_2(tips.begin(), tips.end(), std::back_inserter(hull));
@@ -229,10 +236,17 @@ inline double reference_q_g(const Reference& reference) {
     weighted_x += w * (p.x() + q.x());
     weighted_y += w * (p.y() + q.y());
   }
-  if (!(twice_area > 0)) return 0.0;
+  if (!(twice_area > 0)) return {0.0, 0.0};
   const double gx = CGAL::to_double(weighted_x / (3 * twice_area)), gy = CGAL::to_double(weighted_y / (3 * twice_area));
-  return CGAL::to_double(twice_area) / 2 / (4 * std::numbers::pi) - (gx * gx + gy * gy);
+  return {CGAL::to_double(twice_area) / 2 / (4 * std::numbers::pi) - (gx * gx + gy * gy), CGAL::to_double(twice_area)};
 }
+
+/// expects a computed Q_G to be the reference's, to 1e-12 where that is well conditioned.
+#define EXPECT_Q_G_NEAR(computed, reference_quality)                         \
+  do {                                                                       \
+    const ::poinsot::test::Reference_quality expected_ = (reference_quality); \
+    if (expected_.twice_area > 1e-9) EXPECT_NEAR((computed), expected_.q_g, 1e-12); \
+  } while (false)
 
 /// The kinds of grasps of `grasps_of_every_kind`.
 enum class Grasp_kind {

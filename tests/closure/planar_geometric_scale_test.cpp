@@ -23,6 +23,17 @@ namespace {
 
 using test::Exact;
 
+/// expects the polygon's vertices to be those of the exact hull of all tips.
+void expect_polygon_of_every_tip(const std::vector<Force_through_origin>& polygon, const test::Reference& reference) {
+  const std::vector<Vector2> expected = test::reference_polygon(reference);
+  ASSERT_EQ(polygon.size(), expected.size());
+  for (const Force_through_origin& vertex : polygon) {
+    const bool found = std::any_of(expected.begin(), expected.end(),
+                                   [&](const Vector2& p) { return (p - vertex.force).norm() <= 1e-12; });
+    EXPECT_TRUE(found) << vertex.force.transpose();
+  }
+}
+
 TEST(planar_geometric_scale, verdict_and_q_g_match_the_full_enumeration) {
   Geometric_checker checker;
   int fc = 0, marginal = 0, not_in_equilibrium = 0;
@@ -37,7 +48,8 @@ TEST(planar_geometric_scale, verdict_and_q_g_match_the_full_enumeration) {
     not_in_equilibrium += expected == Closure::not_in_equilibrium;
     ASSERT_EQ(result.verdict.quality.q_g.has_value(), expected == Closure::force_closure);
     if (expected == Closure::force_closure) {
-      EXPECT_NEAR(*result.verdict.quality.q_g, test::reference_q_g(reference), 1e-12);
+      EXPECT_Q_G_NEAR(*result.verdict.quality.q_g, test::reference_q_g(reference));
+      expect_polygon_of_every_tip(result.polygon, reference);
     }
   }
   // Every outcome is well represented.
@@ -66,15 +78,8 @@ TEST(planar_geometric_scale, q_g_polygon_is_the_hull_of_every_tip_up_to_64_conta
     if (!result.verdict.force_closure()) continue;
     ++fc;
     const test::Reference reference = test::reference_forces(grasp);
-    EXPECT_NEAR(*result.verdict.quality.q_g, test::reference_q_g(reference), 1e-12);
-    // The polygon's vertices are those of the exact hull of all tips.
-    const std::vector<Vector2> expected = test::reference_polygon(reference);
-    ASSERT_EQ(result.polygon.size(), expected.size());
-    for (const Force_through_origin& vertex : result.polygon) {
-      const bool found = std::any_of(expected.begin(), expected.end(),
-                                     [&](const Vector2& p) { return (p - vertex.force).norm() <= 1e-12; });
-      EXPECT_TRUE(found) << vertex.force.transpose();
-    }
+    EXPECT_Q_G_NEAR(*result.verdict.quality.q_g, test::reference_q_g(reference));
+    expect_polygon_of_every_tip(result.polygon, reference);
   }
   EXPECT_GT(fc, 60);
 }
