@@ -35,6 +35,7 @@
 #include <numbers>
 #include <optional>
 #include <span>
+#include <tuple>
 
 namespace poinsot {
 
@@ -835,8 +836,10 @@ double pseudo_angle(const Vector2& v) {
 /// monotone chain). From then on the vertices are kept in increasing angle about o: a tip the
 /// hull certainly contains is dropped, a tip that sees the edge in its direction replaces the
 /// vertices it hides (in a large hull: is collected for a merge), and the rare tip too close
-/// to a vertex's direction to tell is collected for the next merge. (CGAL's hull functions allocate on every call, which the hot loop
-/// cannot afford.)
+/// to a vertex's direction to tell is collected for the next merge. A tip shorter than the
+/// hull's extent in its direction (bounds by sector of directions) is dropped without the
+/// exact test. (CGAL's hull functions allocate on every call, which the hot loop cannot
+/// afford.)
 class Tip_hull {
  public:
   void clear() {
@@ -904,13 +907,44 @@ class Tip_hull {
   /// returns the square of a radius r such that the disc |x| < r lies inside the hull (0 until
   /// o is strictly inside).
   double radius_squared() const { return m_radius_squared; }
+  /// returns the number of vertices.
+  std::size_t size() const { return m_hull.size(); }
+  /// The directions about o in 64 sectors of equal pseudo-angle, numbered counterclockwise
+  /// (modulo 64) from the positive x axis, for bounds of the hull's extent over ranges of
+  /// directions.
+  static constexpr int coarse_sectors = 64;
+  /// returns the coarse sector of a pseudo-angle.
+  static int coarse_sector(double pseudo_angle) {
+    return std::min(coarse_sectors - 1, static_cast<int>(pseudo_angle * (coarse_sectors / 4)));
+  }
+  /// returns the unit direction where coarse sector k (modulo 64) starts.
+  static const Vector2& coarse_sector_start(int k) {
+    static const std::array<Vector2, coarse_sectors> starts = [] {
+      std::array<Vector2, coarse_sectors> result;
+      for (int i = 0; i < coarse_sectors; ++i) {  // the inverse of pseudo_angle
+        const double angle = 4.0 * i / coarse_sectors, x = angle <= 2.0 ? 1.0 - angle : angle - 3.0;
+        result[static_cast<std::size_t>(i)] = Vector2(x, (angle <= 2.0 ? 1.0 : -1.0) * (1.0 - std::abs(x))).normalized();
+      }
+      return result;
+    }();
+    return starts[static_cast<std::size_t>(k & (coarse_sectors - 1))];
+  }
+  /// returns a lower bound of the square of the hull's extent from o over the directions of
+  /// coarse sector k (modulo 64) and its neighbours (0 until o is strictly inside).
+  double coarse_radius_squared(int k) const {
+    return m_radius_squared == 0.0 ? 0.0 : m_coarse[static_cast<std::size_t>(k & (coarse_sectors - 1))];
+  }
   /// returns whether the hull certainly contains `point`: inside the disc, or strictly inside
   /// the triangle of o and the hull edge in its direction by more than the rounding of the
   /// three orientations (coordinates at most 2; the bound of `Orientation_2`). False for NaN.
   bool contains(const Vector2& point) const {
-    if (point.squaredNorm() < m_radius_squared) return true;
+    const double square = point.squaredNorm();
+    if (square < m_radius_squared) return true;
     if (m_radius_squared == 0.0) return false;
-    const std::size_t n = m_hull.size(), k = find(pseudo_angle(point));
+    const double angle = pseudo_angle(point);
+    const auto sector = std::min(m_sectors.size() - 1, static_cast<std::size_t>(angle * m_sector_scale));
+    if (square < m_sectors[sector]) return true;
+    const std::size_t n = m_hull.size(), k = find(angle);
     const Vector2 &a = m_hull[k == 0 ? n - 1 : k - 1].point, &b = m_hull[k == n ? 0 : k].point;
     constexpr double bound = 34.0 * 0x1p-53 * 4.5;
     return cross(a, point) > bound && cross(point, b) > bound && cross(b - a, point - a) > bound;
@@ -927,9 +961,13 @@ class Tip_hull {
     return m_hull;
   }
   /// builds the hull of its vertices and the collected tips (Andrew's monotone chain), and,
-  /// when o is strictly inside, the vertices' angular order and the disc.
+  /// when o is strictly inside, the vertices' angular order, the disc and the bounds by
+  /// direction.
   void merge() {
-    if (m_pending.empty() && m_radius_squared > 0.0) return;
+    if (m_pending.empty() && m_radius_squared > 0.0) {  // (vertices were inserted since)
+      update_disc();
+      return;
+    }
     m_pending.insert(m_pending.end(), m_hull.begin(), m_hull.end());
     std::sort(m_pending.begin(), m_pending.end(), [](const Tip& a, const Tip& b) {
       return a.point.x() < b.point.x() || (a.point.x() == b.point.x() && a.point.y() < b.point.y());
@@ -946,13 +984,16 @@ class Tip_hull {
     for (std::size_t i = m_pending.size() - 1; m_pending.size() >= 2 && i-- > 0;) push(m_pending[i], lower);
     if (m_hull.size() > 1) m_hull.pop_back();  // the first point again
     m_pending.clear();
-    update_disc();
-    if (m_radius_squared == 0.0) return;
+    m_angles.clear();
+    m_radius_squared = 0.0;
+    const std::size_t n = m_hull.size();
+    for (std::size_t i = 0; i < n; ++i)  // o strictly inside?
+      if (n < 3 || !(cross(m_hull[i].point, m_hull[i + 1 == n ? 0 : i + 1].point) > 0.0)) return;
     const auto first = std::min_element(m_hull.begin(), m_hull.end(),
                                         [](const Tip& a, const Tip& b) { return pseudo_angle(a.point) < pseudo_angle(b.point); });
     std::rotate(m_hull.begin(), first, m_hull.end());
-    m_angles.clear();
     for (const Tip& tip : m_hull) m_angles.push_back(pseudo_angle(tip.point));
+    update_disc();
   }
 
  private:
@@ -968,18 +1009,34 @@ class Tip_hull {
     }
     return static_cast<std::size_t>(base - m_angles.data()) + (*base <= angle ? 1 : 0);
   }
-  /// sets the disc: the smallest distance from o to an edge's line (0 if o is not strictly
-  /// inside), less a relative margin far above the rounding of the distances.
+  /// sets the disc and the bounds by direction: the directions about o are cut into sectors of
+  /// equal pseudo-angle (about one per vertex), and a sector's bound is the smallest squared
+  /// distance from o to the line of an edge that spans its directions or those of a
+  /// neighbouring sector (a margin for rounded angles), less a relative margin far above the
+  /// rounding of the distances; the disc's is the smallest. \pre o strictly inside, the
+  /// vertices in angular order.
   void update_disc() {
     const std::size_t n = m_hull.size();
-    double smallest = n >= 3 ? std::numeric_limits<double>::infinity() : 0.0;  // squared
+    int sectors = 64;
+    while (sectors < 8192 && static_cast<std::size_t>(sectors) < n) sectors *= 2;
+    m_sector_scale = sectors / 4.0;
+    m_sectors.assign(static_cast<std::size_t>(sectors), std::numeric_limits<double>::infinity());
+    const auto sector = [&](double angle) { return std::min(sectors - 1, static_cast<int>(angle * m_sector_scale)); };
     for (std::size_t i = 0; i < n; ++i) {
-      const Vector2 &a = m_hull[i].point, &b = m_hull[(i + 1) % n].point;
-      const double w = cross(a, b);
-      smallest = w > 0.0 ? std::min(smallest, w * w / (b - a).squaredNorm()) : 0.0;
-      if (smallest == 0.0) break;
+      const std::size_t j = i + 1 == n ? 0 : i + 1;
+      const Vector2 &a = m_hull[i].point, &b = m_hull[j].point;
+      const double w = cross(a, b), distance = (1.0 - 1e-9) * w * w / (b - a).squaredNorm();
+      const int last = sector(m_angles[j]) + 1 + (j == 0 ? sectors : 0);
+      for (int k = sector(m_angles[i]) - 1; k <= last; ++k) {
+        double& bound = m_sectors[static_cast<std::size_t>(k & (sectors - 1))];
+        bound = std::min(bound, distance);
+      }
     }
-    m_radius_squared = smallest * (1.0 - 1e-9);
+    m_radius_squared = *std::min_element(m_sectors.begin(), m_sectors.end());
+    const std::size_t fine = m_sectors.size() / coarse_sectors;
+    for (std::size_t k = 0; k < static_cast<std::size_t>(coarse_sectors); ++k)
+      m_coarse[k] = *std::min_element(m_sectors.begin() + static_cast<std::ptrdiff_t>(k * fine),
+                                      m_sectors.begin() + static_cast<std::ptrdiff_t>((k + 1) * fine));
   }
 
   // The thesis's forces are at most 2 long (unit edges; a few ulps of rounding on top).
@@ -987,6 +1044,9 @@ class Tip_hull {
   std::vector<Tip> m_hull;        // the vertices (in increasing angle about o once it is inside)
   std::vector<double> m_angles;   // their pseudo-angles
   std::vector<Tip> m_pending;     // tips for the next merge
+  std::vector<double> m_sectors;  // bounds of the extent by direction, squared (see update_disc)
+  std::array<double, coarse_sectors> m_coarse{};  // the same over coarse sectors
+  double m_sector_scale = 0.0;    // sectors per unit of pseudo-angle
   std::size_t m_insertions = 0;
   double m_radius_squared = 0.0;
 };
@@ -997,6 +1057,8 @@ struct Polygon_work {
   std::vector<double> angle;                            // pseudo-angle of each edge's direction
   std::vector<Vector2> sorted_negative;                 // the negative edges' unit directions in angular order
   std::vector<bool> same_sense_added;                   // by positive edge (see `add_polygon_tips`)
+  std::vector<int> order, bundle;                       // edges by expression, each edge's bundle
+  std::vector<bool> both_signs;                         // by bundle
 };
 
 /// adds to `hull` the tips of every force through o that can be a vertex of Q_G's polygon
@@ -1039,16 +1101,48 @@ void add_polygon_tips(const Floating_grasp& floating, Polygon_work& work, Tip_hu
   // A pair is tried as (b) in floating point first, once the disc holds every unit tip (then a
   // c pair's tip is the same up to rounding, and a d pair's is inside), and classified only if
   // that tip may lie outside the hull.
-  // Parallel edges of the same expression (fixtures' faces) give one c tip, u_p + u_n = 2 u_p,
-  // for every pair: it is added once per positive edge.
+  // Edges of the same expression (same normal, mu and side: the faces of fixtures) form a
+  // bundle with one unit direction u. Any pair of them gives the same c tip, 2 u, added once
+  // per positive edge. Once bundles are seen, a pair from two bundles that both hold edges of
+  // both moment signs is skipped: its tip lies on the circle of diameter [0, u + u'] between
+  // the directions u and u', so inside the triangle of o, 2 u and 2 u' (touching its third side
+  // at u + u'), which is in the hull: both c tips are (for u . u' > -1/2, well away from
+  // antiparallel).
   work.same_sense_added.assign(edges.size(), false);
+  work.bundle.clear();
+  const auto build_bundles = [&] {
+    work.order.resize(edges.size());
+    for (std::size_t i = 0; i < edges.size(); ++i) work.order[i] = static_cast<int>(i);
+    const auto key = [&](int i) {
+      const Contact_2& c = floating.grasp->contacts[edges[i].contact];
+      return std::make_tuple(c.normal.x(), c.normal.y(), c.mu, edges[i].side);
+    };
+    std::sort(work.order.begin(), work.order.end(), [&](int a, int b) { return key(a) < key(b); });
+    work.bundle.assign(edges.size(), 0);
+    work.both_signs.clear();
+    std::array<bool, 2> signs{};
+    for (std::size_t i = 0; i < work.order.size(); ++i) {
+      if (i > 0 && key(work.order[i]) != key(work.order[i - 1])) {
+        work.both_signs.push_back(signs[0] && signs[1]);
+        signs = {};
+      }
+      const int e = work.order[i];
+      work.bundle[e] = static_cast<int>(work.both_signs.size());
+      signs[edges[e].moment_sign == CGAL::POSITIVE ? 0 : 1] |= edges[e].moment_sign != CGAL::ZERO;
+    }
+    work.both_signs.push_back(signs[0] && signs[1]);
+  };
   const auto visit = [&](int p, int n) {
     if (same_expression(floating, edges[p], edges[n])) {
       if (!work.same_sense_added[p])
         hull.add({edges[p].unit + edges[n].unit, {std::min(p, n), std::max(p, n), Pair_configuration::c_parallel_same_sense}});
       work.same_sense_added[p] = true;
+      if (work.bundle.empty()) build_bundles();
       return;
     }
+    if (!work.bundle.empty() && work.both_signs[work.bundle[p]] && work.both_signs[work.bundle[n]] &&
+        edges[p].unit.dot(edges[n].unit) > -0.5)
+      return;
     Tip tip{};
     const bool tried = disc_covers_units();
     if (tried) {
@@ -1091,15 +1185,53 @@ void add_polygon_tips(const Floating_grasp& floating, Polygon_work& work, Tip_hu
     if (m > 1) visit(p, negative[previous(k)]);
   });
   hull.merge();
-  for_each_positive([&](int p, std::size_t seed) {  // the windows u_p . u_n >= r^2 / 2 - 1, from the seeds
+  // The walks, both ways from the seeds, stop once every tip a further pair can have lies inside
+  // the hull. A pair's tip lies in a direction d between u_p and u_n, at most |u_p + u_n| long
+  // (which only shrinks along the walk) and at most 1 + u_p . d. So in a sector of directions
+  // where 1 + u_p . d stays below the hull's extent no tip of p reaches beyond it, and the walk
+  // goes on while |u_p + u_n| reaches the extent in one of the other sectors; a pair is visited
+  // only if it reaches the extent in a sector from u_p to u_n. (Beyond beta = acos(r - 1) from
+  // u_p, r the disc's radius, no tip of p reaches beyond the disc.) Until the disc holds every
+  // unit tip (d pairs') there is no window.
+  constexpr int sectors = Tip_hull::coarse_sectors;
+  const auto extent = [&](const Vector2& u, int own, int turn, int j) {  // of the j-th sector from u's, or infinity
+    const int k = own + turn * j;  // (the angle to the sector's nearest direction, less a sector of margin)
+    const double cos = j <= 1 ? 1.0 : u.dot(Tip_hull::coarse_sector_start(turn > 0 ? k - 1 : k + 2));
+    const double radius = hull.coarse_radius_squared(k);
+    return (1.0 + cos) * (1.0 + cos) < (1.0 - slack) * radius ? std::numeric_limits<double>::infinity() : radius;
+  };
+  const auto stop = [&](const Vector2& u, int own, int turn) {
+    double smallest = std::numeric_limits<double>::infinity();
+    for (int j = 0; j < sectors / 2; ++j) {
+      smallest = std::min(smallest, extent(u, own, turn, j));
+      const double cos = u.dot(Tip_hull::coarse_sector_start(turn > 0 ? own + j : own - j + 1));
+      if (j >= 2 && (1.0 + cos) * (1.0 + cos) < (1.0 - slack) * hull.radius_squared()) break;  // the rest is in the disc
+    }
+    return (1.0 - slack) * smallest;
+  };
+  for_each_positive([&](int p, std::size_t seed) {
     const Vector2 u = edges[p].unit;
-    const double lowest = disc_covers_units() ? 0.5 * hull.radius_squared() - 1.0 - slack
-                                              : -std::numeric_limits<double>::infinity();
+    const int own = Tip_hull::coarse_sector(work.angle[p]);
     std::size_t visited = std::min<std::size_t>(2, m);
-    for (std::size_t k = next(seed); visited < m && u.dot(sorted[k]) >= lowest; k = next(k), ++visited)
-      visit(p, negative[k]);
-    for (std::size_t k = previous(previous(seed)); visited < m && u.dot(sorted[k]) >= lowest; k = previous(k), ++visited)
-      visit(p, negative[k]);
+    const auto walk = [&](std::size_t k, auto step, int turn) {
+      const bool window = disc_covers_units();
+      // (The extent by direction pays where the hull has many vertices; else the disc.)
+      const bool by_direction = window && hull.size() > 256;
+      const double reach = !window ? 0.0 : by_direction ? stop(u, own, turn) : (1.0 - slack) * hull.radius_squared();
+      double nearer = std::numeric_limits<double>::infinity();  // the extent over the sectors from u_p to u_n
+      for (int covered = 0; visited < m; k = step(k), ++visited) {
+        const double sum = (u + sorted[k]).squaredNorm();
+        if (sum < reach) return;
+        if (by_direction) {
+          const int j = ((Tip_hull::coarse_sector(work.angle[negative[k]]) - own) * turn) & (sectors - 1);
+          for (; covered <= std::min(j + 1, sectors / 2); ++covered) nearer = std::min(nearer, extent(u, own, turn, covered));
+          if (sum < (1.0 - slack) * nearer) continue;
+        }
+        visit(p, negative[k]);
+      }
+    };
+    walk(next(seed), next, 1);
+    walk(previous(previous(seed)), previous, -1);
   });
 }
 
