@@ -23,14 +23,24 @@ namespace {
 
 using test::Exact;
 
-/// expects the polygon's vertices to be those of the exact hull of all tips.
+/// expects the polygon's vertices to be those of the exact hull of all tips, up to slivers:
+/// a hull vertex the polygon leaves out must lie within 1e-12 of it (a tip rounded off the
+/// line of two others, as parallel faces give; it changes Q_G by less than rounding).
 void expect_polygon_of_every_tip(const std::vector<Force_through_origin>& polygon, const test::Reference& reference) {
   const std::vector<Vector2> expected = test::reference_polygon(reference);
-  ASSERT_EQ(polygon.size(), expected.size());
   for (const Force_through_origin& vertex : polygon) {
     const bool found = std::any_of(expected.begin(), expected.end(),
                                    [&](const Vector2& p) { return (p - vertex.force).norm() <= 1e-12; });
     EXPECT_TRUE(found) << vertex.force.transpose();
+  }
+  ASSERT_GE(polygon.size(), 3u);
+  for (const Vector2& p : expected) {
+    double outside = -std::numeric_limits<double>::infinity();  // the largest distance beyond an edge's line
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+      const Vector2 &a = polygon[i].force, &b = polygon[(i + 1) % polygon.size()].force;
+      outside = std::max(outside, -cross(b - a, p - a) / (b - a).norm());
+    }
+    EXPECT_LE(outside, 1e-12) << p.transpose();
   }
 }
 
