@@ -3,7 +3,8 @@
 /// (mu = tan 20 deg), o at the centre, decided by every planar method on the same grasps in
 /// one run. Per method: grasps evaluated, FC count, mean time per grasp, ratio to the
 /// geometric test, and disagreements with the geometric verdict. Single-threaded; times are
-/// the thread's CPU time (robust on a shared machine), with the elapsed time beside them.
+/// the thread's CPU time (robust on a shared machine), the median of five interleaved rounds,
+/// with the elapsed time beside them.
 
 #include "command_registry.h"
 #include "cpu_time.h"
@@ -15,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -40,9 +42,9 @@ struct Method_row {
   std::function<bool(const Grasp_2&)> decide;  ///< returns force_closure
   long long fc = 0;
   long long disagreements = 0;
-  double mean_microseconds = 0.0;       ///< this thread's CPU time per grasp
+  double mean_microseconds = 0.0;       ///< this thread's CPU time per grasp (median over the rounds)
   double mean_wall_microseconds = 0.0;  ///< elapsed time per grasp (inflated on a busy machine)
-  int passes = 0;
+  int passes = 0;                       ///< passes over the grasps, all rounds
 };
 
 /// returns `count` ellipse grasps (SPEC 5): c = (2 cos t, sin t), inward unit normal
@@ -140,29 +142,50 @@ int run_bench_fc2d(const Bench_fc2d_arguments& arguments) {
     return 100.0 * static_cast<double>(decided_by[static_cast<int>(stage)]) / static_cast<double>(grasps.size());
   };
 
+  // The rows are timed in turn, in five rounds, and each row's time is the median of its rounds:
+  // a burst of load on the shared machine then inflates one round of one row, not the ratios.
+  // In a round a fast method repeats its pass over the grasps until 0.04 s of CPU time have
+  // passed, so that its mean is not a clock artefact; a method whose pass takes over 0.5 s
+  // runs in the first round only. The first pass records the verdicts.
+  constexpr int rounds = 5;
+  std::vector<std::vector<double>> cpu(rows.size()), wall(rows.size());
   std::vector<char> reference;
-  for (Method_row& row : rows) {
-    // One pass records the verdicts; fast methods are repeated until 0.2 s of CPU time have
-    // passed so that their mean is not a clock artefact.
-    std::vector<char> verdicts(grasps.size());
-    double seconds = 0.0, wall_seconds = 0.0;
-    using Clock = std::chrono::steady_clock;
-    do {
-      const auto start = Clock::now();
-      const double cpu_start = thread_cpu_seconds();
-      for (std::size_t i = 0; i < grasps.size(); ++i) verdicts[i] = row.decide(grasps[i]) ? 1 : 0;
-      seconds += thread_cpu_seconds() - cpu_start;
-      wall_seconds += std::chrono::duration<double>(Clock::now() - start).count();
-      ++row.passes;
-    } while (seconds < 0.2 && row.passes < 100);
-    const double evaluations = static_cast<double>(grasps.size()) * row.passes;
-    row.mean_microseconds = 1e6 * seconds / evaluations;
-    row.mean_wall_microseconds = 1e6 * wall_seconds / evaluations;
-    if (reference.empty()) reference = verdicts;
-    for (std::size_t i = 0; i < grasps.size(); ++i) {
-      row.fc += verdicts[i];
-      row.disagreements += verdicts[i] != reference[i];
+  using Clock = std::chrono::steady_clock;
+  for (int round = 0; round < rounds; ++round) {
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      Method_row& row = rows[r];
+      if (round > 0 && cpu[r].front() * static_cast<double>(grasps.size()) > 0.5e6) continue;
+      std::vector<char> verdicts(grasps.size());
+      double seconds = 0.0, wall_seconds = 0.0;
+      int passes = 0;
+      do {
+        const auto start = Clock::now();
+        const double cpu_start = thread_cpu_seconds();
+        for (std::size_t i = 0; i < grasps.size(); ++i) verdicts[i] = row.decide(grasps[i]) ? 1 : 0;
+        seconds += thread_cpu_seconds() - cpu_start;
+        wall_seconds += std::chrono::duration<double>(Clock::now() - start).count();
+        ++passes;
+      } while (seconds < 0.04 && passes < 20);
+      const double evaluations = static_cast<double>(grasps.size()) * passes;
+      cpu[r].push_back(1e6 * seconds / evaluations);
+      wall[r].push_back(1e6 * wall_seconds / evaluations);
+      row.passes += passes;
+      if (round > 0) continue;
+      if (reference.empty()) reference = verdicts;
+      for (std::size_t i = 0; i < grasps.size(); ++i) {
+        row.fc += verdicts[i];
+        row.disagreements += verdicts[i] != reference[i];
+      }
     }
+  }
+  const auto median = [](std::vector<double> values) {
+    std::sort(values.begin(), values.end());
+    const std::size_t n = values.size();
+    return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+  };
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    rows[r].mean_microseconds = median(cpu[r]);
+    rows[r].mean_wall_microseconds = median(wall[r]);
   }
 
   const double base = rows[0].mean_microseconds, base_with_quality = rows[1].mean_microseconds;
@@ -223,7 +246,8 @@ const Command_registration registration(
       command.add_flag("--json", arguments->json, "print one JSON object instead of the table");
       command.footer(
           "Every method decides the same grasps in one run. 'us/grasp' is the mean CPU time of the (single) "
-          "thread per grasp, 'wall us' the elapsed time, which a busy machine inflates. 'x geometric' is the "
+          "thread per grasp, the median of five rounds that time the methods in turn, 'wall us' the elapsed "
+          "time, which a busy machine inflates. 'x geometric' is the "
           "method's CPU time divided by the geometric test's (verdict and certificate, as ray shooting gives), "
           "'x geom+Q_G' divided by the geometric test's with Q_G (a verdict and a quality, as the LP variant "
           "gives). 'disagreements' counts grasps whose force-closure verdict differs from the geometric test's.");

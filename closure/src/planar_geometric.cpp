@@ -608,13 +608,15 @@ bool remove_zero_forces(Force_list<NT>& forces, std::size_t first, const Sign_te
 }
 
 /// The exact part of the test in number type NT (SPEC 2 Steps I and II and the verdict);
-/// `rounded` holds the edges' rounded poles, which only order them.
-template <class NT>
-void analyse(const std::vector<Contact_2>& contacts, const Vector2& origin, const std::vector<Floating_edge>& rounded,
+/// `rounded()` returns the edges in floating point, whose rounded poles only order them.
+template <class NT, class Rounded>
+void analyse(const std::vector<Contact_2>& contacts, const Vector2& origin, const Rounded& rounded,
              const Sign_test<NT>& sign, Exact_outcome& outcome) {
   // Step I: the cone edges' moments about o.
+  std::size_t edge_count = 0;
+  for (const Contact_2& contact : contacts) edge_count += contact.mu == 0.0 ? 1 : 2;
   boost::container::small_vector<Exact_edge<NT>, 16> edges;
-  edges.reserve(rounded.size());
+  edges.reserve(edge_count);
   for (const Contact_2& contact : contacts)
     for (int side = 0; side < (contact.mu == 0.0 ? 1 : 2); ++side) {
       edges.push_back(make_cone_edge<NT>(contact, side, origin, sign));
@@ -632,22 +634,29 @@ void analyse(const std::vector<Contact_2>& contacts, const Vector2& origin, cons
   outcome.has_positive_moment = !positive.empty();
   outcome.has_negative_moment = !negative.empty();
 
-  // Step II without listing the pairs: a quick certificate first (candidate pairs that, with
-  // the edges through o, positively span the plane); failing it, the vertices of the
-  // Minkowski sum of the pole hulls, which generate the cone of all pairs' forces.
+  // Step II. Few pairs (small grasps) are all listed. Else without listing the pairs: a quick
+  // certificate first (candidate pairs that, with the edges through o, positively span the
+  // plane); failing it, the vertices of the Minkowski sum of the pole hulls, which generate
+  // the cone of all pairs' forces.
   outcome.balanced_pair = false;
   std::array<int, 4> witness{};
   bool decided = false;
-  if (!positive.empty() && !negative.empty()) {
+  constexpr std::size_t few_pairs = 32;
+  if (!positive.empty() && !negative.empty() && positive.size() * negative.size() <= few_pairs) {
     const std::size_t first_pair = forces.size();
-    append_candidate_forces(positive, negative, rounded, forces);
+    for (const Exact_edge<NT>* p : positive)
+      for (const Exact_edge<NT>* n : negative) forces.push_back(pair_force(*p, *n));
+    outcome.balanced_pair = remove_zero_forces(forces, first_pair, sign);
+  } else if (!positive.empty() && !negative.empty()) {
+    const std::size_t first_pair = forces.size();
+    append_candidate_forces(positive, negative, rounded(), forces);
     outcome.balanced_pair = remove_zero_forces(forces, first_pair, sign);
     witness = decide_span<NT>({forces.data(), forces.size()}, sign, outcome.span);
     decided = outcome.span == Span::positive;
     if (!decided) {
       forces.erase(forces.begin() + static_cast<std::ptrdiff_t>(first_pair), forces.end());
-      sort_by_pole(positive, rounded, sign);
-      sort_by_pole(negative, rounded, sign);
+      sort_by_pole(positive, rounded(), sign);
+      sort_by_pole(negative, rounded(), sign);
       Edge_list<NT> positive_hull, negative_hull;
       pole_hull(positive, sign, positive_hull);
       pole_hull(negative, sign, negative_hull);
@@ -670,10 +679,13 @@ void analyse(const std::vector<Contact_2>& contacts, const Vector2& origin, cons
 
 /// runs the analysis with filtered arithmetic from stage `first` (run_filtered); returns the
 /// stage that decided. Exact.
-Geometric_arithmetic analyse_exactly(const Grasp_2& grasp, const std::vector<Floating_edge>& rounded,
-                                     Geometric_arithmetic first, const std::optional<Static_bounds>& bounds,
-                                     Exact_outcome& outcome) {
+Geometric_arithmetic analyse_exactly(const Grasp_2& grasp, Floating_grasp& floating, Geometric_arithmetic first,
+                                     const std::optional<Static_bounds>& bounds, Exact_outcome& outcome) {
   Geometric_arithmetic decided_by = first;
+  const auto rounded = [&]() -> const std::vector<Floating_edge>& {
+    if (floating.grasp != &grasp) floating_edges(grasp, bounds, floating);
+    return floating.edges;
+  };
   run_filtered(
       [&]<class NT>(const Sign_test<NT>& sign) {
         analyse<NT>(grasp.contacts, grasp.origin, rounded, sign, outcome);
@@ -1016,8 +1028,9 @@ class Tip_hull {
   /// rounding of the distances; the disc's is the smallest. \pre o strictly inside, the
   /// vertices in angular order.
   void update_disc() {
+    // (Small hulls need only the disc: their exact test is cheap, their walks short.)
     const std::size_t n = m_hull.size();
-    int sectors = 64;
+    int sectors = n < 16 ? 1 : 64;
     while (sectors < 8192 && static_cast<std::size_t>(sectors) < n) sectors *= 2;
     m_sector_scale = sectors / 4.0;
     m_sectors.assign(static_cast<std::size_t>(sectors), std::numeric_limits<double>::infinity());
@@ -1027,12 +1040,14 @@ class Tip_hull {
       const Vector2 &a = m_hull[i].point, &b = m_hull[j].point;
       const double w = cross(a, b), distance = (1.0 - 1e-9) * w * w / (b - a).squaredNorm();
       const int last = sector(m_angles[j]) + 1 + (j == 0 ? sectors : 0);
-      for (int k = sector(m_angles[i]) - 1; k <= last; ++k) {
+      for (int k = sector(m_angles[i]) - 1; k <= last && sectors > 1; ++k) {
         double& bound = m_sectors[static_cast<std::size_t>(k & (sectors - 1))];
         bound = std::min(bound, distance);
       }
+      if (sectors == 1) m_sectors[0] = std::min(m_sectors[0], distance);
     }
     m_radius_squared = *std::min_element(m_sectors.begin(), m_sectors.end());
+    if (n <= 256) return;  // (the coarse bounds stop the walks of large hulls only)
     const std::size_t fine = m_sectors.size() / coarse_sectors;
     for (std::size_t k = 0; k < static_cast<std::size_t>(coarse_sectors); ++k)
       m_coarse[k] = *std::min_element(m_sectors.begin() + static_cast<std::ptrdiff_t>(k * fine),
@@ -1321,8 +1336,8 @@ const Geometric_result& Geometric_checker::check(const Grasp_2& grasp) {
   const Geometric_options& options = impl.options;
   Geometric_result& result = impl.result;
   const std::optional<Static_bounds> bounds = static_bounds(grasp.contacts, grasp.origin);
-  floating_edges(grasp, bounds, impl.floating);
-  result.decided_by = analyse_exactly(grasp, impl.floating.edges, options.first_stage, bounds, impl.outcome);
+  impl.floating.grasp = nullptr;  // (computed when first needed)
+  result.decided_by = analyse_exactly(grasp, impl.floating, options.first_stage, bounds, impl.outcome);
   const Exact_outcome& outcome = impl.outcome;
   result.moments_of_both_signs = outcome.has_positive_moment && outcome.has_negative_moment;
 
@@ -1344,6 +1359,7 @@ const Geometric_result& Geometric_checker::check(const Grasp_2& grasp) {
   const bool fc = verdict.force_closure();
   const bool polygon_wanted = fc && (options.compute_quality || options.keep_polygon);
   if (!options.compute_certificate && !polygon_wanted) return result;
+  if (impl.floating.grasp != &grasp) floating_edges(grasp, bounds, impl.floating);
   complete_floating_edges(outcome.moment_signs, outcome.deciding, polygon_wanted, impl.floating);
 
   // The deciding forces with the thesis's magnitudes: the FC certificate, and Q_G's first tips.

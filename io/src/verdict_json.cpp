@@ -47,7 +47,7 @@ Json no_certificate(const Verdict& verdict) {
 
 Json spanning_wrenches(const Verdict& verdict) {
   Json wrenches = Json::array();
-  for (const Eigen::VectorXd& wrench : verdict.certificate.spanning) wrenches.push_back(array(wrench));
+  for (const Wrench& wrench : verdict.certificate.spanning) wrenches.push_back(array(wrench));
   return {{"kind", "spanning_wrenches"},
           {"wrenches", wrenches},
           {"text", std::to_string(verdict.certificate.spanning.size()) + " wrenches positively span the wrench space"}};
@@ -59,7 +59,7 @@ Json planar_certificate(const Verdict& verdict, const Grasp_2& grasp, const Verd
     if (certificate.spanning.empty()) return no_certificate(verdict);
     if (certificate.spanning.front().size() != 2) return spanning_wrenches(verdict);
     Json forces = Json::array();
-    for (const Eigen::VectorXd& force : certificate.spanning) forces.push_back(array(force));
+    for (const Wrench& force : certificate.spanning) forces.push_back(array(force));
     Json result = {{"kind", "forces_through_origin"}, {"origin", array(grasp.origin)}, {"forces", forces}};
     if (context.forces && context.forces->size() == certificate.spanning.size()) {
       Json sources = Json::array();

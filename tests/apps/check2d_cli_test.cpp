@@ -8,6 +8,7 @@
 #include <gmock/gmock.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -129,6 +130,37 @@ TEST_F(Check2dCli, SvgForOneProblemAndNumberedSvgsForSeveral) {
     EXPECT_TRUE(fs::exists(picture)) << picture;
   }
   EXPECT_FALSE(fs::exists(m_dir / "pic.svg"));
+}
+
+TEST_F(Check2dCli, ManyContactsGiveAShortCertificateAndABoundedPicture) {
+  // 1 000 frictional contacts on the ellipse of SPEC 5: about a million pairs of cone edges.
+  // The certificate lists at most four forces through o; the picture draws only the deciding
+  // forces and Q_G's polygon, not one arrow per pair.
+  std::string contacts;
+  for (int i = 0; i < 1000; ++i) {
+    const double t = 2.0 * 3.141592653589793 * (i + 0.5) / 1000.0;
+    const double nx = -std::cos(t), ny = -2.0 * std::sin(t), length = std::hypot(nx, ny);
+    contacts += (i ? "," : "") + Json{{"point", {2.0 * std::cos(t), std::sin(t)}}, {"normal", {nx / length, ny / length}}}.dump();
+  }
+  const std::string input = file("many.json", R"({"dimension": 2, "mu": 0.364, "origin": [0, 0], "contacts": [)" + contacts + "]}");
+  const std::string picture = (m_dir / "many.svg").string();
+  const Cli_run result = run("check2d '" + input + "' --svg '" + picture + "'");
+  ASSERT_EQ(result.status, 0) << result.err;
+  const auto lines = result.lines();
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_LT(lines[0].size(), 2000u);
+  const Json json = Json::parse(lines[0]);
+  EXPECT_EQ(json["force_closure"], true);
+  EXPECT_GT(json["quality"]["q_g"].get<double>(), 0.8);  // nearly the disc of radius 2
+  EXPECT_LE(json["certificate"]["forces"].size(), 4u);
+  EXPECT_EQ(json["certificate"]["sources"].size(), json["certificate"]["forces"].size());
+  // Arrows: one per contact normal, deciding force and polygon vertex (the polygon of 1 000
+  // evenly spread contacts has about 1 000 vertices), against a million with one per pair.
+  const std::string svg = read_text(picture);
+  std::size_t arrows = 0;
+  for (std::size_t at = svg.find("<g><line"); at != std::string::npos; at = svg.find("<g><line", at + 1)) ++arrows;
+  EXPECT_GT(arrows, 1000u);
+  EXPECT_LT(arrows, 3000u);
 }
 
 struct Bad_case {

@@ -15,8 +15,10 @@
 /// * planar FC: {"kind": "forces_through_origin", "origin": [x, y], "forces": [[fx, fy], ...],
 ///   "sources": [{"edges": [j, k], "configuration": "b"}, ...] (geometric test only: the cone
 ///   edges, numbered in contact order, +alpha then -alpha, one edge per frictionless contact),
-///   "text": "..."}; other methods' FC certificates: {"kind": "spanning_wrenches",
-///   "wrenches": [[fx, fy, tz], ...]};
+///   "text": "..."}: at most four forces through o (thesis magnitudes) that positively span the
+///   plane, chosen exactly among all of them (`Geometric_result::forces`); the others, one per
+///   pair of cone edges, are not listed, so the line stays short for any number of contacts.
+///   Other methods' FC certificates: {"kind": "spanning_wrenches", "wrenches": [[fx, fy, tz], ...]};
 /// * planar not FC or marginal: {"kind": "unresisted_push", "wrench": [fx, fy, tz],
 ///   "direction": [ux, uy], "point": [px, py], "text": "a push along (ux, uy) at (px, py) is not
 ///   resisted"} with `point = o + f x t / |f|^2` on the line of action, or {"kind":
@@ -46,8 +48,8 @@ namespace poinsot {
 struct Verdict_json_context {
   std::size_t line = 0;  ///< input line number (1-based); 0 leaves "line" out
   std::string name;      ///< the problem's name; empty leaves "name" out
-  /// the geometric test's forces through `o`, when available: adds "sources" to a planar FC
-  /// certificate. Not owned; may be null.
+  /// the geometric test's deciding forces through `o` (`Geometric_result::forces`), when
+  /// available: adds "sources" to a planar FC certificate. Not owned; may be null.
   const std::vector<Force_through_origin>* forces = nullptr;
 };
 
