@@ -683,7 +683,11 @@ Geometric_arithmetic analyse_exactly(const Grasp_2& grasp, Floating_grasp& float
                                      const std::optional<Static_bounds>& bounds, Exact_outcome& outcome) {
   Geometric_arithmetic decided_by = first;
   const auto rounded = [&]() -> const std::vector<Floating_edge>& {
-    if (floating.grasp != &grasp) floating_edges(grasp, bounds, floating);
+    if (floating.grasp != &grasp) {
+      // (The same doubles in every stage: intervals round upwards, these to nearest.)
+      const CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);
+      floating_edges(grasp, bounds, floating);
+    }
     return floating.edges;
   };
   run_filtered(
