@@ -71,8 +71,11 @@ int run_check2d(const Check2d_arguments& arguments) {
   Ray_shooting_options ray_options;
   ray_options.exact = arguments.exact;
 
-  // 2. Compute every verdict, JSON line and picture.
+  // 2. Compute every verdict, JSON line and picture (one checker per method: GLPK workspaces
+  // are kept between problems).
   Geometric_checker checker(geometric_options);
+  Planar_lp_checker lp_checker(lp_options), lp_3_2_checker(lp_3_2_options), lp_3_3_checker(lp_3_3_options);
+  Planar_ray_shooting_checker ray_checker(ray_options);
   std::string output;
   std::vector<std::pair<std::string, std::string>> pictures;
   for (const Grasp_problem& problem : problems) {
@@ -87,17 +90,17 @@ int run_check2d(const Check2d_arguments& arguments) {
     if (arguments.method == "geometric") {
       output += verdict_json(geometric.verdict, grasp, context);
     } else if (arguments.method == "lp") {
-      output += verdict_json(check_lp(grasp, lp_options), grasp, context);
+      output += verdict_json(lp_checker.check(grasp), grasp, context);
     } else if (arguments.method == "rayshoot") {
-      output += verdict_json(check_ray_shooting(grasp, ray_options), grasp, context);
+      output += verdict_json(ray_checker.check(grasp), grasp, context);
     } else if (arguments.method == "hull") {
       output += verdict_json(check_hull(grasp), grasp, context);
     } else {
       const std::vector<Named_verdict> verdicts = {
           {"geometric", geometric.verdict},
-          {"lp", check_lp(grasp, lp_3_2_options)},
-          {"lp_3_3", check_lp(grasp, lp_3_3_options)},
-          {"rayshoot", check_ray_shooting(grasp, ray_options)},
+          {"lp", lp_3_2_checker.check(grasp)},
+          {"lp_3_3", lp_3_3_checker.check(grasp)},
+          {"rayshoot", ray_checker.check(grasp)},
           {"hull", check_hull(grasp)},
       };
       output += verdicts_json(verdicts, grasp, context);

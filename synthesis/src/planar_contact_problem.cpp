@@ -211,7 +211,7 @@ double Planar_contact_problem::energy(const State& state) {
       energy = -objective;
       break;
     case Planar_objective::lp: {
-      const Verdict lp = check_lp(m_grasp);
+      const Verdict lp = m_lp_checker.check(m_grasp);
       // The geometric test decided closure; without an LP optimum the layout scores worst.
       objective = lp.quality.lp_mean.value_or(std::numeric_limits<double>::infinity());
       energy = std::isfinite(objective) ? -1.0 / (1.0 + objective) : 0.0;

@@ -4,6 +4,7 @@
 /// parameters `s_1..s_n`; it keeps the top-k archive and the first-closure count as it
 /// evaluates energies (see planar_synthesis.h for the energy).
 
+#include <poinsot/closure/planar_baselines.h>
 #include <poinsot/closure/planar_geometric.h>
 #include <poinsot/synthesis/planar_synthesis.h>
 
@@ -69,6 +70,7 @@ class Planar_contact_problem {
   std::vector<std::vector<Boundary_interval>> m_intervals;  ///< per contact, empty = whole boundary
   bool m_interchangeable = true;
   Geometric_checker m_checker;
+  Planar_lp_checker m_lp_checker;  ///< the LP objective's workspace (kept between evaluations)
   Grasp_2 m_grasp;
   std::vector<Archived_layout> m_archive;
   long long m_evaluations = 0;

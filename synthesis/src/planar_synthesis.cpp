@@ -94,6 +94,8 @@ Planar_synthesis_result finish(const Planar_boundary& boundary, const Planar_syn
   Planar_synthesis_result result;
   result.evaluations = problem.evaluations();
   result.first_closure_evaluation = problem.first_closure_evaluation();
+  Planar_lp_checker lp_checker;
+  Planar_ray_shooting_checker ray_checker;
   for (const detail::Archived_layout& archived : problem.archive()) {
     Planar_layout layout;
     layout.s = archived.s;
@@ -103,9 +105,9 @@ Planar_synthesis_result finish(const Planar_boundary& boundary, const Planar_syn
     geometric.compute_quality = true;
     geometric.compute_certificate = true;
     layout.geometric = check_geometric(layout.grasp, geometric).verdict;
-    layout.lp = check_lp(layout.grasp);
+    layout.lp = lp_checker.check(layout.grasp);
     layout.hull = check_hull(layout.grasp);
-    layout.ray_shooting = check_ray_shooting(layout.grasp);
+    layout.ray_shooting = ray_checker.check(layout.grasp);
     result.layouts.push_back(std::move(layout));
   }
   result.feasible = !result.layouts.empty();
