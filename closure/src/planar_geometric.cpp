@@ -7,15 +7,19 @@
 /// the Minkowski sum of the positive edges' poles and the negative edges' poles, and the cone
 /// they generate — all the verdict needs — is the cone of the Minkowski sum of the two poles'
 /// convex hulls, whose vertices are at most |hull 1| + |hull 2| pair forces. The analysis
-/// builds both hulls (Andrew's monotone chain on poles in homogeneous coordinates (v, |t|)),
-/// merges them into the sum's vertices, adds the edges through o, and decides how these
-/// forces sit around o from the extreme ones in angular order: O(n log n), not O(n^2). It is
-/// templated on the number type and runs first on doubles with a static error bound per kind
-/// of quantity, then, if any sign is uncertain, on CGAL intervals, and last on CGAL::Mpzf.
+/// first tries a quick certificate (six candidate pairs, the sum's vertices farthest along six
+/// directions by rounded poles); failing it, it builds both hulls (Andrew's monotone chain on
+/// poles in homogeneous coordinates (v, |t|)), merges them into the sum's vertices, adds the
+/// edges through o, and decides how these forces sit around o from the extreme ones in
+/// angular order: O(n log n), not O(n^2). (Small grasps list their few pairs.) It is templated
+/// on the number type and runs first on doubles with a static error bound per kind of
+/// quantity, then, if any sign is uncertain, on CGAL intervals, and last on CGAL::Mpzf.
 ///
 /// Floating-point part. The deciding forces get the thesis's magnitudes; Q_G's polygon is the
-/// exact convex hull of the tips of all forces through o, built from the pairs whose tip can
-/// lie outside the disc about o that the polygon found so far contains.
+/// exact convex hull of the tips of all forces through o, kept incrementally: pairs are
+/// visited in windows about each positive edge's angle, out to where no tip of a further pair
+/// can reach beyond the polygon found so far, and a tip the polygon certainly contains is
+/// dropped (`add_polygon_tips`, `Tip_hull`).
 
 #include "planar_grasp_validation.h"
 
@@ -1087,11 +1091,11 @@ struct Polygon_work {
 /// long (exactly 1 for d), so once the hull holds a disc of radius r > 1 only pairs with
 /// u_p . u_n >= r^2 / 2 - 1 can add a vertex: with both sides sorted by angle these form a
 /// window about each positive edge's angle, which a walk visits, after each positive edge's
-/// nearest negative edges have grown the hull. In the window a pair is first tried as (b), in
-/// floating point, and classified only if that tip may lie outside the hull (the tip of a c
-/// pair is the same up to rounding, and a d pair's unit tip is inside the disc). Few pairs
-/// (small grasps) are all visited, without sorting. Configurations are exact; the tips are
-/// floating point.
+/// nearest negative edges have grown the hull (a large hull narrows the windows further by
+/// direction, see the walks). In the window a pair is first tried as (b), in floating point,
+/// and classified only if that tip may lie outside the hull (the tip of a c pair is the same
+/// up to rounding, and a d pair's unit tip is inside the disc). Few pairs (small grasps) are
+/// all visited, without sorting. Configurations are exact; the tips are floating point.
 void add_polygon_tips(const Floating_grasp& floating, Polygon_work& work, Tip_hull& hull) {
   const std::vector<Floating_edge>& edges = floating.edges;
   work.positive.clear();
@@ -1101,6 +1105,11 @@ void add_polygon_tips(const Floating_grasp& floating, Polygon_work& work, Tip_hu
     const CGAL::Sign sign = edges[i].moment_sign;
     (sign == CGAL::POSITIVE ? work.positive : sign == CGAL::NEGATIVE ? work.negative : work.through_origin).push_back(i);
   }
+  // Few pairs (small grasps) give one hull of all tips at the end; else the hull drops tips
+  // from now on (o is strictly inside that of the deciding forces).
+  constexpr std::size_t few_pairs = 64;
+  const bool few = work.positive.size() * work.negative.size() <= few_pairs;
+  if (!few) hull.merge();
   const std::vector<int>& through = work.through_origin;
   for (std::size_t a = 0; a < through.size(); ++a) {
     const int j = through[a];
@@ -1174,8 +1183,7 @@ void add_polygon_tips(const Floating_grasp& floating, Polygon_work& work, Tip_hu
     if (!tried || !concurrent) tip.point = thesis_force(floating, tip.source);
     hull.add(tip, tried && concurrent);
   };
-  constexpr std::size_t few_pairs = 64;
-  if (positive.size() * negative.size() <= few_pairs) {
+  if (few) {
     for (const int p : positive)
       for (const int n : negative) visit(p, n);
     return;
@@ -1375,7 +1383,6 @@ const Geometric_result& Geometric_checker::check(const Grasp_2& grasp) {
     if (polygon_wanted) impl.hull.add(tip);
   }
   if (polygon_wanted) {
-    impl.hull.merge();  // o is now strictly inside: the hull starts dropping tips
     add_polygon_tips(impl.floating, impl.polygon_work, impl.hull);
     const std::vector<Tip>& polygon = impl.hull.vertices();
     if (options.compute_quality) verdict.quality.q_g = quality_q_g(polygon, options);
