@@ -130,9 +130,13 @@ int run_bench_fc2d(const Bench_fc2d_arguments& arguments) {
   rows.push_back({"geometric + Q_G", [&](const Grasp_2& g) { return with_quality.check(g).verdict.force_closure(); }});
   rows.push_back(
       {"geometric + Q_G + polygon", [&](const Grasp_2& g) { return full_report.check(g).verdict.force_closure(); }});
-  rows.push_back({"lp 3.2", [&](const Grasp_2& g) { return check_lp(g, lp_3_2).force_closure(); }});
-  rows.push_back({"lp 3.3", [&](const Grasp_2& g) { return check_lp(g, lp_3_3).force_closure(); }});
-  rows.push_back({"rayshoot", [&](const Grasp_2& g) { return check_ray_shooting(g).force_closure(); }});
+  // The baselines keep their GLPK workspace between grasps, as a planner's loop would.
+  auto lp_3_2_checker = std::make_shared<Planar_lp_checker>(lp_3_2);
+  auto lp_3_3_checker = std::make_shared<Planar_lp_checker>(lp_3_3);
+  auto ray_checker = std::make_shared<Planar_ray_shooting_checker>();
+  rows.push_back({"lp 3.2", [=](const Grasp_2& g) { return lp_3_2_checker->check(g).force_closure(); }});
+  rows.push_back({"lp 3.3", [=](const Grasp_2& g) { return lp_3_3_checker->check(g).force_closure(); }});
+  rows.push_back({"rayshoot", [=](const Grasp_2& g) { return ray_checker->check(g).force_closure(); }});
   rows.push_back({"hull", [&](const Grasp_2& g) { return check_hull(g).force_closure(); }});
 
   // Which stage of the geometric test's filter chain decided each grasp (not timed).
