@@ -445,17 +445,32 @@ void pole_hull(const Edge_list<NT>& sorted, const Sign_test<NT>& sign, Edge_list
 }
 
 /// A force through o in NT: a pair's F = |t_n| v_p + |t_p| v_n, or an edge through o
-/// (`second` null), whose direction is of another degree (see Quantity).
+/// (`second` null); `along_edge`: the direction is an edge's (an edge through o, or a parallel
+/// pair's), of another degree than F (see Quantity).
 template <class NT>
 struct Exact_force {
   NT x, y;
   const Exact_edge<NT>* first;
   const Exact_edge<NT>* second;
+  bool along_edge;
 };
 
+/// returns the force through o of edges p and n with opposite moments (SPEC 2, the unifying
+/// rule), F = |t_n| v_p + |t_p| v_n. For parallel edges F is a positive multiple of the
+/// direction of one of them (or zero: a balanced pair), which is returned instead: an exact
+/// input expression, so that forces along one edge direction are exactly parallel to each other
+/// without an exact stage (fixtures' faces give many). Exact in NT.
 template <class NT>
-Exact_force<NT> pair_force(const Exact_edge<NT>& p, const Exact_edge<NT>& n) {
-  return {n.abs_t * p.vx + p.abs_t * n.vx, n.abs_t * p.vy + p.abs_t * n.vy, &p, &n};
+Exact_force<NT> pair_force(const Exact_edge<NT>& p, const Exact_edge<NT>& n, const Sign_test<NT>& sign) {
+  Exact_force<NT> force{n.abs_t * p.vx + p.abs_t * n.vx, n.abs_t * p.vy + p.abs_t * n.vy, &p, &n, false};
+  const NT cross = p.vx * n.vy - p.vy * n.vx;
+  if (sign.nonzero(cross, Quantity::direction_product) || sign(cross, Quantity::direction_product) != CGAL::ZERO)
+    return force;
+  if (!sign.nonzero(force.x, Quantity::force_coordinate) && !sign.nonzero(force.y, Quantity::force_coordinate) &&
+      sign(force.x, Quantity::force_coordinate) == CGAL::ZERO && sign(force.y, Quantity::force_coordinate) == CGAL::ZERO)
+    return force;  // balanced
+  const bool along_p = sign(force.x * p.vx + force.y * p.vy, Quantity::force_edge_product) == CGAL::POSITIVE;
+  return {along_p ? p.vx : n.vx, along_p ? p.vy : n.vy, &p, &n, true};
 }
 
 template <class NT>
@@ -482,7 +497,7 @@ void append_minkowski_vertices(const Edge_list<NT>& a, const Edge_list<NT>& b, c
   };
   const auto edges_a = edges_of(a), edges_b = edges_of(b);
   std::size_t i = 0, j = 0;
-  forces.push_back(pair_force(*a[0], *b[0]));
+  forces.push_back(pair_force(*a[0], *b[0], sign));
   while (i < edges_a.size() || j < edges_b.size()) {
     bool advance_a = j == edges_b.size(), advance_b = i == edges_a.size();
     if (!advance_a && !advance_b) {
@@ -493,7 +508,7 @@ void append_minkowski_vertices(const Edge_list<NT>& a, const Edge_list<NT>& b, c
     }
     i += advance_a;
     j += advance_b;
-    if (i < edges_a.size() || j < edges_b.size()) forces.push_back(pair_force(*a[i % a.size()], *b[j % b.size()]));
+    if (i < edges_a.size() || j < edges_b.size()) forces.push_back(pair_force(*a[i % a.size()], *b[j % b.size()], sign));
   }
 }
 
@@ -517,9 +532,8 @@ enum Witness { reference, most_counterclockwise, most_clockwise, opposite };
 /// returns the kind of the cross or dot product of two forces through o.
 template <class NT>
 Quantity product_kind(const Exact_force<NT>& f, const Exact_force<NT>& g) {
-  const bool f_edge = f.second == nullptr, g_edge = g.second == nullptr;
-  if (f_edge && g_edge) return Quantity::direction_product;
-  return f_edge || g_edge ? Quantity::force_edge_product : Quantity::force_product;
+  if (f.along_edge && g.along_edge) return Quantity::direction_product;
+  return f.along_edge || g.along_edge ? Quantity::force_edge_product : Quantity::force_product;
 }
 
 /// decides how the (non-zero) forces sit around the origin, exactly in NT: positively
@@ -567,7 +581,7 @@ std::array<int, 4> decide_span(std::span<const Exact_force<NT>> forces, const Si
 /// many contacts. The choice is floating point (the same in every stage); the forces are exact.
 template <class NT>
 void append_candidate_forces(const Edge_list<NT>& positive, const Edge_list<NT>& negative,
-                             const std::vector<Floating_edge>& rounded, Force_list<NT>& forces) {
+                             const std::vector<Floating_edge>& rounded, const Sign_test<NT>& sign, Force_list<NT>& forces) {
   constexpr int count = 6;
   constexpr double c = 0.5, s = 0.8660254037844386;  // cos and sin of 60 degrees
   static constexpr std::array<std::array<double, 2>, count> along = {{{1, 0}, {c, s}, {-c, s}, {-1, 0}, {-c, -s}, {c, -s}}};
@@ -593,7 +607,7 @@ void append_candidate_forces(const Edge_list<NT>& positive, const Edge_list<NT>&
   for (int k = 0; k < count; ++k) {
     bool repeated = false;
     for (int l = 0; l < k; ++l) repeated |= p[l] == p[k] && n[l] == n[k];
-    if (!repeated) forces.push_back(pair_force(*p[k], *n[k]));
+    if (!repeated) forces.push_back(pair_force(*p[k], *n[k], sign));
   }
 }
 
@@ -633,7 +647,7 @@ void analyse(const std::vector<Contact_2>& contacts, const Vector2& origin, cons
     outcome.moment_signs[edge.index] = edge.moment_sign;
     if (edge.moment_sign == CGAL::POSITIVE) positive.push_back(&edge);
     if (edge.moment_sign == CGAL::NEGATIVE) negative.push_back(&edge);
-    if (edge.moment_sign == CGAL::ZERO) forces.push_back({edge.vx, edge.vy, &edge, nullptr});  // through o
+    if (edge.moment_sign == CGAL::ZERO) forces.push_back({edge.vx, edge.vy, &edge, nullptr, true});  // through o
   }
   outcome.has_positive_moment = !positive.empty();
   outcome.has_negative_moment = !negative.empty();
@@ -649,11 +663,11 @@ void analyse(const std::vector<Contact_2>& contacts, const Vector2& origin, cons
   if (!positive.empty() && !negative.empty() && positive.size() * negative.size() <= few_pairs) {
     const std::size_t first_pair = forces.size();
     for (const Exact_edge<NT>* p : positive)
-      for (const Exact_edge<NT>* n : negative) forces.push_back(pair_force(*p, *n));
+      for (const Exact_edge<NT>* n : negative) forces.push_back(pair_force(*p, *n, sign));
     outcome.balanced_pair = remove_zero_forces(forces, first_pair, sign);
   } else if (!positive.empty() && !negative.empty()) {
     const std::size_t first_pair = forces.size();
-    append_candidate_forces(positive, negative, rounded(), forces);
+    append_candidate_forces(positive, negative, rounded(), sign, forces);
     outcome.balanced_pair = remove_zero_forces(forces, first_pair, sign);
     witness = decide_span<NT>({forces.data(), forces.size()}, sign, outcome.span);
     decided = outcome.span == Span::positive;
