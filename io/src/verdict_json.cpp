@@ -1,6 +1,6 @@
 #include <poinsot/geometry/error.h>
 #include <poinsot/io/verdict_json.h>
-#include <poinsot/io/wrench_axis.h>
+#include <poinsot/geometry/wrench_axis.h>
 
 #include <nlohmann/json.hpp>
 
