@@ -35,6 +35,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <optional>
@@ -287,7 +288,7 @@ Pair_configuration classify(const Exact_edge<NT>& j, const Exact_edge<NT>& k, co
 
 /// A cone edge in floating point: its direction and |moment| evaluated as the static stage
 /// evaluates them (so that a pair's force |t_n| v_p + |t_p| v_n is the exact analysis's,
-/// rounded), its rounded pole v / |t| (finite; what orders the poles before exact
+/// rounded), its rounded pole v / |t| (finite, if the analysis needs it: what orders the poles before exact
 /// comparisons, the same in every stage), and, once the analysis has run, the exact sign of
 /// its moment and its unit direction (what the thesis's magnitudes use).
 struct Floating_edge {
@@ -308,12 +309,13 @@ struct Floating_grasp {
 /// from exact numbers instead, rounded: then the rounded value has fewer than 20 correct bits.
 constexpr double accurate_bits = 0x1p20;
 
-/// computes the grasp's cone edges in floating point (without signs and unit directions), in
-/// the analysis's numbering. An inaccurate moment (`accurate_bits`: a line of action through o
+/// computes the grasp's cone edges in floating point (without signs and unit directions, and
+/// without poles unless `with_poles`), in the analysis's numbering. An inaccurate moment (`accurate_bits`: a line of action through o
 /// or near it) is taken from exact numbers, rounded. If one is then below the doubles' range
 /// (a line within about 1e-308 of o), every moment is scaled by one power of 2 first: only
 /// their ratios matter, to the forces' directions and to the poles' order.
-void floating_edges(const Grasp_2& grasp, const std::optional<Static_bounds>& bounds, Floating_grasp& floating) {
+void floating_edges(const Grasp_2& grasp, const std::optional<Static_bounds>& bounds, bool with_poles,
+                    Floating_grasp& floating) {
   floating.grasp = &grasp;
   floating.bounds = bounds;
   std::vector<Floating_edge>& edges = floating.edges;
@@ -353,6 +355,7 @@ void floating_edges(const Grasp_2& grasp, const std::optional<Static_bounds>& bo
                                         CGAL::Mpzf(std::ldexp(1.0, shift - shift / 2)));
   }
   for (Floating_edge& edge : edges) {
+    if (!with_poles) break;
     edge.pole = edge.direction / edge.abs_moment;
     if (!edge.pole.allFinite()) edge.pole = Vector2::Zero();  // a line through o
   }
@@ -704,7 +707,7 @@ Geometric_arithmetic analyse_exactly(const Grasp_2& grasp, Floating_grasp& float
     if (floating.grasp != &grasp) {
       // (The same doubles in every stage: intervals round upwards, these to nearest.)
       const CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);
-      floating_edges(grasp, bounds, floating);
+      floating_edges(grasp, bounds, true, floating);
     }
     return floating.edges;
   };
@@ -985,11 +988,14 @@ class Tip_hull {
   }
   /// returns the hull's vertices, counterclockwise from the lexicographically smallest.
   const std::vector<Tip>& vertices() {
-    merge();
-    const auto lowest = std::min_element(m_hull.begin(), m_hull.end(), [](const Tip& a, const Tip& b) {
-      return a.point.x() < b.point.x() || (a.point.x() == b.point.x() && a.point.y() < b.point.y());
-    });
-    std::rotate(m_hull.begin(), lowest, m_hull.end());
+    if (!m_pending.empty()) {
+      build();  // (Andrew's chain starts there)
+    } else {
+      const auto lowest = std::min_element(m_hull.begin(), m_hull.end(), [](const Tip& a, const Tip& b) {
+        return a.point.x() < b.point.x() || (a.point.x() == b.point.x() && a.point.y() < b.point.y());
+      });
+      std::rotate(m_hull.begin(), lowest, m_hull.end());
+    }
     m_angles.clear();  // (no longer in angular order)
     m_radius_squared = 0.0;
     return m_hull;
@@ -1002,22 +1008,7 @@ class Tip_hull {
       update_disc();
       return;
     }
-    m_pending.insert(m_pending.end(), m_hull.begin(), m_hull.end());
-    std::sort(m_pending.begin(), m_pending.end(), [](const Tip& a, const Tip& b) {
-      return a.point.x() < b.point.x() || (a.point.x() == b.point.x() && a.point.y() < b.point.y());
-    });
-    m_hull.clear();
-    const auto push = [&](const Tip& tip, std::size_t keep) {
-      while (m_hull.size() > keep &&
-             m_orientation(m_hull[m_hull.size() - 2].point, m_hull.back().point, tip.point) != CGAL::LEFT_TURN)
-        m_hull.pop_back();
-      m_hull.push_back(tip);
-    };
-    for (const Tip& tip : m_pending) push(tip, 1);
-    const std::size_t lower = m_hull.size();
-    for (std::size_t i = m_pending.size() - 1; m_pending.size() >= 2 && i-- > 0;) push(m_pending[i], lower);
-    if (m_hull.size() > 1) m_hull.pop_back();  // the first point again
-    m_pending.clear();
+    build();
     m_angles.clear();
     m_radius_squared = 0.0;
     const std::size_t n = m_hull.size();
@@ -1031,6 +1022,49 @@ class Tip_hull {
   }
 
  private:
+  /// replaces the vertices by the hull of them and the collected tips, counterclockwise from
+  /// the lexicographically smallest: the points are split by the line through the leftmost and
+  /// rightmost ones (those on it are no vertices), each side is sorted by x, and one scan goes
+  /// round (Andrew's monotone chain); the sorts move indices, not tips.
+  void build() {
+    std::vector<Tip>& points = m_pending;
+    points.insert(points.end(), m_hull.begin(), m_hull.end());
+    m_hull.clear();
+    const std::uint32_t n = static_cast<std::uint32_t>(points.size());
+    if (n == 0) return;
+    const auto before = [&](std::uint32_t a, std::uint32_t b) {
+      const Vector2 &p = points[a].point, &q = points[b].point;
+      return p.x() < q.x() || (p.x() == q.x() && p.y() < q.y());
+    };
+    std::uint32_t left = 0, right = 0;
+    for (std::uint32_t i = 1; i < n; ++i) {
+      left = before(i, left) ? i : left;
+      right = before(right, i) ? i : right;
+    }
+    m_below.clear();
+    m_above.clear();
+    for (std::uint32_t i = 0; i < n; ++i) {
+      if (i == left || i == right) continue;
+      const CGAL::Orientation side = m_orientation(points[left].point, points[right].point, points[i].point);
+      if (side == CGAL::RIGHT_TURN) m_below.push_back(i);
+      if (side == CGAL::LEFT_TURN) m_above.push_back(i);
+    }
+    std::sort(m_below.begin(), m_below.end(), before);
+    std::sort(m_above.begin(), m_above.end(), [&](std::uint32_t a, std::uint32_t b) { return before(b, a); });
+    const auto push = [&](std::uint32_t i) {
+      while (m_hull.size() >= 2 &&
+             m_orientation(m_hull[m_hull.size() - 2].point, m_hull.back().point, points[i].point) != CGAL::LEFT_TURN)
+        m_hull.pop_back();
+      m_hull.push_back(points[i]);
+    };
+    push(left);
+    for (const std::uint32_t i : m_below) push(i);
+    if (right != left) push(right);
+    for (const std::uint32_t i : m_above) push(i);
+    if (right != left) push(left);
+    if (m_hull.size() > 1) m_hull.pop_back();  // the first point again
+    points.clear();
+  }
   /// returns the number of vertices whose angle is at most `angle` (the angles increase), by
   /// a branch-free binary search.
   std::size_t find(double angle) const {
@@ -1081,6 +1115,7 @@ class Tip_hull {
   std::vector<Tip> m_hull;        // the vertices (in increasing angle about o once it is inside)
   std::vector<double> m_angles;   // their pseudo-angles
   std::vector<Tip> m_pending;     // tips for the next merge
+  std::vector<std::uint32_t> m_below, m_above;  // work buffers of `build`
   std::vector<double> m_sectors;  // bounds of the extent by direction, squared (see update_disc)
   std::array<double, coarse_sectors> m_coarse{};  // the same over coarse sectors
   double m_sector_scale = 0.0;    // sectors per unit of pseudo-angle
@@ -1385,7 +1420,7 @@ const Geometric_result& Geometric_checker::check(const Grasp_2& grasp) {
   const bool fc = verdict.force_closure();
   const bool polygon_wanted = fc && (options.compute_quality || options.keep_polygon);
   if (!options.compute_certificate && !polygon_wanted) return result;
-  if (impl.floating.grasp != &grasp) floating_edges(grasp, bounds, impl.floating);
+  if (impl.floating.grasp != &grasp) floating_edges(grasp, bounds, false, impl.floating);
   complete_floating_edges(outcome.moment_signs, outcome.deciding, polygon_wanted, impl.floating);
 
   // The deciding forces with the thesis's magnitudes: the FC certificate, and Q_G's first tips.
