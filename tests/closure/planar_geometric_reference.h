@@ -74,7 +74,8 @@ inline std::vector<Reference_edge> reference_edges(const Grasp_2& grasp) {
       const double sign = side == 0 ? 1.0 : -1.0;
       const Exact vx = contact.mu == 0.0 ? zx : zx - Exact(sign) * mu * zy;
       const Exact vy = contact.mu == 0.0 ? zy : zy + Exact(sign) * mu * zx;
-      const Vector2 v = contact.mu == 0.0 ? z : Vector2(z.x() - sign * contact.mu * z.y(), z.y() + sign * contact.mu * z.x());
+      const Vector2 v =
+          contact.mu == 0.0 ? z : Vector2(z.x() - sign * contact.mu * z.y(), z.y() + sign * contact.mu * z.x());
       const Exact t = rx * vy - ry * vx;
       const double rounded = std::abs(r.x() * v.y() - r.y() * v.x());
       const double moment = rounded > bound ? rounded : CGAL::to_double(CGAL::abs(t));
@@ -87,7 +88,8 @@ inline std::vector<Reference_edge> reference_edges(const Grasp_2& grasp) {
     for (const Reference_edge& e : edges) largest = std::max(largest, e.abs_moment);
     const int shift = 900 - (largest > 0.0 ? std::ilogb(largest) : -1074);
     for (Reference_edge& e : edges)
-      e.abs_moment = CGAL::to_double(CGAL::abs(e.t) * Exact(std::ldexp(1.0, shift / 2)) * Exact(std::ldexp(1.0, shift - shift / 2)));
+      e.abs_moment = CGAL::to_double(CGAL::abs(e.t) * Exact(std::ldexp(1.0, shift / 2)) *
+                                     Exact(std::ldexp(1.0, shift - shift / 2)));
   }
   return edges;
 }
@@ -138,7 +140,8 @@ inline Reference reference_forces(const Grasp_2& grasp) {
   const int n = static_cast<int>(edges.size());
   for (int j = 0; j < n; ++j) {
     const Reference_edge& a = edges[j];
-    if (a.sign == CGAL::ZERO) result.forces.push_back({a.vx, a.vy, {a.unit, j, -1, Pair_configuration::edge_through_origin}});
+    if (a.sign == CGAL::ZERO)
+      result.forces.push_back({a.vx, a.vy, {a.unit, j, -1, Pair_configuration::edge_through_origin}});
     for (int k = j + 1; k < n; ++k) {
       const Reference_edge& b = edges[k];
       const bool parallel = CGAL::is_zero(a.vx * b.vy - a.vy * b.vx);
@@ -203,7 +206,7 @@ inline Closure reference_closure(const Reference& reference) {
   if (reference.positive_moment && reference.negative_moment && span == Reference_span::positive)
     return Closure::force_closure;
   return reference.balanced_pair || span != Reference_span::open_half_plane ? Closure::marginal
-                                                                           : Closure::not_in_equilibrium;
+                                                                            : Closure::not_in_equilibrium;
 }
 
 /// returns the vertices of the exact convex hull of the tips (counterclockwise).
@@ -242,9 +245,9 @@ inline Reference_quality reference_q_g(const Reference& reference) {
 }
 
 /// expects a computed Q_G to be the reference's, to 1e-12 where that is well conditioned.
-#define EXPECT_Q_G_NEAR(computed, reference_quality)                         \
-  do {                                                                       \
-    const ::poinsot::test::Reference_quality expected_ = (reference_quality); \
+#define EXPECT_Q_G_NEAR(computed, reference_quality)                                \
+  do {                                                                              \
+    const ::poinsot::test::Reference_quality expected_ = (reference_quality);       \
     if (expected_.twice_area > 1e-9) EXPECT_NEAR((computed), expected_.q_g, 1e-12); \
   } while (false)
 
@@ -269,7 +272,9 @@ inline std::vector<Grasp_2> grasps_of_every_kind(std::uint64_t seed, int count, 
   for (int g = 0; g < count; ++g) {
     const auto kind = static_cast<Grasp_kind>(g % grasp_kinds);
     const int n = contacts_of(rng), friction = g / grasp_kinds % 4;
-    const auto mu = [&] { return friction == 0 ? 0.0 : friction == 1 ? 0.364 : friction == 2 ? 1.0 : (unit(rng) < 0.4 ? 0.0 : unit(rng)); };
+    const auto mu = [&] {
+      return friction == 0 ? 0.0 : friction == 1 ? 0.364 : friction == 2 ? 1.0 : (unit(rng) < 0.4 ? 0.0 : unit(rng));
+    };
     std::vector<Contact_2> contacts;
     Vector2 origin = Vector2::Zero();
     switch (kind) {
@@ -278,7 +283,8 @@ inline std::vector<Grasp_2> grasps_of_every_kind(std::uint64_t seed, int count, 
         const double scale = kind == Grasp_kind::ellipse ? 1.0 : (g % 2 == 0 ? 1e-170 : 1e150);
         for (int i = 0; i < n; ++i) {
           const double t = angle(rng);
-          contacts.push_back({scale * Vector2(2 * std::cos(t), std::sin(t)), -Vector2(std::cos(t), 2 * std::sin(t)).normalized(), mu()});
+          contacts.push_back({scale * Vector2(2 * std::cos(t), std::sin(t)),
+                              -Vector2(std::cos(t), 2 * std::sin(t)).normalized(), mu()});
         }
         break;
       }
@@ -301,10 +307,14 @@ inline std::vector<Grasp_2> grasps_of_every_kind(std::uint64_t seed, int count, 
           double s = 12.0 * unit(rng);
           if (rng() % 3 == 0) s = std::round(s * 4) / 4;  // repeated and symmetric positions
           Contact_2 c;
-          if (s < 4) c = {{-2 + s, -1}, {0, 1}, 0.0};
-          else if ((s -= 4) < 2) c = {{2, -1 + s}, {-1, 0}, 0.0};
-          else if ((s -= 2) < 4) c = {{2 - s, 1}, {0, -1}, 0.0};
-          else c = {{-2, 1 - (s - 4)}, {1, 0}, 0.0};
+          if (s < 4)
+            c = {{-2 + s, -1}, {0, 1}, 0.0};
+          else if ((s -= 4) < 2)
+            c = {{2, -1 + s}, {-1, 0}, 0.0};
+          else if ((s -= 2) < 4)
+            c = {{2 - s, 1}, {0, -1}, 0.0};
+          else
+            c = {{-2, 1 - (s - 4)}, {1, 0}, 0.0};
           c.mu = mu();
           contacts.push_back(c);
         }

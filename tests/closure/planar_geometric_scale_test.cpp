@@ -80,22 +80,33 @@ TEST(planar_geometric_scale, verdict_matches_the_exact_hull_up_to_64_contacts) {
   EXPECT_GT(other, 20);
 }
 
-TEST(planar_geometric_scale, q_g_polygon_is_the_hull_of_every_tip_up_to_64_contacts) {
+/// calls `expect(grasp, result)` for the FC grasps among `grasps` and returns their number.
+template <class Expect>
+int for_each_force_closure(const std::vector<Grasp_2>& grasps, const Expect& expect) {
   Geometric_checker checker;
   int fc = 0;
-  for (const Grasp_2& grasp : test::grasps_of_every_kind(41, 180, 9, 64)) {
+  for (const Grasp_2& grasp : grasps) {
     const Geometric_result& result = checker.check(grasp);
     if (!result.verdict.force_closure()) continue;
     ++fc;
-    const test::Reference reference = test::reference_forces(grasp);
-    EXPECT_Q_G_NEAR(*result.verdict.quality.q_g, test::reference_q_g(reference));
-    expect_polygon_of_every_tip(result.polygon, reference);
+    expect(grasp, result);
   }
+  return fc;
+}
+
+TEST(planar_geometric_scale, q_g_polygon_is_the_hull_of_every_tip_up_to_64_contacts) {
+  const int fc = for_each_force_closure(test::grasps_of_every_kind(41, 180, 9, 64),
+                                        [](const Grasp_2& grasp, const Geometric_result& result) {
+                                          const test::Reference reference = test::reference_forces(grasp);
+                                          EXPECT_Q_G_NEAR(*result.verdict.quality.q_g, test::reference_q_g(reference));
+                                          expect_polygon_of_every_tip(result.polygon, reference);
+                                        });
   EXPECT_GT(fc, 60);
 }
 
 /// returns the exact direction of a reported force through o from its source edges.
-std::array<Exact, 2> exact_direction(const std::vector<test::Reference_edge>& edges, const Force_through_origin& force) {
+std::array<Exact, 2> exact_direction(const std::vector<test::Reference_edge>& edges,
+                                     const Force_through_origin& force) {
   const test::Reference_edge& a = edges[static_cast<std::size_t>(force.first_edge)];
   if (force.second_edge < 0) return {a.vx, a.vy};
   const test::Reference_edge& b = edges[static_cast<std::size_t>(force.second_edge)];
@@ -108,33 +119,30 @@ struct Exact_vector {
 };
 
 TEST(planar_geometric_scale, certificates_are_at_most_four_forces_that_positively_span) {
-  Geometric_checker checker;
-  int fc = 0;
-  for (const Grasp_2& grasp : test::grasps_of_every_kind(43, 1200, 3, 64)) {
-    const Geometric_result& result = checker.check(grasp);
-    ASSERT_LE(result.forces.size(), 4u);
-    if (!result.verdict.force_closure()) continue;
-    ++fc;
-    ASSERT_EQ(result.verdict.certificate.spanning.size(), result.forces.size());
-    const std::vector<test::Reference_edge> edges = test::reference_edges(grasp);
-    std::vector<Exact_vector> directions;
-    for (const Force_through_origin& force : result.forces) {
-      // A force through o: an edge through o, or a pair with strictly opposite moments.
-      const test::Reference_edge& a = edges[static_cast<std::size_t>(force.first_edge)];
-      if (force.second_edge < 0) {
-        EXPECT_EQ(a.sign, CGAL::ZERO);
-      } else {
-        EXPECT_EQ(a.sign, -edges[static_cast<std::size_t>(force.second_edge)].sign);
-        EXPECT_NE(a.sign, CGAL::ZERO);
-      }
-      const auto [x, y] = exact_direction(edges, force);
-      directions.push_back({x, y});
-      // The reported force (thesis magnitude) points along the exact direction.
-      EXPECT_GT(force.force.norm(), 0.0);
-      EXPECT_LE(force.force.norm(), 2.0 + 1e-12);
-    }
-    EXPECT_EQ(test::reference_span(directions), test::Reference_span::positive);
-  }
+  const int fc = for_each_force_closure(
+      test::grasps_of_every_kind(43, 1200, 3, 64), [](const Grasp_2& grasp, const Geometric_result& result) {
+        ASSERT_LE(result.forces.size(), 4u);
+        ASSERT_EQ(result.verdict.certificate.spanning.size(), result.forces.size());
+        const std::vector<test::Reference_edge> edges = test::reference_edges(grasp);
+        std::vector<Exact_vector> directions;
+        for (const Force_through_origin& force : result.forces) {
+          // A force through o: an edge through o, or a pair with strictly opposite moments.
+          const test::Reference_edge& a = edges[static_cast<std::size_t>(force.first_edge)];
+          if (force.second_edge < 0) {
+            EXPECT_EQ(a.sign, CGAL::ZERO);
+          } else {
+            EXPECT_EQ(a.sign, -edges[static_cast<std::size_t>(force.second_edge)].sign);
+            EXPECT_NE(a.sign, CGAL::ZERO);
+          }
+          const auto [x, y] = exact_direction(edges, force);
+          directions.push_back({x, y});
+          // The reported force (thesis magnitude, at most 2) points along the exact direction.
+          const Vector2 exact = Vector2(CGAL::to_double(x), CGAL::to_double(y)).normalized();
+          EXPECT_LE(force.force.norm(), 2.0 + 1e-12);
+          EXPECT_NEAR((force.force.normalized() - exact).norm(), 0.0, 1e-9) << force.force.transpose();
+        }
+        EXPECT_EQ(test::reference_span(directions), test::Reference_span::positive);
+      });
   EXPECT_GT(fc, 300);
 }
 
@@ -144,6 +152,7 @@ TEST(planar_geometric_scale, the_unresisted_push_is_unresisted_by_every_force) {
   for (const Grasp_2& grasp : test::grasps_of_every_kind(47, 1500, 2, 8)) {
     const Geometric_result& result = checker.check(grasp);
     if (result.verdict.force_closure() || !result.moments_of_both_signs) continue;
+    ASSERT_LE(result.forces.size(), 4u);
     ASSERT_TRUE(result.verdict.certificate.unresisted_wrench.has_value());
     const Vector2 push = result.verdict.certificate.unresisted_wrench->head<2>();
     ASSERT_NEAR(push.norm(), 1.0, 1e-12);
@@ -162,7 +171,8 @@ TEST(planar_geometric_scale, reports_stay_bounded_for_many_contacts) {
   // are at most four, the polygon has at most as many vertices as it has, and Q_G is that of
   // the polygon.
   std::vector<Contact_2> contacts;
-  for (int i = 0; i < 2000; ++i) contacts.push_back(test::ellipse_contact(2.0 * std::numbers::pi * (i + 0.37) / 2000, 0.364));
+  for (int i = 0; i < 2000; ++i)
+    contacts.push_back(test::ellipse_contact(2.0 * std::numbers::pi * (i + 0.37) / 2000, 0.364));
   const Geometric_result result = check_geometric(make_grasp(contacts, nullptr, Vector2::Zero(), 2.0));
   ASSERT_TRUE(result.verdict.force_closure());
   EXPECT_LE(result.forces.size(), 4u);
