@@ -248,7 +248,9 @@ inline Reference_quality reference_q_g(const Reference& reference) {
 #define EXPECT_Q_G_NEAR(computed, reference_quality)                                \
   do {                                                                              \
     const ::poinsot::test::Reference_quality expected_ = (reference_quality);       \
-    if (expected_.twice_area > 1e-9) EXPECT_NEAR((computed), expected_.q_g, 1e-12); \
+    if (expected_.twice_area > 1e-9) {                                              \
+      EXPECT_NEAR((computed), expected_.q_g, 1e-12);                                \
+    }                                                                               \
   } while (false)
 
 /// The kinds of grasps of `grasps_of_every_kind`.
