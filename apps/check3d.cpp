@@ -39,9 +39,8 @@ int run_check3d(const Check3d_arguments& arguments) {
                   ": a dimension 2 problem (use poinsot check2d)");
 
   // `all` is every method; CLI11 has checked the name.
-  const std::optional<Method> method =
-      arguments.method == "all" ? std::nullopt
-                                : std::optional<Method>(*method_from_name(arguments.method));
+  const bool every_method = arguments.method == "all";
+  const Method method = every_method ? Method::fc1 : method_from_name(arguments.method).value_or(Method::fc1);
 
   // 2. Compute every verdict and its JSON line, with one checker (its LP workspaces) per
   // pyramid: a file of many grasps does not pay a solver set-up per grasp.
@@ -60,8 +59,8 @@ int run_check3d(const Check3d_arguments& arguments) {
     context.line = problem.line;
     context.name = problem.name;
     try {
-      if (method) {
-        output += verdict_json(checker.check(grasp, *method), grasp, context);
+      if (!every_method) {
+        output += verdict_json(checker.check(grasp, method), grasp, context);
       } else {
         std::vector<Named_verdict> verdicts;
         for (Method each : {Method::fc1, Method::fc2, Method::rayshoot, Method::hull})
