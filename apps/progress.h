@@ -28,6 +28,9 @@ class Progress {
     m_drawn = true;
   }
 
+  /// changes the total (when it is known only once the work starts).
+  void set_total(long long total) { m_total = total; }
+
   void finish() {
     if (m_enabled && m_drawn) std::fprintf(stderr, "\n");
     m_drawn = false;

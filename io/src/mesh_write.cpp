@@ -3,6 +3,7 @@
 
 #include <poinsot/geometry/error.h>
 #include <poinsot/io/atomic_file.h>
+#include <poinsot/geometry/primitive_mesh.h>
 #include <poinsot/io/mesh_io.h>
 
 #include <nlohmann/json.hpp>
@@ -17,23 +18,11 @@
 namespace poinsot {
 namespace {
 
-using Colour = std::array<double, 3>;
-
-struct Part {
-  std::string name;
-  Colour colour;
-  Triangle_mesh mesh;
-};
-
 constexpr Colour object_colour{0.7, 0.7, 0.72};
 constexpr std::array<Colour, 6> palette{{{0.85, 0.1, 0.1}, {0.1, 0.45, 0.9}, {0.1, 0.7, 0.2},
                                          {0.9, 0.6, 0.0}, {0.6, 0.2, 0.8}, {0.0, 0.7, 0.7}}};
 
-void append(Triangle_mesh& to, const Triangle_mesh& from) {
-  const auto base = static_cast<std::uint32_t>(to.vertices.size());
-  to.vertices.insert(to.vertices.end(), from.vertices.begin(), from.vertices.end());
-  for (const Mesh_triangle& t : from.triangles) to.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
-}
+using Part = Scene_part;
 
 /// a cone with apex `apex`, unit axis `axis`, height and base radius (closed by a base disc)
 Triangle_mesh cone(const Vector3& apex, const Vector3& axis, double height, double radius, int segments) {
@@ -58,24 +47,11 @@ Triangle_mesh cone(const Vector3& apex, const Vector3& axis, double height, doub
 
 std::vector<Part> build_parts(const Triangle_mesh& mesh, std::span<const std::vector<Contact_3>> grasps,
                               const Marker_options& options) {
-  const double diagonal = std::max(bounding_box(mesh).diagonal(), 1e-12);
-  const double radius = options.marker_radius > 0.0 ? options.marker_radius : 0.015 * diagonal;
-  const double height = options.cone_height > 0.0 ? options.cone_height : 0.08 * diagonal;
-  const int segments = std::max(options.cone_segments, 3);
   std::vector<Part> parts;
   parts.push_back({"object", object_colour, mesh});
-  for (std::size_t g = 0; g < grasps.size(); ++g) {
-    Part part{"grasp " + std::to_string(g), palette[g % palette.size()], {}};
-    for (std::size_t c = 0; c < grasps[g].size(); ++c) {
-      const Contact_3& contact = grasps[g][c];
-      validate_contact(contact, "grasp " + std::to_string(g) + " contact " + std::to_string(c));
-      append(part.mesh, icosphere(1, radius, contact.point));
-      const Vector3 outward = -contact.normal.normalized();
-      const double base = contact.mu > 0.0 ? height * contact.mu : 0.15 * radius;
-      append(part.mesh, cone(contact.point, outward, height, base, segments));
-    }
-    parts.push_back(std::move(part));
-  }
+  for (std::size_t g = 0; g < grasps.size(); ++g)
+    parts.push_back({"grasp " + std::to_string(g), palette_colour(g),
+                     contact_markers(grasps[g], mesh, options, "grasp " + std::to_string(g))});
   return parts;
 }
 
@@ -218,12 +194,42 @@ std::string lowercase_extension(const std::string& path) {
 
 }  // namespace
 
+Colour palette_colour(std::size_t index) { return palette[index % palette.size()]; }
+
+Triangle_mesh contact_markers(std::span<const Contact_3> contacts, const Triangle_mesh& mesh,
+                              const Marker_options& options, const std::string& where) {
+  const double diagonal = std::max(bounding_box(mesh).diagonal(), 1e-12);
+  const double radius = options.marker_radius > 0.0 ? options.marker_radius : 0.015 * diagonal;
+  const double height = options.cone_height > 0.0 ? options.cone_height : 0.08 * diagonal;
+  const int segments = std::max(options.cone_segments, 3);
+  Triangle_mesh markers;
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    const Contact_3& contact = contacts[c];
+    validate_contact(contact, where + " contact " + std::to_string(c));
+    append_mesh(markers, icosphere(1, radius, contact.point));
+    const Vector3 outward = -contact.normal.normalized();
+    const double base = contact.mu > 0.0 ? height * contact.mu : 0.15 * radius;
+    append_mesh(markers, cone(contact.point, outward, height, base, segments));
+  }
+  return markers;
+}
+
 void write_mesh_with_contacts(const std::string& path, const Triangle_mesh& mesh,
                               std::span<const std::vector<Contact_3>> grasps, const Marker_options& options) {
+  check_scene_path(path);
+  write_scene(path, build_parts(mesh, grasps, options));
+}
+
+void check_scene_path(const std::string& path) {
   const std::string extension = lowercase_extension(path);
   if (extension != ".ply" && extension != ".glb" && extension != ".gltf")
     throw Error(path + ": unknown output format '" + extension + "' (use .ply, .glb or .gltf)");
-  const std::vector<Part> parts = build_parts(mesh, grasps, options);
+}
+
+void write_scene(const std::string& path, std::span<const Scene_part> parts_in) {
+  check_scene_path(path);
+  const std::string extension = lowercase_extension(path);
+  const std::vector<Part> parts(parts_in.begin(), parts_in.end());
   if (extension == ".ply") write_file_atomically(path, ply_text(parts));
   else if (extension == ".glb") write_file_atomically(path, glb_bytes(parts));
   else write_file_atomically(path, gltf_text(parts));

@@ -9,6 +9,7 @@
 #include <poinsot/geometry/mesh.h>
 #include <poinsot/geometry/mesh_repair.h>
 
+#include <array>
 #include <span>
 #include <string>
 #include <vector>
@@ -46,5 +47,31 @@ struct Marker_options {
 /// written.
 void write_mesh_with_contacts(const std::string& path, const Triangle_mesh& mesh,
                               std::span<const std::vector<Contact_3>> grasps, const Marker_options& options = {});
+
+/// An RGB colour, components in [0, 1].
+using Colour = std::array<double, 3>;
+
+/// returns colour `index` of the palette the writers use for grasps (red, blue, green, ...).
+Colour palette_colour(std::size_t index);
+
+/// returns small spheres at the contact points and their friction cones (see
+/// `write_mesh_with_contacts`), sized from `mesh`'s bounding box unless `options` fix the
+/// sizes. Throws `Error` naming `where` and the contact for an invalid contact.
+Triangle_mesh contact_markers(std::span<const Contact_3> contacts, const Triangle_mesh& mesh,
+                              const Marker_options& options, const std::string& where);
+
+/// One part of a written scene: a named, coloured mesh (one glTF node, one PLY colour).
+struct Scene_part {
+  std::string name;
+  Colour colour{0.7, 0.7, 0.72};
+  Triangle_mesh mesh;
+};
+
+/// throws `Error` unless `path` ends in .ply, .glb or .gltf (before any work is done).
+void check_scene_path(const std::string& path);
+
+/// writes the parts as PLY, GLB or glTF by the extension of `path` (one node per part),
+/// atomically. Throws `Error` for another extension or when the file cannot be written.
+void write_scene(const std::string& path, std::span<const Scene_part> parts);
 
 }  // namespace poinsot
