@@ -7,6 +7,7 @@
 /// with the elapsed time beside them.
 
 #include "command_registry.h"
+#include "options.h"
 #include "cpu_time.h"
 
 #include <poinsot/closure/planar_baselines.h>
@@ -242,9 +243,9 @@ const Command_registration registration(
     "planar force closure, every method on the thesis's ellipse grasps (SPEC 5/6): counts and time per grasp",
     [](CLI::App& command) {
       auto arguments = std::make_shared<Bench_fc2d_arguments>();
-      command.add_option("--grasps", arguments->grasps, "number of random grasps (default 10000)");
-      command.add_option("--seed", arguments->seed, "random seed (default 1)");
-      command.add_option("--contacts", arguments->contacts, "contacts per grasp (default 4, as the thesis)");
+      command.add_option("--grasps", arguments->grasps, "number of random grasps, 1 to 1e9 (default 10000)")->check(integer_range<long long>(1, 1000000000));
+      add_seed_option(command, arguments->seed, "random seed, 0 to 2^64-1 (default 1)");
+      command.add_option("--contacts", arguments->contacts, "contacts per grasp, 2 to 100000 (default 4, as the thesis)")->check(integer_range<long long>(2, 100000));
       command.add_option("--object", arguments->object,
                          "ellipse (the thesis experiment, default) or rectangle (fixture-like: exactly parallel faces)");
       command.add_flag("--json", arguments->json, "print one JSON object instead of the table");

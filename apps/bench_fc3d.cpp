@@ -8,6 +8,7 @@
 /// runs on the first `--hull-grasps` grasps only.
 
 #include "command_registry.h"
+#include "options.h"
 #include "cpu_time.h"
 
 #include <poinsot/closure/spatial.h>
@@ -204,11 +205,14 @@ const Command_registration registration(
     "spatial force closure, every method on the thesis's ellipsoid grasps (SPEC 5/6): counts and time per grasp",
     [](CLI::App& command) {
       auto arguments = std::make_shared<Bench_fc3d_arguments>();
-      command.add_option("--grasps", arguments->grasps, "random grasps per contact count (default 1000, as the thesis)");
-      command.add_option("--seed", arguments->seed, "random seed (default 1)");
-      command.add_option("--contacts", arguments->contacts, "contact counts, one table each (default 4 10 18)");
+      command.add_option("--grasps", arguments->grasps, "random grasps per contact count, 1 to 1e9 (default 1000, as the thesis)")
+          ->check(integer_range<long long>(1, 1000000000));
+      add_seed_option(command, arguments->seed, "random seed, 0 to 2^64-1 (default 1)");
+      command.add_option("--contacts", arguments->contacts, "contact counts, one table each, 2 to 1000 (default 4 10 18)")
+          ->check(integer_range<long long>(2, 1000));
       command.add_option("--hull-grasps", arguments->hull_grasps,
-                         "Qhull runs on the first N grasps only (default 100; it is slow in R^6)");
+                         "Qhull runs on the first N grasps only, 0 to 1e9 (default 100; it is slow in R^6)")
+          ->check(integer_range<long long>(0, 1000000000));
       command.add_flag("--json", arguments->json, "print one JSON object instead of the tables");
       command.footer(
           "Every method decides the same grasps in one run. 'us/grasp' is the mean CPU time of the (single) "

@@ -5,6 +5,7 @@
 /// AABB_tree, with ratios; 1 against 2 threads; and contact generation throughput.
 
 #include "command_registry.h"
+#include "options.h"
 #include "cpu_time.h"
 
 #include <poinsot/geometry/error.h>
@@ -225,12 +226,13 @@ const Command_registration registration{
     [](CLI::App& command) {
       auto args = std::make_shared<Bench_rays_arguments>();
       command.add_option("--model", args->model, "closed model to subdivide")->capture_default_str();
-      command.add_option("--triangles", args->triangles, "at least this many triangles")->capture_default_str();
-      command.add_option("--rays", args->rays, "rays per Embree measurement")->capture_default_str();
-      command.add_option("--aabb-rays", args->aabb_rays, "rays for the (slower) AABB_tree")->capture_default_str();
-      command.add_option("--candidates", args->candidates, "contact-generation trials on 2 threads (half on 1; 0: skip)")
+      command.add_option("--triangles", args->triangles, "at least this many triangles, 1 to 1e9")->check(integer_range<long long>(1, 1000000000))->capture_default_str();
+      command.add_option("--rays", args->rays, "rays per Embree measurement, 1 to 1e9")->check(integer_range<long long>(1, 1000000000))->capture_default_str();
+      command.add_option("--aabb-rays", args->aabb_rays, "rays for the (slower) AABB_tree, 1 to 1e9")->check(integer_range<long long>(1, 1000000000))->capture_default_str();
+      command.add_option("--candidates", args->candidates, "contact-generation trials on 2 threads (half on 1; 0: skip), up to 1e9")
+          ->check(integer_range<long long>(0, 1000000000))
           ->capture_default_str();
-      command.add_option("--seed", args->seed, "random seed")->capture_default_str();
+      add_seed_option(command, args->seed, "random seed, 0 to 2^64-1");
       return [args] { return run_bench_rays(*args); };
     }};
 

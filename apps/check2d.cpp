@@ -6,6 +6,7 @@
 /// leaves no output at all.
 
 #include "command_registry.h"
+#include "options.h"
 
 #include <poinsot/closure/planar_baselines.h>
 #include <poinsot/closure/planar_geometric.h>
@@ -51,11 +52,8 @@ int run_check2d(const Check2d_arguments& arguments) {
     if (problem.dimension() != 2)
       throw Error(arguments.file + ": line " + std::to_string(problem.line) +
                   ": a dimension 3 problem (use poinsot check3d)");
-  if (!arguments.svg.empty()) {
-    const std::filesystem::path parent = std::filesystem::path(arguments.svg).parent_path();
-    if (!parent.empty() && !std::filesystem::is_directory(parent))
-      throw Error(arguments.svg + ": directory " + parent.string() + " does not exist");
-  }
+  if (!arguments.svg.empty())
+    for (const Grasp_problem& problem : problems) check_output_path(svg_path(arguments.svg, problem, problems.size()));
 
   Geometric_options geometric_options;
   geometric_options.w1 = arguments.w1;
@@ -117,8 +115,8 @@ int run_check2d(const Check2d_arguments& arguments) {
     }
   }
 
-  // 3. Write: each picture atomically, then the JSON lines.
-  for (const auto& [path, document] : pictures) write_file_atomically(path, document);
+  // 3. Write: the pictures all or none, then the JSON lines.
+  write_files_atomically(pictures);
   std::cout << output << std::flush;
   return 0;
 }
@@ -138,7 +136,8 @@ const Command_registration registration(
           ->check(CLI::IsMember({"3.2", "3.3"}));
       command.add_option("--svg", arguments->svg,
                          "draw the geometric test's picture: to OUT.svg for a single problem; with several problems "
-                         "one file per problem, OUT-<line>.svg with <line> the problem's input line");
+                         "one file per problem, OUT-<line>.svg with <line> the problem's input line")
+          ->check(non_empty_path());
       command.add_flag("--exact", arguments->exact, "lp and rayshoot: re-solve with GLPK's exact rational simplex");
       command.add_option("--w1", arguments->w1, "weight of the polygon area in Q_G (default 1)");
       command.add_option("--w2", arguments->w2, "weight of the squared centroid distance in Q_G (default 1)");

@@ -5,6 +5,7 @@
 /// anything is printed: bad input (exit 2) leaves no output at all.
 
 #include "command_registry.h"
+#include "options.h"
 
 #include <poinsot/closure/spatial.h>
 #include <poinsot/geometry/error.h>
@@ -93,7 +94,8 @@ const Command_registration registration(
                          "\"methods\" has each, \"agree\" says whether all gave the same force_closure)")
           ->check(CLI::IsMember({"fc1", "fc2", "rayshoot", "hull", "all"}));
       command.add_option("--edges", arguments->edges,
-                         "friction pyramid edges m (>= 3); overrides the file's cone_edges (default 12)");
+                         "friction pyramid edges m, 3 to 1024; overrides the file's cone_edges (default 12)")
+          ->check(integer_range<long long>(3, 1024));
       command.add_flag("--float", arguments->floating_point,
                        "floating-point verdicts with a tolerance (the thesis's tests as stated) instead of the "
                        "default exact ones; for comparison");

@@ -5,6 +5,7 @@
 /// markers and friction cones (`--out best.glb|.gltf|.ply`). Exit 0, or 2 for bad input.
 
 #include "command_registry.h"
+#include "options.h"
 #include "progress.h"
 
 #include <poinsot/closure/verdict.h>
@@ -63,13 +64,7 @@ int run_contacts(const Contacts_arguments& args) {
   if (!(std::isfinite(args.mu) && args.mu >= 0.0)) throw Error("--mu must be finite and >= 0");
   if (args.edges < 3) throw Error("--edges must be at least 3");
   if (args.count == 0) throw Error("--count must be positive");
-  if (!args.out.empty()) {
-    const std::size_t dot = args.out.find_last_of('.');
-    std::string extension = dot == std::string::npos ? "" : args.out.substr(dot);
-    for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (extension != ".glb" && extension != ".gltf" && extension != ".ply")
-      throw Error("--out " + args.out + ": unknown format (use .glb, .gltf or .ply)");
-  }
+  if (!args.out.empty()) check_scene_path(args.out);
   options.count = args.count;
   options.mu = args.mu;
   options.seed = args.seed;
@@ -175,18 +170,18 @@ const Command_registration registration{
       auto args = std::make_shared<Contacts_arguments>();
       command.add_option("mesh", args->mesh, "mesh file (OBJ, STL, PLY, OFF, glTF/GLB, ...)")->required();
       command.add_option("--kind", args->kind, "three-ray, four-ray or antipodal")->capture_default_str();
-      command.add_option("--count", args->count, "trials (candidates proposed)")->capture_default_str();
+      command.add_option("--count", args->count, "trials (candidates proposed), 1 to 1e9")->check(integer_range<long long>(1, 1000000000))->capture_default_str();
       command.add_option("--mu", args->mu, "Coulomb friction coefficient")->capture_default_str();
-      command.add_option("--seed", args->seed, "random seed (same seed, same candidates on any thread count)")
+      add_seed_option(command, args->seed, "random seed, 0 to 2^64-1 (same seed, same candidates on any thread count)")
           ->capture_default_str();
-      command.add_option("--threads", args->threads, "worker threads (0: all cores)")->capture_default_str();
-      command.add_option("--out", args->out, "write the mesh with the best grasps' markers (.glb, .gltf or .ply)");
-      command.add_option("--best", args->best, "force-closure grasps drawn in --out")->capture_default_str();
+      add_threads_option(command, args->threads);
+      command.add_option("--out", args->out, "write the mesh with the best grasps' markers (.glb, .gltf or .ply)")->check(non_empty_path());
+      command.add_option("--best", args->best, "force-closure grasps drawn in --out, 0 to 1000")->check(integer_range<long long>(0, 1000))->capture_default_str();
       command.add_option("--scale", args->scale, "multiply coordinates (unit change)")->capture_default_str();
-      command.add_option("--edges", args->edges, "friction pyramid edges m")->capture_default_str();
+      command.add_option("--edges", args->edges, "friction pyramid edges m, 3 to 1024")->check(integer_range<long long>(3, 1024))->capture_default_str();
       command.add_option("--rank", args->rank, "q1 (FC_Test_1, contacts in canonical order), q2 (FC_Test_2: mean over every contact, "
                          "order-free, n LPs) or r_ball (Ferrari-Canny, Qhull: slowest)")->capture_default_str();
-      command.add_option("--hull-count", args->hull_count, "with --rank q1: r_ball measured on this many best")
+      command.add_option("--hull-count", args->hull_count, "with --rank q1: r_ball measured on this many best, 0 to 1e9")->check(integer_range<long long>(0, 1000000000))
           ->capture_default_str();
       command.add_option("--min-spacing", args->min_spacing, "smallest distance between two contacts")
           ->capture_default_str();
@@ -195,7 +190,7 @@ const Command_registration registration{
                          "every contact at least this far above the support plane (the plane under the mesh)");
       command.add_option("--support-normal", args->support_normal, "support plane normal X Y Z (default 0 0 1)")
           ->expected(3);
-      command.add_option("--top", args->top, "print only the best N candidates (0: all)")->capture_default_str();
+      command.add_option("--top", args->top, "print only the best N candidates (0: all), up to 1e9")->check(integer_range<long long>(0, 1000000000))->capture_default_str();
       command.add_flag("--no-self-intersection-check", args->no_self_check, "skip the self-intersection test");
       return [args] { return run_contacts(*args); };
     }};

@@ -7,14 +7,63 @@
 #include <poinsot/geometry/error.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <map>
+#include <string>
 
 namespace poinsot::apps {
 std::vector<Command>& registered_commands() {
   static std::vector<Command> commands;
   return commands;
 }
+
+namespace {
+
+/// returns the names of the subcommands under `parent` ("" for the top level), comma-separated.
+std::string command_names(const std::vector<Command>& commands, const std::string& parent) {
+  std::string names;
+  for (const Command& command : commands) {
+    const std::string name = parent.empty() && !command.parent.empty() ? command.parent : command.name;
+    if ((parent.empty() || command.parent == parent) && names.find(name) == std::string::npos)
+      names += (names.empty() ? "" : ", ") + name;
+  }
+  return names;
+}
+
+bool is_command(const std::vector<Command>& commands, const std::string& parent, const std::string& word) {
+  return std::any_of(commands.begin(), commands.end(), [&](const Command& c) {
+    return parent.empty() ? (c.parent.empty() ? c.name == word : c.parent == word) : (c.parent == parent && c.name == word);
+  });
+}
+
+/// returns the one-line message for an unknown subcommand word in `argv`, or "".
+std::string unknown_command(const std::vector<Command>& commands, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return "";
+  const std::string word = argv[1];
+  if (!is_command(commands, "", word))
+    return "unknown command '" + word + "' (commands: " + command_names(commands, "") + ")";
+  const bool has_children = std::any_of(commands.begin(), commands.end(), [&](const Command& c) { return c.parent == word; });
+  if (has_children && argc == 2) return "'" + word + "' needs a command (" + command_names(commands, word) + ")";
+  if (has_children && argc >= 3 && argv[2][0] != '-' && !is_command(commands, word, argv[2]))
+    return "unknown command '" + word + " " + argv[2] + "' (" + word + " commands: " + command_names(commands, word) + ")";
+  return "";
+}
+
+/// flushes standard output; returns false (after one line on stderr) when writing failed
+/// (a full disk, a closed pipe), so that a lost result is never reported as success.
+bool flush_standard_output() {
+  std::cout.flush();
+  errno = 0;
+  if (std::fflush(stdout) == 0 && !std::ferror(stdout) && std::cout.good()) return true;
+  std::cerr << "poinsot: error: writing standard output failed" << (errno != 0 ? std::string(": ") + std::strerror(errno) : "")
+            << "\n";
+  return false;
+}
+
+}  // namespace
 }  // namespace poinsot::apps
 
 int main(int argc, char** argv) {
@@ -40,6 +89,10 @@ int main(int argc, char** argv) {
     auto runner = command.setup(*sub);
     sub->callback([&run, runner] { run = runner; });
   }
+  if (const std::string message = unknown_command(commands, argc, argv); !message.empty()) {
+    std::cerr << "poinsot: error: " << message << "\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -51,7 +104,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    return run ? run() : 2;
+    const int status = run ? run() : 2;
+    return flush_standard_output() ? status : 1;
   } catch (const poinsot::Solver_failure& e) {
     std::cerr << "poinsot: solver failure: " << e.what() << "\n";
     return 1;

@@ -4,6 +4,7 @@
 /// why), 2 for bad input.
 
 #include "command_registry.h"
+#include "options.h"
 #include "progress.h"
 
 #include <poinsot/closure/planar_baselines.h>
@@ -157,6 +158,7 @@ std::string draw(const Planar_boundary& boundary, const Planar_synthesis_result&
 }
 
 int run_synth2d(const Synth2d_arguments& arguments) {
+  if (!arguments.svg.empty()) check_output_path(arguments.svg);
   Boundary_options boundary_options;
   boundary_options.corner_margin = arguments.corner_margin;
   boundary_options.allow_corners = arguments.allow_corners;
@@ -256,18 +258,20 @@ const Command_registration registration{
       command.add_option("--ellipse", arguments->ellipse, "use the ellipse RX,RY centred at the origin instead of a file")
           ->delimiter(',')
           ->expected(2);
-      command.add_option("--contacts,-n", arguments->contacts, "number of contacts (default 3, or 4 with --fixture)");
+      command.add_option("--contacts,-n", arguments->contacts, "number of contacts, 2 to 100 (default 3, or 4 with --fixture)")
+          ->check(integer_range<long long>(2, 100));
       command.add_option("--mu", arguments->mu, "Coulomb friction of every contact (default 0.364, alpha = 20 deg)");
       command.add_flag("--fixture", arguments->fixture, "fixture mode: frictionless locators (mu = 0), 4 by default");
       command.add_option("--contact-mu", arguments->contact_mu, "per-contact friction MU0,MU1,... (overrides --mu)")
           ->delimiter(',');
       command.add_option("--objective", arguments->objective, "qg (default), lp or rball")
           ->check(CLI::IsMember({"qg", "lp", "rball"}));
-      command.add_option("--top", arguments->top, "number of distinct layouts to return (default 1)");
+      command.add_option("--top", arguments->top, "number of distinct layouts to return, 1 to 1000 (default 1)")
+          ->check(integer_range<long long>(1, 1000));
       command.add_option("--distinct", arguments->distinct,
                          "least layout distance (largest matched contact gap, in s) between returned layouts (default 0.02)");
-      command.add_option("--seed", arguments->seed, "random seed (default 1)");
-      command.add_option("--svg", arguments->svg, "write a picture of the part and the layouts to this SVG file");
+      add_seed_option(command, arguments->seed, "random seed, 0 to 2^64-1 (default 1)");
+      command.add_option("--svg", arguments->svg, "write a picture of the part and the layouts to this SVG file")->check(non_empty_path());
       command.add_option("--corner-margin", arguments->corner_margin,
                          "arc length around corners where contacts are rejected (default 0.5% of the perimeter)");
       command.add_flag("--allow-corners", arguments->allow_corners, "accept contacts at and near corners");
@@ -276,11 +280,13 @@ const Command_registration registration{
                          "allowed interval I:BEGIN:END for contact I only (repeatable)");
       command.add_option("--min-arc-spacing", arguments->min_arc_spacing, "least arc length between contacts");
       command.add_option("--min-spacing", arguments->min_spacing, "least Euclidean distance between contacts");
-      command.add_option("--steps", arguments->steps, "temperature steps (default 150)");
-      command.add_option("--moves", arguments->moves, "moves per temperature step (default 100 n)");
+      command.add_option("--steps", arguments->steps, "temperature steps, 1 to 1e6 (default 150)")->check(integer_range<long long>(1, 1000000));
+      command.add_option("--moves", arguments->moves, "moves per temperature step, 1 to 1e9 (default 100 n)")
+          ->check(integer_range<long long>(1, 1000000000));
       command.add_option("--cooling", arguments->cooling, "cooling factor (default 0.95)");
       command.add_option("--stagnation", arguments->stagnation,
-                         "stop after this many steps without a 0.01% improvement (default 30; 0 runs the full schedule)");
+                         "stop after this many steps without a 0.01% improvement, 0 to 1e6 (default 30; 0 runs the full schedule)")
+          ->check(integer_range<long long>(0, 1000000));
       return [arguments] { return run_synth2d(*arguments); };
     }};
 

@@ -224,6 +224,7 @@ void check_scene_path(const std::string& path) {
   const std::string extension = lowercase_extension(path);
   if (extension != ".ply" && extension != ".glb" && extension != ".gltf")
     throw Error(path + ": unknown output format '" + extension + "' (use .ply, .glb or .gltf)");
+  check_output_path(path);
 }
 
 void write_scene(const std::string& path, std::span<const Scene_part> parts_in) {

@@ -67,7 +67,8 @@ struct Scene_part {
   Triangle_mesh mesh;
 };
 
-/// throws `Error` unless `path` ends in .ply, .glb or .gltf (before any work is done).
+/// throws `Error` unless `path` ends in .ply, .glb or .gltf and can be written
+/// (`check_output_path`); commands call it before any work is done.
 void check_scene_path(const std::string& path);
 
 /// writes the parts as PLY, GLB or glTF by the extension of `path` (one node per part),
