@@ -6,7 +6,11 @@
 #include <dl_creationadapter.h>
 #include <dl_dxf.h>
 
+#include <cctype>
+#include <charconv>
 #include <cmath>
+#include <iterator>
+#include <string_view>
 #include <fstream>
 #include <numbers>
 #include <optional>
@@ -54,7 +58,9 @@ class Outline_collector final : public DL_CreationAdapter {
     m_vertices.clear();
   }
   void addVertex(const DL_VertexData& d) override {
-    if (m_in_block || !m_polyline_open) return;
+    if (m_in_block || !m_polyline_open || problem) return;
+    if (!std::isfinite(d.x) || !std::isfinite(d.y)) return fail_label(m_polyline_label, "polyline vertex with a coordinate that is not finite");
+    if (!std::isfinite(d.bulge)) return fail_label(m_polyline_label, "polyline bulge that is not finite");
     m_vertices.push_back({Vector2(d.x, d.y), d.bulge});
   }
   void endSequence() override { finish_polyline(); }
@@ -161,13 +167,66 @@ class Outline_collector final : public DL_CreationAdapter {
   std::vector<Vertex> m_vertices;
 };
 
+/// checks every LWPOLYLINE vertex count (group 90) against the bytes left in the file before
+/// dxflib sees it: dxflib allocates the declared count up front, so a 130-byte file declaring
+/// 1e9 vertices would allocate 32 GB. A vertex takes at least 8 bytes ("10\nX\n20\nY\n").
+void check_declared_counts(const std::string& path, const std::string& text) {
+  std::size_t position = 0, line = 1;
+  bool in_lwpolyline = false;
+  auto next_line = [&](std::string_view& out) {
+    if (position >= text.size()) return false;
+    std::size_t end = text.find('\n', position);
+    if (end == std::string::npos) end = text.size();
+    out = std::string_view(text).substr(position, end - position);
+    position = end + 1;
+    ++line;
+    return true;
+  };
+  auto trimmed = [](std::string_view v) {
+    while (!v.empty() && std::isspace(static_cast<unsigned char>(v.front()))) v.remove_prefix(1);
+    while (!v.empty() && std::isspace(static_cast<unsigned char>(v.back()))) v.remove_suffix(1);
+    return v;
+  };
+  std::string_view code, value;
+  while (next_line(code) && next_line(value)) {
+    code = trimmed(code);
+    value = trimmed(value);
+    if (code == "0") in_lwpolyline = value == "LWPOLYLINE";
+    int group = -1;
+    std::from_chars(code.data(), code.data() + code.size(), group);
+    const bool real = (group >= 10 && group <= 59) || (group >= 110 && group <= 149) || (group >= 210 && group <= 239) ||
+                      (group >= 1010 && group <= 1059);
+    if (real) {
+      std::string_view number = value;
+      if (!number.empty() && number.front() == '+') number.remove_prefix(1);
+      double parsed = 0.0;
+      const auto [end, error] = std::from_chars(number.data(), number.data() + number.size(), parsed);
+      if (error != std::errc{} || end != number.data() + number.size() || !std::isfinite(parsed))
+        throw Error(path + ": line " + std::to_string(line - 1) + ": group " + std::to_string(group) + " value '" +
+                    std::string(value.substr(0, 40)) + "' is not a finite number");
+      continue;
+    }
+    if (!in_lwpolyline || code != "90") continue;
+    long long count = 0;
+    const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), count);
+    const long long room = static_cast<long long>((text.size() - std::min(position, text.size())) / 8 + 1);
+    if (error != std::errc{} || end != value.data() + value.size() || count < 0 || count > room)
+      throw Error(path + ": line " + std::to_string(line - 1) + ": LWPOLYLINE declares " + std::string(value) +
+                  " vertices, more than the rest of the file can hold");
+  }
+}
+
 }  // namespace
 
 Outline read_outline_dxf(const std::string& path) {
+  std::string text;
   {
-    std::ifstream probe(path);
-    if (!probe) throw Error(path + ": cannot open the file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(path + ": cannot open the file");
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    if (in.bad()) throw Error(path + ": cannot read the file");
   }
+  check_declared_counts(path, text);
   Outline_collector collector;
   DL_Dxf dxf;
   if (!dxf.in(path, &collector)) throw Error(path + ": cannot read the file as DXF");

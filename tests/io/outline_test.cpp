@@ -122,6 +122,26 @@ TEST(Outline, BadDxfFilesNameTheEntity) {
   EXPECT_NE(error_of([&] { read_outline(data + "missing.dxf"); }).find("cannot open"), std::string::npos);
 }
 
+TEST(Outline, DxfDeclaredCountsAndNumbersAreNotTrusted) {
+  // a 130-byte file declaring 1e9 LWPOLYLINE vertices: refused before dxflib allocates them
+  const std::string huge = write_temp("huge.dxf", dxf("0\nLWPOLYLINE\n8\n0\n90\n1000000000\n70\n1\n10\n0\n20\n0\n"));
+  const std::string declared = error_of([&] { read_outline(huge); });
+  EXPECT_NE(declared.find("line 10: LWPOLYLINE declares 1000000000 vertices"), std::string::npos) << declared;
+  const std::string square = "0\nLWPOLYLINE\n8\n0\n90\n4\n70\n1\n10\n0\n20\n0\n42\nBULGE\n10\n1\n20\n0\n10\n1\n20\n1\n10\n0\n20\n1\n";
+  auto with_bulge = [&](const std::string& bulge) {
+    std::string text = square;
+    text.replace(text.find("BULGE"), 5, bulge);
+    return write_temp("bulge.dxf", dxf(text));
+  };
+  EXPECT_NO_THROW(read_outline(with_bulge("0")));
+  for (const std::string bad : {"nan", "inf", "1e999", "0x10", "1.5.2"}) {
+    const std::string message = error_of([&] { read_outline(with_bulge(bad)); });
+    EXPECT_NE(message.find("group 42 value '" + bad + "' is not a finite number"), std::string::npos) << message;
+  }
+  const std::string radius = write_temp("radius.dxf", dxf("0\nCIRCLE\n8\n0\n10\n0\n20\n0\n40\n1e999\n"));
+  EXPECT_NE(error_of([&] { read_outline(radius); }).find("group 40 value '1e999'"), std::string::npos);
+}
+
 TEST(Outline, SvgPathsCurvesAndShapes) {
   // Two circular arcs (A commands, relative): an exact circle of radius 1 about (1, 0).
   const Outline circle = parse_outline_svg(R"(<svg xmlns="http://www.w3.org/2000/svg"><g><path d="M0,0 a1 1 0 1 0 2 0 a1 1 0 1 0 -2 0z"/></g></svg>)", "c.svg");
