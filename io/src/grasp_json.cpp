@@ -1,89 +1,18 @@
+#include "json_reading.h"
+
 #include <poinsot/geometry/error.h>
 #include <poinsot/io/grasp_json.h>
 
-#include <nlohmann/json.hpp>
-
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <iterator>
-#include <set>
 #include <sstream>
 
 namespace poinsot {
+
+using namespace json_reading;
+
 namespace {
-
-using Json = nlohmann::json;
-
-/// names a JSON type for messages.
-std::string type_name(const Json& value) {
-  if (value.is_boolean()) return "a boolean";
-  if (value.is_null()) return "null";
-  if (value.is_number()) return "a number";
-  if (value.is_string()) return "a string";
-  if (value.is_array()) return "an array";
-  return "an object";
-}
-
-/// Where in the input a value is, for messages: "grasps.jsonl: line 3: contacts[1].normal".
-class Location {
- public:
-  Location(std::string prefix, std::string path) : m_prefix(std::move(prefix)), m_path(std::move(path)) {}
-  Location field(std::string_view name) const {
-    return {m_prefix, m_path.empty() ? std::string(name) : m_path + "." + std::string(name)};
-  }
-  Location index(std::size_t i) const { return {m_prefix, m_path + "[" + std::to_string(i) + "]"}; }
-  [[noreturn]] void fail(const std::string& problem) const {
-    throw Error(m_prefix + (m_path.empty() ? "" : m_path + ": ") + problem);
-  }
-  const std::string& prefix() const { return m_prefix; }
-  const std::string& path() const { return m_path; }
-
- private:
-  std::string m_prefix;  ///< "source: " or "source: line N: "
-  std::string m_path;    ///< JSON path inside the problem, empty at the top
-};
-
-double read_number(const Json& value, const Location& where) {
-  if (!value.is_number()) where.fail("expected a number, got " + type_name(value));
-  const double number = value.get<double>();
-  if (!std::isfinite(number)) where.fail("number is not finite");
-  return number;
-}
-
-int read_integer(const Json& value, const Location& where) {
-  const double number = read_number(value, where);
-  if (number != std::floor(number) || std::abs(number) > 1e9)
-    where.fail("expected an integer, got " + value.dump());
-  return static_cast<int>(number);
-}
-
-template <int dimension>
-Eigen::Matrix<double, dimension, 1> read_vector(const Json& value, const Location& where) {
-  if (!value.is_array()) where.fail("expected an array of " + std::to_string(dimension) + " numbers, got " + type_name(value));
-  if (value.size() != static_cast<std::size_t>(dimension))
-    where.fail("expected " + std::to_string(dimension) + " coordinates, got " + std::to_string(value.size()));
-  Eigen::Matrix<double, dimension, 1> vector;
-  for (int i = 0; i < dimension; ++i) vector[i] = read_number(value[static_cast<std::size_t>(i)], where.index(static_cast<std::size_t>(i)));
-  return vector;
-}
-
-const Json& require(const Json& object, std::string_view name, const Location& where) {
-  const auto it = object.find(name);
-  if (it == object.end()) where.fail("missing field \"" + std::string(name) + "\"");
-  return *it;
-}
-
-const Json* optional_field(const Json& object, std::string_view name) {
-  const auto it = object.find(name);
-  return it == object.end() ? nullptr : &*it;
-}
-
-void reject_unknown_fields(const Json& object, const std::set<std::string_view>& known, const Location& where) {
-  for (auto it = object.begin(); it != object.end(); ++it)
-    if (!known.count(it.key())) where.fail("unknown field \"" + it.key() + "\"");
-}
 
 double read_mu(const Json& value, const Location& where) {
   const double mu = read_number(value, where);
@@ -254,48 +183,6 @@ Grasp_problem read_problem(const Json& problem, const std::string& prefix, std::
   return result;
 }
 
-/// returns the 1-based line and column of byte offset `byte` (0-based) in `text`.
-std::pair<std::size_t, std::size_t> line_and_column(std::string_view text, std::size_t byte) {
-  std::size_t line = 1, column = 1;
-  for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return {line, column};
-}
-
-/// returns nlohmann's explanation without its "[json.exception...] parse error at ...:" head.
-std::string parse_reason(const Json::parse_error& error) {
-  std::string message = error.what();
-  const std::size_t column = message.find("column ");
-  const std::size_t colon = message.find(": ", column == std::string::npos ? 0 : column);
-  if (colon != std::string::npos) message = message.substr(colon + 2);
-  for (char& c : message)
-    if (c == '\n' || c == '\r') c = ' ';
-  return message;
-}
-
-/// describes a parse error at `error.byte` of `text` (1-based, as nlohmann counts), or a
-/// number too large for a double (nlohmann's out_of_range, which has no position).
-std::string malformed(std::string_view text, const Json::exception& exception) {
-  const auto* parse = dynamic_cast<const Json::parse_error*>(&exception);
-  if (!parse) {
-    std::string reason = exception.what();
-    const std::size_t bracket = reason.find("] ");
-    if (bracket != std::string::npos) reason = reason.substr(bracket + 2);
-    return "number out of range (" + reason + ")";
-  }
-  const Json::parse_error& error = *parse;
-  const std::size_t byte = error.byte;
-  const auto [line, column] = line_and_column(text, byte > 0 ? byte - 1 : 0);
-  return "malformed JSON at byte " + std::to_string(byte) + " (line " + std::to_string(line) + ", column " +
-         std::to_string(column) + "): " + parse_reason(error);
-}
-
 bool is_blank(std::string_view line) {
   return line.find_first_not_of(" \t\r\n\f\v") == std::string_view::npos;
 }
@@ -352,23 +239,12 @@ std::vector<Grasp_problem> parse_grasp_problems(std::string_view text, const std
 }
 
 std::vector<Grasp_problem> read_grasp_problems(const std::string& path) {
-  std::string text;
   if (path == "-") {
-    text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+    std::string text(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>{});
     if (std::cin.bad()) throw Error("<stdin>: cannot read");
     return parse_grasp_problems(text, "<stdin>");
   }
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) throw Error(path + ": is a directory, not a grasp problem file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open for reading");
-  try {
-    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  } catch (const std::exception&) {
-    throw Error(path + ": cannot read");
-  }
-  if (in.bad()) throw Error(path + ": cannot read");
-  return parse_grasp_problems(text, path);
+  return parse_grasp_problems(read_text_file(path, "a grasp problem file"), path);
 }
 
 }  // namespace poinsot
