@@ -63,6 +63,12 @@ std::vector<double> joint_values_from_dofs(const Hand& hand, std::span<const dou
   return q;
 }
 
+Joint_type dof_joint_type(const Hand& hand, int dof) {
+  for (const Hand_joint& joint : hand.joints)
+    if (joint.dof == dof && joint.type != Joint_type::fixed) return joint.type;
+  return Joint_type::fixed;
+}
+
 Transform3 joint_transform(const Hand_joint& joint, double q) {
   Transform3 motion = Transform3::Identity();
   const double value = q + joint.offset;

@@ -116,12 +116,14 @@ struct Hand_search {
 struct Hand {
   std::string name;
   std::vector<std::string> sources;   ///< where the dimensions come from (hand file `sources`)
+  std::vector<std::string> notes;     ///< what is measured and what is assumed (hand file `notes`)
   std::vector<Hand_link> links;
   std::vector<Hand_joint> joints;
   std::vector<Hand_dof> dofs;
   std::vector<std::pair<int, int>> ignore_pairs;  ///< link pairs not checked for self-collision (adjacent links are always ignored)
   Vector3 approach_origin = Vector3::Zero();       ///< in the palm frame, mm
   Vector3 approach_direction = Vector3::UnitZ();   ///< `z_h` in the palm frame, unit
+  std::optional<Vector3> tcp;                      ///< the tool centre point in the palm frame, mm (informative)
   Hand_search search;
 
   /// returns the index of the link, joint or DOF called `name`, or -1.
@@ -133,6 +135,11 @@ struct Hand {
 /// returns every joint's value `q = ratio * dof` for the DOF values `dofs` (one per DOF);
 /// fixed joints get 0. \pre `dofs.size() == hand.dofs.size()`.
 [[nodiscard]] std::vector<double> joint_values_from_dofs(const Hand& hand, std::span<const double> dofs);
+
+/// returns the type of the joints DOF `dof` drives: `revolute` (its values are angles, rad),
+/// `prismatic` (lengths, mm), or `fixed` when it drives no joint. The hand loader rejects a DOF
+/// that drives both kinds. \pre `0 <= dof < hand.dofs.size()`.
+[[nodiscard]] Joint_type dof_joint_type(const Hand& hand, int dof);
 
 /// Forward kinematics: every link frame in the frame of `palm` (the palm's pose, e.g. in the
 /// object frame), for joint values `q` (one per joint, without offsets). Floating point.
