@@ -18,7 +18,8 @@ function(poinsot_add_test_suite module)
   gtest_discover_tests(${module}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-poinsot_add_test_suite(geometry poinsot::geometry)
+# geometry tests also load the built-in hands (io) to check their forward kinematics.
+poinsot_add_test_suite(geometry poinsot::geometry poinsot::io)
 poinsot_add_test_suite(closure poinsot::closure poinsot::geometry CGAL::CGAL)
 poinsot_add_test_suite(synthesis poinsot::synthesis poinsot::closure poinsot::geometry nlohmann_json::nlohmann_json)
 poinsot_add_test_suite(io poinsot::io poinsot::closure poinsot::geometry nlohmann_json::nlohmann_json)
