@@ -24,18 +24,24 @@ Json vector_json(const Vector3& v) { return Json::array({v.x() + 0.0, v.y() + 0.
 
 std::string_view joint_type_name(Joint_type type) {
   switch (type) {
-    case Joint_type::revolute: return "revolute";
-    case Joint_type::prismatic: return "prismatic";
-    case Joint_type::fixed: return "fixed";
+    case Joint_type::revolute:
+      return "revolute";
+    case Joint_type::prismatic:
+      return "prismatic";
+    case Joint_type::fixed:
+      return "fixed";
   }
   return "fixed";
 }
 
 std::string_view coupling_name(Dof_coupling coupling) {
   switch (coupling) {
-    case Dof_coupling::rigid: return "rigid";
-    case Dof_coupling::breakaway: return "breakaway";
-    case Dof_coupling::independent: return "independent";
+    case Dof_coupling::rigid:
+      return "rigid";
+    case Dof_coupling::breakaway:
+      return "breakaway";
+    case Dof_coupling::independent:
+      return "independent";
   }
   return "rigid";
 }
@@ -110,7 +116,8 @@ Json describe(const Hand& hand, const std::string& argument, const std::string& 
   result["closing_dofs"] = dof_names(hand, hand.search.closing_dofs);
   result["preshape_dofs"] = dof_names(hand, hand.search.preshape_dofs);
   result["posture"] = hand.search.posture;
-  result["approach"] = {{"origin", vector_json(hand.approach_origin)}, {"direction", vector_json(hand.approach_direction)}};
+  result["approach"] = {{"origin", vector_json(hand.approach_origin)},
+                        {"direction", vector_json(hand.approach_direction)}};
   if (hand.tcp) result["tcp"] = vector_json(*hand.tcp);
   result["d_back"] = hand.search.d_back;
   result["mu"] = hand.search.mu;
@@ -130,7 +137,8 @@ int run_hands(const std::string& hand_argument) {
     const std::vector<std::string> names = builtin_hand_names();
     const bool builtin = std::find(names.begin(), names.end(), hand_argument) != names.end();
     const Hand hand = hand_by_name_or_file(hand_argument);
-    output = describe(hand, hand_argument, builtin ? "data/hands/" + hand_argument + ".json" : hand_argument).dump() + "\n";
+    output =
+        describe(hand, hand_argument, builtin ? "data/hands/" + hand_argument + ".json" : hand_argument).dump() + "\n";
   }
   std::cout << output << std::flush;
   return 0;

@@ -33,7 +33,8 @@ std::vector<std::string> builtin_hand_names() {
 
 std::string_view builtin_hand_text(std::string_view name) {
   const Embedded_file* file = find_builtin(name);
-  if (!file) throw Error("no built-in hand called '" + std::string(name) + "' (the built-in hands are " + valid_names() + ")");
+  if (!file)
+    throw Error("no built-in hand called '" + std::string(name) + "' (the built-in hands are " + valid_names() + ")");
   return file->text;
 }
 
@@ -48,7 +49,8 @@ Hand hand_by_name_or_file(std::string_view name_or_path) {
   const std::filesystem::path path(name_or_path);
   std::error_code error;
   if (!std::filesystem::exists(path, error))
-    throw Error("'" + std::string(name_or_path) + "' is neither a built-in hand (" + valid_names() + ") nor a hand file");
+    throw Error("'" + std::string(name_or_path) + "' is neither a built-in hand (" + valid_names() +
+                ") nor a hand file");
   return load_hand(path);
 }
 

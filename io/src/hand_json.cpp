@@ -10,7 +10,6 @@
 #include <poinsot/io/mesh_io.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -29,21 +28,33 @@ struct Units {
   double angle = 1.0;
 };
 
+/// returns the value paired with the string `value` among `choices`; fails naming them all
+/// ("unknown length unit \"inch\" (expected mm, cm or m)").
+template <class Value>
+Value read_choice(const Json& value, const Location& where, const std::string& what,
+                  std::initializer_list<std::pair<std::string_view, Value>> choices) {
+  const std::string name = read_string(value, where);
+  for (const auto& [key, result] : choices)
+    if (key == name) return result;
+  std::string expected;
+  std::size_t i = 0;
+  for (const auto& choice : choices) {
+    expected += std::string(i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + std::string(choice.first);
+    ++i;
+  }
+  where.fail("unknown " + what + " \"" + name + "\" (expected " + expected + ")");
+}
+
 Units read_units(const Json& top, const Location& where) {
   const Location at = where.field("units");
   const Json& units = require(top, "units", where);
   require_object(units, R"(an object {"length": "mm"|"cm"|"m", "angle": "deg"|"rad"})", at);
   reject_unknown_fields(units, {"length", "angle"}, at);
   Units result;
-  const std::string length = read_string(require(units, "length", at), at.field("length"));
-  if (length == "mm") result.length = 1.0;
-  else if (length == "cm") result.length = 10.0;
-  else if (length == "m") result.length = 1000.0;
-  else at.field("length").fail("unknown length unit \"" + length + "\" (expected mm, cm or m)");
-  const std::string angle = read_string(require(units, "angle", at), at.field("angle"));
-  if (angle == "deg") result.angle = std::numbers::pi / 180.0;
-  else if (angle == "rad") result.angle = 1.0;
-  else at.field("angle").fail("unknown angle unit \"" + angle + "\" (expected deg or rad)");
+  result.length = read_choice<double>(require(units, "length", at), at.field("length"), "length unit",
+                                      {{"mm", 1.0}, {"cm", 10.0}, {"m", 1000.0}});
+  result.angle = read_choice<double>(require(units, "angle", at), at.field("angle"), "angle unit",
+                                     {{"deg", std::numbers::pi / 180.0}, {"rad", 1.0}});
   return result;
 }
 
@@ -90,7 +101,8 @@ Eigen::Matrix3d rpy_rotation(const Vector3& rpy) {
 }
 
 Eigen::Matrix3d read_rpy(const Json& object, const Location& where, const Units& units) {
-  if (const Json* rpy = optional_field(object, "rpy")) return rpy_rotation(read_vector<3>(*rpy, where.field("rpy")) * units.angle);
+  if (const Json* rpy = optional_field(object, "rpy"))
+    return rpy_rotation(read_vector<3>(*rpy, where.field("rpy")) * units.angle);
   return Eigen::Matrix3d::Identity();
 }
 
@@ -104,13 +116,17 @@ Eigen::Matrix3d rotation_from_x(const Vector3& direction) {
 /// "rotations": [["y", 180], ["z", -90]]}`: rotations about the current frame's axes, composed
 /// left to right (GraspIt's `<transform>`). Every field is optional.
 Transform3 read_pose(const Json& value, const Location& where, const Units& units, bool allow_rotations) {
-  require_object(value, allow_rotations ? R"(an object {"xyz", "rpy"} or {"xyz", "rotations"})" : R"(an object {"xyz", "rpy"})",
-                 where);
-  if (allow_rotations) reject_unknown_fields(value, {"xyz", "rpy", "rotations", "comment"}, where);
-  else reject_unknown_fields(value, {"xyz", "rpy", "comment"}, where);
+  require_object(
+      value, allow_rotations ? R"(an object {"xyz", "rpy"} or {"xyz", "rotations"})" : R"(an object {"xyz", "rpy"})",
+      where);
+  if (allow_rotations)
+    reject_unknown_fields(value, {"xyz", "rpy", "rotations", "comment"}, where);
+  else
+    reject_unknown_fields(value, {"xyz", "rpy", "comment"}, where);
   check_comment(value, where);
   Transform3 pose = Transform3::Identity();
-  if (const Json* xyz = optional_field(value, "xyz")) pose.translation() = read_length_vector(*xyz, where.field("xyz"), units);
+  if (const Json* xyz = optional_field(value, "xyz"))
+    pose.translation() = read_length_vector(*xyz, where.field("xyz"), units);
   const Json* rotations = optional_field(value, "rotations");
   if (rotations && optional_field(value, "rpy")) where.fail("give either \"rpy\" or \"rotations\", not both");
   pose.linear() = read_rpy(value, where, units);
@@ -122,13 +138,10 @@ Transform3 read_pose(const Json& value, const Location& where, const Units& unit
       const Json& entry = (*rotations)[i];
       const Location here = at.index(i);
       if (!entry.is_array() || entry.size() != 2) here.fail(R"(expected an [axis, angle] pair such as ["y", 180])");
-      const std::string axis = read_string(entry[0], here.index(0));
-      Vector3 unit;
-      if (axis == "x") unit = Vector3::UnitX();
-      else if (axis == "y") unit = Vector3::UnitY();
-      else if (axis == "z") unit = Vector3::UnitZ();
-      else here.index(0).fail("unknown axis \"" + axis + "\" (expected x, y or z)");
-      rotation = rotation * Eigen::AngleAxisd(read_number(entry[1], here.index(1)) * units.angle, unit).toRotationMatrix();
+      const Vector3 unit = read_choice<Vector3>(
+          entry[0], here.index(0), "axis", {{"x", Vector3::UnitX()}, {"y", Vector3::UnitY()}, {"z", Vector3::UnitZ()}});
+      rotation =
+          rotation * Eigen::AngleAxisd(read_number(entry[1], here.index(1)) * units.angle, unit).toRotationMatrix();
     }
     pose.linear() = rotation;
   }
@@ -183,7 +196,8 @@ Hand_shape read_shape(const Json& value, const Location& where, const Units& uni
     if (file.empty()) at.fail("a mesh file name must not be empty");
     double scale = 1.0;
     if (const Json* given = optional_field(value, "scale")) scale = read_positive(*given, where.field("scale"), 1.0);
-    const std::filesystem::path path = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : base_dir / file;
+    const std::filesystem::path path =
+        std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : base_dir / file;
     Mesh_load_options options;
     options.scale = scale * units.length;
     Loaded_mesh loaded;
@@ -194,17 +208,16 @@ Hand_shape read_shape(const Json& value, const Location& where, const Units& uni
     }
     if (!loaded.report.closed)
       at.fail("mesh '" + file + "' is not closed (" + std::to_string(loaded.report.boundary_edges) + " boundary and " +
-              std::to_string(loaded.report.non_manifold_edges) + " non-manifold edges): a collision shape must be a closed surface");
+              std::to_string(loaded.report.non_manifold_edges) +
+              " non-manifold edges): a collision shape must be a closed surface");
     shape.geometry = Mesh_shape{file, std::make_shared<const Triangle_mesh>(std::move(loaded.mesh))};
-    if (const Json* origin = optional_field(value, "origin")) shape.pose = read_pose(*origin, where.field("origin"), units, false);
+    if (const Json* origin = optional_field(value, "origin"))
+      shape.pose = read_pose(*origin, where.field("origin"), units, false);
   } else {
     where.field("type").fail("unknown shape type \"" + type + "\" (expected box, capsule, sphere, cylinder or mesh)");
   }
-  if (const Json* role = optional_field(value, "role")) {
-    const std::string name = read_string(*role, where.field("role"));
-    if (name != "pad") where.field("role").fail("unknown role \"" + name + "\" (expected pad)");
-    shape.pad = true;
-  }
+  if (const Json* role = optional_field(value, "role"))
+    shape.pad = read_choice<bool>(*role, where.field("role"), "role", {{"pad", true}});
   check_comment(value, where);
   return shape;
 }
@@ -213,30 +226,32 @@ Hand_shape read_shape(const Json& value, const Location& where, const Units& uni
 Hand_link read_link(const Json& value, const Location& where, const Units& units, const std::filesystem::path& base_dir,
                     bool is_palm) {
   require_object(value, "a link object", where);
-  if (is_palm) reject_unknown_fields(value, {"name", "shapes", "contact", "model", "mu", "torsion", "comment"}, where);
-  else reject_unknown_fields(value, {"name", "after", "shapes", "contact", "model", "mu", "torsion", "comment"}, where);
+  if (is_palm)
+    reject_unknown_fields(value, {"name", "shapes", "contact", "model", "mu", "torsion", "comment"}, where);
+  else
+    reject_unknown_fields(value, {"name", "after", "shapes", "contact", "model", "mu", "torsion", "comment"}, where);
   check_comment(value, where);
   Hand_link link;
   link.name = read_name(value, where);
   if (const Json* shapes = optional_field(value, "shapes")) {
     const Location at = where.field("shapes");
     require_array(*shapes, "an array of shapes", at);
-    for (std::size_t i = 0; i < shapes->size(); ++i) link.shapes.push_back(read_shape((*shapes)[i], at.index(i), units, base_dir));
+    for (std::size_t i = 0; i < shapes->size(); ++i)
+      link.shapes.push_back(read_shape((*shapes)[i], at.index(i), units, base_dir));
   }
-  if (const Json* contact = optional_field(value, "contact")) link.contact = read_boolean(*contact, where.field("contact"));
-  if (const Json* model = optional_field(value, "model")) {
-    const std::string name = read_string(*model, where.field("model"));
-    if (name == "hard") link.model = Contact_model::hard;
-    else if (name == "soft") link.model = Contact_model::soft;
-    else where.field("model").fail("unknown contact model \"" + name + "\" (expected hard or soft)");
-  }
+  if (const Json* contact = optional_field(value, "contact"))
+    link.contact = read_boolean(*contact, where.field("contact"));
+  if (const Json* model = optional_field(value, "model"))
+    link.model = read_choice<Contact_model>(*model, where.field("model"), "contact model",
+                                            {{"hard", Contact_model::hard}, {"soft", Contact_model::soft}});
   if (const Json* mu = optional_field(value, "mu")) {
     const double friction = read_number(*mu, where.field("mu"));
     if (friction < 0.0) where.field("mu").fail("mu must be >= 0, got " + mu->dump());
     link.mu = friction;
   }
   if (const Json* torsion = optional_field(value, "torsion")) {
-    if (link.model != Contact_model::soft) where.field("torsion").fail(R"(torsion is for soft links only (add "model": "soft"))");
+    if (link.model != Contact_model::soft)
+      where.field("torsion").fail(R"(torsion is for soft links only (add "model": "soft"))");
     link.torsion = read_positive(*torsion, where.field("torsion"), units.length);
   } else if (link.model == Contact_model::soft) {
     where.fail("a soft link needs \"torsion\" (the torsional friction gamma, a length)");
@@ -269,14 +284,13 @@ std::vector<Read_dof> read_dofs(const Json& top, const Location& where) {
     dof.max = read_number(require(value, "max", here), here.field("max"));
     if (dof.min > dof.max) here.field("max").fail("max must be >= min");
     dof.close = read_integer(require(value, "close", here), here.field("close"));
-    if (dof.close < -1 || dof.close > 1) here.field("close").fail("close must be -1, 0 or 1, got " + std::to_string(dof.close));
-    if (const Json* coupling = optional_field(value, "coupling")) {
-      const std::string name = read_string(*coupling, here.field("coupling"));
-      if (name == "rigid") dof.coupling = Dof_coupling::rigid;
-      else if (name == "breakaway") dof.coupling = Dof_coupling::breakaway;
-      else if (name == "independent") dof.coupling = Dof_coupling::independent;
-      else here.field("coupling").fail("unknown coupling \"" + name + "\" (expected rigid, breakaway or independent)");
-    }
+    if (dof.close < -1 || dof.close > 1)
+      here.field("close").fail("close must be -1, 0 or 1, got " + std::to_string(dof.close));
+    if (const Json* coupling = optional_field(value, "coupling"))
+      dof.coupling = read_choice<Dof_coupling>(*coupling, here.field("coupling"), "coupling",
+                                               {{"rigid", Dof_coupling::rigid},
+                                                {"breakaway", Dof_coupling::breakaway},
+                                                {"independent", Dof_coupling::independent}});
     result.push_back({dof, here});
   }
   return result;
@@ -297,16 +311,15 @@ struct Read_joint {
 
 Read_joint read_joint(const Json& value, const Location& where, const Units& units, const std::vector<Read_dof>& dofs) {
   require_object(value, "a joint object", where);
-  reject_unknown_fields(value, {"name", "type", "dh", "origin", "axis", "dof", "ratio", "offset", "limits", "comment"}, where);
+  reject_unknown_fields(value, {"name", "type", "dh", "origin", "axis", "dof", "ratio", "offset", "limits", "comment"},
+                        where);
   check_comment(value, where);
   Read_joint read{{}, false, where};
   Hand_joint& joint = read.joint;
   joint.name = read_name(value, where);
-  const std::string type = read_string(require(value, "type", where), where.field("type"));
-  if (type == "revolute") joint.type = Joint_type::revolute;
-  else if (type == "prismatic") joint.type = Joint_type::prismatic;
-  else if (type == "fixed") joint.type = Joint_type::fixed;
-  else where.field("type").fail("unknown joint type \"" + type + "\" (expected revolute, prismatic or fixed)");
+  joint.type = read_choice<Joint_type>(
+      require(value, "type", where), where.field("type"), "joint type",
+      {{"revolute", Joint_type::revolute}, {"prismatic", Joint_type::prismatic}, {"fixed", Joint_type::fixed}});
   const bool moving = joint.type != Joint_type::fixed;
   // Values of this joint (offset, limits) are angles for a revolute joint, lengths for a prismatic one.
   const double value_unit = joint.type == Joint_type::prismatic ? units.length : units.angle;
@@ -334,14 +347,23 @@ Read_joint read_joint(const Json& value, const Location& where, const Units& uni
     const Transform3 tx_rx = Eigen::Translation3d(a, 0.0, 0.0) * Eigen::AngleAxisd(alpha, Vector3::UnitX());
     joint.axis = Vector3::UnitZ();
     switch (joint.type) {
-      case Joint_type::revolute: joint.after = tz * tx_rx; break;       // theta = q + offset
-      case Joint_type::prismatic: joint.before = rz; joint.after = tx_rx; break;  // d = q + offset
-      case Joint_type::fixed: joint.before = rz * tz * tx_rx; break;
+      case Joint_type::revolute:  // theta = q + offset
+        joint.after = tz * tx_rx;
+        break;
+      case Joint_type::prismatic:  // d = q + offset
+        joint.before = rz;
+        joint.after = tx_rx;
+        break;
+      case Joint_type::fixed:
+        joint.before = rz * tz * tx_rx;
+        break;
     }
   } else {
     if (origin) joint.before = read_pose(*origin, where.field("origin"), units, false);
-    if (moving) joint.axis = read_direction(require(value, "axis", where), where.field("axis"));
-    else if (axis) where.field("axis").fail("a fixed joint has no axis");
+    if (moving)
+      joint.axis = read_direction(require(value, "axis", where), where.field("axis"));
+    else if (axis)
+      where.field("axis").fail("a fixed joint has no axis");
     if (!origin && !moving) where.fail(R"(a fixed joint needs "dh" or "origin")");
   }
 
@@ -362,7 +384,8 @@ Read_joint read_joint(const Json& value, const Location& where, const Units& uni
     joint.ratio = read_number(*ratio, where.field("ratio"));
     if (joint.ratio == 0.0) where.field("ratio").fail("ratio must not be 0 (use a fixed joint)");
   }
-  if (const Json* offset = optional_field(value, "offset")) joint.offset = read_number(*offset, where.field("offset")) * value_unit;
+  if (const Json* offset = optional_field(value, "offset"))
+    joint.offset = read_number(*offset, where.field("offset")) * value_unit;
   if (const Json* limits = optional_field(value, "limits")) {
     const Location at = where.field("limits");
     if (!limits->is_array() || limits->size() != 2) at.fail("expected [lower, upper]");
@@ -401,7 +424,8 @@ Read_chain read_chain(const Json& value, const Location& where, const Units& uni
     chain.joints.push_back(read_joint(joints[i], joints_at.index(i), units, dofs));
     for (std::size_t k = 0; k < i; ++k)
       if (chain.joints[k].joint.name == chain.joints[i].joint.name)
-        joints_at.index(i).field("name").fail("two joints of this chain are called '" + chain.joints[i].joint.name + "'");
+        joints_at.index(i).field("name").fail("two joints of this chain are called '" + chain.joints[i].joint.name +
+                                              "'");
   }
   // The chain's base transform is folded into its first joint's `before` (hand.h).
   chain.joints.front().joint.before = base * chain.joints.front().joint.before;
@@ -422,13 +446,15 @@ Read_chain read_chain(const Json& value, const Location& where, const Units& uni
       here.field("after").fail("no joint called '" + joint_name + "' in chain '" + chain.name + "' (its joints are " +
                                name_list(names) + ")");
     }
-    if (after[k]) here.field("after").fail("joint '" + joint_name + "' already has link '" + after[k]->name + "' after it");
+    if (after[k])
+      here.field("after").fail("joint '" + joint_name + "' already has link '" + after[k]->name + "' after it");
     after[k] = std::move(link);
   }
   for (std::size_t k = 0; k < after.size(); ++k) {
     if (!after[k])
-      links_at.fail("joint '" + chain.joints[k].joint.name + "' has no link after it (add {\"name\": ..., \"after\": \"" +
-                    chain.joints[k].joint.name + "\"}; a link may have no shapes)");
+      links_at.fail("joint '" + chain.joints[k].joint.name +
+                    "' has no link after it (add {\"name\": ..., \"after\": \"" + chain.joints[k].joint.name +
+                    "\"}; a link may have no shapes)");
     chain.links.push_back(std::move(*after[k]));
   }
   return chain;
@@ -498,13 +524,15 @@ std::vector<int> read_dof_list(const Json& value, const Location& where, const H
   std::vector<int> indices;
   for (std::size_t i = 0; i < names.size(); ++i) {
     const int index = dof_index_of(hand, names[i], where.index(i));
-    if (std::find(indices.begin(), indices.end(), index) != indices.end()) where.index(i).fail("DOF '" + names[i] + "' is listed twice");
+    if (std::find(indices.begin(), indices.end(), index) != indices.end())
+      where.index(i).fail("DOF '" + names[i] + "' is listed twice");
     indices.push_back(index);
   }
   return indices;
 }
 
-void read_search(const Json& top, const Location& root, Hand& hand, const Units& units, const std::vector<double>& dof_units) {
+void read_search(const Json& top, const Location& root, Hand& hand, const Units& units,
+                 const std::vector<double>& dof_units) {
   Hand_search& search = hand.search;
   search.closing_dofs.clear();
   for (std::size_t d = 0; d < hand.dofs.size(); ++d)
@@ -514,15 +542,17 @@ void read_search(const Json& top, const Location& root, Hand& hand, const Units&
   // range nearest to 0 (a spread).
   search.open_posture.clear();
   for (const Hand_dof& dof : hand.dofs)
-    search.open_posture.push_back(dof.close > 0 ? dof.min : dof.close < 0 ? dof.max : std::clamp(0.0, dof.min, dof.max));
+    search.open_posture.push_back(dof.close > 0   ? dof.min
+                                  : dof.close < 0 ? dof.max
+                                                  : std::clamp(0.0, dof.min, dof.max));
 
   const Json* given = optional_field(top, "search");
   const Location where = root.field("search");
   if (given) {
     require_object(*given, "a search object", where);
-    reject_unknown_fields(*given,
-                          {"preshape_dofs", "closing_dofs", "open_posture", "d_back", "mu", "cone_edges", "posture", "comment"},
-                          where);
+    reject_unknown_fields(
+        *given, {"preshape_dofs", "closing_dofs", "open_posture", "d_back", "mu", "cone_edges", "posture", "comment"},
+        where);
     check_comment(*given, where);
     if (const Json* value = optional_field(*given, "preshape_dofs"))
       search.preshape_dofs = read_dof_list(*value, where.field("preshape_dofs"), hand);
@@ -545,20 +575,21 @@ void read_search(const Json& top, const Location& root, Hand& hand, const Units&
         search.open_posture[d] = open;
       }
     }
-    if (const Json* value = optional_field(*given, "d_back")) search.d_back = read_positive(*value, where.field("d_back"), units.length);
+    if (const Json* value = optional_field(*given, "d_back"))
+      search.d_back = read_positive(*value, where.field("d_back"), units.length);
     if (const Json* value = optional_field(*given, "mu")) {
       search.mu = read_number(*value, where.field("mu"));
       if (search.mu < 0.0) where.field("mu").fail("mu must be >= 0, got " + value->dump());
     }
     if (const Json* value = optional_field(*given, "cone_edges")) {
       search.cone_edges = read_integer(*value, where.field("cone_edges"));
-      if (search.cone_edges < 3) where.field("cone_edges").fail("a friction pyramid needs at least 3 edges, got " + value->dump());
+      if (search.cone_edges < 3)
+        where.field("cone_edges").fail("a friction pyramid needs at least 3 edges, got " + value->dump());
     }
-    if (const Json* value = optional_field(*given, "posture")) {
-      search.posture = read_string(*value, where.field("posture"));
-      if (search.posture != "barrett" && search.posture != "pose" && search.posture != "four-finger")
-        where.field("posture").fail("unknown posture \"" + search.posture + "\" (expected barrett, pose or four-finger)");
-    }
+    if (const Json* value = optional_field(*given, "posture"))
+      search.posture =
+          read_choice<std::string>(*value, where.field("posture"), "posture",
+                                   {{"barrett", "barrett"}, {"pose", "pose"}, {"four-finger", "four-finger"}});
   }
   // The parameterisations fix how many preshape variables there are (SPEC 8).
   const std::size_t preshapes = search.preshape_dofs.size();
@@ -568,8 +599,8 @@ void read_search(const Json& top, const Location& root, Hand& hand, const Units&
                         : search.posture == "four-finger" ? "the spreads l2, l5, l8, l11 (eq. 5.9)"
                                                           : "none (the 6 pose variables only)";
     where.field("preshape_dofs")
-        .fail("posture \"" + search.posture + "\" needs " + std::to_string(expected) + " preshape DOFs, " + which + ", got " +
-              std::to_string(preshapes));
+        .fail("posture \"" + search.posture + "\" needs " + std::to_string(expected) + " preshape DOFs, " + which +
+              ", got " + std::to_string(preshapes));
   }
 }
 
@@ -577,12 +608,13 @@ Hand read_hand(const Json& top, const std::string& source, const std::filesystem
   const Location root(source + ": ", "");
   require_object(top, "a hand object", root);
   reject_unknown_fields(top,
-                        {"format", "name", "units", "sources", "notes", "comment", "palm", "approach", "tcp", "dofs", "chains",
-                         "ignore_pairs", "search"},
+                        {"format", "name", "units", "sources", "notes", "comment", "palm", "approach", "tcp", "dofs",
+                         "chains", "ignore_pairs", "search"},
                         root);
   check_comment(top, root);
   const std::string format = read_string(require(top, "format", root), root.field("format"));
-  if (format != "poinsot-hand/1") root.field("format").fail("unsupported format \"" + format + "\" (expected poinsot-hand/1)");
+  if (format != "poinsot-hand/1")
+    root.field("format").fail("unsupported format \"" + format + "\" (expected poinsot-hand/1)");
   Hand hand;
   hand.name = read_name(top, root);
   const Units units = read_units(top, root);
@@ -599,7 +631,8 @@ Hand read_hand(const Json& top, const std::string& source, const std::filesystem
     for (std::size_t i = 0; i < value->size(); ++i) {
       chains.push_back(read_chain((*value)[i], at.index(i), units, dofs, base_dir));
       for (std::size_t k = 0; k < i; ++k)
-        if (chains[k].name == chains[i].name) at.index(i).field("name").fail("two chains are called '" + chains[i].name + "'");
+        if (chains[k].name == chains[i].name)
+          at.index(i).field("name").fail("two chains are called '" + chains[i].name + "'");
     }
   }
   // Names are unique per kind across the hand.
@@ -608,11 +641,15 @@ Hand read_hand(const Json& top, const std::string& source, const std::filesystem
     for (const Read_chain& chain : chains) {
       for (std::size_t k = 0; k < chain.links.size(); ++k) {
         const auto [it, inserted] = links.try_emplace(chain.links[k].name, chain.where.path());
-        if (!inserted) chain.where.field("links").fail("link name '" + chain.links[k].name + "' is used twice (also in " + it->second + ")");
+        if (!inserted)
+          chain.where.field("links").fail("link name '" + chain.links[k].name + "' is used twice (also in " +
+                                          it->second + ")");
       }
       for (const Read_joint& joint : chain.joints) {
         const auto [it, inserted] = joints.try_emplace(joint.joint.name, chain.where.path());
-        if (!inserted) joint.where.field("name").fail("joint name '" + joint.joint.name + "' is used twice (also in " + it->second + ")");
+        if (!inserted)
+          joint.where.field("name").fail("joint name '" + joint.joint.name + "' is used twice (also in " + it->second +
+                                         ")");
       }
     }
   }
@@ -643,11 +680,13 @@ Hand read_hand(const Json& top, const std::string& source, const std::filesystem
     if (driven.empty()) dofs[d].where.fail("DOF '" + dofs[d].dof.name + "' drives no joint");
     for (const Hand_joint* joint : driven)
       if (joint->type != driven.front()->type)
-        dofs[d].where.fail("DOF '" + dofs[d].dof.name + "' drives both revolute and prismatic joints ('" + driven.front()->name +
-                           "', '" + joint->name + "'): its unit would be ambiguous");
+        dofs[d].where.fail("DOF '" + dofs[d].dof.name + "' drives both revolute and prismatic joints ('" +
+                           driven.front()->name + "', '" + joint->name + "'): its unit would be ambiguous");
     if (dofs[d].dof.coupling == Dof_coupling::independent && driven.size() > 1)
-      dofs[d].where.field("coupling").fail("an independent DOF drives one joint, '" + dofs[d].dof.name + "' drives " +
-                                           std::to_string(driven.size()) + " (use rigid or breakaway)");
+      dofs[d]
+          .where.field("coupling")
+          .fail("an independent DOF drives one joint, '" + dofs[d].dof.name + "' drives " +
+                std::to_string(driven.size()) + " (use rigid or breakaway)");
     dof_units[d] = driven.front()->type == Joint_type::prismatic ? units.length : units.angle;
     dofs[d].dof.min *= dof_units[d];
     dofs[d].dof.max *= dof_units[d];
@@ -680,8 +719,10 @@ Hand read_hand(const Json& top, const std::string& source, const std::filesystem
     require_object(*value, R"(an object {"origin": [x, y, z], "direction": [x, y, z]})", at);
     reject_unknown_fields(*value, {"origin", "direction", "comment"}, at);
     check_comment(*value, at);
-    if (const Json* origin = optional_field(*value, "origin")) hand.approach_origin = read_length_vector(*origin, at.field("origin"), units);
-    if (const Json* direction = optional_field(*value, "direction")) hand.approach_direction = read_direction(*direction, at.field("direction"));
+    if (const Json* origin = optional_field(*value, "origin"))
+      hand.approach_origin = read_length_vector(*origin, at.field("origin"), units);
+    if (const Json* direction = optional_field(*value, "direction"))
+      hand.approach_direction = read_direction(*direction, at.field("direction"));
   }
   if (const Json* value = optional_field(top, "tcp")) {
     const Location at = root.field("tcp");

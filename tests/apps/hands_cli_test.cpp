@@ -32,7 +32,8 @@ class HandsCli : public poinsot::testing::Cli_test {
 
   static std::vector<std::string> names(const Json& array) {
     std::vector<std::string> result;
-    for (const Json& entry : array) result.push_back(entry.is_string() ? entry.get<std::string>() : entry["name"].get<std::string>());
+    for (const Json& entry : array)
+      result.push_back(entry.is_string() ? entry.get<std::string>() : entry["name"].get<std::string>());
     return result;
   }
 };
@@ -118,11 +119,14 @@ TEST_F(HandsCli, BadHandFilesExitTwoWithOneLineNamingTheField) {
     "dofs": [{"name": "q", "min": 0, "max": 90, "close": 1}],
     "chains": [{"name": "c", "joints": [{"name": "j", "type": "revolute", "axis": [0, 0, 1], "dof": "qq"}],
                 "links": [{"name": "l", "after": "j"}]}]})");
-  expect_bad_input(run("hands --hand '" + path + "'"), path + ": chains[0].joints[0].dof: no DOF called 'qq' (the DOFs are q)");
+  expect_bad_input(run("hands --hand '" + path + "'"),
+                   path + ": chains[0].joints[0].dof: no DOF called 'qq' (the DOFs are q)");
   expect_bad_input(run("hands --hand '" + file("units.json", R"({"format": "poinsot-hand/1", "name": "u",
-    "units": {"length": "furlong", "angle": "deg"}, "palm": {"name": "p"}, "dofs": []})") + "'"),
+    "units": {"length": "furlong", "angle": "deg"}, "palm": {"name": "p"}, "dofs": []})") +
+                       "'"),
                    "units.length: unknown length unit \"furlong\"");
-  expect_bad_input(run("hands --hand '" + file("broken.json", "{\"format\": ") + "'"), "broken.json: malformed JSON at byte");
+  expect_bad_input(run("hands --hand '" + file("broken.json", "{\"format\": ") + "'"),
+                   "broken.json: malformed JSON at byte");
   expect_bad_input(run("hands --hand no-such-hand"),
                    "'no-such-hand' is neither a built-in hand (barrett, four-finger, parallel-jaw) nor a hand file");
 }

@@ -41,8 +41,8 @@ struct Posed {
 };
 
 void expect_near(const Vector3& actual, const Vector3& expected, double tolerance) {
-  EXPECT_LT((actual - expected).norm(), tolerance) << "actual (" << actual.transpose() << "), expected ("
-                                                   << expected.transpose() << ")";
+  EXPECT_LT((actual - expected).norm(), tolerance)
+      << "actual (" << actual.transpose() << "), expected (" << expected.transpose() << ")";
 }
 
 // ---------------------------------------------------------------- Barrett BH8-280 (5.2)
@@ -136,8 +136,9 @@ TEST(BarrettKinematics, DistalJointsFollowAThirdOfTheirFinger) {
     // (f - 2.46) + (f / 3 + 42.46) = 4 f / 3 + 40 degrees.
     const Vector3 distal_x = posed.link("F1_knuckle").linear().transpose() * posed.link("F1_distal").linear().col(0);
     EXPECT_NEAR(distal_x.z(), 0.0, 1e-12);
-    EXPECT_NEAR(std::remainder(std::atan2(distal_x.y(), distal_x.x()) - (4 * f / 3 + 40) * degree, 2 * std::numbers::pi), 0.0,
-                1e-12);
+    EXPECT_NEAR(
+        std::remainder(std::atan2(distal_x.y(), distal_x.x()) - (4 * f / 3 + 40) * degree, 2 * std::numbers::pi), 0.0,
+        1e-12);
   }
 }
 
@@ -214,7 +215,8 @@ TEST(FourFingerKinematics, ThumbIsOpposedToTheFingers) {
   // (+y), the fingers' base flexion turns them towards the thumb's side of the palm (-x).
   const Posed flexed(hand, four_finger_dofs(hand, {{"thumb_base", 30}, {"middle_base", 30}}));
   expect_near(flexed.link("thumb_proximal").linear().col(0), {-std::cos(30 * degree), std::sin(30 * degree), 0}, 1e-12);
-  expect_near(flexed.link("middle_proximal").linear().col(0), {-std::sin(30 * degree), std::cos(30 * degree), 0}, 1e-12);
+  expect_near(flexed.link("middle_proximal").linear().col(0), {-std::sin(30 * degree), std::cos(30 * degree), 0},
+              1e-12);
 }
 
 TEST(FourFingerKinematics, ApproachIsThirtyDegreesFromThePalmPlane) {
@@ -279,7 +281,8 @@ TEST(HandKinematics, EveryBuiltinHandValidatesAndStatesItsSources) {
     EXPECT_NO_THROW(validate_hand(hand)) << name;
     EXPECT_FALSE(hand.sources.empty()) << name;
     EXPECT_FALSE(hand.notes.empty()) << name;
-    for (std::size_t d = 0; d < hand.dofs.size(); ++d) EXPECT_NE(dof_joint_type(hand, static_cast<int>(d)), Joint_type::fixed);
+    for (std::size_t d = 0; d < hand.dofs.size(); ++d)
+      EXPECT_NE(dof_joint_type(hand, static_cast<int>(d)), Joint_type::fixed);
     // The open posture is inside every joint's limits.
     const std::vector<double> q = joint_values_from_dofs(hand, hand.search.open_posture);
     for (std::size_t j = 0; j < hand.joints.size(); ++j)

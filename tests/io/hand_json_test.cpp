@@ -175,19 +175,22 @@ Json small_hand_in_metres_and_radians() {
   json["dofs"][0]["max"] = 90 * rad;
   json["dofs"][1]["max"] = 20 * m;
   Json& finger = json["chains"][0];
-  finger["base"] = {{"xyz", {10 * m, 0, 0}}, {"rotations", Json::array({Json::array({"z", 90 * rad}), Json::array({"x", -90 * rad})})}};
+  finger["base"] = {{"xyz", {10 * m, 0, 0}},
+                    {"rotations", Json::array({Json::array({"z", 90 * rad}), Json::array({"x", -90 * rad})})}};
   finger["joints"][0]["dh"] = {{"d", 2 * m}, {"a", 30 * m}, {"alpha", 0}};
   finger["joints"][0]["offset"] = 10 * rad;
   finger["joints"][0]["limits"] = {0, 90 * rad};
   finger["joints"][1]["dh"] = {{"a", 20 * m}, {"alpha", 90 * rad}};
-  finger["links"][0]["shapes"][0] = {{"type", "capsule"}, {"p0", {-30 * m, 0, 0}}, {"p1", {0, 0, 0}}, {"radius", 5 * m}};
+  finger["links"][0]["shapes"][0] = {
+      {"type", "capsule"}, {"p0", {-30 * m, 0, 0}}, {"p1", {0, 0, 0}}, {"radius", 5 * m}};
   finger["links"][1]["torsion"] = 2 * m;
-  finger["links"][1]["shapes"][0] = {{"type", "sphere"}, {"center", {-5 * m, 0, 0}}, {"radius", 4 * m}, {"role", "pad"}};
+  finger["links"][1]["shapes"][0] = {
+      {"type", "sphere"}, {"center", {-5 * m, 0, 0}}, {"radius", 4 * m}, {"role", "pad"}};
   Json& slider = json["chains"][1];
   slider["joints"][0]["origin"] = {{"xyz", {0, 0, 12 * m}}, {"rpy", {0, 0, 90 * rad}}};
   slider["joints"][0]["offset"] = 3 * m;
-  slider["links"][0]["shapes"][0] = {{"type", "cylinder"}, {"center", {0, 0, 4 * m}}, {"axis", {0, 0, 1}},
-                                     {"radius", 2 * m}, {"length", 8 * m}};
+  slider["links"][0]["shapes"][0] = {
+      {"type", "cylinder"}, {"center", {0, 0, 4 * m}}, {"axis", {0, 0, 1}}, {"radius", 2 * m}, {"length", 8 * m}};
   json["search"]["d_back"] = 4 * m;
   return json;
 }
@@ -211,7 +214,7 @@ TEST(HandJson, MetresAndRadiansGiveTheSameHandAsMillimetresAndDegrees) {
   EXPECT_NEAR(metres.links[2].torsion, 2.0, 1e-12);
   EXPECT_NEAR(metres.search.d_back, 4.0, 1e-12);
   EXPECT_NEAR(centimetres.search.d_back, 40.0, 1e-12);
-  EXPECT_NEAR(centimetres.dofs[1].max, 200.0, 1e-12);  // the prismatic DOF is a length
+  EXPECT_NEAR(centimetres.dofs[1].max, 200.0, 1e-12);           // the prismatic DOF is a length
   EXPECT_NEAR(centimetres.dofs[0].max, mm.dofs[0].max, 1e-15);  // the revolute one an angle
   std::mt19937 random(7);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -227,8 +230,10 @@ TEST(HandJson, MetresAndRadiansGiveTheSameHandAsMillimetresAndDegrees) {
     }
     for (std::size_t l = 0; l < mm.links.size(); ++l)
       for (std::size_t s = 0; s < mm.links[l].shapes.size(); ++s)
-        EXPECT_LT(((a[l] * mm.links[l].shapes[s].pose).translation() - (b[l] * metres.links[l].shapes[s].pose).translation()).norm(),
-                  1e-10);
+        EXPECT_LT(
+            ((a[l] * mm.links[l].shapes[s].pose).translation() - (b[l] * metres.links[l].shapes[s].pose).translation())
+                .norm(),
+            1e-10);
   }
 }
 
@@ -315,7 +320,9 @@ TEST(HandJson, ChainsMayHangFromLinksOfOtherChainsInAnyOrder) {
   EXPECT_EQ(joint.parent_link, hand.link_index("distal"));
   EXPECT_LT(hand.links[joint.parent_link].parent_joint, hand.joint_index("thumb_joint"));  // topological order
   const std::vector<Transform3> links = pose(hand, {0.2, 0.0});
-  EXPECT_LT((links[hand.link_index("thumb_link")].translation() - links[hand.link_index("distal")] * Vector3(5, 0, 0)).norm(), 1e-12);
+  EXPECT_LT(
+      (links[hand.link_index("thumb_link")].translation() - links[hand.link_index("distal")] * Vector3(5, 0, 0)).norm(),
+      1e-12);
 }
 
 TEST(HandJson, MeshShapesLoadRelativeToTheHandFileInItsUnits) {
@@ -325,7 +332,8 @@ TEST(HandJson, MeshShapesLoadRelativeToTheHandFileInItsUnits) {
   {
     std::ofstream cube(dir / "meshes" / "cube.obj");
     cube << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
-            "f 1 4 3\nf 1 3 2\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n";
+            "f 1 4 3\nf 1 3 2\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 "
+            "8\n";
     std::ofstream open(dir / "meshes" / "triangle.obj");
     open << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
   }
@@ -367,23 +375,29 @@ TEST(HandJson, BuiltinHandsAreEmbeddedCopiesOfTheDataFiles) {
   EXPECT_EQ(builtin_hand("parallel-jaw").name, "Franka Hand");
   EXPECT_EQ(builtin_hand("barrett").name, "BarrettHand BH8-280");
   const std::string unknown = error_of([] { (void)builtin_hand("shadow"); });
-  EXPECT_THAT(unknown, HasSubstr("no built-in hand called 'shadow' (the built-in hands are barrett, four-finger, parallel-jaw)"));
+  EXPECT_THAT(
+      unknown,
+      HasSubstr("no built-in hand called 'shadow' (the built-in hands are barrett, four-finger, parallel-jaw)"));
   // A path works too; neither a name nor a file is one line listing the names.
   const Hand from_file = hand_by_name_or_file(std::string(POINSOT_DATA_DIR) + "/hands/barrett.json");
   EXPECT_EQ(from_file.joints.size(), 8u);
-  EXPECT_THAT(error_of([] { (void)hand_by_name_or_file("no-such-hand.json"); }),
-              HasSubstr("'no-such-hand.json' is neither a built-in hand (barrett, four-finger, parallel-jaw) nor a hand file"));
-  EXPECT_THAT(error_of([] { (void)load_hand("/nonexistent/hand.json"); }), HasSubstr("/nonexistent/hand.json: no such file"));
+  EXPECT_THAT(
+      error_of([] { (void)hand_by_name_or_file("no-such-hand.json"); }),
+      HasSubstr("'no-such-hand.json' is neither a built-in hand (barrett, four-finger, parallel-jaw) nor a hand file"));
+  EXPECT_THAT(error_of([] { (void)load_hand("/nonexistent/hand.json"); }),
+              HasSubstr("/nonexistent/hand.json: no such file"));
 }
 
 // ---------------------------------------------------------------- bad files, one field each
 
 TEST(HandJsonErrors, MalformedJsonAndNonFiniteNumbers) {
-  EXPECT_THAT(error_of([] { (void)parse_hand("{\"format\": ", "test.json", {}); }), StartsWith("test.json: malformed JSON at byte"));
+  EXPECT_THAT(error_of([] { (void)parse_hand("{\"format\": ", "test.json", {}); }),
+              StartsWith("test.json: malformed JSON at byte"));
   // JSON has no NaN: a file that writes one is malformed, with the position named.
   EXPECT_THAT(error_of([] { (void)parse_hand("{\"format\": NaN}", "test.json", {}); }),
               HasSubstr("test.json: malformed JSON at byte 12 (line 1, column 12)"));
-  EXPECT_THAT(error_of([] { (void)parse_hand("{\"format\": 1e999}", "test.json", {}); }), HasSubstr("test.json: number out of range"));
+  EXPECT_THAT(error_of([] { (void)parse_hand("{\"format\": 1e999}", "test.json", {}); }),
+              HasSubstr("test.json: number out of range"));
   expect_rejected(Json::array(), "expected a hand object, got an array");
 }
 
@@ -510,7 +524,8 @@ TEST(HandJsonErrors, Joints) {
   json["chains"][0]["joints"][0] = {{"name", "knuckle"}, {"type", "fixed"}, {"dh", {{"a", 3}}}, {"dof", "bend"}};
   expect_rejected(json, joint + ".dof: a fixed joint has no dof");
   json = small_hand();
-  json["chains"][0]["joints"][0] = {{"name", "knuckle"}, {"type", "fixed"}, {"origin", Json::object()}, {"axis", {0, 0, 1}}};
+  json["chains"][0]["joints"][0] = {
+      {"name", "knuckle"}, {"type", "fixed"}, {"origin", Json::object()}, {"axis", {0, 0, 1}}};
   expect_rejected(json, joint + ".axis: a fixed joint has no axis");
   json = small_hand();
   json["chains"][0]["joints"][1]["name"] = "knuckle";
@@ -545,7 +560,8 @@ TEST(HandJsonErrors, ChainBasesAndOrigins) {
 TEST(HandJsonErrors, LinksAndNames) {
   Json json = small_hand();
   json["chains"][0]["links"][0]["after"] = "elbow";
-  expect_rejected(json, "chains[0].links[0].after: no joint called 'elbow' in chain 'finger' (its joints are knuckle, tip_joint)");
+  expect_rejected(
+      json, "chains[0].links[0].after: no joint called 'elbow' in chain 'finger' (its joints are knuckle, tip_joint)");
   json = small_hand();
   json["chains"][0]["links"][0]["after"] = "rail";  // a joint of another chain
   expect_rejected(json, "chains[0].links[0].after: no joint called 'rail' in chain 'finger'");
@@ -668,7 +684,8 @@ TEST(HandJsonErrors, IgnorePairsApproachTcpAndSearch) {
   expect_rejected(json, "search.posture: unknown posture \"spiral\" (expected barrett, pose or four-finger)");
   json = small_hand();
   json["search"]["posture"] = "barrett";
-  expect_rejected(json, "search.preshape_dofs: posture \"barrett\" needs 1 preshape DOFs, the spread q4 (eq. 5.4), got 0");
+  expect_rejected(json,
+                  "search.preshape_dofs: posture \"barrett\" needs 1 preshape DOFs, the spread q4 (eq. 5.4), got 0");
   json = small_hand();
   json["search"]["preshape_dofs"] = {"bend"};
   expect_rejected(json, "search.preshape_dofs: posture \"pose\" needs 0 preshape DOFs");
