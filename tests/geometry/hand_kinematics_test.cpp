@@ -10,9 +10,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
 namespace poinsot {
@@ -316,6 +319,103 @@ TEST(HandKinematics, ValidateHandNamesTheBrokenPart) {
   hand = good;
   hand.links[1].model = Contact_model::soft;
   EXPECT_THAT(message(hand), HasSubstr("a soft link needs torsion > 0"));
+}
+
+// ---------------------------------------------------------------- no self-overlap when open
+
+/// returns whether `p` (in the shape's frame) is inside the shape by more than `margin`.
+bool inside(const Shape_geometry& geometry, const Vector3& p, double margin) {
+  return std::visit(
+      [&](const auto& s) {
+        using S = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<S, Box_shape>) {
+          return ((s.half_extents - p.cwiseAbs()).array() > margin).all();
+        } else if constexpr (std::is_same_v<S, Capsule_shape>) {
+          const Vector3 axis(std::clamp(p.x(), -s.half_length, s.half_length), 0, 0);
+          return (p - axis).norm() < s.radius - margin;
+        } else if constexpr (std::is_same_v<S, Cylinder_shape>) {
+          return std::abs(p.x()) < s.half_length - margin && std::hypot(p.y(), p.z()) < s.radius - margin;
+        } else if constexpr (std::is_same_v<S, Sphere_shape>) {
+          return p.norm() < s.radius - margin;
+        } else {
+          return false;
+        }
+      },
+      geometry);
+}
+
+/// returns a half-size of a box around the shape (in its frame).
+Vector3 extent(const Shape_geometry& geometry) {
+  return std::visit(
+      [](const auto& s) -> Vector3 {
+        using S = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<S, Box_shape>)
+          return s.half_extents;
+        else if constexpr (std::is_same_v<S, Capsule_shape>)
+          return Vector3(s.half_length + s.radius, s.radius, s.radius);
+        else if constexpr (std::is_same_v<S, Cylinder_shape>)
+          return Vector3(s.half_length, s.radius, s.radius);
+        else if constexpr (std::is_same_v<S, Sphere_shape>)
+          return Vector3::Constant(s.radius);
+        else
+          return Vector3::Zero();
+      },
+      geometry);
+}
+
+/// returns the names of the first pair of links that overlap by more than `margin` mm, among
+/// the pairs that are neither adjacent nor ignored (sampled on a `step` mm grid), or "".
+std::string overlapping_links(const Hand& hand, const std::vector<double>& dofs, double step, double margin) {
+  const std::vector<Transform3> links =
+      link_transforms(hand, Transform3::Identity(), joint_values_from_dofs(hand, dofs));
+  auto exempt = [&](int a, int b) {
+    const auto adjacent = [&](int child, int parent) {
+      return hand.links[child].parent_joint >= 0 && hand.joints[hand.links[child].parent_joint].parent_link == parent;
+    };
+    if (adjacent(a, b) || adjacent(b, a)) return true;
+    for (const auto& [x, y] : hand.ignore_pairs)
+      if ((x == a && y == b) || (x == b && y == a)) return true;
+    return false;
+  };
+  for (int a = 0; a < static_cast<int>(hand.links.size()); ++a)
+    for (const Hand_shape& shape : hand.links[a].shapes) {
+      const Vector3 half = extent(shape.geometry);
+      for (double x = -half.x(); x <= half.x(); x += step)
+        for (double y = -half.y(); y <= half.y(); y += step)
+          for (double z = -half.z(); z <= half.z(); z += step) {
+            const Vector3 local(x, y, z);
+            if (!inside(shape.geometry, local, 0.0)) continue;
+            const Vector3 world = links[a] * shape.pose * local;
+            for (int b = a + 1; b < static_cast<int>(hand.links.size()); ++b) {
+              if (exempt(a, b)) continue;
+              for (const Hand_shape& other : hand.links[b].shapes)
+                if (inside(other.geometry, (links[b] * other.pose).inverse() * world, margin))
+                  return hand.links[a].name + " and " + hand.links[b].name;
+            }
+          }
+    }
+  return "";
+}
+
+TEST(HandKinematics, OpenBuiltinHandsDoNotOverlapThemselves) {
+  // The planner rejects a self-colliding hand (SPEC 8): a built-in hand that overlapped
+  // itself when open could never grasp. Links joined by a joint and `ignore_pairs` are exempt.
+  for (const std::string& name : builtin_hand_names()) {
+    const Hand hand = builtin_hand(name);
+    EXPECT_EQ(overlapping_links(hand, hand.search.open_posture, 1.5, 0.1), "") << name;
+  }
+  // The Barrett at spread 90 and 180 (F1 beside F3, the capsules touching) is free too.
+  const Hand barrett = builtin_hand("barrett");
+  EXPECT_EQ(overlapping_links(barrett, barrett_dofs(90, 0, 0, 0), 1.5, 0.1), "");
+  EXPECT_EQ(overlapping_links(barrett, barrett_dofs(180, 0, 0, 0), 1.5, 0.1), "");
+  // The check finds overlaps: at spread 30 the simplified palm plate reaches into F2's
+  // proximal capsule (which `ignore_pairs` exempts: the real palm is cut around the finger
+  // bases), and fingers closed onto each other overlap.
+  Hand bare = barrett;
+  bare.ignore_pairs.clear();
+  EXPECT_EQ(overlapping_links(bare, barrett_dofs(30, 0, 0, 0), 1.5, 0.1), "palm and F2_proximal");
+  EXPECT_EQ(overlapping_links(barrett, barrett_dofs(30, 0, 0, 0), 1.5, 0.1), "");
+  EXPECT_NE(overlapping_links(barrett, barrett_dofs(0, 140, 140, 140), 1.5, 0.1), "");
 }
 
 }  // namespace
