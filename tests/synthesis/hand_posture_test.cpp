@@ -18,8 +18,13 @@ constexpr double pi = std::numbers::pi;
 Hand test_hand(const Vector3& approach = Vector3::UnitZ()) {
   Hand hand;
   hand.name = "test";
-  hand.links.push_back({"palm", -1, {{Box_shape{Vector3(20, 20, 5)}, Transform3::Identity(), false}}});
-  hand.links.push_back({"finger", 0, {{Box_shape{Vector3(2, 2, 10)}, Transform3::Identity(), true}}});
+  Hand_link palm, finger;
+  palm.name = "palm";
+  palm.shapes = {{Box_shape{Vector3(20, 20, 5)}, Transform3::Identity(), false}};
+  finger.name = "finger";
+  finger.parent_joint = 0;
+  finger.shapes = {{Box_shape{Vector3(2, 2, 10)}, Transform3::Identity(), true}};
+  hand.links = {palm, finger};
   Hand_joint joint;
   joint.name = "slide";
   joint.type = Joint_type::prismatic;
