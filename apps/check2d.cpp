@@ -6,6 +6,7 @@
 /// leaves no output at all.
 
 #include "command_registry.h"
+#include "problem_context.h"
 #include "options.h"
 
 #include <poinsot/closure/planar_baselines.h>
@@ -76,7 +77,10 @@ int run_check2d(const Check2d_arguments& arguments) {
   Planar_ray_shooting_checker ray_checker(ray_options);
   std::string output;
   std::vector<std::pair<std::string, std::string>> pictures;
+  std::size_t current_line = 0;
+  try {
   for (const Grasp_problem& problem : problems) {
+    current_line = problem.line;
     const Grasp_2& grasp = problem.planar().grasp;
     Verdict_json_context context;
     context.line = problem.line;
@@ -113,6 +117,10 @@ int run_check2d(const Check2d_arguments& arguments) {
       pictures.emplace_back(svg_path(arguments.svg, problem, problems.size()),
                             grasp_svg(grasp, problem.planar().polygon ? &*problem.planar().polygon : nullptr, geometric, svg_options));
     }
+  }
+
+  } catch (const Error&) {
+    rethrow_at(arguments.file == "-" ? std::string("<stdin>") : arguments.file, current_line);
   }
 
   // 3. Write: the pictures all or none, then the JSON lines.

@@ -5,6 +5,7 @@
 /// anything is printed: bad input (exit 2) leaves no output at all.
 
 #include "command_registry.h"
+#include "problem_context.h"
 #include "options.h"
 
 #include <poinsot/closure/spatial.h>
@@ -68,10 +69,8 @@ int run_check3d(const Check3d_arguments& arguments) {
           verdicts.push_back({std::string(method_name(each)), checker.check(grasp, each)});
         output += verdicts_json(verdicts, grasp, context);
       }
-    } catch (const Solver_failure& failure) {
-      throw Solver_failure(source_name(arguments.file) + ": line " + std::to_string(problem.line) + ": " + failure.what());
-    } catch (const Error& error) {
-      throw Error(source_name(arguments.file) + ": line " + std::to_string(problem.line) + ": " + error.what());
+    } catch (const Error&) {
+      rethrow_at(source_name(arguments.file), problem.line);
     }
     output += '\n';
   }

@@ -13,6 +13,7 @@
 #include <iostream>
 #include <map>
 #include <string>
+#include <string_view>
 
 namespace poinsot::apps {
 std::vector<Command>& registered_commands() {
@@ -50,6 +51,26 @@ std::string unknown_command(const std::vector<Command>& commands, int argc, char
   if (has_children && argc >= 3 && argv[2][0] != '-' && !is_command(commands, word, argv[2]))
     return "unknown command '" + word + " " + argv[2] + "' (" + word + " commands: " + command_names(commands, word) + ")";
   return "";
+}
+
+/// returns `message` on one line with control characters escaped (`\n`, `\x1b` ...), so that
+/// an input's bytes quoted in a message cannot break the line or drive the terminal.
+std::string one_line(std::string_view message) {
+  std::string text;
+  for (const char c : message) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (c == '\n') text += "\\n";
+    else if (c == '\r') text += "\\r";
+    else if (c == '\t') text += "\\t";
+    else if (byte < 0x20 || byte == 0x7f) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\x%02x", byte);
+      text += escaped;
+    } else {
+      text += c;
+    }
+  }
+  return text;
 }
 
 /// flushes standard output; returns false (after one line on stderr) when writing failed
@@ -90,7 +111,7 @@ int main(int argc, char** argv) {
     sub->callback([&run, runner] { run = runner; });
   }
   if (const std::string message = unknown_command(commands, argc, argv); !message.empty()) {
-    std::cerr << "poinsot: error: " << message << "\n";
+    std::cerr << "poinsot: error: " << one_line(message) << "\n";
     return 2;
   }
   try {
@@ -100,20 +121,20 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "poinsot: error: " << e.what() << "\n";
+    std::cerr << "poinsot: error: " << one_line(e.what()) << "\n";
     return 2;
   }
   try {
     const int status = run ? run() : 2;
     return flush_standard_output() ? status : 1;
   } catch (const poinsot::Solver_failure& e) {
-    std::cerr << "poinsot: solver failure: " << e.what() << "\n";
+    std::cerr << "poinsot: solver failure: " << one_line(e.what()) << "\n";
     return 1;
   } catch (const poinsot::Error& e) {
-    std::cerr << "poinsot: error: " << e.what() << "\n";
+    std::cerr << "poinsot: error: " << one_line(e.what()) << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "poinsot: internal error: " << e.what() << "\n";
+    std::cerr << "poinsot: internal error: " << one_line(e.what()) << "\n";
     return 1;
   }
 }

@@ -12,17 +12,29 @@ void validate_r_max(std::optional<double> r_max) {
     throw Error("r_max must be finite and positive");
 }
 
+/// the centroid as a running mean, which cannot overflow for finite points (a plain sum of
+/// three points near 1e308 would)
 template <class Vector, class Contact>
 Vector contact_centroid(const std::vector<Contact>& contacts) {
-  Vector sum = Vector::Zero();
-  for (const Contact& contact : contacts) sum += contact.point;
-  return sum / static_cast<double>(contacts.size());
+  Vector mean = Vector::Zero();
+  for (std::size_t k = 0; k < contacts.size(); ++k) mean += (contacts[k].point - mean) / static_cast<double>(k + 1);
+  return mean;
+}
+
+/// |a - b| without overflow or underflow in the squares (Eigen's stableNorm); the difference
+/// is halved first when it overflows (points near +-1e308)
+template <class Vector>
+double distance(const Vector& a, const Vector& b) {
+  const Vector d = a - b;
+  if (d.allFinite()) return d.stableNorm();
+  return 2.0 * (0.5 * a - 0.5 * b).stableNorm();
 }
 
 template <class Vector, class Contact>
 double largest_distance(const std::vector<Contact>& contacts, const Vector& origin) {
   double largest = 0.0;
-  for (const Contact& contact : contacts) largest = std::max(largest, (contact.point - origin).norm());
+  for (const Contact& contact : contacts) largest = std::max(largest, distance(contact.point, origin));
+  if (!std::isfinite(largest)) throw Error("the contacts are more than 1.8e308 apart: r_max overflows (rescale the problem)");
   return largest > 0.0 ? largest : 1.0;
 }
 

@@ -204,6 +204,12 @@ const Spatial_problem& Grasp_problem::spatial() const {
 std::vector<Grasp_problem> parse_grasp_problems(std::string_view text, const std::string& source) {
   const std::string prefix = source + ": ";
   if (is_blank(text)) throw Error(prefix + "no grasp problem (the input is empty)");
+  // A NUL byte is never JSON; some parsers stop at it and silently drop the rest.
+  if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
+    const auto [line, column] = line_and_column(text, nul);
+    throw Error(prefix + "NUL byte at byte " + std::to_string(nul + 1) + " (line " + std::to_string(line) + ", column " +
+                std::to_string(column) + ")");
+  }
   // One JSON object (possibly over many lines)?
   try {
     const Json document = Json::parse(text.begin(), text.end());

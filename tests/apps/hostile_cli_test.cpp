@@ -10,6 +10,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 
@@ -100,6 +101,39 @@ TEST_F(HostileCli, FailedWriteOnStandardOutputIsAnError) {
   EXPECT_THAT(full.err, HasSubstr("writing standard output failed"));
   const poinsot::testing::Cli_run closed = run("check2d '" + data + "grasps.jsonl' >&-");
   EXPECT_EQ(closed.status, 1);
+}
+
+TEST_F(HostileCli, NulBytesAndControlCharactersNeverPassSilently) {
+  const std::string grasp = R"({"dimension":2,"mu":0.3,"contacts":[{"point":[0,1],"normal":[1,0]},{"point":[2,1],"normal":[-1,0]}]})";
+  expect_usage_error("check2d '" + file("nul.json", grasp + std::string(1, '\0') + " garbage\n" + grasp + "\n") + "'",
+                     "NUL byte at byte " + std::to_string(grasp.size() + 1) + " (line 1");
+  // an unknown key holding ESC and a newline (as JSON escapes) is printed escaped, on one line
+  const std::string key = R"({"dimension":2,"mu":0.3,"a\u001b[31m\nb":1,)" + grasp.substr(24);
+  const poinsot::testing::Cli_run result = run("check2d '" + file("escape.json", key) + "'");
+  EXPECT_EQ(result.status, 2);
+  EXPECT_THAT(result.err, HasSubstr(R"(unknown field "a\x1b[31m\nb")"));
+  EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1);
+  EXPECT_EQ(result.err.find('\x1b'), std::string::npos);
+}
+
+TEST_F(HostileCli, HugeCoordinatesAreDecidedAndErrorsNameTheLine) {
+  // points 2e300 apart: r_max is 1e300, not an overflow to infinity
+  const std::string far = file("far.jsonl",
+      R"({"dimension":2,"mu":0.3,"contacts":[{"point":[0,1],"normal":[1,0]},{"point":[2,1],"normal":[-1,0]}]})" "\n"
+      R"({"dimension":2,"mu":0.3,"contacts":[{"point":[0,1e300],"normal":[0,-1]},{"point":[0,-1e300],"normal":[0,1]}]})" "\n");
+  for (const std::string method : {"geometric", "lp", "rayshoot", "hull"}) {
+    const poinsot::testing::Cli_run result = run("check2d --method " + method + " '" + far + "'");
+    ASSERT_EQ(result.status, 0) << method << ": " << result.err;
+    const auto lines = result.json_lines();
+    ASSERT_EQ(lines.size(), 2u);
+    // an antipodal frictional pair is planar force closure at any scale (Nguyen 1988)
+    EXPECT_EQ(lines[1]["closure"], "force_closure") << method;
+  }
+  // an error raised while deciding names the file and the line
+  const std::string spread = file("spread.jsonl",
+      R"({"dimension":2,"mu":0.3,"contacts":[{"point":[0,1],"normal":[1,0]},{"point":[2,1],"normal":[-1,0]}]})" "\n"
+      R"({"dimension":2,"mu":0.3,"contacts":[{"point":[-1.7e308,0],"normal":[1,0]},{"point":[1.7e308,0],"normal":[-1,0]}]})" "\n");
+  expect_usage_error("check2d '" + spread + "'", "spread.jsonl: line 2: ");
 }
 
 }  // namespace
