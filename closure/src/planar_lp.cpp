@@ -58,7 +58,7 @@ detail::Lp_problem contact_problem(const Grasp_2& grasp, const std::vector<Unit_
     objective[column] = own ? own_weight : 1.0;
   }
   Eigen::VectorXd b(3);
-  b << -grasp.contacts[k].normal.normalized(), 0.0;
+  b << -unit_normal(grasp.contacts[k]), 0.0;
   return detail::Lp_problem::standard_form(std::move(A), b, std::move(objective));
 }
 
@@ -87,7 +87,7 @@ void append_forces_through(const Grasp_2& grasp, const std::vector<Unit_edge>& e
   const Vector2& c_k = grasp.contacts[k].point;
   for (const Unit_edge& edge : edges)
     if (edge.contact == k) spanning.push_back(wrench_at(c_k, edge.direction, grasp.origin));
-  spanning.push_back(wrench_at(c_k, -grasp.contacts[k].normal.normalized(), grasp.origin));
+  spanning.push_back(wrench_at(c_k, -unit_normal(grasp.contacts[k]), grasp.origin));
 }
 
 /// Completes a non-FC verdict (or a rule that cannot apply) from the exact hull.

@@ -52,7 +52,7 @@ Layout lay_out(const Grasp_3& grasp, const Spatial_options& options) {
   layout.own_edges.resize(n);
   for (int i = 0; i < n; ++i) {
     layout.points.push_back(grasp.contacts[i].point);
-    layout.zhat.push_back(grasp.contacts[i].normal.normalized());
+    layout.zhat.push_back(unit_normal(grasp.contacts[i]));
     layout.frictionless.push_back(grasp.contacts[i].mu == 0.0);
   }
   const Eigen::Index columns = static_cast<Eigen::Index>(layout.sources.size());

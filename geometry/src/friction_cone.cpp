@@ -14,7 +14,7 @@ std::array<Vector3, 2> tangent_frame(const Vector3& unit_normal) {
 }
 
 std::vector<Vector3> cone_edges(const Contact_3& contact, const Cone_options_3& options) {
-  const Vector3 zhat = contact.normal.normalized();
+  const Vector3 zhat = unit_normal(contact);
   if (contact.mu == 0.0) return {zhat};
   const auto [t1, t2] = tangent_frame(zhat);
   std::vector<Vector3> edges(options.edges);

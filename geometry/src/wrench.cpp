@@ -1,5 +1,7 @@
 #include <poinsot/geometry/wrench.h>
 
+#include <cmath>
+
 namespace poinsot {
 
 Wrenches_2 primitive_wrenches(const Grasp_2& grasp) {
@@ -15,19 +17,32 @@ Wrenches_2 primitive_wrenches(const Grasp_2& grasp) {
   return wrenches;
 }
 
+namespace {
+
+/// returns `v` times the power of two that brings its largest coordinate into [1, 2): an exact
+/// positive multiple of `v` (barring coordinates below 2^-1074 of the largest), so that a
+/// normal of length 1e-300 or 1e300 keeps its exact direction and a usable magnitude.
+Vector3 power_of_two_scaled(const Vector3& v) {
+  const int exponent = std::ilogb(v.cwiseAbs().maxCoeff());
+  return {std::ldexp(v.x(), -exponent), std::ldexp(v.y(), -exponent), std::ldexp(v.z(), -exponent)};
+}
+
+}  // namespace
+
 std::vector<Primitive_wrench_3> primitive_wrench_sources(const Grasp_3& grasp, const Cone_options_3& options) {
   std::vector<Primitive_wrench_3> sources;
   for (int i = 0; i < static_cast<int>(grasp.contacts.size()); ++i) {
     const Contact_3& contact = grasp.contacts[i];
-    const Vector3 zhat = contact.normal.normalized();
+    const Vector3 zhat = unit_normal(contact);
+    const Vector3 normal = power_of_two_scaled(contact.normal);
     if (contact.mu == 0.0) {
-      sources.push_back({i, contact.point, zhat, contact.normal, 0.0});
+      sources.push_back({i, contact.point, zhat, normal, 0.0});
     } else {
       for (const Vector3& edge : cone_edges(contact, options)) sources.push_back({i, contact.point, edge, edge, 0.0});
     }
     if (contact.model == Contact_model::soft) {
-      sources.push_back({i, contact.point, zhat, contact.normal, contact.torsion});
-      sources.push_back({i, contact.point, zhat, contact.normal, -contact.torsion});
+      sources.push_back({i, contact.point, zhat, normal, contact.torsion});
+      sources.push_back({i, contact.point, zhat, normal, -contact.torsion});
     }
   }
   return sources;

@@ -43,6 +43,13 @@ struct Contact_3 {
   double torsion = 0.0;  ///< `gamma` of SPEC 9 (soft contacts only), a length, > 0
 };
 
+/// returns the contact's unit normal for any finite non-zero normal, however long or short
+/// (1e-300, 5e-324 and 1e300 give the unit normal's direction): the normal is scaled by its
+/// largest coordinate before normalising (Eigen's `stableNormalized`), so its squared length
+/// neither underflows nor overflows. Floating point (one rounding per coordinate).
+[[nodiscard]] inline Vector2 unit_normal(const Contact_2& contact) { return contact.normal.stableNormalized(); }
+[[nodiscard]] inline Vector3 unit_normal(const Contact_3& contact) { return contact.normal.stableNormalized(); }
+
 /// checks a contact and throws `Error` naming `where` ("contact 2") when a coordinate is
 /// not finite, the normal is zero, or `mu` is negative or not finite; a spatial soft contact
 /// also needs a finite `torsion > 0`.

@@ -22,8 +22,8 @@ Wrenches_2 primitive_wrenches(const Grasp_2& grasp);
 /// * a soft contact's two torsional wrenches (SPEC 9, `|tau_n| <= gamma f_n`):
 ///   `force = zhat`, pitch `+gamma` and `-gamma`.
 /// `direction` is the same wrench's force as exact data, the one the exact verdicts are
-/// decided on: `force` itself for a pyramid edge, and the input normal as given (not
-/// normalised) for the other two kinds, so that structural degeneracies -- forces through one
+/// decided on: `force` itself for a pyramid edge, and the input normal scaled by a power of
+/// two (exact; not normalised) for the other two kinds, so that structural degeneracies -- forces through one
 /// line, coplanar frictionless normals -- stay exact whatever the rounding of `zhat`. The
 /// exact wrench of `direction` is a positive multiple of the wrench of `force` up to that
 /// rounding.
