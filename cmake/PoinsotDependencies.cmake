@@ -11,6 +11,9 @@ find_package(TBB REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(tinyxml2 REQUIRED)  # Debian libtinyxml2-dev: SVG outlines (io/src/outline_svg.cpp)
+# Debian libfcl-dev 0.7 (with libccd and octomap, which its config file finds): exact distance
+# queries for the hand's links (synthesis/src/hand_fcl.cpp), the target `fcl`.
+find_package(fcl 0.7 REQUIRED)
 if(POINSOT_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

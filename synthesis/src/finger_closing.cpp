@@ -1,0 +1,604 @@
+// Closing the fingers with GraspIt's autoGrasp semantics (hands-research 2.3), event-driven:
+// every closing DOF advances towards its closing limit; the earliest contact of a moving link
+// (with the object, an obstacle, the table or another link) stops that link's joint and every
+// joint before it in its chain; a rigid DOF stops with any of its joints, a breakaway DOF lets
+// its other joints go on; limits stop joints and DOFs. The first contact of each moving link is
+// found by ray casts along the motion (or, for the baseline, by conservative advancement with
+// FCL distances); self-contacts always by conservative advancement. The final pose is validated
+// by distance queries and offending joints are bisected back.
+
+#include "posture_steps.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace poinsot::detail {
+
+double refine_hit(const Triangle_mesh& mesh, std::uint32_t triangle, const Vector3& origin, const Vector3& direction,
+                  double fallback) {
+  const auto [a, b, c] = mesh.corners(triangle);
+  const Vector3 n = (b - a).cross(c - a);
+  const double denominator = n.dot(direction);
+  if (!(std::abs(denominator) > 1e-12 * n.norm() * direction.norm())) return fallback;
+  const double t = n.dot(a - origin) / denominator;
+  // keep Embree's answer when the refinement moves it by more than the float noise
+  return std::abs(t - fallback) <= 1e-4 * (1.0 + std::abs(fallback)) ? t : fallback;
+}
+
+namespace {
+
+constexpr double infinity = std::numeric_limits<double>::infinity();
+constexpr int max_events = 4000;       // fail-safe on the number of intervals of one closing
+constexpr int max_ca_steps = 500;      // GraspIt's moveDOFToContacts fail-safe, per link search
+constexpr int chords_per_chunk = 8;    // chords cast together between two broad-phase checks
+constexpr double simultaneous = 1e-9;  // events closer than this in `s` are simultaneous
+constexpr double back_facing = 0.05;   // a sample moving against its normal by more than this is culled
+
+/// What a link's search for its first contact found, valid while its motion is unchanged; all
+/// values relative to the current state.
+struct Link_search {
+  bool valid = false;
+  double clear_until = 0.0;  ///< no contact event before this
+  double event = infinity;   ///< the stop of the first contact, once found
+  std::vector<double> shape_skip;                 ///< per link shape: clear of every surface before this
+  std::vector<std::vector<double>> cluster_skip;  ///< per link shape, per cluster
+
+  void shift(double ds) {
+    if (!valid) return;
+    clear_until = std::max(0.0, clear_until - ds);
+    event -= ds;
+    for (double& s : shape_skip) s -= ds;
+    for (std::vector<double>& c : cluster_skip)
+      for (double& s : c) s -= ds;
+  }
+};
+
+class Closing {
+ public:
+  Closing(const Prepared_hand& hand, const Hand_state& start, Query_counters& counters)
+      : m_hand(hand), m_options(hand.options), m_counters(counters), m_start(start), m_state(start) {
+    const Hand& h = hand.hand;
+    m_joint_moving.assign(h.joints.size(), false);
+    m_dof_active.assign(h.dofs.size(), false);
+    m_anchor.assign(h.dofs.size(), -1);
+    m_searches.resize(h.links.size());
+    for (std::size_t d = 0; d < h.dofs.size(); ++d) {
+      if (!hand.closing_dof[d]) continue;
+      const Hand_dof& dof = h.dofs[d];
+      if (dof.close > 0 ? m_state.dofs[d] >= dof.max : m_state.dofs[d] <= dof.min) continue;
+      m_dof_active[d] = true;
+      for (std::size_t j = 0; j < h.joints.size(); ++j)
+        if (h.joints[j].dof == static_cast<int>(d) && h.joints[j].type != Joint_type::fixed && h.joints[j].ratio != 0.0)
+          m_joint_moving[j] = true;
+      if (std::none_of(h.joints.begin(), h.joints.end(), [&](const Hand_joint& joint) {
+            return joint.dof == static_cast<int>(d) && m_joint_moving[&joint - h.joints.data()];
+          }))
+        m_dof_active[d] = false;
+    }
+    // joints already at the limit they move towards
+    const Hand_rates rates = compute_rates(link_frames(m_hand, m_state));
+    for (std::size_t j = 0; j < h.joints.size(); ++j)
+      if (m_joint_moving[j] && remaining_to_limit(static_cast<int>(j), rates) <= 0.0) stop_joint(static_cast<int>(j), false);
+  }
+
+  Hand_state run() {
+    for (int iteration = 0; iteration < max_events; ++iteration) {
+      if (std::none_of(m_dof_active.begin(), m_dof_active.end(), [](bool a) { return a; })) break;
+      const std::vector<Transform3> frames = link_frames(m_hand, m_state);
+      m_rates = compute_rates(frames);
+      m_motions.assign(m_hand.links.size(), Link_motion{});
+      for (std::size_t l = 0; l < m_hand.links.size(); ++l)
+        m_motions[l] = link_motion(m_hand, frames, m_rates, static_cast<int>(l));
+      invalidate_changed_searches();
+
+      // limits
+      double ds_cap = infinity;
+      for (std::size_t j = 0; j < m_joint_moving.size(); ++j)
+        if (m_joint_moving[j]) ds_cap = std::min(ds_cap, remaining_to_limit(static_cast<int>(j), m_rates));
+      for (std::size_t d = 0; d < m_dof_active.size(); ++d)
+        if (m_dof_active[d]) ds_cap = std::min(ds_cap, remaining_to_dof_limit(static_cast<int>(d)));
+      if (!(ds_cap > simultaneous)) {
+        apply_limits(0.0);
+        continue;
+      }
+      // self-contacts: conservative advancement on the self pairs
+      std::vector<int> self_stops;
+      ds_cap = std::min(ds_cap, self_step(frames, ds_cap, self_stops));
+      if (!self_stops.empty()) {
+        for (int l : self_stops) stop_link(l);
+        continue;
+      }
+      // the scene: the first contact of every moving link
+      std::vector<double> events(m_hand.links.size(), infinity);
+      double ds = ds_cap;
+      for (std::size_t l = 0; l < m_hand.links.size(); ++l) {
+        if (!m_motions[l].moving || m_hand.links[l].shapes.empty()) continue;
+        events[l] = search(static_cast<int>(l), ds + simultaneous);
+        ds = std::min(ds, events[l]);
+      }
+      ds = std::max(ds, 0.0);
+      m_state = advance(m_state, m_rates, ds);
+      for (Link_search& search : m_searches) search.shift(ds);
+      for (std::size_t l = 0; l < m_hand.links.size(); ++l)
+        if (events[l] <= ds + simultaneous) stop_link(static_cast<int>(l));
+      apply_limits(simultaneous);
+    }
+    return m_state;
+  }
+
+ private:
+  // ---- DOF and joint bookkeeping ---------------------------------------------------------------
+
+  Hand_rates compute_rates(const std::vector<Transform3>& frames) const {
+    const Hand& h = m_hand.hand;
+    Hand_rates rates;
+    rates.joints.assign(h.joints.size(), 0.0);
+    rates.dofs.assign(h.dofs.size(), 0.0);
+    for (std::size_t d = 0; d < h.dofs.size(); ++d)
+      if (m_dof_active[d]) rates.dofs[d] = h.dofs[d].close;
+    for (std::size_t j = 0; j < h.joints.size(); ++j)
+      if (m_joint_moving[j]) rates.joints[j] = h.dofs[h.joints[j].dof].close * h.joints[j].ratio;
+    for (std::size_t d = 0; d < h.dofs.size(); ++d)
+      if (m_anchor[d] >= 0) rates.palm -= rates.joints[m_anchor[d]] * joint_axis(h, frames, m_anchor[d]).direction;
+    return rates;
+  }
+
+  double remaining_to_limit(int j, const Hand_rates& rates) const {
+    const Hand_joint& joint = m_hand.hand.joints[j];
+    const double rate = rates.joints[j];
+    if (rate > 0.0) return (joint.upper - m_state.joints[j]) / rate;
+    if (rate < 0.0) return (joint.lower - m_state.joints[j]) / rate;
+    return infinity;
+  }
+
+  double remaining_to_dof_limit(int d) const {
+    const Hand_dof& dof = m_hand.hand.dofs[d];
+    return dof.close > 0 ? dof.max - m_state.dofs[d] : m_state.dofs[d] - dof.min;
+  }
+
+  /// stops the joints that reached a limit (within `slack`) and the DOFs at their closing limit
+  void apply_limits(double slack) {
+    const Hand& h = m_hand.hand;
+    const std::vector<Transform3> frames = link_frames(m_hand, m_state);
+    const Hand_rates rates = compute_rates(frames);
+    for (std::size_t j = 0; j < h.joints.size(); ++j)
+      if (m_joint_moving[j] && remaining_to_limit(static_cast<int>(j), rates) <= slack) {
+        const Hand_joint& joint = h.joints[j];
+        m_state.joints[j] = std::clamp(m_state.joints[j], joint.lower, joint.upper);
+        stop_joint(static_cast<int>(j), false);
+      }
+    for (std::size_t d = 0; d < h.dofs.size(); ++d)
+      if (m_dof_active[d] && remaining_to_dof_limit(static_cast<int>(d)) <= slack) {
+        m_state.dofs[d] = std::clamp(m_state.dofs[d], h.dofs[d].min, h.dofs[d].max);
+        stop_dof(static_cast<int>(d));
+      }
+  }
+
+  bool centring(int d) const {
+    const Hand& h = m_hand.hand;
+    if (!m_options.centre_parallel_jaw || h.dofs[d].coupling != Dof_coupling::rigid) return false;
+    int count = 0;
+    for (const Hand_joint& joint : h.joints) {
+      if (joint.dof != d) continue;
+      if (joint.type != Joint_type::prismatic || joint.parent_link != 0) return false;
+      ++count;
+    }
+    return count >= 2;
+  }
+
+  void stop_dof(int d) {
+    m_dof_active[d] = false;
+    m_anchor[d] = -1;
+    for (std::size_t j = 0; j < m_joint_moving.size(); ++j)
+      if (m_hand.hand.joints[j].dof == d) m_joint_moving[j] = false;
+  }
+
+  /// stops joint `j` (a contact on its side when `contact`, else a limit)
+  void stop_joint(int j, bool contact) {
+    if (!m_joint_moving[j]) return;
+    const Hand& h = m_hand.hand;
+    const int d = h.joints[j].dof;
+    switch (h.dofs[d].coupling) {
+      case Dof_coupling::rigid:
+        if (contact && m_anchor[d] < 0 && centring(d)) {
+          m_anchor[d] = j;  // the palm follows this finger; the others keep closing
+          return;
+        }
+        if (m_anchor[d] == j) return;  // the anchored finger stands still in the world already
+        stop_dof(d);
+        return;
+      case Dof_coupling::breakaway:
+      case Dof_coupling::independent:
+        m_joint_moving[j] = false;
+        for (std::size_t k = 0; k < h.joints.size(); ++k)
+          if (h.joints[k].dof == d && m_joint_moving[k]) return;
+        m_dof_active[d] = false;
+        return;
+    }
+  }
+
+  /// a contact on link `l`: its joint and every joint before it in the chain stop; a moving palm stops
+  void stop_link(int l) {
+    const bool palm_moving = m_rates.palm.squaredNorm() > 0.0;
+    const std::vector<int>& chain = m_hand.links[l].chain;
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it) stop_joint(*it, true);
+    if (palm_moving)
+      for (std::size_t d = 0; d < m_anchor.size(); ++d)
+        if (m_anchor[d] >= 0) stop_dof(static_cast<int>(d));
+  }
+
+  void invalidate_changed_searches() {
+    const Hand& h = m_hand.hand;
+    const bool first = m_previous_rates.joints.empty();
+    const bool palm_changed = first || m_previous_rates.palm != m_rates.palm;
+    for (std::size_t l = 0; l < h.links.size(); ++l) {
+      bool changed = palm_changed;
+      for (int j : m_hand.links[l].chain) changed = changed || m_previous_rates.joints[j] != m_rates.joints[j];
+      if (changed) m_searches[l] = Link_search{};
+    }
+    m_previous_rates = m_rates;
+  }
+
+  // ---- self-contacts -------------------------------------------------------------------------
+
+  double link_speed(int link, const Prepared_shape& shape, double window) const {
+    return m_motions[link].moving ? speed_bound(m_motions[link], shape.centre, shape.radius, window) : 0.0;
+  }
+
+  /// returns a step in `s` no self pair can close below `contact_tolerance / 4` within; fills
+  /// `stops` with the links of pairs already in contact and approaching
+  double self_step(const std::vector<Transform3>& frames, double cap, std::vector<int>& stops) {
+    const double tolerance = m_options.contact_tolerance;
+    double step = cap;
+    for (std::size_t p = 0; p < m_hand.self_pairs.size(); ++p) {
+      const auto [a, b] = m_hand.self_pairs[p];
+      const Prepared_shape& sa = m_hand.shapes[a];
+      const Prepared_shape& sb = m_hand.shapes[b];
+      if (!m_motions[sa.link].moving && !m_motions[sb.link].moving) continue;
+      const double speed = link_speed(sa.link, sa, cap) + link_speed(sb.link, sb, cap);
+      if (!(speed > 0.0)) continue;
+      const std::optional<Separation> sep = m_hand.self_separation(p, frames, speed * cap + tolerance, m_counters);
+      if (!sep) continue;
+      if (sep->distance < 0.5 * tolerance) {
+        bool approaching = !sep->has_points || sep->distance <= 0.0;
+        if (!approaching) {
+          const Vector3 normal = sep->on_other - sep->on_shape;
+          const Vector3 relative = point_velocity(m_hand, frames, m_rates, sa.link, sep->on_shape) -
+                                   point_velocity(m_hand, frames, m_rates, sb.link, sep->on_other);
+          approaching = relative.dot(normal) > 0.0;
+        }
+        if (approaching) {
+          if (m_motions[sa.link].moving) stops.push_back(sa.link);
+          if (m_motions[sb.link].moving) stops.push_back(sb.link);
+        }
+        continue;
+      }
+      step = std::min(step, (sep->distance - 0.25 * tolerance) / speed);
+    }
+    return step;
+  }
+
+  // ---- the first contact of a link with the scene --------------------------------------------
+
+  double search(int link, double cap) {
+    Link_search& cache = m_searches[link];
+    if (!cache.valid) {
+      cache = Link_search{};
+      cache.valid = true;
+      const std::vector<int>& shapes = m_hand.links[link].shapes;
+      cache.shape_skip.assign(shapes.size(), 0.0);
+      cache.cluster_skip.resize(shapes.size());
+      for (std::size_t i = 0; i < shapes.size(); ++i)
+        cache.cluster_skip[i].assign(m_hand.shapes[shapes[i]].clusters.size(), 0.0);
+    }
+    if (cache.event < infinity) return cache.event <= cap ? cache.event : infinity;
+    if (cache.clear_until >= cap) return infinity;
+    const double event = m_options.method == Closing_method::rays ? search_rays(link, cache.clear_until, cap, cache)
+                                                                  : search_advancement(link, cache.clear_until, cap);
+    if (event < infinity) cache.event = event;
+    else cache.clear_until = cap;
+    return event;
+  }
+
+  /// the table: the first node interval where the shape's lowest point comes within
+  /// `contact_tolerance / 2` while descending, refined by bisection
+  double table_event(int link, const Prepared_shape& shape, const std::vector<double>& nodes,
+                     const std::vector<Transform3>& poses) const {
+    const double z = *m_hand.scene.table_z;
+    const double target = 0.5 * m_options.contact_tolerance;
+    auto gap_at = [&](double s) {
+      return table_gap(*shape.shape, link_frame_at(m_hand, m_state, m_rates, link, s) * shape.shape->pose, z);
+    };
+    double previous = table_gap(*shape.shape, poses[0] * shape.shape->pose, z);
+    for (std::size_t k = 0; k + 1 < nodes.size(); ++k) {
+      const double next = table_gap(*shape.shape, poses[k + 1] * shape.shape->pose, z);
+      if (next <= target && next < previous) {
+        if (previous <= target) return nodes[k];
+        double low = nodes[k], high = nodes[k + 1];
+        for (int i = 0; i < 40 && high - low > 1e-12 * (1.0 + high); ++i) {
+          const double mid = 0.5 * (low + high);
+          if (gap_at(mid) > target) low = mid;
+          else high = mid;
+        }
+        return low;
+      }
+      previous = next;
+    }
+    return infinity;
+  }
+
+  /// rays: chords of the motion from `from` to `to`, cast chunk by chunk; returns the stop of the
+  /// first contact (the touching point `contact_tolerance / 2` along its path before the hit)
+  double search_rays(int link, double from, double to, Link_search& cache) {
+    const Link_motion& motion = m_motions[link];
+    if (!(to > from)) return infinity;
+    const double tolerance = m_options.contact_tolerance;
+    const double h = motion.angular > 0.0 ? m_options.max_chord_angle / motion.angular : to - from;
+    const int per_chunk = motion.angular > 0.0 ? chords_per_chunk : 1;
+    const std::vector<int>& link_shapes = m_hand.links[link].shapes;
+    const Grasp_scene::Impl& scene = m_hand.scene;
+    double rho = 0.0;
+    for (double reach : motion.reach) rho = std::max(rho, reach);
+    for (int s : link_shapes) rho = std::max(rho, m_hand.shapes[s].centre.norm() + m_hand.shapes[s].radius);
+    const double deviation = chord_deviation(motion, rho + motion.linear * (to - from), std::min(h, to - from));
+    const double margin = tolerance + deviation;
+
+    std::vector<double> nodes;
+    std::vector<Transform3> poses;
+    std::vector<Ray> rays;
+    std::vector<std::pair<std::size_t, int>> ray_origin;  // (sample, chord) per ray
+    std::vector<std::optional<Ray_hit>> hits;
+    for (double s = from; s < to;) {
+      nodes.clear();
+      poses.clear();
+      nodes.push_back(s);
+      for (int k = 0; k < per_chunk && nodes.back() < to; ++k) nodes.push_back(std::min(to, nodes.back() + h));
+      for (double node : nodes) poses.push_back(link_frame_at(m_hand, m_state, m_rates, link, node));
+      const double chunk_end = nodes.back();
+      double best = infinity;
+      for (std::size_t i = 0; i < link_shapes.size(); ++i) {
+        const Prepared_shape& shape = m_hand.shapes[link_shapes[i]];
+        if (scene.table_z) best = std::min(best, table_event(link, shape, nodes, poses));
+        // broad phase: the shape's bounding sphere against every surface of the scene
+        if (cache.shape_skip[i] >= chunk_end) continue;
+        if (cache.shape_skip[i] <= s) {
+          const double speed = speed_bound(motion, shape.centre, shape.radius, to - s);
+          const double reach = shape.radius + speed * (to - s) + margin;
+          ++m_counters.closest_point_queries;
+          const std::optional<Closest_point> nearest = scene.rays.closest_point(poses[0] * shape.centre, reach);
+          if (!nearest) {
+            cache.shape_skip[i] = to;
+            continue;
+          }
+          const double clear = nearest->distance - shape.radius - margin;
+          cache.shape_skip[i] = clear > 0.0 ? s + clear / speed : s;
+          if (cache.shape_skip[i] >= chunk_end) continue;
+        }
+        // forward rays from the samples of the clusters near a surface
+        rays.clear();
+        ray_origin.clear();
+        for (std::size_t c = 0; c < shape.clusters.size(); ++c) {
+          const Sample_cluster& cluster = shape.clusters[c];
+          double& skip = cache.cluster_skip[i][c];
+          if (skip >= chunk_end) continue;
+          if (skip <= s) {
+            const double speed = speed_bound(motion, cluster.centre, cluster.radius, to - s);
+            const double reach = cluster.radius + speed * (to - s) + margin;
+            ++m_counters.closest_point_queries;
+            const std::optional<Closest_point> nearest = scene.rays.closest_point(poses[0] * cluster.centre, reach);
+            if (!nearest) {
+              skip = to;
+              continue;
+            }
+            const double clear = nearest->distance - cluster.radius - margin;
+            skip = clear > 0.0 ? s + clear / speed : s;
+            if (skip >= chunk_end) continue;
+          }
+          for (std::size_t n = cluster.begin; n < cluster.end; ++n) {
+            const Shape_sample& sample = shape.samples[n];
+            Vector3 here = poses[0] * sample.point;
+            for (std::size_t k = 0; k + 1 < nodes.size(); ++k) {
+              const Vector3 there = poses[k + 1] * sample.point;
+              const Vector3 chord = there - here;
+              const double length = chord.norm();
+              if (length > 1e-12 &&
+                  (sample.feature || (poses[k].linear() * sample.normal).dot(chord) >= -back_facing * length)) {
+                rays.push_back(Ray{here, chord, 0.0, 1.0});
+                ray_origin.emplace_back(n, static_cast<int>(k));
+              }
+              here = there;
+            }
+          }
+        }
+        if (!rays.empty()) {
+          hits.assign(rays.size(), std::nullopt);
+          scene.rays.first_hits(rays, hits);
+          m_counters.rays += rays.size();
+          for (std::size_t r = 0; r < rays.size(); ++r) {
+            if (!hits[r]) continue;
+            const Ray_hit& hit = *hits[r];
+            if (scene.closed[hit.geometry] && hit.normal.dot(rays[r].direction) >= 0.0) continue;  // leaving a solid
+            const double t = refine_hit(scene.mesh(hit.geometry), hit.triangle, rays[r].origin, rays[r].direction, hit.t);
+            const int k = ray_origin[r].second;
+            const double length = rays[r].direction.norm();
+            const double step = nodes[k + 1] - nodes[k];
+            best = std::min(best, nodes[k] + (t - 0.5 * tolerance / length) * step);
+          }
+        }
+        // reverse rays: the scene's feature points along the inverse motion, against the shape
+        Box_3 swept{Vector3::Constant(infinity), Vector3::Constant(-infinity)};
+        for (const Transform3& pose : poses) {
+          const Vector3 c = pose * shape.centre;
+          swept.min = swept.min.cwiseMin(c - Vector3::Constant(shape.radius + margin));
+          swept.max = swept.max.cwiseMax(c + Vector3::Constant(shape.radius + margin));
+        }
+        std::vector<Transform3> inverse;
+        scene.feature_grid.for_each_in_box(swept, scene.feature_points, [&](std::uint32_t point) {
+          if (inverse.empty())
+            for (const Transform3& pose : poses) inverse.push_back((pose * shape.shape->pose).inverse());
+          const Vector3& p = scene.feature_points[point];
+          Vector3 here = inverse[0] * p;
+          for (std::size_t k = 0; k + 1 < nodes.size(); ++k) {
+            const Vector3 there = inverse[k + 1] * p;
+            ++m_counters.rays;
+            if (const std::optional<double> lambda = segment_entry(shape.shape->geometry, shape.mesh_rays.get(), here, there)) {
+              const double length = (there - here).norm();
+              const double step = nodes[k + 1] - nodes[k];
+              best = std::min(best, nodes[k] + (*lambda - 0.5 * tolerance / std::max(length, 1e-300)) * step);
+              break;
+            }
+            here = there;
+          }
+        });
+      }
+      if (best < infinity) return std::max(best, 0.0);
+      s = chunk_end;
+    }
+    return infinity;
+  }
+
+  /// conservative advancement with FCL: steps `(dist - contact_tolerance / 4) / speed_max` until
+  /// `dist < contact_tolerance / 2`
+  double search_advancement(int link, double from, double to) {
+    const Link_motion& motion = m_motions[link];
+    const double tolerance = m_options.contact_tolerance;
+    const std::vector<int>& link_shapes = m_hand.links[link].shapes;
+    double s = from;
+    for (int step = 0; step < max_ca_steps && s < to; ++step) {
+      const Transform3 frame = link_frame_at(m_hand, m_state, m_rates, link, s);
+      double distance = infinity;
+      Separation nearest;
+      for (int si : link_shapes) {
+        const Transform3 world = m_hand.shape_world(si, frame);
+        const Separation sep = m_hand.object_separation(si, world, false, m_counters);
+        if (sep.distance < distance) {
+          distance = sep.distance;
+          nearest = sep;
+        }
+        const double obstacles = m_hand.scene_penetration(si, world, infinity, m_counters);
+        if (obstacles < distance) {
+          distance = obstacles;
+          nearest = Separation{};
+          nearest.distance = obstacles;  // direction unknown: treated as approaching
+        }
+      }
+      double speed = 0.0;
+      for (int si : link_shapes)
+        speed = std::max(speed, speed_bound(motion, m_hand.shapes[si].centre, m_hand.shapes[si].radius, to - s));
+      if (!(speed > 0.0)) return infinity;
+      if (distance < 0.5 * tolerance) {
+        bool approaching = !nearest.has_points || nearest.distance <= 0.0;
+        if (!approaching) {
+          const Hand_state at = advance(m_state, m_rates, s);
+          const std::vector<Transform3> at_frames = link_frames(m_hand, at);
+          approaching = point_velocity(m_hand, at_frames, m_rates, link, nearest.on_shape).dot(nearest.on_other - nearest.on_shape) > 0.0;
+        }
+        if (approaching) return s;
+        s += 0.5 * tolerance / speed;  // sliding along or leaving the surface
+        continue;
+      }
+      s += (distance - 0.25 * tolerance) / speed;
+    }
+    return s < to ? s : infinity;  // the fail-safe stops the link where it is
+  }
+
+  const Prepared_hand& m_hand;
+  const Closing_options& m_options;
+  Query_counters& m_counters;
+  Hand_state m_start;
+  Hand_state m_state;
+  std::vector<bool> m_joint_moving;
+  std::vector<bool> m_dof_active;
+  std::vector<int> m_anchor;  // per DOF: the joint of the finger a centred parallel jaw keeps in place
+  Hand_rates m_rates;
+  Hand_rates m_previous_rates;
+  std::vector<Link_motion> m_motions;
+  std::vector<Link_search> m_searches;
+};
+
+// ---- validation ------------------------------------------------------------------------------
+
+/// returns the most negative signed distance of the links in `affected` to the object, the
+/// obstacles, the table and the other links
+double worst_distance(const Prepared_hand& hand, const std::vector<Transform3>& frames, const std::vector<bool>& affected,
+                      Query_counters& counters) {
+  double worst = infinity;
+  for (std::size_t s = 0; s < hand.shapes.size(); ++s) {
+    const Prepared_shape& shape = hand.shapes[s];
+    if (!affected[shape.link]) continue;
+    const Transform3 world = hand.shape_world(static_cast<int>(s), frames[shape.link]);
+    ++counters.closest_point_queries;
+    if (hand.scene.rays.closest_point(frames[shape.link] * shape.centre, shape.radius)) {
+      worst = std::min(worst, hand.object_separation(static_cast<int>(s), world, false, counters).distance);
+      worst = std::min(worst, hand.scene_penetration(static_cast<int>(s), world, 0.0, counters));
+    } else if (hand.scene.table_z) {
+      worst = std::min(worst, table_gap(*shape.shape, world, *hand.scene.table_z));
+    }
+  }
+  for (std::size_t p = 0; p < hand.self_pairs.size(); ++p) {
+    const auto [a, b] = hand.self_pairs[p];
+    if (!affected[hand.shapes[a].link] && !affected[hand.shapes[b].link]) continue;
+    if (const std::optional<Separation> sep = hand.self_separation(p, frames, 0.0, counters))
+      worst = std::min(worst, sep->distance);
+  }
+  return worst;
+}
+
+/// bisects back the joints of offending links (GraspIt `interpolateJoints`) until they no longer
+/// overlap (or, when the start of the closing already did within the tolerance, no deeper)
+Hand_state validate(const Prepared_hand& hand, const Hand_state& start, Hand_state final_state, Query_counters& counters) {
+  const double tolerance = hand.options.penetration_tolerance;
+  std::vector<bool> offending;
+  if (!hand.collides(link_frames(hand, final_state), tolerance, true, counters, &offending)) return final_state;
+  const Hand& h = hand.hand;
+  const bool palm_moved = (start.palm.translation() - final_state.palm.translation()).norm() > 0.0;
+  // groups: one per finger (first joint of the chain); the palm, or a moved palm, is one group of everything
+  std::vector<int> roots;
+  for (std::size_t l = 0; l < h.links.size(); ++l) {
+    if (!offending[l]) continue;
+    const int root = (l == 0 || palm_moved) ? -1 : hand.links[l].chain.front();
+    if (std::find(roots.begin(), roots.end(), root) == roots.end()) roots.push_back(root);
+  }
+  if (std::find(roots.begin(), roots.end(), -1) != roots.end()) roots.assign(1, -1);
+  for (int root : roots) {
+    std::vector<bool> joints(h.joints.size(), false), affected(h.links.size(), false);
+    for (std::size_t l = 0; l < h.links.size(); ++l) {
+      const std::vector<int>& chain = hand.links[l].chain;
+      if (root == -1 || (!chain.empty() && chain.front() == root)) {
+        affected[l] = true;
+        for (int j : chain) joints[j] = true;
+      }
+    }
+    std::vector<bool> dofs(h.dofs.size(), false);
+    for (std::size_t j = 0; j < h.joints.size(); ++j)
+      if (joints[j] && h.joints[j].dof >= 0) dofs[h.joints[j].dof] = true;
+    auto at = [&](double lambda) {
+      Hand_state state = final_state;
+      for (std::size_t j = 0; j < h.joints.size(); ++j)
+        if (joints[j]) state.joints[j] = start.joints[j] + lambda * (final_state.joints[j] - start.joints[j]);
+      for (std::size_t d = 0; d < h.dofs.size(); ++d)
+        if (dofs[d]) state.dofs[d] = start.dofs[d] + lambda * (final_state.dofs[d] - start.dofs[d]);
+      if (root == -1)
+        state.palm.translation() =
+            start.palm.translation() + lambda * (final_state.palm.translation() - start.palm.translation());
+      return state;
+    };
+    const double at_start = worst_distance(hand, link_frames(hand, at(0.0)), affected, counters);
+    const double floor = at_start >= 0.0 ? 0.0 : std::max(at_start, -tolerance);
+    const double lambda = bisect_feasible(
+        [&](double l) { return worst_distance(hand, link_frames(hand, at(l)), affected, counters) >= floor; }, 1e-6);
+    final_state = at(lambda);
+  }
+  return final_state;
+}
+
+}  // namespace
+
+Hand_state close_fingers(const Prepared_hand& hand, const Hand_state& start, Query_counters& counters) {
+  Closing closing(hand, start, counters);
+  const Hand_state closed = closing.run();
+  return validate(hand, start, closed, counters);
+}
+
+}  // namespace poinsot::detail

@@ -1,0 +1,160 @@
+// Grasp_scene: the object, the obstacles and the table, committed once (hand_closing.h).
+
+#include "grasp_scene_impl.h"
+
+#include <poinsot/geometry/error.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+
+namespace poinsot {
+namespace detail {
+
+void Point_grid::build(const std::vector<Vector3>& points, double cell_size) {
+  m_start.clear();
+  m_order.clear();
+  if (points.empty()) return;
+  Vector3 low = points[0], high = points[0];
+  for (const Vector3& p : points) {
+    low = low.cwiseMin(p);
+    high = high.cwiseMax(p);
+  }
+  m_origin = low;
+  // at most about 64^3 cells
+  m_cell = std::max(cell_size, (high - low).maxCoeff() / 64.0);
+  if (!(m_cell > 0.0)) m_cell = 1.0;
+  for (int k = 0; k < 3; ++k) m_dims[k] = 1 + static_cast<int>(std::floor((high[k] - low[k]) / m_cell));
+  const std::size_t cells = static_cast<std::size_t>(m_dims[0]) * m_dims[1] * m_dims[2];
+  std::vector<std::size_t> cell_of(points.size());
+  m_start.assign(cells + 1, 0);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    std::array<int, 3> c;
+    for (int k = 0; k < 3; ++k) c[k] = std::clamp(cell_coordinate(points[i][k], k), 0, m_dims[k] - 1);
+    cell_of[i] = (static_cast<std::size_t>(c[0]) * m_dims[1] + c[1]) * m_dims[2] + c[2];
+    ++m_start[cell_of[i] + 1];
+  }
+  for (std::size_t c = 0; c < cells; ++c) m_start[c + 1] += m_start[c];
+  m_order.resize(points.size());
+  std::vector<std::uint32_t> fill(m_start.begin(), m_start.end() - 1);
+  for (std::size_t i = 0; i < points.size(); ++i) m_order[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+}
+
+namespace {
+
+void check_mesh(const Triangle_mesh& mesh, const std::string& name) {
+  if (mesh.triangles.empty()) throw Error(name + ": mesh has no triangle");
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
+    if (!mesh.vertices[i].allFinite()) throw Error(name + ": vertex " + std::to_string(i) + " is not finite");
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
+    for (std::uint32_t v : mesh.triangles[i])
+      if (v >= mesh.vertices.size())
+        throw Error(name + ": triangle " + std::to_string(i) + " has vertex index " + std::to_string(v) + " out of range");
+}
+
+/// Sharp vertices (incident face normals more than `angle` apart, or on the boundary), and points
+/// every `spacing` along sharp or boundary edges; returns whether the mesh is closed.
+bool add_features(const Triangle_mesh& mesh, std::uint32_t geometry, double angle, double spacing,
+                  std::vector<Vector3>& points, std::vector<std::uint32_t>& owner) {
+  const double cos_angle = std::cos(angle);
+  std::vector<Vector3> unit(mesh.size(), Vector3::Zero());
+  for (std::size_t t = 0; t < mesh.size(); ++t) {
+    const Vector3 n = triangle_normal(mesh, t);
+    if (n.norm() > 0.0) unit[t] = n.normalized();
+  }
+  // edges with their faces, in a deterministic order
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::uint32_t>> edges;
+  for (std::size_t t = 0; t < mesh.size(); ++t)
+    for (int e = 0; e < 3; ++e) {
+      const std::uint32_t a = mesh.triangles[t][e], b = mesh.triangles[t][(e + 1) % 3];
+      if (a == b) continue;
+      edges[{std::min(a, b), std::max(a, b)}].push_back(static_cast<std::uint32_t>(t));
+    }
+  bool closed = true;
+  std::vector<bool> sharp_vertex(mesh.vertices.size(), false);
+  std::vector<bool> used(mesh.vertices.size(), false);
+  for (const auto& [edge, faces] : edges) {
+    used[edge.first] = used[edge.second] = true;
+    bool sharp = faces.size() != 2;
+    if (faces.size() != 2) closed = false;
+    for (std::size_t i = 0; i < faces.size() && !sharp; ++i)
+      for (std::size_t j = i + 1; j < faces.size() && !sharp; ++j) sharp = unit[faces[i]].dot(unit[faces[j]]) < cos_angle;
+    if (!sharp) continue;
+    sharp_vertex[edge.first] = sharp_vertex[edge.second] = true;
+    const Vector3& a = mesh.vertices[edge.first];
+    const Vector3& b = mesh.vertices[edge.second];
+    const int k = static_cast<int>(std::ceil((b - a).norm() / spacing - 1e-9));
+    for (int i = 1; i < k; ++i) {
+      points.push_back(a + (static_cast<double>(i) / k) * (b - a));
+      owner.push_back(geometry);
+    }
+  }
+  // a vertex is sharp when an incident face normal leaves the cone of `angle` about another:
+  // compare every incident normal with the first
+  std::vector<Vector3> first(mesh.vertices.size(), Vector3::Zero());
+  for (std::size_t t = 0; t < mesh.size(); ++t) {
+    if (unit[t].isZero()) continue;
+    for (std::uint32_t v : mesh.triangles[t]) {
+      if (first[v].isZero()) first[v] = unit[t];
+      else if (first[v].dot(unit[t]) < cos_angle) sharp_vertex[v] = true;
+    }
+  }
+  for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
+    if (used[v] && sharp_vertex[v]) {
+      points.push_back(mesh.vertices[v]);
+      owner.push_back(geometry);
+    }
+  return closed;
+}
+
+Box_3 merge(const Box_3& a, const Box_3& b) { return {a.min.cwiseMin(b.min), a.max.cwiseMax(b.max)}; }
+
+}  // namespace
+}  // namespace detail
+
+bool Grasp_scene::Impl::inside(std::uint32_t geometry, const Vector3& point, std::uint64_t& rays_cast) const {
+  if (!closed[geometry]) return false;
+  const Box_3& box = boxes[geometry];
+  if ((point.array() < box.min.array()).any() || (point.array() > box.max.array()).any()) return false;
+  ++rays_cast;
+  const Ray ray{point, Vector3(0.5773502691896258, 0.5773815, 0.5773190).normalized()};
+  std::size_t crossings = 0;
+  for (const Ray_hit& hit : rays.all_hits(ray))
+    if (hit.geometry == geometry) ++crossings;
+  return crossings % 2 == 1;
+}
+
+Grasp_scene::Grasp_scene(const Triangle_mesh& object, std::span<const Triangle_mesh> obstacles,
+                         std::optional<double> table_z)
+    : m_impl(std::make_unique<Impl>()) {
+  detail::check_mesh(object, "object");
+  for (std::size_t i = 0; i < obstacles.size(); ++i) detail::check_mesh(obstacles[i], "obstacle " + std::to_string(i));
+  if (table_z && !std::isfinite(*table_z)) throw Error("table: z is not finite");
+  Impl& s = *m_impl;
+  s.object = object;
+  s.obstacles.assign(obstacles.begin(), obstacles.end());
+  s.table_z = table_z;
+  for (std::uint32_t g = 0; g < s.mesh_count(); ++g) {
+    const Triangle_mesh& mesh = s.mesh(g);
+    s.rays.add_mesh(mesh);
+    s.fcl_meshes.push_back(detail::make_fcl_mesh(mesh));
+    s.boxes.push_back(bounding_box(mesh));
+    s.bounds = g == 0 ? s.boxes[0] : detail::merge(s.bounds, s.boxes[g]);
+    s.closed.push_back(
+        detail::add_features(mesh, g, feature_angle, feature_spacing, s.feature_points, s.feature_geometry));
+  }
+  s.rays.commit();
+  s.feature_grid.build(s.feature_points, 4.0 * feature_spacing);
+}
+
+Grasp_scene::~Grasp_scene() = default;
+Grasp_scene::Grasp_scene(Grasp_scene&&) noexcept = default;
+Grasp_scene& Grasp_scene::operator=(Grasp_scene&&) noexcept = default;
+
+const Triangle_mesh& Grasp_scene::object() const { return m_impl->object; }
+std::span<const Triangle_mesh> Grasp_scene::obstacles() const { return m_impl->obstacles; }
+std::optional<double> Grasp_scene::table_z() const { return m_impl->table_z; }
+std::size_t Grasp_scene::feature_point_count() const { return m_impl->feature_points.size(); }
+
+}  // namespace poinsot

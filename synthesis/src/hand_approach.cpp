@@ -1,0 +1,215 @@
+// The approach along z_h (figure 5.7 `Translate_Forward`): the distance to the first contact by
+// ray casts both ways (or, for the baseline, conservative advancement), then the pose validated by
+// distance queries and bisected back along the direction if a link penetrates.
+
+#include "posture_steps.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace poinsot::detail {
+namespace {
+
+constexpr double infinity = std::numeric_limits<double>::infinity();
+constexpr int max_ca_steps = 500;
+
+/// The first contacts found along the direction: with the object, and with an obstacle or the table.
+struct Approach_hits {
+  double object = infinity;
+  double blocking = infinity;
+};
+
+Hand_state translated(const Hand_state& state, const Vector3& direction, double t) {
+  Hand_state moved = state;
+  moved.palm.translation() += t * direction;
+  return moved;
+}
+
+/// returns whether the ray `origin + t direction`, `t >= 0`, passes within `radius` of the box
+bool ray_near_box(const Vector3& origin, const Vector3& direction, double radius, const Box_3& box) {
+  double t0 = 0.0, t1 = infinity;
+  for (int k = 0; k < 3; ++k) {
+    const double low = box.min[k] - radius, high = box.max[k] + radius;
+    if (std::abs(direction[k]) < 1e-300) {
+      if (origin[k] < low || origin[k] > high) return false;
+      continue;
+    }
+    double a = (low - origin[k]) / direction[k], b = (high - origin[k]) / direction[k];
+    if (a > b) std::swap(a, b);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, b);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+Approach_hits approach_by_rays(const Prepared_hand& hand, const Hand_state& start, const Vector3& z,
+                               Query_counters& counters) {
+  const Grasp_scene::Impl& scene = hand.scene;
+  const std::vector<Transform3> frames = link_frames(hand, start);
+  Approach_hits hits;
+  // the table: exact, from each shape's lowest point
+  if (scene.table_z && z.z() < 0.0)
+    for (std::size_t s = 0; s < hand.shapes.size(); ++s) {
+      const double gap = table_gap(*hand.shapes[s].shape, hand.shape_world(static_cast<int>(s), frames[hand.shapes[s].link]),
+                                   *scene.table_z);
+      hits.blocking = std::min(hits.blocking, std::max(gap, 0.0) / -z.z());
+    }
+  // forward rays from the samples of the clusters whose sweep passes near a mesh
+  std::vector<Ray> rays;
+  for (const Prepared_shape& shape : hand.shapes) {
+    const Transform3& frame = frames[shape.link];
+    for (const Sample_cluster& cluster : shape.clusters) {
+      const Vector3 centre = frame * cluster.centre;
+      bool near = false;
+      for (std::uint32_t g = 0; g < scene.mesh_count() && !near; ++g)
+        near = ray_near_box(centre, z, cluster.radius + hand.options.contact_tolerance, scene.boxes[g]);
+      if (!near) continue;
+      for (std::size_t n = cluster.begin; n < cluster.end; ++n) {
+        const Shape_sample& sample = shape.samples[n];
+        if (!sample.feature && (frame.linear() * sample.normal).dot(z) < -1e-3) continue;  // faces away from the motion
+        rays.push_back(Ray{frame * sample.point, z, 0.0, infinity});
+      }
+    }
+  }
+  std::vector<std::optional<Ray_hit>> found(rays.size());
+  scene.rays.first_hits(rays, found);
+  counters.rays += rays.size();
+  for (std::size_t r = 0; r < rays.size(); ++r) {
+    if (!found[r]) continue;
+    const Ray_hit& hit = *found[r];
+    if (scene.closed[hit.geometry] && hit.normal.dot(z) >= 0.0) continue;
+    const double t = refine_hit(scene.mesh(hit.geometry), hit.triangle, rays[r].origin, z, hit.t);
+    double& best = hit.geometry == 0 ? hits.object : hits.blocking;
+    best = std::min(best, t);
+  }
+  // reverse rays: the scene's feature points along -z against every shape, as far as matters
+  double reach = std::min(hits.object, hits.blocking);
+  if (!std::isfinite(reach)) {
+    // nothing found yet: as far as the scene extends along z
+    double far = -infinity;
+    for (int corner = 0; corner < 8; ++corner) {
+      const Vector3 p((corner & 1) ? scene.bounds.max.x() : scene.bounds.min.x(),
+                      (corner & 2) ? scene.bounds.max.y() : scene.bounds.min.y(),
+                      (corner & 4) ? scene.bounds.max.z() : scene.bounds.min.z());
+      far = std::max(far, z.dot(p));
+    }
+    double near = infinity;
+    for (const Prepared_shape& shape : hand.shapes)
+      near = std::min(near, z.dot(frames[shape.link] * shape.centre) - shape.radius);
+    reach = std::max(0.0, far - near);
+  }
+  for (std::size_t s = 0; s < hand.shapes.size(); ++s) {
+    const Prepared_shape& shape = hand.shapes[s];
+    const Transform3 world = hand.shape_world(static_cast<int>(s), frames[shape.link]);
+    const Transform3 inverse = world.inverse();
+    const Vector3 centre = frames[shape.link] * shape.centre;
+    const Vector3 z_local = inverse.linear() * z;
+    const double length = reach + hand.options.contact_tolerance;
+    Box_3 swept{centre.cwiseMin(centre + length * z) - Vector3::Constant(shape.radius),
+                centre.cwiseMax(centre + length * z) + Vector3::Constant(shape.radius)};
+    scene.feature_grid.for_each_in_box(swept, scene.feature_points, [&](std::uint32_t point) {
+      const Vector3& p = scene.feature_points[point];
+      // the line p - t z must pass within the bounding sphere, at t in [0, length]
+      const Vector3 offset = p - centre;
+      const double along = offset.dot(z);
+      if (along < -shape.radius || along > length + shape.radius) return;
+      if ((offset - along * z).squaredNorm() > shape.radius * shape.radius) return;
+      ++counters.rays;
+      const Vector3 here = inverse * p;
+      const std::optional<double> lambda =
+          segment_entry(shape.shape->geometry, shape.mesh_rays.get(), here, here - length * z_local);
+      if (!lambda) return;
+      double& best = scene.feature_geometry[point] == 0 ? hits.object : hits.blocking;
+      best = std::min(best, *lambda * length);
+    });
+  }
+  return hits;
+}
+
+Approach_hits approach_by_advancement(const Prepared_hand& hand, const Hand_state& start, const Vector3& z,
+                                      Query_counters& counters) {
+  const Grasp_scene::Impl& scene = hand.scene;
+  const double tolerance = hand.options.contact_tolerance;
+  // beyond `far` nothing but the table lies ahead
+  double far = -infinity;
+  for (int corner = 0; corner < 8; ++corner) {
+    const Vector3 p((corner & 1) ? scene.bounds.max.x() : scene.bounds.min.x(),
+                    (corner & 2) ? scene.bounds.max.y() : scene.bounds.min.y(),
+                    (corner & 4) ? scene.bounds.max.z() : scene.bounds.min.z());
+    far = std::max(far, z.dot(p));
+  }
+  Approach_hits hits;
+  double t = 0.0;
+  for (int step = 0; step < max_ca_steps; ++step) {
+    const std::vector<Transform3> frames = link_frames(hand, translated(start, z, t));
+    double object = infinity, blocking = infinity, near = infinity;
+    Separation nearest;
+    for (std::size_t s = 0; s < hand.shapes.size(); ++s) {
+      const Prepared_shape& shape = hand.shapes[s];
+      const Transform3 world = hand.shape_world(static_cast<int>(s), frames[shape.link]);
+      const Separation sep = hand.object_separation(static_cast<int>(s), world, false, counters);
+      if (sep.distance < object) {
+        object = sep.distance;
+        nearest = sep;
+      }
+      blocking = std::min(blocking, hand.scene_penetration(static_cast<int>(s), world, infinity, counters));
+      near = std::min(near, z.dot(frames[shape.link] * shape.centre) - shape.radius);
+    }
+    const double distance = std::min(object, blocking);
+    if (distance < 0.5 * tolerance) {
+      const bool approaching = object < blocking
+                                   ? (!nearest.has_points || nearest.distance <= 0.0 ||
+                                      z.dot(nearest.on_other - nearest.on_shape) > 0.0)
+                                   : true;
+      if (approaching) {
+        (object <= blocking ? hits.object : hits.blocking) = t + 0.5 * tolerance;  // a gap of about tol/2 left
+        return hits;
+      }
+      t += 0.5 * tolerance;
+      continue;
+    }
+    if (near > far && !(scene.table_z && z.z() < 0.0)) return hits;  // past every mesh: missed
+    t += distance - 0.25 * tolerance;
+  }
+  return hits;
+}
+
+}  // namespace
+
+Approach_result approach(const Prepared_hand& hand, const Hand_state& start, const Vector3& z, Query_counters& counters) {
+  const double tolerance = hand.options.contact_tolerance;
+  const Approach_hits hits = hand.options.method == Closing_method::rays ? approach_by_rays(hand, start, z, counters)
+                                                                        : approach_by_advancement(hand, start, z, counters);
+  Approach_result result;
+  if (hits.blocking <= hits.object && std::isfinite(hits.blocking)) {
+    result.outcome = Posture_outcome::approach_blocked;
+    return result;
+  }
+  if (!std::isfinite(hits.object)) {
+    result.outcome = Posture_outcome::approach_missed;
+    return result;
+  }
+  result.outcome = Posture_outcome::closed;
+  double t = std::max(0.0, hits.object - 0.5 * tolerance);
+  // validation: no overlap with the object beyond the tolerance, no collision with the scene
+  auto penetration = [&](double travel) {
+    const std::vector<Transform3> frames = link_frames(hand, translated(start, z, travel));
+    double worst = hand.object_distance(frames, false, counters);
+    for (std::size_t s = 0; s < hand.shapes.size(); ++s)
+      worst = std::min(worst, hand.scene_penetration(static_cast<int>(s),
+                                                     hand.shape_world(static_cast<int>(s), frames[hand.shapes[s].link]),
+                                                     0.0, counters));
+    return worst;
+  };
+  if (penetration(t) < -hand.options.penetration_tolerance) {
+    const double floor = std::min(0.0, penetration(0.0));
+    const double full = t;
+    t = full * bisect_feasible([&](double lambda) { return penetration(lambda * full) >= floor; }, 1e-6);
+  }
+  result.distance = t;
+  return result;
+}
+
+}  // namespace poinsot::detail

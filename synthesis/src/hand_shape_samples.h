@@ -1,0 +1,56 @@
+#pragma once
+/// \file hand_shape_samples.h
+/// Private: deterministic surface samples of a hand shape (the origins of the rays cast along
+/// the hand's motion), their clusters (the broad phase), and the analytic first entry of a
+/// segment into a shape (the rays cast back from the scene's feature points).
+///
+/// Spacing: every surface point of a box face, a cylinder side, a capsule side or a mesh
+/// triangle lies within `spacing / sqrt(2)` of a sample (cell centres of grids of cells at most
+/// `spacing` wide); spheres, capsule caps and cylinder caps carry one Fibonacci or Vogel point
+/// per `spacing^2` of area. Box edges and corners, cylinder rims, capsule poles and mesh edges
+/// and vertices are sampled too and flagged as features (never culled by their normal).
+
+#include <poinsot/geometry/hand.h>
+
+#include <optional>
+#include <vector>
+
+namespace poinsot {
+class Ray_scene;
+}
+
+namespace poinsot::detail {
+
+/// A surface sample in the link frame.
+struct Shape_sample {
+  Vector3 point = Vector3::Zero();
+  Vector3 normal = Vector3::UnitZ();  ///< outward unit normal (an average at features)
+  bool feature = false;               ///< on an edge, rim, corner or pole
+};
+
+/// A compact group of samples of one shape (link frame): `[begin, end)` in the shape's sample
+/// list, within `radius` of `centre`.
+struct Sample_cluster {
+  std::size_t begin = 0, end = 0;
+  Vector3 centre = Vector3::Zero();
+  double radius = 0.0;
+};
+
+/// returns the samples of `shape` in the link frame (the shape's pose applied), reordered so that
+/// each cluster (cubes of side `cluster_size`) is contiguous, and fills `clusters`.
+std::vector<Shape_sample> sample_shape(const Hand_shape& shape, double spacing, double cluster_size,
+                                       std::vector<Sample_cluster>& clusters);
+
+/// returns the centre (shape frame) and radius of a sphere containing the shape.
+void bounding_sphere(const Shape_geometry& geometry, Vector3& centre, double& radius);
+
+/// returns the radius of a ball inside the shape around its bounding-sphere centre (0 for a mesh).
+double inner_radius(const Shape_geometry& geometry);
+
+/// returns the parameter `lambda` in [0, 1] at which the segment `p0 + lambda (p1 - p0)` (shape
+/// frame) first enters the shape, or nothing when it does not, or starts inside. `mesh_rays` is
+/// the mesh shape's own scene (its frame); unused for primitives.
+std::optional<double> segment_entry(const Shape_geometry& geometry, const Ray_scene* mesh_rays, const Vector3& p0,
+                                    const Vector3& p1);
+
+}  // namespace poinsot::detail

@@ -1,0 +1,55 @@
+#pragma once
+/// \file posture_steps.h
+/// Private: the steps of one posture's execution (figure 5.7), each in its own file:
+/// the approach along `z_h` (hand_approach.cpp), the closing of the fingers with its
+/// validation (finger_closing.cpp) and the contacts of a closed hand (hand_contacts.cpp).
+
+#include <poinsot/synthesis/hand_closing.h>
+
+#include "hand_motion.h"
+#include "prepared_hand.h"
+
+#include <vector>
+
+namespace poinsot::detail {
+
+/// How an approach ended.
+struct Approach_result {
+  Posture_outcome outcome = Posture_outcome::approach_missed;  ///< `closed` when the object was reached
+  double distance = 0.0;  ///< mm travelled along the direction (validated pose)
+};
+
+/// translates the hand (`start`, open, collision-free) along the unit `direction` (object frame)
+/// until it is `contact_tolerance / 2` from the object, by the options' method.
+Approach_result approach(const Prepared_hand& hand, const Hand_state& start, const Vector3& direction,
+                         Query_counters& counters);
+
+/// closes the hand from `start` (GraspIt autoGrasp semantics, hand_closing.h) by the options'
+/// method, validates the final pose and bisects offending joints back; returns the closed state.
+Hand_state close_fingers(const Prepared_hand& hand, const Hand_state& start, Query_counters& counters);
+
+/// returns the contacts of the posed hand (`frames`: link frames), ordered by link then shape.
+std::vector<Hand_contact> find_contacts(const Prepared_hand& hand, const std::vector<Transform3>& frames,
+                                        Query_counters& counters);
+
+/// returns the parameter `t` of the ray `origin + t direction` at the plane of triangle
+/// `triangle` of `mesh`, in double (refines Embree's float `t`); `fallback` when the ray is
+/// parallel to the plane.
+double refine_hit(const Triangle_mesh& mesh, std::uint32_t triangle, const Vector3& origin, const Vector3& direction,
+                  double fallback);
+
+/// Largest `lambda` in [0, 1] for which `feasible(lambda)` holds, by bisection, given that
+/// `feasible(0)` holds (GraspIt's `interpolateJoints`); stops when the bracket is below `resolution`.
+template <typename Feasible>
+double bisect_feasible(Feasible&& feasible, double resolution) {
+  double low = 0.0, high = 1.0;
+  if (feasible(1.0)) return 1.0;
+  for (int i = 0; i < 60 && high - low > resolution; ++i) {
+    const double mid = 0.5 * (low + high);
+    if (feasible(mid)) low = mid;
+    else high = mid;
+  }
+  return low;
+}
+
+}  // namespace poinsot::detail

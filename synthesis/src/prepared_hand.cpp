@@ -1,0 +1,183 @@
+#include "prepared_hand.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace poinsot::detail {
+namespace {
+
+constexpr double infinity = std::numeric_limits<double>::infinity();
+
+double box_distance(const Box_3& box, const Vector3& p) {
+  const Vector3 outside = (box.min - p).cwiseMax(p - box.max).cwiseMax(0.0);
+  return outside.norm();
+}
+
+}  // namespace
+
+Prepared_hand::Prepared_hand(const Hand& hand_, const Grasp_scene& scene_, const Closing_options& options_,
+                             bool with_samples)
+    : hand(hand_), scene(scene_.impl()), options(options_) {
+  links.resize(hand.links.size());
+  for (std::size_t l = 1; l < hand.links.size(); ++l) {
+    // joints are in topological order: the parent's chain is complete
+    const int joint = hand.links[l].parent_joint;
+    links[l].chain = links[hand.joints[joint].parent_link].chain;
+    links[l].chain.push_back(joint);
+  }
+  const double cluster_size = 4.0 * options.sample_spacing;
+  for (std::size_t l = 0; l < hand.links.size(); ++l)
+    for (std::size_t i = 0; i < hand.links[l].shapes.size(); ++i) {
+      Prepared_shape s;
+      s.link = static_cast<int>(l);
+      s.index = static_cast<int>(i);
+      s.shape = &hand.links[l].shapes[i];
+      s.fcl = make_fcl_shape(*s.shape);
+      Vector3 centre;
+      bounding_sphere(s.shape->geometry, centre, s.radius);
+      s.centre = s.shape->pose * centre;
+      s.inner = inner_radius(s.shape->geometry);
+      if (with_samples) s.samples = sample_shape(*s.shape, options.sample_spacing, cluster_size, s.clusters);
+      if (const auto* mesh = std::get_if<Mesh_shape>(&s.shape->geometry)) {
+        s.mesh_rays = std::make_shared<Ray_scene>();
+        s.mesh_rays->add_mesh(*mesh->mesh);
+        s.mesh_rays->commit();
+      }
+      sample_count += s.samples.size();
+      links[l].shapes.push_back(static_cast<int>(shapes.size()));
+      shapes.push_back(std::move(s));
+    }
+  for (std::size_t a = 0; a < hand.links.size(); ++a)
+    for (std::size_t b = a + 1; b < hand.links.size(); ++b) {
+      if (adjacent(static_cast<int>(a), static_cast<int>(b))) continue;
+      for (int sa : links[a].shapes)
+        for (int sb : links[b].shapes) self_pairs.emplace_back(sa, sb);
+    }
+  closing_dof.assign(hand.dofs.size(), false);
+  if (hand.search.closing_dofs.empty()) {
+    for (std::size_t d = 0; d < hand.dofs.size(); ++d) closing_dof[d] = hand.dofs[d].close != 0;
+  } else {
+    for (int d : hand.search.closing_dofs)
+      if (d >= 0 && d < static_cast<int>(hand.dofs.size())) closing_dof[d] = hand.dofs[d].close != 0;
+  }
+}
+
+bool Prepared_hand::adjacent(int a, int b) const {
+  for (const Hand_joint& joint : hand.joints)
+    if ((joint.parent_link == a && joint.child_link == b) || (joint.parent_link == b && joint.child_link == a)) return true;
+  for (const auto& [x, y] : hand.ignore_pairs)
+    if ((x == a && y == b) || (x == b && y == a)) return true;
+  return false;
+}
+
+Separation Prepared_hand::object_separation(int s, const Transform3& world, bool check_inside,
+                                            Query_counters& counters) const {
+  const Prepared_shape& shape = shapes[s];
+  ++counters.distance_queries;
+  Separation out = shape_mesh_separation(shape.fcl, world, *scene.fcl_meshes[0]);
+  if (check_inside && out.distance > 0.0 && scene.closed[0]) {
+    const Vector3 centre = world * (shape.shape->pose.inverse() * shape.centre);
+    if (scene.inside(0, centre, counters.rays)) out.distance = -(out.distance + shape.inner);
+  }
+  return out;
+}
+
+double Prepared_hand::scene_penetration(int s, const Transform3& world, double cutoff, Query_counters& counters) const {
+  const Prepared_shape& shape = shapes[s];
+  double worst = infinity;
+  const Vector3 centre = world * (shape.shape->pose.inverse() * shape.centre);
+  for (std::uint32_t g = 1; g < scene.mesh_count(); ++g) {
+    if (box_distance(scene.boxes[g], centre) > shape.radius + cutoff) continue;
+    ++counters.distance_queries;
+    Separation sep = shape_mesh_separation(shape.fcl, world, *scene.fcl_meshes[g]);
+    if (sep.distance > 0.0 && scene.closed[g] && scene.inside(g, centre, counters.rays))
+      sep.distance = -(sep.distance + shape.inner);
+    worst = std::min(worst, sep.distance);
+  }
+  if (scene.table_z) worst = std::min(worst, table_gap(*shape.shape, world, *scene.table_z));
+  return worst;
+}
+
+double Prepared_hand::object_distance(const std::vector<Transform3>& frames, bool check_inside,
+                                      Query_counters& counters) const {
+  // lower bounds from the bounding spheres (distance from the centre to the nearest surface of
+  // the scene, which is at most that to the object), then exact queries in increasing order
+  struct Candidate {
+    double bound;
+    int shape;
+  };
+  std::vector<Candidate> candidates;
+  for (std::size_t s = 0; s < shapes.size(); ++s) {
+    const Vector3 centre = frames[shapes[s].link] * shapes[s].centre;
+    ++counters.closest_point_queries;
+    const std::optional<Closest_point> nearest = scene.rays.closest_point(centre);
+    const double bound = nearest ? nearest->distance - shapes[s].radius : infinity;
+    candidates.push_back({check_inside && bound > 0.0 ? 0.0 : bound, static_cast<int>(s)});
+  }
+  std::sort(candidates.begin(), candidates.end(),
+            [](const Candidate& a, const Candidate& b) { return a.bound < b.bound || (a.bound == b.bound && a.shape < b.shape); });
+  double best = infinity;
+  for (const Candidate& c : candidates) {
+    if (c.bound > 0.0 && c.bound >= best) break;
+    const Separation sep =
+        object_separation(c.shape, shape_world(c.shape, frames[shapes[c.shape].link]), check_inside, counters);
+    best = std::min(best, sep.distance);
+  }
+  return best;
+}
+
+std::optional<Separation> Prepared_hand::self_separation(std::size_t pair, const std::vector<Transform3>& frames,
+                                                         double cutoff, Query_counters& counters) const {
+  const auto [a, b] = self_pairs[pair];
+  const Prepared_shape& sa = shapes[a];
+  const Prepared_shape& sb = shapes[b];
+  const Vector3 ca = frames[sa.link] * sa.centre, cb = frames[sb.link] * sb.centre;
+  if ((ca - cb).norm() - sa.radius - sb.radius > cutoff) return std::nullopt;
+  ++counters.distance_queries;
+  return shape_shape_separation(sa.fcl, shape_world(a, frames[sa.link]), sb.fcl, shape_world(b, frames[sb.link]));
+}
+
+bool Prepared_hand::collides(const std::vector<Transform3>& frames, double tolerance, bool with_object,
+                             Query_counters& counters, std::vector<bool>* offending) const {
+  bool any = false;
+  auto mark = [&](int link) {
+    any = true;
+    if (offending) (*offending)[link] = true;
+  };
+  if (offending) offending->assign(hand.links.size(), false);
+  for (std::size_t p = 0; p < self_pairs.size(); ++p) {
+    if (!offending && any) return true;
+    const std::optional<Separation> sep = self_separation(p, frames, 0.0, counters);
+    if (sep && sep->distance < -tolerance) {
+      mark(shapes[self_pairs[p].first].link);
+      mark(shapes[self_pairs[p].second].link);
+    }
+  }
+  for (std::size_t s = 0; s < shapes.size(); ++s) {
+    if (!offending && any) return true;
+    const Transform3 world = shape_world(static_cast<int>(s), frames[shapes[s].link]);
+    if (scene_penetration(static_cast<int>(s), world, 0.0, counters) < -tolerance) mark(shapes[s].link);
+  }
+  if (with_object) {
+    for (std::size_t s = 0; s < shapes.size(); ++s) {
+      if (!offending && any) return true;
+      const Vector3 centre = frames[shapes[s].link] * shapes[s].centre;
+      ++counters.closest_point_queries;
+      const std::optional<Closest_point> nearest = scene.rays.closest_point(centre, shapes[s].radius + tolerance);
+      const bool inside_possible = scene.closed[0];
+      if (!nearest && !inside_possible) continue;
+      const Transform3 world = shape_world(static_cast<int>(s), frames[shapes[s].link]);
+      if (!nearest) {
+        // clear of every surface: penetrating only when wholly inside
+        if (scene.inside(0, centre, counters.rays)) mark(shapes[s].link);
+        continue;
+      }
+      if (object_separation(static_cast<int>(s), world, true, counters).distance < -tolerance) mark(shapes[s].link);
+    }
+  }
+  return any;
+}
+
+}  // namespace poinsot::detail

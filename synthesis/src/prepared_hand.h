@@ -1,0 +1,92 @@
+#pragma once
+/// \file prepared_hand.h
+/// Private: a hand prepared for one scene (the body of `Posture_executor`): per link its chain
+/// of joints from the palm and its shapes; per shape its FCL geometry, bounding sphere, surface
+/// samples and clusters (and an Embree scene of its own for a mesh shape); the shape pairs
+/// checked for self-collision; and the distance queries on posed shapes shared by approach,
+/// closing, validation and contacts.
+
+#include <poinsot/geometry/ray_scene.h>
+#include <poinsot/synthesis/hand_closing.h>
+
+#include "grasp_scene_impl.h"
+#include "hand_fcl.h"
+#include "hand_shape_samples.h"
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace poinsot::detail {
+
+/// What a posture's execution counts (`Posture_execution`).
+struct Query_counters {
+  std::uint64_t rays = 0;
+  std::uint64_t distance_queries = 0;
+  std::uint64_t closest_point_queries = 0;
+};
+
+struct Prepared_shape {
+  int link = 0;
+  int index = 0;  ///< in the link's `shapes`
+  const Hand_shape* shape = nullptr;
+  Fcl_shape fcl;
+  Vector3 centre = Vector3::Zero();  ///< bounding-sphere centre, link frame
+  double radius = 0.0;               ///< bounding-sphere radius
+  double inner = 0.0;                ///< radius of a ball inside the shape about `centre`
+  std::vector<Shape_sample> samples;
+  std::vector<Sample_cluster> clusters;
+  std::shared_ptr<Ray_scene> mesh_rays;  ///< mesh shapes: the mesh in its shape frame
+};
+
+struct Prepared_link {
+  std::vector<int> shapes;  ///< indices into `Prepared_hand::shapes`
+  std::vector<int> chain;   ///< joints from the palm to this link, in order
+};
+
+class Prepared_hand {
+ public:
+  /// \pre the hand and the options are valid.
+  /// `with_samples = false` skips the surface samples (distance queries only).
+  Prepared_hand(const Hand& hand, const Grasp_scene& scene, const Closing_options& options, bool with_samples = true);
+
+  const Hand& hand;
+  const Grasp_scene::Impl& scene;
+  Closing_options options;
+  std::vector<Prepared_shape> shapes;
+  std::vector<Prepared_link> links;
+  std::vector<std::pair<int, int>> self_pairs;  ///< shape pairs on non-adjacent, non-ignored links
+  std::vector<bool> closing_dof;                ///< by DOF: moved by closing
+  std::size_t sample_count = 0;
+
+  /// returns the pose of shape `s` (shape frame in the object frame) for the link frames `links`.
+  Transform3 shape_world(int s, const Transform3& link_frame) const { return link_frame * shapes[s].shape->pose; }
+
+  /// returns the signed separation of posed shape `s` from the object; with `check_inside`, a
+  /// shape whose centre lies inside the closed object while its surface is clear counts as wholly
+  /// inside: `-(distance + inner radius)`.
+  Separation object_separation(int s, const Transform3& shape_world, bool check_inside, Query_counters& counters) const;
+
+  /// returns the most negative signed distance of posed shape `s` to the obstacles and the table
+  /// (+infinity when there are none or all are farther than `cutoff`).
+  double scene_penetration(int s, const Transform3& shape_world, double cutoff, Query_counters& counters) const;
+
+  /// returns the signed minimum distance from the posed hand to the object (`links`: link frames).
+  double object_distance(const std::vector<Transform3>& links, bool check_inside, Query_counters& counters) const;
+
+  /// returns the signed separation of the self pair `pair` (index into `self_pairs`; `on_shape`
+  /// on the first shape), or nothing when their bounding spheres are farther apart than `cutoff`.
+  std::optional<Separation> self_separation(std::size_t pair, const std::vector<Transform3>& links, double cutoff,
+                                            Query_counters& counters) const;
+
+  /// returns whether the posed hand collides (`hand_collides`) with itself, the obstacles or the
+  /// table deeper than `tolerance`; when `with_object`, penetrating the object too. Fills
+  /// `offending` (by link) when given.
+  bool collides(const std::vector<Transform3>& links, double tolerance, bool with_object, Query_counters& counters,
+                std::vector<bool>* offending = nullptr) const;
+
+  /// returns whether links `a` and `b` are linked by a joint or listed in `ignore_pairs`.
+  bool adjacent(int a, int b) const;
+};
+
+}  // namespace poinsot::detail
