@@ -21,6 +21,6 @@ endfunction()
 # geometry tests also load the built-in hands (io) to check their forward kinematics.
 poinsot_add_test_suite(geometry poinsot::geometry poinsot::io)
 poinsot_add_test_suite(closure poinsot::closure poinsot::geometry CGAL::CGAL)
-poinsot_add_test_suite(synthesis poinsot::synthesis poinsot::closure poinsot::geometry nlohmann_json::nlohmann_json)
+poinsot_add_test_suite(synthesis poinsot::synthesis poinsot::io poinsot::closure poinsot::geometry nlohmann_json::nlohmann_json)
 poinsot_add_test_suite(io poinsot::io poinsot::closure poinsot::geometry nlohmann_json::nlohmann_json)
 poinsot_add_test_suite(apps nlohmann_json::nlohmann_json)
