@@ -6,6 +6,7 @@
 /// FCL conservative advancement on the same postures, side by side in one run.
 
 #include "command_registry.h"
+#include "options.h"
 
 #include <poinsot/geometry/error.h>
 #include <poinsot/geometry/primitive_mesh.h>
@@ -224,15 +225,15 @@ const Command_registration registration{
     "bench", "grasp", "robot-hand planner on the thesis's objects and real models; closing by rays vs FCL advancement",
     [](CLI::App& command) {
       auto args = std::make_shared<Bench_grasp_arguments>();
-      command.add_option("--postures", args->postures, "postures per object (table A.1: 1000)")->capture_default_str();
-      command.add_option("--compare-postures", args->compare_postures, "postures closed by both methods (0: skip)")
-          ->capture_default_str();
+      add_integer_option(command, "--postures", args->postures, 1, 10000000, "postures per object (table A.1: 1000)");
+      add_integer_option(command, "--compare-postures", args->compare_postures, 0, 100000,
+                         "postures closed by both methods (0: skip)");
       command.add_option("--objects", args->objects, "comma-separated objects")->capture_default_str();
       command.add_option("--others", args->others, "objects also grasped by the parallel jaw and four-finger hand")
           ->capture_default_str();
       command.add_option("--models", args->models, "assimp-testmodels directory")->capture_default_str();
-      command.add_option("--seed", args->seed, "random seed")->capture_default_str();
-      command.add_option("--threads", args->threads, "planner threads (0: all cores)")->capture_default_str();
+      add_seed_option(command, args->seed, "random seed, 0 to 2^64-1");
+      add_threads_option(command, args->threads);
       return [args] { return run_bench_grasp(*args); };
     }};
 

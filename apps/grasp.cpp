@@ -7,6 +7,7 @@
 /// 2 for bad input.
 
 #include "command_registry.h"
+#include "options.h"
 #include "progress.h"
 
 #include <poinsot/closure/verdict.h>
@@ -276,14 +277,15 @@ const Command_registration registration{
       command.add_option("--hand", args->hand, "parallel-jaw, barrett, four-finger, or a poinsot-hand/1 file")->required();
       command.add_option("--obstacle", args->obstacles, "obstacle mesh (repeatable), in the object's units");
       command.add_option("--table", args->table, "support plane z = Z (object units), or 'lowest': through the object's lowest point");
-      command.add_option("--postures", args->postures, "postures generated (0: table A.1, 1000; four-finger 500)")->capture_default_str();
-      command.add_option("--top", args->top, "distinct force-closure grasps reported")->capture_default_str();
-      command.add_option("--seed", args->seed, "random seed (same seed, same grasps on any thread count)")->capture_default_str();
-      command.add_option("--threads", args->threads, "worker threads (0: all cores)")->capture_default_str();
+      add_integer_option(command, "--postures", args->postures, 0, 10000000, "postures generated (0: table A.1, 1000; four-finger 500)");
+      add_integer_option(command, "--top", args->top, 1, 1000, "distinct force-closure grasps reported");
+      add_seed_option(command, args->seed, "random seed, 0 to 2^64-1 (same seed, same grasps on any thread count)");
+      add_threads_option(command, args->threads);
       command.add_option("--mu", args->mu, "friction at every contact (default: the hand file's)");
       command.add_option("--objective", args->objective, "q1 (FC_Test_1, canonical contact order) or rball")->capture_default_str();
       command.add_option("--units", args->units, "the meshes' length unit: mm, cm or m (results are in mm)")->capture_default_str();
-      command.add_option("--out", args->out, "write the scene with the hand in each best grasp (.glb, .gltf or .ply)");
+      command.add_option("--out", args->out, "write the scene with the hand in each best grasp (.glb, .gltf or .ply)")
+          ->check(non_empty_path());
       command.add_option("--closing", args->closing, "rays (Embree) or advancement (FCL conservative advancement, the baseline)")
           ->capture_default_str();
       command.add_flag("--no-self-intersection-check", args->no_self_check, "skip the meshes' self-intersection test");
