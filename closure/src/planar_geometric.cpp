@@ -1403,8 +1403,9 @@ const Geometric_result& Geometric_checker::check(const Grasp_2& grasp) {
   result.moments_of_both_signs = outcome.has_positive_moment && outcome.has_negative_moment;
 
   Verdict& verdict = result.verdict;
-  verdict.certificate.spanning.clear();  // keeps its capacity: no allocation in the hot loop
-  verdict.certificate.unresisted_wrench.reset();
+  // The certificate keeps its capacity between grasps: no allocation in the hot loop.
+  if (options.compute_certificate) emptied_certificate<Planar_force_certificate>(verdict.certificate);
+  else verdict.certificate = std::monostate{};
   verdict.quality = Quality{};
   verdict.note.clear();
   verdict.tolerance = 0.0;
@@ -1440,18 +1441,19 @@ const Geometric_result& Geometric_checker::check(const Grasp_2& grasp) {
   }
   if (!options.compute_certificate) return result;
 
+  Planar_force_certificate& certificate = std::get<Planar_force_certificate>(verdict.certificate);
   if (fc) {
-    for (const Force_through_origin& force : result.forces) verdict.certificate.spanning.emplace_back(force.force);
+    for (const Force_through_origin& force : result.forces) certificate.forces.push_back(force.force);
   } else if (!result.moments_of_both_signs) {
     // Contact moments about o have one sign (or none): a pure torque of the other sign
     // cannot be produced, so an external torque of this sign is not resisted.
     const bool only_negative = outcome.has_negative_moment && !outcome.has_positive_moment;
-    verdict.certificate.unresisted_wrench = Eigen::Vector3d(0, 0, only_negative ? -1.0 : 1.0);
+    certificate.unresisted_wrench = Vector3(0, 0, only_negative ? -1.0 : 1.0);
   } else {
     // The forces through o miss a direction d: the contacts cannot push o along d, so an
     // external push along -d through o is not resisted.
     const Vector2 blocked = blocked_direction(outcome, impl.floating);
-    verdict.certificate.unresisted_wrench = Eigen::Vector3d(-blocked.x(), -blocked.y(), 0.0);
+    certificate.unresisted_wrench = Vector3(-blocked.x(), -blocked.y(), 0.0);
   }
   return result;
 }

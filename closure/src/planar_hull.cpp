@@ -385,14 +385,15 @@ Verdict check_hull(const Grasp_2& grasp, const Hull_options& options) {
   std::vector<int> spanning_edges = decision.vertex_edges;
   if (options.compute_measures) measure_hull(grasp, options, columns, verdict, spanning_edges);
 
+  Planar_wrench_certificate& certificate = verdict.certificate.emplace<Planar_wrench_certificate>();
   if (decision.closure == Closure::force_closure) {
     for (int edge : spanning_edges) {
-      Eigen::VectorXd wrench = wrenches.col(edge);
+      Vector3 wrench = wrenches.col(edge);
       wrench[2] *= grasp.r_max;  // torque about o in grasp units
-      verdict.certificate.spanning.push_back(wrench);
+      certificate.spanning.push_back(wrench);
     }
   } else {
-    verdict.certificate.unresisted_wrench = Eigen::VectorXd(-decision.separating_normal);
+    certificate.unresisted_wrench = -decision.separating_normal;
     if (decision.dimension < 3)
       verdict.note = "the primitive wrenches are flat (affine dimension " + std::to_string(decision.dimension) + ")";
   }

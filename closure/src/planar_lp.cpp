@@ -35,10 +35,8 @@ std::vector<Unit_edge> unit_edges(const Grasp_2& grasp) {
 }
 
 /// The planar wrench of a force `force` applied at `point`, torque about `o` (grasp units).
-Eigen::VectorXd wrench_at(const Vector2& point, const Vector2& force, const Vector2& origin) {
-  Eigen::VectorXd wrench(3);
-  wrench << force, cross(point - origin, force);
-  return wrench;
+Vector3 wrench_at(const Vector2& point, const Vector2& force, const Vector2& origin) {
+  return {force.x(), force.y(), cross(point - origin, force)};
 }
 
 /// The LP of eq. 3.10 at contact k.
@@ -83,7 +81,7 @@ std::pair<bool, bool> moment_signs(const Grasp_2& grasp, const std::vector<detai
 /// The forces through contact k that a feasible LP at k proves to be in the wrench cone:
 /// k's own cone edges and `-z_k` (grasp units).
 void append_forces_through(const Grasp_2& grasp, const std::vector<Unit_edge>& edges, int k,
-                           std::vector<Wrench>& spanning) {
+                           std::vector<Vector3>& spanning) {
   const Vector2& c_k = grasp.contacts[k].point;
   for (const Unit_edge& edge : edges)
     if (edge.contact == k) spanning.push_back(wrench_at(c_k, edge.direction, grasp.origin));
@@ -91,10 +89,9 @@ void append_forces_through(const Grasp_2& grasp, const std::vector<Unit_edge>& e
 }
 
 /// Completes a non-FC verdict (or a rule that cannot apply) from the exact hull.
-void apply_hull(const Grasp_2& grasp, const detail::Exact_hull_decision& decision, Verdict& verdict) {
+void apply_hull(const detail::Exact_hull_decision& decision, Verdict& verdict, Planar_wrench_certificate& certificate) {
   verdict.closure = decision.closure;
-  if (decision.closure != Closure::force_closure)
-    verdict.certificate.unresisted_wrench = Eigen::VectorXd(-decision.separating_normal);
+  if (decision.closure != Closure::force_closure) certificate.unresisted_wrench = -decision.separating_normal;
 }
 
 }  // namespace
@@ -125,6 +122,7 @@ Verdict Planar_lp_checker::check(const Grasp_2& grasp) {
   verdict.method = Method::lp;
   verdict.exact = false;
   verdict.tolerance = options.tolerance;
+  Planar_wrench_certificate& certificate = verdict.certificate.emplace<Planar_wrench_certificate>();
   const detail::Lp_options lp_options{options.exact, options.tolerance};
   detail::Lp_solver& solver = m_impl->solver;
 
@@ -150,9 +148,9 @@ Verdict Planar_lp_checker::check(const Grasp_2& grasp) {
       decided = true;
       force_closure = positive_o && negative_o && positive_k && negative_k && optimum_at(k).has_value();
       if (force_closure) {
-        append_forces_through(grasp, edges, k, verdict.certificate.spanning);
+        append_forces_through(grasp, edges, k, certificate.spanning);
         for (int e : {positive_edge, negative_edge})
-          verdict.certificate.spanning.push_back(
+          certificate.spanning.push_back(
               wrench_at(grasp.contacts[edges[e].contact].point, edges[e].direction, grasp.origin));
       }
     }
@@ -170,8 +168,8 @@ Verdict Planar_lp_checker::check(const Grasp_2& grasp) {
           first_feasible = k;
         } else if (grasp.contacts[k].point != grasp.contacts[first_feasible].point) {
           force_closure = true;
-          append_forces_through(grasp, edges, first_feasible, verdict.certificate.spanning);
-          append_forces_through(grasp, edges, k, verdict.certificate.spanning);
+          append_forces_through(grasp, edges, first_feasible, certificate.spanning);
+          append_forces_through(grasp, edges, k, certificate.spanning);
           break;
         }
       }
@@ -181,24 +179,24 @@ Verdict Planar_lp_checker::check(const Grasp_2& grasp) {
   if (!decided) {
     // No rule applies (too few contacts with friction): the exact hull decides.
     const detail::Exact_hull_decision decision = detail::decide_planar_hull(grasp);
-    apply_hull(grasp, decision, verdict);
+    apply_hull(decision, verdict, certificate);
     verdict.exact = true;
     verdict.tolerance = 0.0;
     verdict.note = "frictionless contacts: the LP alone cannot decide; decided by the exact hull";
     if (decision.closure == Closure::force_closure)
       for (int edge : decision.vertex_edges)
-        verdict.certificate.spanning.push_back(
+        certificate.spanning.push_back(
             wrench_at(grasp.contacts[edges[edge].contact].point, edges[edge].direction, grasp.origin));
     force_closure = decision.closure == Closure::force_closure;
   } else if (force_closure) {
     verdict.closure = Closure::force_closure;
   } else {
     const detail::Exact_hull_decision decision = detail::decide_planar_hull(grasp);
-    apply_hull(grasp, decision, verdict);
+    apply_hull(decision, verdict, certificate);
     if (decision.closure == Closure::force_closure) {
       // Only near the threshold, where GLPK's tolerance decided otherwise than exact arithmetic.
       verdict.closure = Closure::marginal;
-      verdict.certificate.unresisted_wrench.reset();
+      certificate.unresisted_wrench.reset();
       verdict.note = "the LP found no closure but the exact hull does: within the LP tolerance of marginal";
     }
   }

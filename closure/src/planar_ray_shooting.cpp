@@ -38,14 +38,15 @@ Verdict Planar_ray_shooting_checker::check(const Grasp_2& grasp) {
   verdict.exact = false;
   verdict.tolerance = options.tolerance;
   verdict.closure = result.closure;
+  Planar_wrench_certificate& certificate = verdict.certificate.emplace<Planar_wrench_certificate>();
   if (result.closure == Closure::force_closure) {
     for (Eigen::Index i = 0; i < wrenches.cols(); ++i) {
-      Eigen::VectorXd wrench = wrenches.col(i);
+      Vector3 wrench = wrenches.col(i);
       wrench[2] *= grasp.r_max;
-      verdict.certificate.spanning.push_back(wrench);
+      certificate.spanning.push_back(wrench);
     }
-  } else {
-    verdict.certificate.unresisted_wrench = Eigen::VectorXd(-detail::grasp_units_normal(result.separating_normal, grasp.r_max));
+  } else if (result.separating_normal.size() == 3) {
+    certificate.unresisted_wrench = Vector3(-detail::grasp_units_normal(result.separating_normal, grasp.r_max));
   }
   if (result.rank < 3) verdict.note = "the primitive wrenches are flat (numerical rank " + std::to_string(result.rank) + ")";
   return verdict;

@@ -71,9 +71,9 @@ Layout lay_out(const Grasp_3& grasp, const Spatial_options& options) {
 }
 
 /// returns the wrench column in grasp units (torque about o, not divided by r_max).
-Eigen::VectorXd grasp_units_wrench(const Eigen::VectorXd& scaled, double r_max) {
-  Eigen::VectorXd wrench = scaled;
-  wrench.tail(3) *= r_max;
+Vector6 grasp_units_wrench(const Vector6& scaled, double r_max) {
+  Vector6 wrench = scaled;
+  wrench.tail<3>() *= r_max;
   return wrench;
 }
 
@@ -517,6 +517,7 @@ struct Spatial_checker::Impl {
     if (!decision.note.empty())
       verdict.note += std::string(verdict.note.empty() ? "" : "; ") + decision.note;
     if (!options.certificate) return;
+    Spatial_wrench_certificate& certificate = verdict.certificate.emplace<Spatial_wrench_certificate>();
     if (decision.closure == Closure::force_closure) {
       std::vector<int>& columns = decision.spanning;
       if (decision.spanning_all) {
@@ -525,14 +526,14 @@ struct Spatial_checker::Impl {
       }
       std::sort(columns.begin(), columns.end());
       columns.erase(std::unique(columns.begin(), columns.end()), columns.end());
-      for (int j : columns) verdict.certificate.spanning.push_back(grasp_units_wrench(layout.wrenches.col(j), grasp.r_max));
+      for (int j : columns) certificate.spanning.push_back(grasp_units_wrench(layout.wrenches.col(j), grasp.r_max));
     } else if (decision.unresisted) {
-      verdict.certificate.unresisted_wrench = *decision.unresisted;
+      certificate.unresisted_wrench = *decision.unresisted;
     } else {
       // No separator came out of the deciding LPs (an exact-LP fallback): ray shooting's.
       const detail::Ray_shooting_result rays = detail::shoot_ray(layout.wrenches, glpk, {false, options.tolerance});
       if (rays.separating_normal.size() == 6)
-        verdict.certificate.unresisted_wrench = -detail::grasp_units_normal(rays.separating_normal, grasp.r_max);
+        certificate.unresisted_wrench = -detail::grasp_units_normal(rays.separating_normal, grasp.r_max);
     }
   }
 

@@ -1,12 +1,15 @@
+#include <poinsot/io/grasp_svg.h>
+
 #include <poinsot/geometry/friction_cone.h>
 #include <poinsot/geometry/wrench_axis.h>
-#include <poinsot/io/grasp_svg.h>
 #include <poinsot/io/svg.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
+#include <variant>
 
 namespace poinsot {
 namespace {
@@ -96,9 +99,9 @@ std::string grasp_svg(const Grasp_2& grasp, const Polygon_2* object, const Geome
   box.extend(o, 2.0 * unit_force);
   for (const Contact_2& contact : grasp.contacts) box.extend(contact.point, 0.05 * extent);
   std::optional<Planar_push> push;
-  if (!verdict.force_closure() && verdict.certificate.unresisted_wrench &&
-      verdict.certificate.unresisted_wrench->size() == 3) {
-    push = planar_push(Vector3(*verdict.certificate.unresisted_wrench), o);
+  const auto* certificate = std::get_if<Planar_force_certificate>(&verdict.certificate);
+  if (!verdict.force_closure() && certificate && certificate->unresisted_wrench) {
+    push = planar_push(*certificate->unresisted_wrench, o);
     // A push whose line lies far away would shrink the picture: keep the point if near.
     if (!push->pure_torque && (push->point - o).norm() < 2.0 * extent) box.extend(push->point, 0.1 * extent);
   }

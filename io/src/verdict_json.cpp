@@ -1,11 +1,13 @@
-#include <poinsot/geometry/error.h>
 #include <poinsot/io/verdict_json.h>
+
+#include <poinsot/geometry/error.h>
 #include <poinsot/geometry/wrench_axis.h>
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>
+#include <variant>
 
 namespace poinsot {
 namespace {
@@ -45,38 +47,34 @@ Json no_certificate(const Verdict& verdict) {
   return {{"kind", "none"}, {"text", std::string(method_name(verdict.method)) + " gives no certificate"}};
 }
 
-Json spanning_wrenches(const Verdict& verdict) {
+template <class Wrench>
+Json spanning_wrenches(const std::vector<Wrench>& spanning) {
   Json wrenches = Json::array();
-  for (const Wrench& wrench : verdict.certificate.spanning) wrenches.push_back(array(wrench));
+  for (const Wrench& wrench : spanning) wrenches.push_back(array(wrench));
   return {{"kind", "spanning_wrenches"},
           {"wrenches", wrenches},
-          {"text", std::to_string(verdict.certificate.spanning.size()) + " wrenches positively span the wrench space"}};
+          {"text", std::to_string(spanning.size()) + " wrenches positively span the wrench space"}};
 }
 
-Json planar_certificate(const Verdict& verdict, const Grasp_2& grasp, const Verdict_json_context& context) {
-  const Certificate& certificate = verdict.certificate;
-  if (verdict.force_closure()) {
-    if (certificate.spanning.empty()) return no_certificate(verdict);
-    if (certificate.spanning.front().size() != 2) return spanning_wrenches(verdict);
-    Json forces = Json::array();
-    for (const Wrench& force : certificate.spanning) forces.push_back(array(force));
-    Json result = {{"kind", "forces_through_origin"}, {"origin", array(grasp.origin)}, {"forces", forces}};
-    if (context.forces && context.forces->size() == certificate.spanning.size()) {
-      Json sources = Json::array();
-      for (const Force_through_origin& force : *context.forces) {
-        Json edges = Json::array({force.first_edge});
-        if (force.second_edge >= 0) edges.push_back(force.second_edge);
-        sources.push_back({{"edges", edges}, {"configuration", std::string(configuration_name(force.configuration))}});
-      }
-      result["sources"] = sources;
+Json forces_through_origin(const std::vector<Vector2>& forces, const Grasp_2& grasp, const Verdict_json_context& context) {
+  Json listed = Json::array();
+  for (const Vector2& force : forces) listed.push_back(array(force));
+  Json result = {{"kind", "forces_through_origin"}, {"origin", array(grasp.origin)}, {"forces", listed}};
+  if (context.forces && context.forces->size() == forces.size()) {
+    Json sources = Json::array();
+    for (const Force_through_origin& force : *context.forces) {
+      Json edges = Json::array({force.first_edge});
+      if (force.second_edge >= 0) edges.push_back(force.second_edge);
+      sources.push_back({{"edges", edges}, {"configuration", std::string(configuration_name(force.configuration))}});
     }
-    result["text"] = std::to_string(certificate.spanning.size()) + " forces through o = (" +
-                     short_number(grasp.origin.x()) + ", " + short_number(grasp.origin.y()) +
-                     ") positively span the plane";
-    return result;
+    result["sources"] = sources;
   }
-  if (!certificate.unresisted_wrench || certificate.unresisted_wrench->size() != 3) return no_certificate(verdict);
-  const Vector3 wrench = *certificate.unresisted_wrench;
+  result["text"] = std::to_string(forces.size()) + " forces through o = (" + short_number(grasp.origin.x()) + ", " +
+                   short_number(grasp.origin.y()) + ") positively span the plane";
+  return result;
+}
+
+Json unresisted_planar(const Vector3& wrench, const Grasp_2& grasp) {
   const Planar_push push = planar_push(wrench, grasp.origin);
   if (push.pure_torque)
     return {{"kind", "unresisted_torque"},
@@ -90,14 +88,7 @@ Json planar_certificate(const Verdict& verdict, const Grasp_2& grasp, const Verd
           {"text", describe_unresisted(push)}};
 }
 
-Json spatial_certificate(const Verdict& verdict, const Grasp_3& grasp) {
-  const Certificate& certificate = verdict.certificate;
-  if (verdict.force_closure()) {
-    if (certificate.spanning.empty()) return no_certificate(verdict);
-    return spanning_wrenches(verdict);
-  }
-  if (!certificate.unresisted_wrench || certificate.unresisted_wrench->size() != 6) return no_certificate(verdict);
-  const Vector6 wrench = *certificate.unresisted_wrench;
+Json unresisted_spatial(const Vector6& wrench, const Grasp_3& grasp) {
   const Spatial_screw screw = spatial_screw(wrench, grasp.origin);
   if (screw.pure_torque)
     return {{"kind", "unresisted_torque"},
@@ -110,6 +101,35 @@ Json spatial_certificate(const Verdict& verdict, const Grasp_3& grasp) {
           {"point", array(screw.point)},
           {"pitch", screw.pitch},
           {"text", describe_unresisted(screw)}};
+}
+
+/// returns the certificate's FC list when the verdict is FC and the list is not empty, its
+/// unresisted wrench when the verdict is not FC and there is one, "none" otherwise.
+template <class List, class Wrench, class List_json, class Wrench_json>
+Json listed_or_unresisted(const Verdict& verdict, const List& list, const std::optional<Wrench>& unresisted,
+                          List_json list_json, Wrench_json wrench_json) {
+  if (verdict.force_closure()) return list.empty() ? no_certificate(verdict) : list_json(list);
+  return unresisted ? wrench_json(*unresisted) : no_certificate(verdict);
+}
+
+Json planar_certificate(const Verdict& verdict, const Grasp_2& grasp, const Verdict_json_context& context) {
+  auto unresisted = [&](const Vector3& wrench) { return unresisted_planar(wrench, grasp); };
+  if (const auto* geometric = std::get_if<Planar_force_certificate>(&verdict.certificate)) {
+    auto forces = [&](const std::vector<Vector2>& list) { return forces_through_origin(list, grasp, context); };
+    return listed_or_unresisted(verdict, geometric->forces, geometric->unresisted_wrench, forces, unresisted);
+  }
+  if (const auto* wrenches = std::get_if<Planar_wrench_certificate>(&verdict.certificate))
+    return listed_or_unresisted(verdict, wrenches->spanning, wrenches->unresisted_wrench,
+                                spanning_wrenches<Vector3>, unresisted);
+  return no_certificate(verdict);
+}
+
+Json spatial_certificate(const Verdict& verdict, const Grasp_3& grasp) {
+  const auto* wrenches = std::get_if<Spatial_wrench_certificate>(&verdict.certificate);
+  if (!wrenches) return no_certificate(verdict);
+  auto unresisted = [&](const Vector6& wrench) { return unresisted_spatial(wrench, grasp); };
+  return listed_or_unresisted(verdict, wrenches->spanning, wrenches->unresisted_wrench, spanning_wrenches<Vector6>,
+                              unresisted);
 }
 
 /// the per-verdict fields, in their fixed order.

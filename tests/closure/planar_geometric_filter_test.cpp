@@ -92,8 +92,8 @@ TEST(planar_geometric_filters, every_stage_agrees_with_exact) {
       if (reference.verdict.quality.q_g) {
         EXPECT_NEAR(*result.verdict.quality.q_g, *reference.verdict.quality.q_g, 1e-12) << "grasp " << g;
       }
-      ASSERT_EQ(result.verdict.certificate.unresisted_wrench.has_value(),
-                reference.verdict.certificate.unresisted_wrench.has_value());
+      ASSERT_EQ(std::get<Planar_force_certificate>(result.verdict.certificate).unresisted_wrench.has_value(),
+                std::get<Planar_force_certificate>(reference.verdict.certificate).unresisted_wrench.has_value());
     }
   }
   // Every stage was exercised, and the static filter decided most grasps.

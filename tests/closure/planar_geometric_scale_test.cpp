@@ -122,7 +122,7 @@ TEST(planar_geometric_scale, certificates_are_at_most_four_forces_that_positivel
   const int fc = for_each_force_closure(
       test::grasps_of_every_kind(43, 1200, 3, 64), [](const Grasp_2& grasp, const Geometric_result& result) {
         ASSERT_LE(result.forces.size(), 4u);
-        ASSERT_EQ(result.verdict.certificate.spanning.size(), result.forces.size());
+        ASSERT_EQ(std::get<Planar_force_certificate>(result.verdict.certificate).forces.size(), result.forces.size());
         const std::vector<test::Reference_edge> edges = test::reference_edges(grasp);
         std::vector<Exact_vector> directions;
         for (const Force_through_origin& force : result.forces) {
@@ -153,8 +153,9 @@ TEST(planar_geometric_scale, the_unresisted_push_is_unresisted_by_every_force) {
     const Geometric_result& result = checker.check(grasp);
     if (result.verdict.force_closure() || !result.moments_of_both_signs) continue;
     ASSERT_LE(result.forces.size(), 4u);
-    ASSERT_TRUE(result.verdict.certificate.unresisted_wrench.has_value());
-    const Vector2 push = result.verdict.certificate.unresisted_wrench->head<2>();
+    const std::optional<Vector3>& unresisted = std::get<Planar_force_certificate>(result.verdict.certificate).unresisted_wrench;
+    ASSERT_TRUE(unresisted.has_value());
+    const Vector2 push = unresisted->head<2>();
     ASSERT_NEAR(push.norm(), 1.0, 1e-12);
     // No force through o has a component against the push: the contacts cannot resist it.
     for (const test::Reference_force& f : test::reference_forces(grasp).forces) {
@@ -176,7 +177,7 @@ TEST(planar_geometric_scale, reports_stay_bounded_for_many_contacts) {
   const Geometric_result result = check_geometric(make_grasp(contacts, nullptr, Vector2::Zero(), 2.0));
   ASSERT_TRUE(result.verdict.force_closure());
   EXPECT_LE(result.forces.size(), 4u);
-  EXPECT_EQ(result.verdict.certificate.spanning.size(), result.forces.size());
+  EXPECT_EQ(std::get<Planar_force_certificate>(result.verdict.certificate).forces.size(), result.forces.size());
   EXPECT_GE(result.polygon.size(), 3u);
   EXPECT_LT(result.polygon.size(), 4000u);
   EXPECT_GT(*result.verdict.quality.q_g, 0.9);  // nearly the disc of radius 2: Q_G -> 1

@@ -171,7 +171,7 @@ TEST(planar_geometric, trinkle_exact_ends_are_marginal) {
     const Geometric_result result = check_geometric(make_grasp(trinkle(normal)));
     EXPECT_EQ(result.verdict.closure, Closure::marginal) << normal.transpose();
     EXPECT_TRUE(result.verdict.exact);
-    ASSERT_TRUE(result.verdict.certificate.unresisted_wrench.has_value());
+    ASSERT_TRUE(std::get<Planar_force_certificate>(result.verdict.certificate).unresisted_wrench.has_value());
   }
 }
 
@@ -366,27 +366,30 @@ TEST(planar_geometric, certificates_are_actionable) {
   const Geometric_result pinch =
       check_geometric(grasp_about({contact(-1, 0, 1, 0), contact(1, 0, -1, 0)}, {0, 0.5}));
   EXPECT_EQ(pinch.verdict.closure, Closure::marginal);
-  ASSERT_TRUE(pinch.verdict.certificate.unresisted_wrench);
-  EXPECT_NEAR(pinch.verdict.certificate.unresisted_wrench->head<2>().norm(), 1.0, 1e-12);
-  EXPECT_EQ((*pinch.verdict.certificate.unresisted_wrench)[2], 0.0);
+  const std::optional<Vector3>& pinch_push = std::get<Planar_force_certificate>(pinch.verdict.certificate).unresisted_wrench;
+  ASSERT_TRUE(pinch_push);
+  EXPECT_NEAR(pinch_push->head<2>().norm(), 1.0, 1e-12);
+  EXPECT_EQ((*pinch_push)[2], 0.0);
   // A frictionless tripod with one missing direction: all its forces through o lean one way;
   // the unresisted push must point away from every one of them.
   const Geometric_result tripod =
       check_geometric(grasp_about({contact(0, -1, 0, 1), contact(-1, 0, 1, 0.2), contact(1, 0, -1, 0.2)}, {0, 0}));
   ASSERT_FALSE(tripod.verdict.force_closure());
-  ASSERT_TRUE(tripod.verdict.certificate.unresisted_wrench);
-  const Vector2 push = tripod.verdict.certificate.unresisted_wrench->head<2>();
+  const std::optional<Vector3>& tripod_push = std::get<Planar_force_certificate>(tripod.verdict.certificate).unresisted_wrench;
+  ASSERT_TRUE(tripod_push);
+  const Vector2 push = tripod_push->head<2>();
   for (const Force_through_origin& f : tripod.forces) EXPECT_GE(push.dot(f.force), -1e-12);
   // Three fingers whose moments about o are all positive: a positive torque is not resisted.
   const Geometric_result spin =
       check_geometric(grasp_about({contact(1, 0, 0, 1), contact(-1, 0, 0, -1), contact(0, 1, -1, 0)}, {0, 0}));
   EXPECT_FALSE(spin.moments_of_both_signs);
-  ASSERT_TRUE(spin.verdict.certificate.unresisted_wrench);
-  EXPECT_EQ(*spin.verdict.certificate.unresisted_wrench, Eigen::Vector3d(0, 0, 1));
+  const std::optional<Vector3>& torque = std::get<Planar_force_certificate>(spin.verdict.certificate).unresisted_wrench;
+  ASSERT_TRUE(torque);
+  EXPECT_EQ(*torque, Vector3(0, 0, 1));
   // FC: the spanning forces have zero moment about o and positively span the plane.
   const Geometric_result fc = check_geometric(make_grasp(trinkle({-1, -3})));
   ASSERT_TRUE(fc.verdict.force_closure());
-  EXPECT_GE(fc.verdict.certificate.spanning.size(), 3u);
+  EXPECT_GE(std::get<Planar_force_certificate>(fc.verdict.certificate).forces.size(), 3u);
 }
 
 TEST(planar_geometric, reusable_checker_matches_one_shot) {

@@ -39,17 +39,19 @@ std::vector<Eigen::Vector3d> grasp_unit_wrenches(const Grasp_2& grasp) {
 /// (strictly for a grasp not in equilibrium).
 void expect_valid_certificate(const Grasp_2& grasp, const Verdict& verdict) {
   const std::vector<Eigen::Vector3d> wrenches = grasp_unit_wrenches(grasp);
+  ASSERT_TRUE(std::holds_alternative<Planar_wrench_certificate>(verdict.certificate));
+  const Planar_wrench_certificate& certificate = std::get<Planar_wrench_certificate>(verdict.certificate);
   if (verdict.force_closure()) {
-    EXPECT_GE(verdict.certificate.spanning.size(), 4u);
-    for (const Wrench& s : verdict.certificate.spanning) {
+    EXPECT_GE(certificate.spanning.size(), 4u);
+    for (const Vector3& s : certificate.spanning) {
       bool found = false;
       for (const Eigen::Vector3d& w : wrenches) found = found || (w - s).norm() < 1e-12 * (1.0 + w.norm());
       EXPECT_TRUE(found) << s.transpose();
     }
     return;
   }
-  ASSERT_TRUE(verdict.certificate.unresisted_wrench.has_value());
-  const Eigen::VectorXd n = -*verdict.certificate.unresisted_wrench;
+  ASSERT_TRUE(certificate.unresisted_wrench.has_value());
+  const Vector3 n = -*certificate.unresisted_wrench;
   EXPECT_NEAR(n.norm(), 1.0, 1e-12);
   double largest = -std::numeric_limits<double>::infinity();
   for (const Eigen::Vector3d& w : wrenches) largest = std::max(largest, n.dot(w) / w.norm());
@@ -178,7 +180,7 @@ TEST(planar_hull, antipodal_grasp_measures_match_the_hand_computed_tetrahedron) 
     const double s = std::sqrt(1 + m * m);
     EXPECT_NEAR(*verdict.quality.r_ball_l1, m / (s * std::sqrt(m * m + 2)), 1e-14);
     EXPECT_NEAR(*verdict.quality.volume, 8 * m * m / (3 * s * s * s), 1e-14);
-    EXPECT_EQ(verdict.certificate.spanning.size(), 4u);
+    EXPECT_EQ(std::get<Planar_wrench_certificate>(verdict.certificate).spanning.size(), 4u);
     EXPECT_GE(*verdict.quality.r_ball_linf, *verdict.quality.r_ball_l1);
   }
 }

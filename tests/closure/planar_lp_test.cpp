@@ -51,9 +51,7 @@ TEST(planar_lp, fc_certificate_positively_spans_wrench_space) {
       const Verdict verdict = check_lp(grasp, {.rule = rule});
       if (!verdict.force_closure()) continue;
       ++fc;
-      std::vector<Eigen::Vector3d> spanning;
-      for (const Wrench& s : verdict.certificate.spanning) spanning.push_back(s);
-      EXPECT_GT(brute_force_distance(spanning), 0.0) << trial;
+      EXPECT_GT(brute_force_distance(std::get<Planar_wrench_certificate>(verdict.certificate).spanning), 0.0) << trial;
     }
   }
   EXPECT_GT(fc, 50);
@@ -143,8 +141,9 @@ TEST(planar_lp, non_fc_certificate_is_an_unresisted_wrench) {
   const Grasp_2 grasp = ellipse_grasp({0.1, 0.2, 0.3}, 0.2);  // three contacts bunched on one side
   const Verdict verdict = check_lp(grasp);
   ASSERT_EQ(verdict.closure, Closure::not_in_equilibrium);
-  ASSERT_TRUE(verdict.certificate.unresisted_wrench.has_value());
-  const Eigen::Vector3d n = -*verdict.certificate.unresisted_wrench;
+  const Planar_wrench_certificate& certificate = std::get<Planar_wrench_certificate>(verdict.certificate);
+  ASSERT_TRUE(certificate.unresisted_wrench.has_value());
+  const Vector3 n = -*certificate.unresisted_wrench;
   for (const Contact_2& c : grasp.contacts)
     for (double sense : {1.0, -1.0}) {
       const Vector2 v = (c.normal + sense * c.mu * perp(c.normal)).normalized();

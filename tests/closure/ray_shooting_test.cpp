@@ -180,8 +180,9 @@ TEST(planar_ray_shooting, agrees_with_the_exact_hull_on_random_grasps_and_certif
       ++fc;
       continue;
     }
-    ASSERT_TRUE(verdict.certificate.unresisted_wrench.has_value());
-    const Eigen::Vector3d n = -*verdict.certificate.unresisted_wrench;
+    const std::optional<Vector3>& unresisted = std::get<Planar_wrench_certificate>(verdict.certificate).unresisted_wrench;
+    ASSERT_TRUE(unresisted.has_value());
+    const Vector3 n = -*unresisted;
     for (const Contact_2& c : grasp.contacts)
       for (double sense : {1.0, -1.0}) {
         const Vector2 v = (c.normal + sense * c.mu * perp(c.normal)).normalized();

@@ -195,20 +195,21 @@ TEST(SpatialKnownAnswers, CertificatesProveTheVerdict) {
     wrenches.bottomRows(3) *= grasp.r_max;  // grasp units: torque about o
     for (const Method_case& method : every_method()) {
       const Verdict verdict = method.run(checker, grasp);
+      const Spatial_wrench_certificate& certificate = std::get<Spatial_wrench_certificate>(verdict.certificate);
       if (verdict.force_closure()) {
         // A spanning set: primitive wrenches of full rank (positively spanning by construction).
-        ASSERT_GE(verdict.certificate.spanning.size(), 7u) << method.name;
-        Eigen::MatrixXd spanning(6, verdict.certificate.spanning.size());
-        for (std::size_t j = 0; j < verdict.certificate.spanning.size(); ++j) {
-          spanning.col(static_cast<Eigen::Index>(j)) = verdict.certificate.spanning[j];
-          EXPECT_LT((wrenches.colwise() - verdict.certificate.spanning[j]).colwise().norm().minCoeff(), 1e-12);
+        ASSERT_GE(certificate.spanning.size(), 7u) << method.name;
+        Eigen::MatrixXd spanning(6, certificate.spanning.size());
+        for (std::size_t j = 0; j < certificate.spanning.size(); ++j) {
+          spanning.col(static_cast<Eigen::Index>(j)) = certificate.spanning[j];
+          EXPECT_LT((wrenches.colwise() - certificate.spanning[j]).colwise().norm().minCoeff(), 1e-12);
         }
         EXPECT_EQ(Eigen::JacobiSVD<Eigen::MatrixXd>(spanning).rank(), 6);
       } else {
         // The unresisted external wrench u: every contact wrench w has u.w >= 0, so the
         // contacts cannot produce -u.
-        ASSERT_TRUE(verdict.certificate.unresisted_wrench.has_value()) << method.name;
-        const Eigen::VectorXd& u = *verdict.certificate.unresisted_wrench;
+        ASSERT_TRUE(certificate.unresisted_wrench.has_value()) << method.name;
+        const Vector6& u = *certificate.unresisted_wrench;
         EXPECT_NEAR(u.norm(), 1.0, 1e-9);
         EXPECT_GE((u.transpose() * wrenches).minCoeff(), -1e-9) << method.name;
       }

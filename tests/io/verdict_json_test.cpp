@@ -104,9 +104,11 @@ TEST(VerdictJson, SpatialLineAndMissingCertificate) {
   EXPECT_EQ(json["method"], "fc1");
   EXPECT_TRUE(json["quality"].empty());
   EXPECT_EQ(json["certificate"]["kind"], "none");
-  Eigen::VectorXd wrench(6);
+  Spatial_wrench_certificate& certificate = verdict.certificate.emplace<Spatial_wrench_certificate>();
+  EXPECT_EQ(Json::parse(verdict_json(verdict, grasp))["certificate"]["kind"], "none");  // an empty certificate
+  Vector6 wrench;
   wrench << 0, 0, 1, 0, 0, 0;
-  verdict.certificate.unresisted_wrench = wrench;
+  certificate.unresisted_wrench = wrench;
   json = Json::parse(verdict_json(verdict, grasp));
   EXPECT_EQ(json["certificate"]["kind"], "unresisted_wrench");
   EXPECT_EQ(json["certificate"]["pitch"], 0.0);

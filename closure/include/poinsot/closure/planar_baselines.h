@@ -62,12 +62,12 @@ struct Planar_lp_options {
 ///
 /// Quality: `lp_mean` is the mean optimum over the contacts with friction at which the LP is
 /// feasible (for an FC grasp it is feasible at all of them; frictionless contacts are left
-/// out, their LP says nothing alone), empty for a grasp that is not FC. Certificate for FC:
-/// wrenches (grasp units) that positively span R^3 — the cone edges at `c_k` and the force
-/// `-z_k` through `c_k` (they span every force through `c_k`), plus primitive wrenches of
-/// positive and negative moment about `c_k` (3.2), or the forces through two contacts (3.3);
-/// when the hull decided, primitive wrenches that positively span R^3. Otherwise the exact
-/// hull's unresisted wrench.
+/// out, their LP says nothing alone), empty for a grasp that is not FC. Certificate
+/// (`Planar_wrench_certificate`) for FC: wrenches (grasp units) that positively span R^3 — the
+/// cone edges at `c_k` and the force `-z_k` through `c_k` (they span every force through
+/// `c_k`), plus primitive wrenches of positive and negative moment about `c_k` (3.2), or the
+/// forces through two contacts (3.3); when the hull decided, primitive wrenches that
+/// positively span R^3. Otherwise the exact hull's unresisted wrench.
 [[nodiscard]] Verdict check_lp(const Grasp_2& grasp, const Planar_lp_options& options = {});
 
 /// The reusable form of `check_lp` for loops: keeps its GLPK workspace between grasps (no
@@ -102,9 +102,9 @@ struct Ray_shooting_options {
 /// `(w_i - p)^T x <= 1` is below 1. An unbounded LP means not in equilibrium; a value within
 /// the tolerance of 1, or a flat hull containing the origin, means marginal; `p = 0` is
 /// decided without an LP (the mean is then inside, only the rank matters). Qualitative: no
-/// quality. Not exact (`tolerance` in the verdict). Certificate: for FC the primitive wrenches
-/// (grasp units); otherwise the unresisted wrench `-n` from the LP's optimal direction `n`,
-/// which has `n^T w <= 0` for every primitive wrench.
+/// quality. Not exact (`tolerance` in the verdict). Certificate (`Planar_wrench_certificate`):
+/// for FC the primitive wrenches (grasp units); otherwise the unresisted wrench `-n` from the
+/// LP's optimal direction `n`, which has `n^T w <= 0` for every primitive wrench.
 [[nodiscard]] Verdict check_ray_shooting(const Grasp_2& grasp, const Ray_shooting_options& options = {});
 
 /// The reusable form of `check_ray_shooting` for loops (keeps its GLPK workspace). One per
@@ -156,10 +156,10 @@ struct Hull_options {
 /// common case, and anything within rounding of a decision (marginal and flat sets above all)
 /// goes to `CGAL::convex_hull_3` on the exact kernel with explicit flat cases.
 ///
-/// Certificate: for FC the primitive wrenches (grasp units, unit edges) that are vertices of
-/// the measured hull (they positively span R^3; every primitive wrench when measures are
-/// off); otherwise `-n` for the outward normal `n` of a
-/// supporting plane through or separating the origin (all `n^T w <= 0`, grasp units).
+/// Certificate (`Planar_wrench_certificate`): for FC the primitive wrenches (grasp units, unit
+/// edges) that are vertices of the measured hull (they positively span R^3; every primitive
+/// wrench when measures are off); otherwise `-n` for the outward normal `n` of a supporting
+/// plane through or separating the origin (all `n^T w <= 0`, grasp units).
 [[nodiscard]] Verdict check_hull(const Grasp_2& grasp, const Hull_options& options = {});
 
 }  // namespace poinsot

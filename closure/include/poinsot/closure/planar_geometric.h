@@ -72,7 +72,7 @@ struct Geometric_options {
   double w2 = 1.0;  ///< weight of the squared centroid distance in `Q_G`
   bool compute_quality = true;      ///< compute `Q_G` for FC grasps
   bool keep_polygon = true;         ///< report the vertices of Q_G's polygon of an FC grasp (`Geometric_result::polygon`)
-  bool compute_certificate = true;  ///< report the deciding forces (`Geometric_result::forces`) and the certificate
+  bool compute_certificate = true;  ///< report the deciding forces (`Geometric_result::forces`) and the certificate (`Planar_force_certificate`; off: `std::monostate`)
   Geometric_arithmetic first_stage = Geometric_arithmetic::static_filter;  ///< where the filter chain starts
   // With all three false the checker decides the verdict only: the hot-loop form for
   // samplers that need no explanation.
@@ -86,7 +86,7 @@ struct Geometric_result {
   /// chosen exactly among all of them (SPEC 2): a reference force, the most counterclockwise
   /// and the most clockwise force on either side of it, and one exactly opposite to it, those
   /// that exist. For an FC grasp they positively span the plane and are the certificate
-  /// (`verdict.certificate.spanning`, same order); otherwise every force through `o` lies
+  /// (`Planar_force_certificate::forces`, same order); otherwise every force through `o` lies
   /// between the extreme ones, in a half-plane the unresisted push points out of.
   std::vector<Force_through_origin> forces;
   /// With `keep_polygon`, for an FC grasp: the forces through `o` whose tips are the vertices

@@ -54,9 +54,10 @@ struct Spatial_options {
   bool certified = true;        ///< exact verdicts (see the file comment); false: floating point with `tolerance`
   double tolerance = 1e-9;      ///< feasibility tolerance of the floating-point simplex (and the verdict's when not certified)
   Spatial_lp_solver solver = Spatial_lp_solver::dense;  ///< LP solver of the default mode
-  /// compute the certificate (spanning wrenches or unresisted wrench). It comes from the LPs
-  /// that decide the verdict, so it costs little; a planner's inner loop may still turn it
-  /// off (the closure status, marginal included, is unaffected).
+  /// compute the certificate (`Spatial_wrench_certificate`: spanning wrenches or unresisted
+  /// wrench; off: `std::monostate`). It comes from the LPs that decide the verdict, so it costs
+  /// little; a planner's inner loop may still turn it off (the closure status, marginal
+  /// included, is unaffected).
   bool certificate = true;
   bool compute_linf = true;     ///< hull: also the Linf r_ball (Minkowski sum)
   /// hull: the Linf r_ball is computed only when the Minkowski sum has at most this many

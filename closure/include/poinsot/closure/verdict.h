@@ -4,11 +4,12 @@
 /// in equilibrium; which method decided and whether exactly; the qualities it measured; and a
 /// certificate a designer can act on.
 
-#include <Eigen/Core>
+#include <poinsot/geometry/types.h>
 
 #include <optional>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 namespace poinsot {
@@ -51,20 +52,76 @@ struct Quality {
   std::optional<double> volume;       ///< volume of the L1 grasp wrench space hull (GraspIt)
 };
 
-/// A planar (3) or spatial (6) wrench, or a planar force (2): at most 6 coordinates, stored
-/// inline (no heap allocation in hot loops).
-using Wrench = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+/// The geometric test's certificate (SPEC 1, 2; Propositions 3.2/3.3): forces through `o`.
+/// Grasp units: forces with the thesis's magnitudes, torques about `o`, not scaled by r_max.
+struct Planar_force_certificate {
+  /// For FC: at most four forces `(fx, fy)` through `o` that positively span the plane,
+  /// chosen exactly among all of them (`Geometric_result::forces`, same order).
+  std::vector<Vector2> forces;
+  /// For not FC (or marginal): a unit external wrench `(fx, fy, tz)`, torque about `o`, that
+  /// the contacts cannot resist: a pure torque when the contact moments about `o` have one sign,
+  /// otherwise a push through `o` along a direction the forces through `o` miss.
+  std::optional<Vector3> unresisted_wrench;
 
-/// What proves the verdict, in the grasp's own units (torques about `o`, not scaled by r_max).
-struct Certificate {
-  /// For FC: vectors that positively span the space they live in — planar forces through `o`
-  /// (2-vectors) for the geometric test, wrenches (3- or 6-vectors) otherwise.
-  std::vector<Wrench> spanning;
-  /// For not FC (or marginal): an external wrench (force, torque about `o`) that the contacts
-  /// cannot resist, i.e. whose opposite is not a non-negative combination of the primitive
-  /// wrenches. Planar: (fx, fy, tz); spatial: (f, t).
-  std::optional<Wrench> unresisted_wrench;
+  /// empties both fields; the vector keeps its capacity.
+  void clear() {
+    forces.clear();
+    unresisted_wrench.reset();
+  }
 };
+
+/// The certificate of the planar wrench-space methods (SPEC 1, 2: the LP variant, ray
+/// shooting, the exact hull). Grasp units: `(fx, fy, tz)` with the torque about `o`, not
+/// scaled by r_max.
+struct Planar_wrench_certificate {
+  /// For FC: wrenches that positively span R^3 (primitive wrenches, or forces through a
+  /// contact taken about `o`).
+  std::vector<Vector3> spanning;
+  /// For not FC (or marginal): an external wrench that the contacts cannot resist, i.e. whose
+  /// opposite is not a non-negative combination of the primitive wrenches.
+  std::optional<Vector3> unresisted_wrench;
+
+  /// empties both fields; the vector keeps its capacity.
+  void clear() {
+    spanning.clear();
+    unresisted_wrench.reset();
+  }
+};
+
+/// The certificate of the spatial methods (SPEC 1, 3, 9: FC_Test_1/2, ray shooting, the Qhull
+/// hull). Grasp units: `(f, t)` with the torque about `o`, not scaled by r_max.
+struct Spatial_wrench_certificate {
+  /// For FC: primitive wrenches that positively span R^6.
+  std::vector<Vector6> spanning;
+  /// For not FC (or marginal): an external wrench that the contacts cannot resist, i.e. whose
+  /// opposite is not a non-negative combination of the primitive wrenches.
+  std::optional<Vector6> unresisted_wrench;
+
+  /// empties both fields; the vector keeps its capacity.
+  void clear() {
+    spanning.clear();
+    unresisted_wrench.reset();
+  }
+};
+
+/// What proves the verdict. The alternative depends on the dimension and the method only,
+/// never on the verdict: `Planar_force_certificate` for the geometric test,
+/// `Planar_wrench_certificate` for the other planar methods, `Spatial_wrench_certificate` for
+/// every spatial method; `std::monostate` when the caller turned the certificate off
+/// (`Geometric_options::compute_certificate`, `Spatial_options::certificate`). Within an
+/// alternative either field may be empty when the method found no certificate.
+using Certificate =
+    std::variant<std::monostate, Planar_force_certificate, Planar_wrench_certificate, Spatial_wrench_certificate>;
+
+/// returns `certificate` made an empty `Alternative`; when it already holds one, its buffers
+/// keep their capacity (a checker reusing its verdict allocates nothing in a hot loop).
+template <class Alternative>
+Alternative& emptied_certificate(Certificate& certificate) {
+  Alternative* held = std::get_if<Alternative>(&certificate);
+  if (!held) return certificate.emplace<Alternative>();
+  held->clear();
+  return *held;
+}
 
 /// The verdict of one force-closure test.
 struct Verdict {
