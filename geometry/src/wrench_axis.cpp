@@ -1,26 +1,22 @@
 #include <poinsot/geometry/wrench_axis.h>
+#include <poinsot/geometry/number_text.h>
 
 #include <Eigen/Geometry>
 
 #include <cmath>
-#include <cstdio>
 
 namespace poinsot {
 namespace {
 
-std::string short_number(double value) {
-  if (std::abs(value) < 5e-13) value = 0.0;
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.4g", value);
-  return buffer;
-}
+/// returns the number as the sentences print it, rounding-level values (below 5e-13) as 0.
+std::string sentence_number(double value) { return short_number(std::abs(value) < 5e-13 ? 0.0 : value); }
 
 template <class Vector>
 std::string tuple(const Vector& v) {
   std::string text = "(";
   for (int i = 0; i < v.size(); ++i) {
     if (i > 0) text += ", ";
-    text += short_number(v[i]);
+    text += sentence_number(v[i]);
   }
   return text + ")";
 }
@@ -72,7 +68,7 @@ Spatial_screw spatial_screw(const Vector6& wrench, const Vector3& origin) {
 std::string describe_unresisted(const Spatial_screw& screw) {
   if (screw.pure_torque) return "a pure torque about " + tuple(screw.direction) + " is not resisted";
   return "a wrench along " + tuple(screw.direction) + " through " + tuple(screw.point) + " with pitch " +
-         short_number(screw.pitch) + " is not resisted";
+         sentence_number(screw.pitch) + " is not resisted";
 }
 
 }  // namespace poinsot

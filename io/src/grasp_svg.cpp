@@ -1,12 +1,12 @@
 #include <poinsot/io/grasp_svg.h>
 
 #include <poinsot/geometry/friction_cone.h>
+#include <poinsot/geometry/number_text.h>
 #include <poinsot/geometry/wrench_axis.h>
 #include <poinsot/io/svg.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <variant>
@@ -19,12 +19,6 @@ const char* const cone_colour = "#1f77b4";
 const char* const fc_colour = "#2ca02c";
 const char* const not_fc_colour = "#ff7f0e";
 const char* const unresisted_colour = "#d62728";
-
-std::string short_number(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.4g", value);
-  return buffer;
-}
 
 /// returns the convex hull of `points`, counter-clockwise (Andrew's monotone chain, floating
 /// point: for the picture only, the verdict is decided exactly elsewhere).

@@ -1,12 +1,12 @@
 #include <poinsot/io/verdict_json.h>
 
 #include <poinsot/geometry/error.h>
+#include <poinsot/geometry/number_text.h>
 #include <poinsot/geometry/wrench_axis.h>
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <cstdio>
 #include <variant>
 
 namespace poinsot {
@@ -19,12 +19,6 @@ Json array(const Vector& v) {
   Json values = Json::array();
   for (Eigen::Index i = 0; i < v.size(); ++i) values.push_back(v[i] + 0.0);  // + 0.0 turns -0 into 0
   return values;
-}
-
-std::string short_number(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.4g", value);
-  return buffer;
 }
 
 Json quality_json(const Quality& quality) {
