@@ -1,0 +1,58 @@
+#pragma once
+/// \file spatial_lp.h (private)
+/// The LP workspace of the spatial tests (SPEC 3, 9): one standard-form LP
+/// `min c^T x, A x = b, x >= 0` at a time, solved by the dense simplex (GLPK when it cannot
+/// finish, or when asked), and the exact LP fallback with its count.
+
+#include "lp_solver.h"
+#include "spatial_certify.h"
+#include "spatial_dense_simplex.h"
+
+#include <poinsot/closure/spatial.h>
+
+#include <Eigen/Core>
+
+namespace poinsot::detail {
+
+/// A floating-point LP's answer.
+struct Lp_answer {
+  bool feasible = false;
+  double objective = 0.0;
+  Eigen::VectorXd x;
+  Eigen::VectorXd farkas;  ///< dense solver, infeasible: y^T A >= 0, y^T b < 0 (scaled rows)
+  Basis basis;             ///< the final basis, for certification (GLPK: no row signs)
+  bool solved = true;      ///< false: both solvers failed (certified mode: the exact LP decides)
+};
+
+/// The workspace: the caller fills `A`, `b`, `c`, then calls `solve_standard`. Reused between
+/// LPs and grasps (one per checker, one checker per thread).
+class Spatial_lp {
+ public:
+  explicit Spatial_lp(const Spatial_options& options) : m_options(options) {}
+
+  Eigen::MatrixXd A;
+  Eigen::VectorXd b, c;
+
+  /// solves `min c^T x, A x = b, x >= 0` (the workspace members) with the configured solver;
+  /// floating point. Throws `Solver_failure` when GLPK fails in float mode; in certified
+  /// mode a failure is an answer with `solved = false`.
+  Lp_answer solve_standard();
+
+  /// returns whether `A x = b, x >= 0` is feasible by CGAL's exact LP solver, unshifted
+  /// (exact), and counts the call in `exact_fallbacks`.
+  bool exactly_feasible(Exact_system system);
+
+  /// returns how many LPs went to the exact LP solver so far.
+  long exact_fallbacks() const { return m_exact_fallbacks; }
+
+  /// returns the GLPK workspace (ray shooting's LP shares it).
+  Lp_solver& glpk() { return m_glpk; }
+
+ private:
+  Spatial_options m_options;  // solver, tolerance, certified
+  Lp_solver m_glpk;
+  Dense_simplex m_dense;
+  long m_exact_fallbacks = 0;
+};
+
+}  // namespace poinsot::detail
