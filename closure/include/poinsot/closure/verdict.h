@@ -70,16 +70,15 @@ struct Planar_force_certificate {
   }
 };
 
-/// The certificate of the planar wrench-space methods (SPEC 1, 2: the LP variant, ray
-/// shooting, the exact hull). Grasp units: `(fx, fy, tz)` with the torque about `o`, not
-/// scaled by r_max.
-struct Planar_wrench_certificate {
-  /// For FC: wrenches that positively span R^3 (primitive wrenches, or forces through a
-  /// contact taken about `o`).
-  std::vector<Vector3> spanning;
+/// The certificate of a method that works in wrench space, in grasp units: `Wrench` is
+/// `(f, t)` with the torque about `o`, not scaled by r_max.
+template <class Wrench>
+struct Wrench_certificate {
+  /// For FC: wrenches that positively span the wrench space.
+  std::vector<Wrench> spanning;
   /// For not FC (or marginal): an external wrench that the contacts cannot resist, i.e. whose
   /// opposite is not a non-negative combination of the primitive wrenches.
-  std::optional<Vector3> unresisted_wrench;
+  std::optional<Wrench> unresisted_wrench;
 
   /// empties both fields; the vector keeps its capacity.
   void clear() {
@@ -87,22 +86,15 @@ struct Planar_wrench_certificate {
     unresisted_wrench.reset();
   }
 };
+
+/// The certificate of the planar wrench-space methods (SPEC 1, 2: the LP variant, ray
+/// shooting, the exact hull): `(fx, fy, tz)`; FC: primitive wrenches, or forces through a
+/// contact taken about `o`, that positively span R^3.
+using Planar_wrench_certificate = Wrench_certificate<Vector3>;
 
 /// The certificate of the spatial methods (SPEC 1, 3, 9: FC_Test_1/2, ray shooting, the Qhull
-/// hull). Grasp units: `(f, t)` with the torque about `o`, not scaled by r_max.
-struct Spatial_wrench_certificate {
-  /// For FC: primitive wrenches that positively span R^6.
-  std::vector<Vector6> spanning;
-  /// For not FC (or marginal): an external wrench that the contacts cannot resist, i.e. whose
-  /// opposite is not a non-negative combination of the primitive wrenches.
-  std::optional<Vector6> unresisted_wrench;
-
-  /// empties both fields; the vector keeps its capacity.
-  void clear() {
-    spanning.clear();
-    unresisted_wrench.reset();
-  }
-};
+/// hull): `(f, t)`; FC: primitive wrenches that positively span R^6.
+using Spatial_wrench_certificate = Wrench_certificate<Vector6>;
 
 /// What proves the verdict. The alternative depends on the dimension and the method only,
 /// never on the verdict: `Planar_force_certificate` for the geometric test,
