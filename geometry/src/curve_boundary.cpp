@@ -184,17 +184,6 @@ Curve_boundary::Curve_boundary(std::vector<Curve_piece> pieces, const Boundary_o
   initialise(perimeter, centroid, r_max, std::move(corners), options);
 }
 
-Curve_boundary Curve_boundary::from_polyline(const std::vector<Vector2>& points, const Boundary_options& options) {
-  std::vector<Vector2> vertices = points;
-  if (vertices.size() >= 2 && vertices.front() == vertices.back()) vertices.pop_back();
-  if (vertices.size() < 3) throw Error("polyline needs at least 3 distinct points, has " + std::to_string(vertices.size()));
-  std::vector<Curve_piece> pieces;
-  pieces.reserve(vertices.size());
-  for (std::size_t i = 0; i < vertices.size(); ++i)
-    pieces.push_back(Curve_piece::segment(vertices[i], vertices[(i + 1) % vertices.size()]));
-  return Curve_boundary(std::move(pieces), options);
-}
-
 Boundary_point Curve_boundary::evaluate(double s) const {
   const auto it = std::upper_bound(m_fractions.begin(), m_fractions.end(), s);
   const std::size_t k = std::min(static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - m_fractions.begin() - 1, 0)),

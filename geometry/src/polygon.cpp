@@ -100,19 +100,10 @@ double distance_to_segment(const Vector2& p, const Vector2& a, const Vector2& b)
 }
 }  // namespace
 
-std::size_t Polygon_2::closest_edge(const Vector2& point) const {
-  std::size_t best = 0;
-  double best_distance = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < size(); ++i) {
-    const double d = distance_to_segment(point, vertex(i), vertex(i + 1));
-    if (d < best_distance) best_distance = d, best = i;
-  }
-  return best;
-}
-
 double Polygon_2::distance_to_boundary(const Vector2& point) const {
-  const std::size_t i = closest_edge(point);
-  return distance_to_segment(point, vertex(i), vertex(i + 1));
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < size(); ++i) best = std::min(best, distance_to_segment(point, vertex(i), vertex(i + 1)));
+  return best;
 }
 
 Vector2 Polygon_2::inward_normal(std::size_t edge) const {

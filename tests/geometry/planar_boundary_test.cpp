@@ -8,8 +8,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace poinsot {
 namespace {
@@ -38,14 +40,21 @@ TEST(PolygonBoundary, PointsLieOnTheEdgeWithItsInwardNormal) {
   const Boundary_point reflex = boundary.at(6.5 / 14);
   EXPECT_NEAR((reflex.point - Vector2(2.5, 1)).norm(), 0.0, 1e-14);
   EXPECT_NEAR((reflex.normal - Vector2(0, -1)).norm(), 0.0, 1e-15);
-  // Every sample: on the boundary, unit normal pointing into the part.
+  // Every sample: on the edge j whose interval [sp_j, sp_j+1) holds s, with that edge's unit
+  // inward normal.
   const Polygon_2& polygon = boundary.polygon();
-  for (int k = 0; k < 1000; ++k) {
-    const double s = (k + 0.5) / 1000.0;
+  const std::vector<double>& fractions = boundary.vertex_fractions();
+  for (int sample = 0; sample < 1000; ++sample) {
+    const double s = (sample + 0.5) / 1000.0;
     const Boundary_point p = boundary.at(s);
-    EXPECT_LT(polygon.distance_to_boundary(p.point), 1e-13);
+    const auto j = static_cast<std::size_t>(std::upper_bound(fractions.begin(), fractions.end(), s) - fractions.begin()) - 1;
+    const Vector2 a = polygon.vertex(j), b = polygon.vertex(j + 1);
+    const double t = (p.point - a).dot(b - a) / (b - a).squaredNorm();
+    EXPECT_GE(t, 0.0);
+    EXPECT_LE(t, 1.0);
+    EXPECT_LT((a + t * (b - a) - p.point).norm(), 1e-13) << s;
+    EXPECT_NEAR((p.normal - polygon.inward_normal(j)).norm(), 0.0, 1e-15) << s;
     EXPECT_NEAR(p.normal.norm(), 1.0, 1e-15);
-    EXPECT_EQ(boundary.edge_at(s), polygon.closest_edge(p.point + 1e-6 * p.normal));
   }
 }
 
@@ -157,7 +166,10 @@ TEST(CurveBoundary, CornersAreTangentDiscontinuitiesAndPolylinesAreSmoothWhenDen
   EXPECT_TRUE(half.at(0.1).valid);
   std::vector<Vector2> circle;
   for (int k = 0; k < 360; ++k) circle.emplace_back(std::cos(2 * pi * k / 360), std::sin(2 * pi * k / 360));
-  const Curve_boundary dense = Curve_boundary::from_polyline(circle);
+  std::vector<Curve_piece> chords;
+  for (std::size_t k = 0; k < circle.size(); ++k)
+    chords.push_back(Curve_piece::segment(circle[k], circle[(k + 1) % circle.size()]));
+  const Curve_boundary dense(std::move(chords));
   EXPECT_TRUE(dense.corners().empty());
   const Curve_boundary full({Curve_piece::arc({1, 1}, 2.0, 0.0, pi), Curve_piece::arc({1, 1}, 2.0, pi, pi)});
   ASSERT_TRUE(full.normals_meet_at().has_value());

@@ -65,7 +65,9 @@ TEST(SvgCanvas, DocumentIsWellFormedAndEscaped) {
   svg.set_title("a < b & \"c\"");
   svg.begin_group("layer", "tool <tip>");
   const std::vector<Vector2> square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-  svg.polygon(square, stroked("black").with_fill("#eee").with_class("part"));
+  Svg_style part = stroked("black").with_fill("#eee");
+  part.css_class = "part";
+  svg.polygon(square, part);
   svg.polyline(square, stroked("red", 2.0).with_dash("4 2"));
   svg.line({0, 0}, {1, 1});
   svg.circle({0.5, 0.5}, 0.25, filled("blue", 0.5));

@@ -50,10 +50,6 @@ class Curve_boundary final : public Planar_boundary {
   /// exactly on a fine flattening: arcs at most 2 degrees per chord).
   explicit Curve_boundary(std::vector<Curve_piece> pieces, const Boundary_options& options = {});
 
-  /// returns a curve through a dense closed polyline (last point may repeat the first):
-  /// its segments, with corners only where the polyline turns by more than `corner_angle`.
-  static Curve_boundary from_polyline(const std::vector<Vector2>& points, const Boundary_options& options = {});
-
   const std::vector<Curve_piece>& pieces() const { return m_pieces; }
   bool was_reversed() const { return m_was_reversed; }
 

@@ -32,8 +32,6 @@ class Polygon_2 {
   double max_distance_from(const Vector2& point) const;
   /// returns the Euclidean distance from `point` to the boundary. Floating point.
   double distance_to_boundary(const Vector2& point) const;
-  /// returns the index of the edge (vertex i to i+1) closest to `point`.
-  std::size_t closest_edge(const Vector2& point) const;
   /// returns the unit inward normal of edge i (vertex i to i+1).
   Vector2 inward_normal(std::size_t edge) const;
   /// returns the polygon's diameter-like size (largest bounding-box extent), used to scale

@@ -21,8 +21,6 @@ class Polygon_boundary final : public Planar_boundary {
   const Polygon_2& polygon() const { return m_polygon; }
   /// returns `sp_j`, j = 0..N (sp_0 = 0, sp_N = 1).
   const std::vector<double>& vertex_fractions() const { return m_fractions; }
-  /// returns the index of the edge whose interval `[sp_k, sp_k+1)` contains `s` (mod 1).
-  std::size_t edge_at(double s) const;
 
   std::vector<Vector2> outline() const override { return m_polygon.vertices(); }
   std::string description() const override;
@@ -31,6 +29,9 @@ class Polygon_boundary final : public Planar_boundary {
   Boundary_point evaluate(double s) const override;
 
  private:
+  /// returns the index of the edge whose interval `[sp_k, sp_k+1)` contains `s` (mod 1).
+  std::size_t edge_at(double s) const;
+
   Polygon_2 m_polygon;
   std::vector<double> m_fractions;
   std::vector<Vector2> m_normals;

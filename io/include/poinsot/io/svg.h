@@ -54,7 +54,6 @@ struct Svg_style {
   Svg_style with_fill(std::string colour) const { Svg_style s = *this; s.fill = std::move(colour); return s; }
   Svg_style with_opacity(double value) const { Svg_style s = *this; s.opacity = value; return s; }
   Svg_style with_dash(std::string pattern) const { Svg_style s = *this; s.dash = std::move(pattern); return s; }
-  Svg_style with_class(std::string name) const { Svg_style s = *this; s.css_class = std::move(name); return s; }
 };
 
 /// returns a style stroking in `colour` with `width` pixels, no fill.
