@@ -7,6 +7,8 @@
 /// doubles, torques formed exactly). A basis that the exact check rejects goes to CGAL's
 /// exact LP solver (`exactly_feasible`).
 
+#include "spatial_lp_rows.h"
+
 #include <poinsot/geometry/wrench.h>
 
 #include <Eigen/Core>
@@ -34,7 +36,7 @@ struct Exact_system {
   std::span<const Primitive_wrench_3> wrenches;
   Vector3 reference = Vector3::Zero();
   bool sum_row = false;
-  Eigen::VectorXd b;
+  Row_values b;
   double shift = 0.0;
   double torque_scale = 1.0;
 

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,11 @@ void Spatial_checker::Impl::validate(const Grasp_3& grasp) const {
   if (options.cone.edges < 3)
     throw Error("a friction pyramid needs at least 3 edges, got " + std::to_string(options.cone.edges));
   if (!std::isfinite(options.cone.phase)) throw Error("pyramid phase is not finite");
+}
+
+const detail::Spatial_layout& Spatial_checker::Impl::lay_out(const Grasp_3& grasp) {
+  detail::lay_out(grasp, options, layout);
+  return layout;
 }
 
 Verdict Spatial_checker::Impl::start(Method method) const {
@@ -73,7 +79,7 @@ long Spatial_checker::exact_fallbacks() const { return m_impl->decider.lp().exac
 Verdict Spatial_checker::fc1(const Grasp_3& grasp) {
   Impl& impl = *m_impl;
   impl.validate(grasp);
-  const detail::Spatial_layout layout = detail::lay_out(grasp, impl.options);
+  const detail::Spatial_layout& layout = impl.lay_out(grasp);
   Verdict verdict = impl.start(Method::fc1);
   detail::Decision decision = impl.decider.fc1_decision(layout, grasp, 0, verdict.quality);
   impl.finish(verdict, std::move(decision), layout, grasp);
@@ -83,21 +89,22 @@ Verdict Spatial_checker::fc1(const Grasp_3& grasp) {
 Verdict Spatial_checker::fc2(const Grasp_3& grasp) {
   Impl& impl = *m_impl;
   impl.validate(grasp);
-  const detail::Spatial_layout layout = detail::lay_out(grasp, impl.options);
+  const detail::Spatial_layout& layout = impl.lay_out(grasp);
   Verdict verdict = impl.start(Method::fc2);
   const int n = static_cast<int>(grasp.contacts.size());
   detail::Decision decision;
   bool fc = true, spanning_known = true, classified = false;
   double sum = 0.0;
   for (int k = 0; k < n && fc; ++k) {
-    detail::Span_at span = impl.decider.forces_span_at(layout, k);
+    detail::Span_at& span = impl.span;
+    impl.decider.forces_span_at(layout, k, span);
     if (!span.spans && !span.settled) {
       // Not FC in floating point: not in equilibrium needs no further proof; marginal needs
       // this LP's infeasibility proven, and an LP that is feasible exactly is re-decided.
       impl.decider.classify_not_fc(decision, layout, grasp, impl.decider.separator_hint(span, layout, k, grasp));
       classified = true;
       if (decision.closure == Closure::marginal && !impl.decider.prove_not_spanning(span, layout)) {
-        span = impl.decider.forces_span_at(layout, k, true);
+        impl.decider.forces_span_at(layout, k, span, true);
         classified = false;
       }
     }
@@ -115,7 +122,8 @@ Verdict Spatial_checker::fc2(const Grasp_3& grasp) {
       decision.spanning.insert(decision.spanning.end(), span.support.begin(), span.support.end());
     else
       spanning_known = false;
-    decision.spanning.insert(decision.spanning.end(), layout.own_edges[k].begin(), layout.own_edges[k].end());
+    const std::span<const int> own_edges = layout.own_edges(k);
+    decision.spanning.insert(decision.spanning.end(), own_edges.begin(), own_edges.end());
   }
   if (fc && detail::all_collinear(layout.points)) {
     // Proposition 4.5 needs three non-collinear contacts. Pure forces through points of one

@@ -18,7 +18,7 @@ namespace poinsot {
 Verdict Spatial_checker::ray_shooting(const Grasp_3& grasp) {
   Impl& impl = *m_impl;
   impl.validate(grasp);
-  const detail::Spatial_layout layout = detail::lay_out(grasp, impl.options);
+  const detail::Spatial_layout& layout = impl.lay_out(grasp);
   Verdict verdict = impl.start(Method::rayshoot);
   const detail::Ray_shooting_result rays =
       detail::shoot_ray(layout.wrenches, impl.decider.lp().glpk(), {false, impl.options.tolerance});
@@ -66,7 +66,7 @@ Eigen::MatrixXd minkowski_points(const detail::Spatial_layout& layout, int conta
 Verdict Spatial_checker::hull(const Grasp_3& grasp) {
   Impl& impl = *m_impl;
   impl.validate(grasp);
-  const detail::Spatial_layout layout = detail::lay_out(grasp, impl.options);
+  const detail::Spatial_layout& layout = impl.lay_out(grasp);
   Verdict verdict = impl.start(Method::hull);
   const double tolerance = impl.options.tolerance;
 

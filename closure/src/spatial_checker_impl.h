@@ -17,9 +17,14 @@ struct Spatial_checker::Impl {
 
   Spatial_options options;
   detail::Spatial_decider decider;
+  detail::Spatial_layout layout;  ///< the current grasp's (buffers reused between grasps)
+  detail::Span_at span;           ///< FC_Test_2's test (i) at each contact (buffers reused)
 
   /// validates the grasp and the options; throws `Error` (see `Spatial_checker`).
   void validate(const Grasp_3& grasp) const;
+
+  /// lays the grasp out into `layout` and returns it. \pre the grasp is valid (`validate`).
+  const detail::Spatial_layout& lay_out(const Grasp_3& grasp);
 
   /// returns an empty verdict of `method`: exact when certified, else with the tolerance.
   Verdict start(Method method) const;

@@ -2,6 +2,7 @@
 // (ii), then, for a grasp that is not FC, marginal or not in equilibrium.
 #include "spatial_decision.h"
 
+#include <span>
 #include <string>
 
 namespace poinsot::detail {
@@ -15,7 +16,8 @@ std::string Spatial_decider::not_spanning_note(int k) const {
 Decision Spatial_decider::fc1_decision(const Spatial_layout& layout, const Grasp_3& grasp, int k, Quality& quality,
                                        bool exact_only) {
   Decision decision;
-  Span_at span = forces_span_at(layout, k, exact_only);
+  Span_at& span = m_span;  // (a retry with `exact_only` below starts it afresh)
+  forces_span_at(layout, k, span, exact_only);
   if (!span.spans) {
     decision.note = not_spanning_note(k);
     classify_not_fc(decision, layout, grasp, separator_hint(span, layout, k, grasp));
@@ -50,7 +52,8 @@ Decision Spatial_decider::fc1_decision(const Spatial_layout& layout, const Grasp
     decision.spanning.insert(decision.spanning.end(), span.support.begin(), span.support.end());
   else
     decision.spanning_all = true;
-  decision.spanning.insert(decision.spanning.end(), layout.own_edges[k].begin(), layout.own_edges[k].end());
+  const std::span<const int> own_edges = layout.own_edges(k);
+  decision.spanning.insert(decision.spanning.end(), own_edges.begin(), own_edges.end());
   return decision;
 }
 

@@ -9,6 +9,7 @@
 /// decides; otherwise the thesis's floating-point tests with the tolerance.
 
 #include "spatial_certify.h"
+#include "spatial_exact.h"
 #include "spatial_layout.h"
 #include "spatial_lp.h"
 
@@ -43,6 +44,18 @@ struct Span_at {
   std::optional<Eigen::VectorXd> farkas;  ///< when not: a separator about c_k, grasp units
   Lp_answer pending;                      ///< the unproven infeasible LP and its system
   std::optional<Exact_system> pending_system;
+
+  /// makes the span a fresh one (not spanning, settled, no support); the buffers keep their
+  /// capacity.
+  void reset() {
+    spans = false;
+    settled = true;
+    objective = 0.0;
+    support_known = true;
+    support.clear();
+    farkas.reset();
+    pending_system.reset();
+  }
 };
 
 /// The deciding LPs and exact predicates of the spatial tests, with their workspace.
@@ -67,10 +80,10 @@ class Spatial_decider {
   /// shooting and the hull, whose own deciders are floating point).
   Decision exact_decision(const Spatial_layout& layout, const Grasp_3& grasp);
 
-  /// test (i) at contact k: the LP with `b = -zhat_k`, and three more when the contact's own
-  /// cone does not hold `zhat_k` strictly (frictionless, or not certified inside). With
-  /// `exact_only` CGAL's exact LP decides every one.
-  Span_at forces_span_at(const Spatial_layout& layout, int k, bool exact_only = false);
+  /// test (i) at contact k into `span` (reset first): the LP with `b = -zhat_k`, and three
+  /// more when the contact's own cone does not hold `zhat_k` strictly (frictionless, or not
+  /// certified inside). With `exact_only` CGAL's exact LP decides every one.
+  void forces_span_at(const Spatial_layout& layout, int k, Span_at& span, bool exact_only = false);
 
   /// settles a span whose floating-point LP was infeasible: its phase-1 basis certified as a
   /// Farkas separator, else CGAL's exact LP. Returns true when the LP is infeasible exactly.
@@ -109,7 +122,17 @@ class Spatial_decider {
 
   Spatial_options m_options;
   Spatial_lp m_lp;
+  // One workspace per kind of LP, so that each keeps its size from grasp to grasp: the LPs at
+  // a contact (6 rows), the equilibrium LP (7 rows), and the equilibrium LP on the columns a
+  // separator leaves tight (7 rows).
+  Lp_workspace m_contact_lp, m_equilibrium_lp, m_tight_lp;
   Eigen::VectorXd m_edge_sum;  // the LP's pyramid-edge columns summed (the certification shift)
+  // Buffers reused between LPs and grasps: the hot loop allocates nothing once they have grown.
+  Span_at m_span;                                           // fc1_decision's test (i)
+  std::vector<int> m_support;                               // one LP's support
+  std::vector<Vector3> m_edges;                             // a contact's own pyramid edges
+  std::vector<Torque_source> m_torques, m_support_torques;  // test (ii)
+  std::vector<int> m_torque_columns, m_support_columns;
 };
 
 }  // namespace poinsot::detail

@@ -70,15 +70,22 @@ bool Dense_simplex::pivot_loop(int cost_row, int allowed_columns, bool& unbounde
   return false;
 }
 
-std::vector<int> Dense_simplex::basis() const {
-  std::vector<int> entries(m_rows);
-  for (int i = 0; i < m_rows; ++i) entries[i] = m_basis[i] < m_columns ? m_basis[i] : -1 - (m_basis[i] - m_columns);
-  return entries;
+void Dense_simplex::write_basis(const Eigen::VectorXd& b, Dense_result& result) const {
+  result.basis.resize(static_cast<std::size_t>(m_rows));
+  result.basis_row_signs.resize(static_cast<std::size_t>(m_rows));
+  for (int i = 0; i < m_rows; ++i) {
+    result.basis[i] = m_basis[i] < m_columns ? m_basis[i] : -1 - (m_basis[i] - m_columns);
+    result.basis_row_signs[i] = b[i] < 0.0 ? -1 : 1;
+  }
 }
 
-Dense_result Dense_simplex::solve(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& c,
-                                  double tolerance) {
-  Dense_result result;
+void Dense_simplex::solve(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& c,
+                          double tolerance, Dense_result& result) {
+  result.status = Dense_status::failed;
+  result.objective = 0.0;
+  result.farkas.resize(0);
+  result.basis.clear();
+  result.basis_row_signs.clear();
   m_rows = static_cast<int>(A.rows());
   m_columns = static_cast<int>(A.cols());
   m_width = m_columns + m_rows + 1;
@@ -98,7 +105,7 @@ Dense_result Dense_simplex::solve(const Eigen::MatrixXd& A, const Eigen::VectorX
     at(m_rows, rhs) -= at(i, rhs);
   }
   bool unbounded = false;
-  if (!pivot_loop(m_rows, m_columns, unbounded) || unbounded) return result;
+  if (!pivot_loop(m_rows, m_columns, unbounded) || unbounded) return;
   if (-at(m_rows, rhs) > tolerance * b_scale) {
     result.status = Dense_status::infeasible;
     // Phase-1 multipliers pi (reduced cost of artificial i is 1 - pi_i) satisfy pi^T S A <= 0
@@ -106,9 +113,8 @@ Dense_result Dense_simplex::solve(const Eigen::MatrixXd& A, const Eigen::VectorX
     result.farkas.resize(m_rows);
     for (int i = 0; i < m_rows; ++i)
       result.farkas[i] = -(b[i] < 0.0 ? -1.0 : 1.0) * (1.0 - at(m_rows, m_columns + i));
-    result.basis = basis();
-    for (int i = 0; i < m_rows; ++i) result.basis_row_signs.push_back(b[i] < 0.0 ? -1 : 1);
-    return result;
+    write_basis(b, result);
+    return;
   }
   // Drive the remaining artificials out of the basis (a row with no usable pivot is redundant).
   for (int i = 0; i < m_rows; ++i) {
@@ -129,21 +135,21 @@ Dense_result Dense_simplex::solve(const Eigen::MatrixXd& A, const Eigen::VectorX
     if (cost == 0.0) continue;
     for (int j = 0; j < m_width; ++j) at(m_rows, j) -= cost * at(i, j);
   }
-  if (!pivot_loop(m_rows, m_columns, unbounded)) return result;
+  if (!pivot_loop(m_rows, m_columns, unbounded)) return;
   if (unbounded) {
     result.status = Dense_status::unbounded;
-    return result;
+    return;
   }
-  result.x = Eigen::VectorXd::Zero(m_columns);
+  result.x.setZero(m_columns);
   for (int i = 0; i < m_rows; ++i)
     if (m_basis[i] < m_columns) result.x[m_basis[i]] = std::max(at(i, rhs), 0.0);
   // A drifted tableau is not trusted: the caller re-solves with GLPK.
-  if ((A * result.x - b).lpNorm<Eigen::Infinity>() > 1e3 * tolerance * b_scale) return result;
+  m_residual.noalias() = A * result.x;
+  m_residual -= b;
+  if (m_residual.lpNorm<Eigen::Infinity>() > 1e3 * tolerance * b_scale) return;
   result.objective = c.dot(result.x);
   result.status = Dense_status::optimal;
-  result.basis = basis();
-  for (int i = 0; i < m_rows; ++i) result.basis_row_signs.push_back(b[i] < 0.0 ? -1 : 1);
-  return result;
+  write_basis(b, result);
 }
 
 }  // namespace poinsot::detail

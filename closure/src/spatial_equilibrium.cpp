@@ -13,13 +13,14 @@ void Spatial_decider::classify_not_fc(Decision& decision, const Spatial_layout& 
                                       const std::optional<Eigen::VectorXd>& hint) {
   if (hint && classify_by_separator(decision, layout, grasp, *hint)) return;
   const Eigen::Index columns = layout.wrenches.cols();
-  m_lp.A.resize(7, columns);
-  m_lp.A.topRows(6) = layout.lp_wrenches;
-  m_lp.A.row(6).setOnes();
-  m_lp.b = Eigen::VectorXd::Zero(7);
-  m_lp.b[6] = 1.0;
-  m_lp.c = Eigen::VectorXd::Zero(columns);
-  const Lp_answer answer = m_lp.solve_standard();
+  Lp_workspace& lp = m_equilibrium_lp;
+  lp.A.resize(7, columns);
+  lp.A.topRows(6) = layout.lp_wrenches;
+  lp.A.row(6).setOnes();
+  lp.b.setZero(7);
+  lp.b[6] = 1.0;
+  lp.c.setZero(columns);
+  const Lp_answer& answer = m_lp.solve(lp);
   const bool has_separator = answer.solved && !answer.feasible && answer.farkas.size() == 7;
   if (!m_options.certified) {
     decision.closure = answer.feasible ? Closure::marginal : Closure::not_in_equilibrium;
@@ -27,7 +28,7 @@ void Spatial_decider::classify_not_fc(Decision& decision, const Spatial_layout& 
              separates_strictly(layout.sources, grasp.origin, layout.torque_scale, answer.farkas.head(6))) {
     decision.closure = Closure::not_in_equilibrium;
   } else {
-    const Exact_system system{layout.sources, grasp.origin, true, m_lp.b, 0.0, layout.torque_scale};
+    const Exact_system system{layout.sources, grasp.origin, true, lp.b, 0.0, layout.torque_scale};
     const bool feasible =
         answer.solved && answer.feasible && !answer.basis.empty() && is_feasible_basis(system, answer.basis);
     decision.closure = feasible || m_lp.exactly_feasible(system) ? Closure::marginal : Closure::not_in_equilibrium;
@@ -73,18 +74,18 @@ bool Spatial_decider::classify_by_separator(Decision& decision, const Spatial_la
   Eigen::VectorXd separator = y;
   if (!tight.empty()) {
     const Eigen::Index count = static_cast<Eigen::Index>(tight.size());
-    m_lp.A.resize(7, count);
-    for (Eigen::Index t = 0; t < count; ++t) m_lp.A.col(t) << layout.lp_wrenches.col(tight[t]), 1.0;
-    m_lp.b = Eigen::VectorXd::Zero(7);
-    m_lp.b[6] = 1.0;
-    m_lp.c = Eigen::VectorXd::Zero(count);
-    const Lp_answer answer = m_lp.solve_standard();
+    m_tight_lp.A.resize(7, count);
+    for (Eigen::Index t = 0; t < count; ++t) m_tight_lp.A.col(t) << layout.lp_wrenches.col(tight[t]), 1.0;
+    m_tight_lp.b = Eigen::VectorXd::Zero(7);
+    m_tight_lp.b[6] = 1.0;
+    m_tight_lp.c = Eigen::VectorXd::Zero(count);
+    const Lp_answer& answer = m_lp.solve(m_tight_lp);
     if (!answer.solved) return false;
     if (answer.feasible) {
       if (m_options.certified) {
         std::vector<Primitive_wrench_3> subset;
         for (int j : tight) subset.push_back(layout.sources[j]);
-        const Exact_system system{subset, grasp.origin, true, m_lp.b, 0.0, layout.torque_scale};
+        const Exact_system system{subset, grasp.origin, true, m_tight_lp.b, 0.0, layout.torque_scale};
         if (answer.basis.empty() || !is_feasible_basis(system, answer.basis)) return false;
       }
       decision.closure = Closure::marginal;

@@ -16,36 +16,37 @@ namespace poinsot::detail {
 /// torque scale).
 void Spatial_decider::set_lp_at(const Spatial_layout& layout, int k) {
   const Eigen::Index columns = static_cast<Eigen::Index>(layout.sources.size());
-  m_lp.A.resize(6, columns);
+  m_contact_lp.A.resize(6, columns);
   for (Eigen::Index j = 0; j < columns; ++j) {
     const Primitive_wrench_3& w = layout.sources[j];
     const Vector3 torque = (w.point - layout.points[k]).cross(w.force) + w.pitch * w.force;
-    m_lp.A.col(j) << w.force, layout.torque_scale * torque;
+    m_contact_lp.A.col(j) << w.force, layout.torque_scale * torque;
   }
-  m_lp.c = Eigen::VectorXd::Ones(columns);
-  m_lp.b.resize(6);
-  m_edge_sum = Eigen::VectorXd::Zero(6);
+  m_contact_lp.c.setOnes(columns);
+  m_contact_lp.b.resize(6);
+  m_edge_sum.setZero(6);
   for (Eigen::Index j = 0; j < columns; ++j)
     if (layout.sources[j].pitch == 0.0 && layout.sources[j].direction == layout.sources[j].force)
-      m_edge_sum += m_lp.A.col(j);
+      m_edge_sum += m_contact_lp.A.col(j);
 }
 
 /// one LP at c_k with force right-hand side `force`; merges its support into `span`. With
 /// `exact_only` CGAL's exact LP decides directly.
 bool Spatial_decider::forces_reach(const Spatial_layout& layout, int k, const Vector3& force, Span_at& span, bool first,
                                    bool exact_only) {
-  m_lp.b << force, 0.0, 0.0, 0.0;
+  m_contact_lp.b << force, 0.0, 0.0, 0.0;
   const double shift = m_options.certified ? certification_shift : 0.0;
-  const Exact_system system{layout.sources, layout.points[k], false, m_lp.b, shift, layout.torque_scale};
+  const Exact_system system{layout.sources, layout.points[k], false, m_contact_lp.b, shift, layout.torque_scale};
   if (exact_only) {
     span.support_known = false;
     return m_lp.exactly_feasible(system);
   }
-  if (shift != 0.0) m_lp.b -= shift * m_edge_sum;
-  Lp_answer answer = m_lp.solve_standard();
-  answer.objective += shift * static_cast<double>(layout.pyramid_edges);
-  if (first) span.objective = answer.objective;
-  std::vector<int> support;
+  if (shift != 0.0) m_contact_lp.b -= shift * m_edge_sum;
+  const Lp_answer& answer = m_lp.solve(m_contact_lp);
+  const double objective = answer.objective + shift * static_cast<double>(layout.pyramid_edges);
+  if (first) span.objective = objective;
+  std::vector<int>& support = m_support;
+  support.clear();
   if (!answer.solved) {
     if (!m_lp.exactly_feasible(system)) return false;
     span.support_known = false;
@@ -60,7 +61,8 @@ bool Spatial_decider::forces_reach(const Spatial_layout& layout, int k, const Ve
       if (answer.x[j] > m_options.tolerance) support.push_back(static_cast<int>(j));
   } else if (!answer.feasible) {
     span.settled = false;
-    span.pending = std::move(answer);
+    span.pending = answer;
+    span.pending.objective = objective;
     span.pending_system = system;
     return false;
   } else if (answer.basis.empty() || !is_feasible_basis(system, answer.basis, &support)) {
@@ -89,14 +91,16 @@ bool Spatial_decider::prove_not_spanning(Span_at& span, const Spatial_layout& la
   return !m_lp.exactly_feasible(*span.pending_system);
 }
 
-Span_at Spatial_decider::forces_span_at(const Spatial_layout& layout, int k, bool exact_only) {
+void Spatial_decider::forces_span_at(const Spatial_layout& layout, int k, Span_at& span, bool exact_only) {
   set_lp_at(layout, k);
-  Span_at span;
-  if (!forces_reach(layout, k, -layout.zhat[k], span, true, exact_only)) return span;
+  span.reset();
+  if (!forces_reach(layout, k, -layout.zhat[k], span, true, exact_only)) return;
   // Proposition 4.3's single LP suffices when zhat_k is strictly inside the contact's own
   // pyramid (its edges have no torque about c_k); that is an exact test on the edges.
-  std::vector<Vector3> edges;
-  for (int j : layout.own_edges[k]) edges.push_back(layout.sources[j].direction);
+  std::vector<Vector3>& edges = m_edges;
+  edges.clear();
+  if (m_options.certified)
+    for (int j : layout.own_edges(k)) edges.push_back(layout.sources[j].direction);
   if (layout.frictionless[k] || (m_options.certified && !strictly_inside_pyramid(edges, layout.zhat[k]))) {
     // The contact's own cone is (about) the ray zhat_k: -zhat_k alone does not make the
     // forces span R^3. The contact's first edge and these three directions positively span
@@ -108,10 +112,9 @@ Span_at Spatial_decider::forces_span_at(const Spatial_layout& layout, int k, boo
     if (m_options.certified && !positively_span_3(edges.front(), directions[0], directions[1], directions[2]))
       throw Solver_failure("spatial LP: the frictionless test directions do not span R^3 (normal too small?)");
     for (const Vector3& direction : directions)
-      if (!forces_reach(layout, k, direction, span, false, exact_only)) return span;
+      if (!forces_reach(layout, k, direction, span, false, exact_only)) return;
   }
   span.spans = true;
-  return span;
 }
 
 }  // namespace poinsot::detail

@@ -4,11 +4,12 @@
 
 namespace poinsot::detail {
 
-Spatial_layout lay_out(const Grasp_3& grasp, const Spatial_options& options) {
-  Spatial_layout layout;
+void lay_out(const Grasp_3& grasp, const Spatial_options& options, Spatial_layout& layout) {
   const int n = static_cast<int>(grasp.contacts.size());
-  layout.sources = primitive_wrench_sources(grasp, options.cone);
-  layout.own_edges.resize(n);
+  primitive_wrench_sources(grasp, options.cone, layout.sources);
+  layout.points.clear();
+  layout.zhat.clear();
+  layout.frictionless.clear();
   for (int i = 0; i < n; ++i) {
     layout.points.push_back(grasp.contacts[i].point);
     layout.zhat.push_back(grasp.contacts[i].normal.normalized());
@@ -18,15 +19,22 @@ Spatial_layout lay_out(const Grasp_3& grasp, const Spatial_options& options) {
   layout.torque_scale = std::ldexp(1.0, -std::ilogb(grasp.r_max));
   layout.wrenches.resize(6, columns);
   layout.lp_wrenches.resize(6, columns);
+  layout.own_edge_columns.clear();
+  layout.own_edge_offsets.assign(1, 0);
+  layout.pyramid_edges = 0;
   for (Eigen::Index j = 0; j < columns; ++j) {
     const Primitive_wrench_3& w = layout.sources[j];
-    if (w.pitch == 0.0) layout.own_edges[w.contact].push_back(static_cast<int>(j));
+    // The sources come in contact order: each contact's own edges are one run of columns.
+    while (static_cast<int>(layout.own_edge_offsets.size()) <= w.contact)
+      layout.own_edge_offsets.push_back(static_cast<int>(layout.own_edge_columns.size()));
+    if (w.pitch == 0.0) layout.own_edge_columns.push_back(static_cast<int>(j));
     if (w.pitch == 0.0 && w.direction == w.force) ++layout.pyramid_edges;
     const Vector3 torque = (w.point - grasp.origin).cross(w.force) + w.pitch * w.force;
     layout.wrenches.col(j) << w.force, torque / grasp.r_max;
     layout.lp_wrenches.col(j) << w.force, layout.torque_scale * torque;
   }
-  return layout;
+  while (static_cast<int>(layout.own_edge_offsets.size()) <= n)
+    layout.own_edge_offsets.push_back(static_cast<int>(layout.own_edge_columns.size()));
 }
 
 Vector6 grasp_units_wrench(const Vector6& scaled, double r_max) {

@@ -10,29 +10,41 @@
 
 #include <Eigen/Core>
 
+#include <span>
 #include <vector>
 
 namespace poinsot::detail {
 
-/// The grasp laid out column by column: one column per primitive wrench.
+/// The grasp laid out column by column: one column per primitive wrench. A checker keeps one
+/// and lays every grasp out into it (`lay_out`): the buffers are reused between grasps.
 struct Spatial_layout {
   std::vector<Primitive_wrench_3> sources;  ///< exact data of each column
   std::vector<Vector3> points;              ///< contact points
   std::vector<Vector3> zhat;                ///< unit inward normals
   std::vector<bool> frictionless;
-  std::vector<std::vector<int>> own_edges;  ///< per contact: its pyramid edges (zero torque about itself)
-  Eigen::MatrixXd wrenches;                 ///< 6 x N, torques about o divided by r_max
+  /// the columns of every contact's own pyramid edges (pitch 0: zero torque about itself),
+  /// contact by contact; contact `i`'s are `own_edges(i)`
+  std::vector<int> own_edge_columns;
+  std::vector<int> own_edge_offsets;  ///< contact `i`'s start in `own_edge_columns`, and the end
+  Eigen::MatrixXd wrenches;           ///< 6 x N, torques about o divided by r_max
   /// The LPs scale torques by this power of two near 1 / r_max instead (exact in the certified
   /// systems too, spatial_certify.h); LP solutions and verdicts do not depend on the scale.
   double torque_scale = 1.0;
   /// 6 x N, torques about o times `torque_scale` (the equilibrium LP's matrix)
   Eigen::MatrixXd lp_wrenches;
   int pyramid_edges = 0;  ///< columns whose exact direction is their force (the shifted ones)
+
+  /// returns the columns of contact `i`'s own pyramid edges.
+  std::span<const int> own_edges(int i) const {
+    return std::span<const int>(own_edge_columns)
+        .subspan(own_edge_offsets[i], own_edge_offsets[i + 1] - own_edge_offsets[i]);
+  }
 };
 
-/// returns the layout of a valid grasp (`validate_grasp`, at least 3 pyramid edges). Floating
-/// point, except `sources`, which are the exact data.
-Spatial_layout lay_out(const Grasp_3& grasp, const Spatial_options& options);
+/// lays a valid grasp (`validate_grasp`, at least 3 pyramid edges) out into `layout`, reusing
+/// its buffers: no allocation once they have grown to the grasp's size (the matrices: as long
+/// as the column count stays the same). Floating point, except `sources`, the exact data.
+void lay_out(const Grasp_3& grasp, const Spatial_options& options, Spatial_layout& layout);
 
 /// returns the wrench column in grasp units (torque about o, not divided by r_max).
 Vector6 grasp_units_wrench(const Vector6& scaled, double r_max);

@@ -2,24 +2,30 @@
 
 #include <poinsot/geometry/error.h>
 
-#include <utility>
-
 namespace poinsot::detail {
 
-Lp_answer Spatial_lp::solve_standard() {
-  Lp_answer answer;
+const Lp_answer& Spatial_lp::solve(const Lp_workspace& lp) {
+  Lp_answer& answer = m_answer;
+  answer.feasible = false;
+  answer.objective = 0.0;
+  answer.farkas.resize(0);
+  answer.solved = true;
   if (m_options.solver == Spatial_lp_solver::dense) {
-    Dense_result dense_result = m_dense.solve(A, b, c, m_options.tolerance);
-    if (dense_result.status != Dense_status::failed) {
-      answer.feasible = dense_result.status == Dense_status::optimal;
-      answer.objective = dense_result.objective;
-      answer.x = std::move(dense_result.x);
-      answer.farkas = std::move(dense_result.farkas);
-      answer.basis = {std::move(dense_result.basis), std::move(dense_result.basis_row_signs)};
+    const Dense_result& dense = m_dense_result;
+    m_dense.solve(lp.A, lp.b, lp.c, m_options.tolerance, m_dense_result);
+    if (dense.status != Dense_status::failed) {
+      answer.feasible = dense.status == Dense_status::optimal;
+      answer.objective = dense.objective;
+      if (answer.feasible) answer.x = dense.x;
+      answer.farkas = dense.farkas;
+      answer.basis.entries = dense.basis;
+      answer.basis.row_signs = dense.basis_row_signs;
       return answer;
     }
   }
-  const Lp_result result = m_glpk.solve(Lp_problem::standard_form(A, b, c), {false, m_options.tolerance});
+  const Lp_result result = m_glpk.solve(Lp_problem::standard_form(lp.A, lp.b, lp.c), {false, m_options.tolerance});
+  answer.basis.entries.clear();
+  answer.basis.row_signs.clear();
   if (result.status == Lp_status::failed) {
     if (!m_options.certified) throw Solver_failure("spatial LP: GLPK failed to solve a closure LP");
     answer.solved = false;
@@ -28,7 +34,7 @@ Lp_answer Spatial_lp::solve_standard() {
   answer.feasible = result.status == Lp_status::optimal;
   answer.objective = result.objective;
   answer.x = result.x;
-  answer.basis = {result.basis, {}};
+  answer.basis.entries = result.basis;
   return answer;
 }
 

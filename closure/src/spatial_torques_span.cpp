@@ -4,23 +4,25 @@
 #include "spatial_decision.h"
 #include "spatial_exact.h"
 
+#include <array>
 #include <span>
 #include <string>
 
 namespace poinsot::detail {
 namespace {
 
-/// The torques about c_k that take part in (ii): every column but the contact's own pyramid
-/// edges (whose torque about c_k is exactly zero).
-std::vector<Torque_source> torques_about(const Spatial_layout& layout, int k, std::vector<int>* columns) {
-  std::vector<Torque_source> torques;
+/// sets `torques` to those about c_k that take part in (ii) -- every column but the contact's
+/// own pyramid edges (whose torque about c_k is exactly zero) -- and `columns` to theirs.
+void torques_about(const Spatial_layout& layout, int k, std::vector<Torque_source>& torques,
+                   std::vector<int>& columns) {
+  torques.clear();
+  columns.clear();
   for (std::size_t j = 0; j < layout.sources.size(); ++j) {
     const Primitive_wrench_3& w = layout.sources[j];
     if (w.contact == k && w.pitch == 0.0) continue;
     torques.push_back({&w, layout.points[k]});
-    if (columns) columns->push_back(static_cast<int>(j));
+    columns.push_back(static_cast<int>(j));
   }
-  return torques;
 }
 
 }  // namespace
@@ -35,10 +37,10 @@ std::vector<Torque_source> torques_about(const Spatial_layout& layout, int k, st
 bool Spatial_decider::torques_span(const Span_at& span, int k, const Spatial_layout& layout, const Grasp_3& grasp,
                                    Decision& decision, std::optional<double>& m_ball,
                                    std::optional<Vector3>& separator) {
-  std::vector<int> all_columns;
-  const std::vector<Torque_source> all = torques_about(layout, k, &all_columns);
-  std::vector<Torque_source> support;
-  std::vector<int> support_columns;
+  std::vector<Torque_source>& support = m_support_torques;
+  std::vector<int>& support_columns = m_support_columns;
+  support.clear();
+  support_columns.clear();
   if (span.support_known) {
     for (int j : span.support) {
       const Primitive_wrench_3& w = layout.sources[j];
@@ -52,12 +54,16 @@ bool Spatial_decider::torques_span(const Span_at& span, int k, const Spatial_lay
     decision.spanning = support_columns;
     return true;
   }
+  // Every torque about c_k, for the tests below.
+  const std::vector<Torque_source>& all = m_torques;
+  const std::vector<int>& all_columns = m_torque_columns;
+  torques_about(layout, k, m_torques, m_torque_columns);
   if (rank == 2) {
     // The support torques positively span a plane; FC iff some torque lies strictly on each side.
     std::size_t first = 0;
     while (torque_rank(std::span(support).subspan(first, 1)) == 0) ++first;
     std::size_t second = first + 1;
-    while (torque_rank(std::vector<Torque_source>{support[first], support[second]}) < 2) ++second;
+    while (torque_rank(std::array<Torque_source, 2>{support[first], support[second]}) < 2) ++second;
     int above = -1, below = -1;
     for (std::size_t t = 0; t < all.size() && (above < 0 || below < 0); ++t) {
       const int sign = torque_triple_sign(support[first], support[second], all[t]);

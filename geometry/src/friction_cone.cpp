@@ -1,7 +1,8 @@
+#include "pyramid_edges.h"
+
 #include <poinsot/geometry/friction_cone.h>
 
 #include <cmath>
-#include <numbers>
 
 namespace poinsot {
 
@@ -14,14 +15,9 @@ std::array<Vector3, 2> tangent_frame(const Vector3& unit_normal) {
 }
 
 std::vector<Vector3> cone_edges(const Contact_3& contact, const Cone_options_3& options) {
-  const Vector3 zhat = contact.normal.normalized();
-  if (contact.mu == 0.0) return {zhat};
-  const auto [t1, t2] = tangent_frame(zhat);
-  std::vector<Vector3> edges(options.edges);
-  for (int j = 0; j < options.edges; ++j) {
-    const double angle = 2.0 * std::numbers::pi * j / options.edges + options.phase;
-    edges[j] = zhat + contact.mu * (std::cos(angle) * t1 + std::sin(angle) * t2);
-  }
+  std::vector<Vector3> edges;
+  edges.reserve(contact.mu == 0.0 ? 1 : static_cast<std::size_t>(options.edges));
+  detail::for_each_cone_edge(contact, options, [&](const Vector3& edge) { edges.push_back(edge); });
   return edges;
 }
 

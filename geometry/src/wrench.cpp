@@ -1,5 +1,7 @@
 #include <poinsot/geometry/wrench.h>
 
+#include "pyramid_edges.h"
+
 namespace poinsot {
 
 Wrenches_2 primitive_wrenches(const Grasp_2& grasp) {
@@ -15,21 +17,29 @@ Wrenches_2 primitive_wrenches(const Grasp_2& grasp) {
   return wrenches;
 }
 
-std::vector<Primitive_wrench_3> primitive_wrench_sources(const Grasp_3& grasp, const Cone_options_3& options) {
-  std::vector<Primitive_wrench_3> sources;
+void primitive_wrench_sources(const Grasp_3& grasp, const Cone_options_3& options,
+                              std::vector<Primitive_wrench_3>& sources) {
+  sources.clear();
   for (int i = 0; i < static_cast<int>(grasp.contacts.size()); ++i) {
     const Contact_3& contact = grasp.contacts[i];
     const Vector3 zhat = contact.normal.normalized();
     if (contact.mu == 0.0) {
       sources.push_back({i, contact.point, zhat, contact.normal, 0.0});
     } else {
-      for (const Vector3& edge : cone_edges(contact, options)) sources.push_back({i, contact.point, edge, edge, 0.0});
+      detail::for_each_cone_edge(contact, options, [&](const Vector3& edge) {
+        sources.push_back({i, contact.point, edge, edge, 0.0});
+      });
     }
     if (contact.model == Contact_model::soft) {
       sources.push_back({i, contact.point, zhat, contact.normal, contact.torsion});
       sources.push_back({i, contact.point, zhat, contact.normal, -contact.torsion});
     }
   }
+}
+
+std::vector<Primitive_wrench_3> primitive_wrench_sources(const Grasp_3& grasp, const Cone_options_3& options) {
+  std::vector<Primitive_wrench_3> sources;
+  primitive_wrench_sources(grasp, options, sources);
   return sources;
 }
 

@@ -40,6 +40,11 @@ struct Primitive_wrench_3 {
 /// wrenches. \pre the contacts are valid (`validate_contact`).
 std::vector<Primitive_wrench_3> primitive_wrench_sources(const Grasp_3& grasp, const Cone_options_3& options);
 
+/// fills `sources` (cleared first) with the same wrenches, reusing its capacity: a caller that
+/// keeps the vector between grasps allocates nothing once it has grown (a checker's hot loop).
+void primitive_wrench_sources(const Grasp_3& grasp, const Cone_options_3& options,
+                              std::vector<Primitive_wrench_3>& sources);
+
 /// returns the spatial primitive wrenches `(f, t)` of `primitive_wrench_sources` as columns
 /// about `o` with the torque divided by `r_max`. Floating point.
 Wrenches_3 primitive_wrenches(const Grasp_3& grasp, const Cone_options_3& options);

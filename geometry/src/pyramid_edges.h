@@ -1,0 +1,32 @@
+#pragma once
+/// \file pyramid_edges.h (private)
+/// The edges of a spatial friction pyramid (SPEC 1) one at a time, for callers that keep them
+/// in buffers of their own: `cone_edges` and `primitive_wrench_sources` (no allocation in a
+/// checker's hot loop).
+
+#include <poinsot/geometry/friction_cone.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace poinsot::detail {
+
+/// calls `emit(v_j)` for the pyramid edges `v_j = zhat + mu (cos(2 pi j/m + phase) t1 +
+/// sin(2 pi j/m + phase) t2)`, j = 0..m-1 in order (`v_j . zhat = 1`), or once with `zhat`
+/// when `mu = 0`. Floating point. \pre the contact is valid (`validate_contact`).
+template <class Emit>
+void for_each_cone_edge(const Contact_3& contact, const Cone_options_3& options, Emit&& emit) {
+  const Vector3 zhat = contact.normal.normalized();
+  if (contact.mu == 0.0) {
+    emit(zhat);
+    return;
+  }
+  const auto [t1, t2] = tangent_frame(zhat);
+  for (int j = 0; j < options.edges; ++j) {
+    const double angle = 2.0 * std::numbers::pi * j / options.edges + options.phase;
+    const Vector3 edge = zhat + contact.mu * (std::cos(angle) * t1 + std::sin(angle) * t2);
+    emit(edge);
+  }
+}
+
+}  // namespace poinsot::detail
