@@ -67,7 +67,10 @@ struct Spatial_options {
   long linf_max_points = 200;
 };
 
-/// A reusable spatial checker: keeps its LP workspaces between grasps. One per thread.
+/// A reusable spatial checker: keeps the grasp's layout, its LP workspaces and buffers between
+/// grasps. Once they have grown, FC_Test_1 on an FC grasp of the same size allocates only its
+/// list of spanning columns (and the certificate, when asked for); a grasp that is not FC
+/// still allocates for its separators and note. One per thread.
 /// Every method validates the grasp and throws `Error` on bad input (no contact, a contact
 /// that fails `validate_contact`, `r_max` not finite and positive, fewer than 3 pyramid edges),
 /// and `Solver_failure` when GLPK fails on valid input.
