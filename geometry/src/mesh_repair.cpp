@@ -1,22 +1,22 @@
-/// Mesh validation and repair (the one file that includes CGAL Polygon Mesh Processing: its
-/// headers compile slowly). `prepare_mesh` runs the steps below in order. Combinatorial
-/// checks (boundary, manifold and orientation consistency of edges) are done directly on the
-/// index arrays; geometric decisions (degeneracy, outward orientation, self-intersection) use
-/// CGAL's exact predicates.
+/// Mesh validation and repair. `prepare_mesh` runs the steps below in order. Combinatorial
+/// checks (boundary, manifold and orientation consistency of edges, manifold vertices) are
+/// done directly on the index arrays with sorted arrays and union-find, in time linear in
+/// the mesh up to a sort of each vertex's edges; geometric decisions (degeneracy, outward
+/// orientation) use CGAL's exact predicates. The self-intersection test is in
+/// mesh_repair_self_intersection.cpp. CGAL's `Surface_mesh` is built only to turn a closed
+/// mesh of several components (nested shells) outward with `orient_to_bound_a_volume`.
 
 #include <poinsot/geometry/error.h>
 #include <poinsot/geometry/mesh_repair.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
-#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
+#include <chrono>
 #include <numeric>
-#include <tuple>
 #include <unordered_map>
 
 namespace poinsot {
@@ -25,8 +25,14 @@ namespace {
 namespace PMP = CGAL::Polygon_mesh_processing;
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point_3 = Kernel::Point_3;
+using Point_2 = Kernel::Point_2;
 using Surface_mesh = CGAL::Surface_mesh<Point_3>;
 using Polygon = std::array<std::size_t, 3>;
+using Clock = std::chrono::steady_clock;
+
+constexpr std::uint32_t none = UINT32_MAX;
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 /// reverses triangle `t` and counts it in `report.flipped_triangles`.
 void flip(Mesh_triangle& t, Mesh_report& report) {
@@ -43,35 +49,49 @@ void check_finite_coordinates(const Triangle_mesh& mesh, const std::string& wher
     if (!mesh.vertices[i].allFinite()) throw Error(where + ": vertex " + std::to_string(i) + " is not finite");
 }
 
-/// drops the triangles with a repeated index (they are not surfaces) and counts them. Throws
-/// `Error` for an index out of range or when no triangle is left.
-void remove_repeated_index_triangles(Triangle_mesh& mesh, const std::string& where, Mesh_report& report) {
-  std::erase_if(mesh.triangles, [&](const Mesh_triangle& t) {
+/// drops the triangles with a repeated index (they are not surfaces) and counts them;
+/// `source` receives the input index of each triangle kept. Throws `Error` for an index out
+/// of range or when no triangle is left.
+void remove_repeated_index_triangles(Triangle_mesh& mesh, const std::string& where, Mesh_report& report,
+                                     std::vector<std::uint32_t>& source) {
+  source.clear();
+  source.reserve(mesh.triangles.size());
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    const Mesh_triangle t = mesh.triangles[i];
     for (std::uint32_t index : t)
       if (index >= mesh.vertices.size())
         throw Error(where + ": triangle index " + std::to_string(index) + " out of range");
-    const bool repeated = t[0] == t[1] || t[1] == t[2] || t[2] == t[0];
-    report.removed_triangles += repeated;
-    return repeated;
-  });
+    if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) {
+      ++report.removed_triangles;
+      continue;
+    }
+    mesh.triangles[kept++] = t;
+    source.push_back(static_cast<std::uint32_t>(i));
+  }
+  mesh.triangles.resize(kept);
   if (mesh.triangles.empty()) throw Error(where + ": no triangles with three distinct vertices");
 }
 
 /// drops the vertices no triangle uses (CGAL's orientation tests would pick an isolated
 /// vertex), renumbering the others in order of first use.
 void remove_unused_vertices(Triangle_mesh& mesh) {
-  std::vector<std::uint32_t> remap(mesh.vertices.size(), UINT32_MAX);
-  std::vector<Vector3> used;
-  used.reserve(mesh.vertices.size());
+  std::vector<std::uint32_t> remap(mesh.vertices.size(), none);
+  std::uint32_t used = 0;
   for (Mesh_triangle& t : mesh.triangles)
     for (std::uint32_t& index : t) {
-      if (remap[index] == UINT32_MAX) {
-        remap[index] = static_cast<std::uint32_t>(used.size());
-        used.push_back(mesh.vertices[index]);
-      }
+      if (remap[index] == none) remap[index] = used++;
       index = remap[index];
     }
-  mesh.vertices = std::move(used);
+  if (used == mesh.vertices.size()) {
+    bool identity = true;
+    for (std::uint32_t i = 0; i < used && identity; ++i) identity = remap[i] == i;
+    if (identity) return;
+  }
+  std::vector<Vector3> kept(used);
+  for (std::size_t i = 0; i < remap.size(); ++i)
+    if (remap[i] != none) kept[remap[i]] = mesh.vertices[i];
+  mesh.vertices = std::move(kept);
 }
 
 /// returns the number of triangles with collinear corners (exact predicate).
@@ -94,62 +114,86 @@ struct Union_find {
   void unite(std::uint32_t a, std::uint32_t b) { parent[find(a)] = find(b); }
 };
 
-struct Half_edge {
-  std::uint64_t key;  // (min vertex << 32) | max vertex
-  std::uint32_t triangle;
-  bool forward;  // traversed from the smaller to the larger index
-};
+/// returns the key of the undirected edge {a, b}: (smaller << 32) | larger.
+std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
+  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
+}
 
-struct Neighbour {
-  std::uint32_t triangle;
-  bool same_direction;  // both traverse the shared edge the same way: orientations disagree
-};
-
-/// How the triangles meet along their edges.
+/// How the triangles meet along their edges. Edge `k` of triangle `t` runs from corner `k`
+/// to corner `k + 1`; its slot is `3 t + k`.
 struct Edge_adjacency {
-  std::vector<std::vector<Neighbour>> neighbours;  // across the manifold edges (used by two triangles)
-  std::vector<bool> on_bad_edge;                   // has a boundary or non-manifold edge
-  Union_find connected;                            // triangles sharing any edge
+  std::vector<std::uint32_t> neighbour;    // per slot: the triangle across a manifold edge, else `none`
+  std::vector<std::uint8_t> same_direction;  // per slot: both traverse the edge the same way
+  std::vector<std::uint8_t> on_bad_edge;     // per triangle: has a boundary or non-manifold edge
+  Union_find connected;                      // triangles sharing any edge
 };
+
+/// returns the slots `3 t + k` of every triangle edge, grouped by undirected edge: the groups
+/// in increasing edge key, a group's slots in increasing triangle. A counting sort on the
+/// smaller vertex, then a sort of each vertex's few edges: linear for bounded degree.
+std::vector<std::uint32_t> slots_by_edge(const Triangle_mesh& mesh) {
+  const std::size_t n = mesh.triangles.size();
+  std::vector<std::uint32_t> start(mesh.vertices.size() + 1, 0);
+  for (const Mesh_triangle& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) ++start[std::min(t[k], t[(k + 1) % 3]) + 1];
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<std::uint32_t> slots(3 * n);
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const Mesh_triangle& t = mesh.triangles[i];
+      for (std::uint32_t k = 0; k < 3; ++k) slots[fill[std::min(t[k], t[(k + 1) % 3])]++] = 3 * i + k;
+    }
+  }
+  auto larger = [&](std::uint32_t slot) {
+    const Mesh_triangle& t = mesh.triangles[slot / 3];
+    return std::max(t[slot % 3], t[(slot % 3 + 1) % 3]);
+  };
+  for (std::size_t v = 0; v + 1 < start.size(); ++v) {
+    // slots were filled in increasing triangle order: a stable sort on the larger vertex
+    // keeps each edge's slots in increasing triangle order
+    const auto begin = slots.begin() + start[v], end = slots.begin() + start[v + 1];
+    if (end - begin > 1)
+      std::stable_sort(begin, end, [&](std::uint32_t a, std::uint32_t b) { return larger(a) < larger(b); });
+  }
+  return slots;
+}
 
 /// classifies every edge by the number of triangles using it (one: boundary, two: manifold,
 /// more: non-manifold), counting them in `report` with `closed` and `consistently_oriented`.
 Edge_adjacency analyse_edges(const Triangle_mesh& mesh, Mesh_report& report) {
   const std::size_t n = mesh.triangles.size();
-  std::vector<Half_edge> half_edges;
-  half_edges.reserve(3 * n);
-  for (std::uint32_t i = 0; i < n; ++i) {
-    const Mesh_triangle& t = mesh.triangles[i];
-    for (int k = 0; k < 3; ++k) {
-      const std::uint32_t a = t[k], b = t[(k + 1) % 3];
-      half_edges.push_back({(static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b), i, a < b});
-    }
-  }
-  std::sort(half_edges.begin(), half_edges.end(), [](const Half_edge& x, const Half_edge& y) {
-    return std::tie(x.key, x.triangle) < std::tie(y.key, y.triangle);
-  });
-  Edge_adjacency edges{std::vector<std::vector<Neighbour>>(n), std::vector<bool>(n, false), Union_find(n)};
-  for (std::size_t begin = 0; begin < half_edges.size();) {
+  const std::vector<std::uint32_t> slots = slots_by_edge(mesh);
+  Edge_adjacency edges{std::vector<std::uint32_t>(3 * n, none), std::vector<std::uint8_t>(3 * n, 0),
+                       std::vector<std::uint8_t>(n, 0), Union_find(n)};
+  auto key_of = [&](std::uint32_t slot) {
+    const Mesh_triangle& t = mesh.triangles[slot / 3];
+    return edge_key(t[slot % 3], t[(slot % 3 + 1) % 3]);
+  };
+  auto forward = [&](std::uint32_t slot) {  // traversed from the smaller to the larger index
+    const Mesh_triangle& t = mesh.triangles[slot / 3];
+    return t[slot % 3] < t[(slot % 3 + 1) % 3];
+  };
+  for (std::size_t begin = 0; begin < slots.size();) {
+    const std::uint64_t key = key_of(slots[begin]);
     std::size_t end = begin + 1;
-    while (end < half_edges.size() && half_edges[end].key == half_edges[begin].key) ++end;
+    while (end < slots.size() && key_of(slots[end]) == key) ++end;
     const std::size_t uses = end - begin;
     if (uses == 1) {
       ++report.boundary_edges;
-      edges.on_bad_edge[half_edges[begin].triangle] = true;
     } else if (uses == 2) {
-      const Half_edge& x = half_edges[begin];
-      const Half_edge& y = half_edges[begin + 1];
-      const bool same = x.forward == y.forward;
+      const std::uint32_t x = slots[begin], y = slots[begin + 1];
+      const bool same = forward(x) == forward(y);
       if (same) report.consistently_oriented = false;
-      edges.neighbours[x.triangle].push_back({y.triangle, same});
-      edges.neighbours[y.triangle].push_back({x.triangle, same});
+      edges.neighbour[x] = y / 3;
+      edges.neighbour[y] = x / 3;
+      edges.same_direction[x] = edges.same_direction[y] = same;
     } else {
       ++report.non_manifold_edges;
     }
     if (uses != 2)
-      for (std::size_t i = begin; i < end; ++i) edges.on_bad_edge[half_edges[i].triangle] = true;
-    for (std::size_t i = begin + 1; i < end; ++i)
-      edges.connected.unite(half_edges[begin].triangle, half_edges[i].triangle);
+      for (std::size_t i = begin; i < end; ++i) edges.on_bad_edge[slots[i] / 3] = 1;
+    for (std::size_t i = begin + 1; i < end; ++i) edges.connected.unite(slots[begin] / 3, slots[i] / 3);
     begin = end;
   }
   report.closed = report.boundary_edges == 0 && report.non_manifold_edges == 0;
@@ -167,10 +211,10 @@ Components find_components(Edge_adjacency& edges, Mesh_report& report) {
   const std::size_t n = edges.on_bad_edge.size();
   Components components;
   components.of.resize(n);
-  std::vector<std::uint32_t> index_of_root(n, UINT32_MAX);
+  std::vector<std::uint32_t> index_of_root(n, none);
   for (std::uint32_t i = 0; i < n; ++i) {
     const std::uint32_t root = edges.connected.find(i);
-    if (index_of_root[root] == UINT32_MAX) {
+    if (index_of_root[root] == none) {
       index_of_root[root] = static_cast<std::uint32_t>(components.closed.size());
       components.closed.push_back(true);
     }
@@ -186,9 +230,10 @@ Components find_components(Edge_adjacency& edges, Mesh_report& report) {
 // ---------------------------------------------------------------------------------------
 // Orientation
 
-/// makes neighbouring triangles agree: breadth-first over the manifold edges, keeping each
-/// patch's majority orientation; the triangles are flipped only when `fix`. A non-orientable
-/// surface is reported, and then no component counts as closed.
+/// makes neighbouring triangles agree: breadth-first over the manifold edges (a triangle's
+/// edges in increasing edge key), keeping each patch's majority orientation; the triangles
+/// are flipped only when `fix`. A non-orientable surface is reported, and then no component
+/// counts as closed.
 void orient_consistently(Triangle_mesh& mesh, const Edge_adjacency& edges, bool fix, Components& components,
                          Mesh_report& report) {
   const std::size_t n = mesh.triangles.size();
@@ -202,13 +247,21 @@ void orient_consistently(Triangle_mesh& mesh, const Edge_adjacency& edges, bool 
     std::size_t flips = 0;
     for (std::size_t head = 0; head < patch.size(); ++head) {
       const std::uint32_t t = patch[head];
-      for (const Neighbour& neighbour : edges.neighbours[t]) {
-        const std::int8_t wanted = static_cast<std::int8_t>(flipped[t] ^ (neighbour.same_direction ? 1 : 0));
-        if (flipped[neighbour.triangle] < 0) {
-          flipped[neighbour.triangle] = wanted;
+      const Mesh_triangle& corners = mesh.triangles[t];
+      std::array<std::uint32_t, 3> order{0, 1, 2};
+      std::array<std::uint64_t, 3> keys;
+      for (int k = 0; k < 3; ++k) keys[k] = edge_key(corners[k], corners[(k + 1) % 3]);
+      std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return keys[a] < keys[b]; });
+      for (std::uint32_t k : order) {
+        const std::uint32_t slot = 3 * t + k;
+        const std::uint32_t other = edges.neighbour[slot];
+        if (other == none) continue;
+        const std::int8_t wanted = static_cast<std::int8_t>(flipped[t] ^ (edges.same_direction[slot] ? 1 : 0));
+        if (flipped[other] < 0) {
+          flipped[other] = wanted;
           flips += wanted;
-          patch.push_back(neighbour.triangle);
-        } else if (flipped[neighbour.triangle] != wanted) {
+          patch.push_back(other);
+        } else if (flipped[other] != wanted) {
           report.orientable = false;
         }
       }
@@ -234,14 +287,31 @@ std::vector<Polygon> polygons_of(const Triangle_mesh& mesh) {
   return polygons;
 }
 
-/// tries to build a polygon mesh from the triangles; empty optional when the soup is not a
-/// polygon mesh (non-manifold vertex or edge).
-std::optional<Surface_mesh> to_surface_mesh(const std::vector<Point_3>& points, const std::vector<Polygon>& polygons) {
-  if (!PMP::is_polygon_soup_a_polygon_mesh(polygons)) return std::nullopt;
-  Surface_mesh sm;
-  PMP::polygon_soup_to_polygon_mesh(points, polygons, sm);
-  if (sm.number_of_faces() != polygons.size()) return std::nullopt;
-  return sm;
+/// returns whether some vertex has triangles that do not form one fan joined by manifold
+/// edges (a non-manifold vertex): union-find on the corners, joining the two corners of a
+/// vertex across each manifold edge.
+bool has_non_manifold_vertex(const Triangle_mesh& mesh, const Edge_adjacency& edges) {
+  const std::size_t n = mesh.triangles.size();
+  Union_find corners(3 * n);
+  for (std::uint32_t t = 0; t < n; ++t)
+    for (std::uint32_t k = 0; k < 3; ++k) {
+      const std::uint32_t other = edges.neighbour[3 * t + k];
+      if (other == none || other < t) continue;
+      const Mesh_triangle& a = mesh.triangles[t];
+      const Mesh_triangle& b = mesh.triangles[other];
+      for (std::uint32_t end : {a[k], a[(k + 1) % 3]})
+        for (std::uint32_t j = 0; j < 3; ++j)
+          if (b[j] == end) corners.unite(3 * t + (end == a[k] ? k : (k + 1) % 3), 3 * other + j);
+    }
+  std::vector<std::uint32_t> root_of(mesh.vertices.size(), none);
+  for (std::uint32_t t = 0; t < n; ++t)
+    for (std::uint32_t k = 0; k < 3; ++k) {
+      const std::uint32_t v = mesh.triangles[t][k];
+      const std::uint32_t root = corners.find(3 * t + k);
+      if (root_of[v] == none) root_of[v] = root;
+      else if (root_of[v] != root) return true;
+    }
+  return false;
 }
 
 /// returns whether the face of `sm` with index `face` runs the same way as `triangle`.
@@ -258,38 +328,100 @@ bool same_cycle(const Surface_mesh& sm, Surface_mesh::Face_index face, const Mes
   return true;
 }
 
-/// turns the whole mesh so that it bounds a volume (CGAL's `orient_to_bound_a_volume`, exact
-/// predicates: nested shells bound the volume between them). Returns false, changing nothing,
-/// when the mesh is not a polygon mesh.
-bool orient_mesh_to_bound_a_volume(Triangle_mesh& mesh, const std::vector<Point_3>& points, Mesh_report& report) {
-  std::optional<Surface_mesh> sm = to_surface_mesh(points, polygons_of(mesh));
-  if (!sm) return false;
-  PMP::orient_to_bound_a_volume(*sm);
+/// turns the whole closed, consistently oriented mesh so that it bounds a volume (CGAL's
+/// `orient_to_bound_a_volume`, exact predicates: nested shells bound the volume between
+/// them). Returns false, changing nothing, when the mesh is not a polygon mesh (a
+/// non-manifold vertex).
+bool orient_mesh_to_bound_a_volume(Triangle_mesh& mesh, const std::vector<Point_3>& points,
+                                   const Edge_adjacency& edges, Mesh_report& report) {
+  if (has_non_manifold_vertex(mesh, edges)) return false;
+  Surface_mesh sm;
+  PMP::polygon_soup_to_polygon_mesh(points, polygons_of(mesh), sm);
+  if (sm.number_of_faces() != mesh.triangles.size()) return false;
+  PMP::orient_to_bound_a_volume(sm);
   for (std::uint32_t i = 0; i < mesh.triangles.size(); ++i)
-    if (!same_cycle(*sm, Surface_mesh::Face_index(i), mesh.triangles[i], points)) flip(mesh.triangles[i], report);
+    if (!same_cycle(sm, Surface_mesh::Face_index(i), mesh.triangles[i], points)) flip(mesh.triangles[i], report);
   return true;
 }
 
-/// returns whether the closed component made of the triangles `members` is outward: CGAL's
-/// `is_outward_oriented` (exact) on the component alone, or the sign of its signed volume
-/// (floating point, with a warning) when it has a non-manifold vertex.
+/// One corner of the fan around a vertex `v`: the triangle runs `previous -> v -> next`.
+struct Fan_corner {
+  std::uint32_t previous;
+  std::uint32_t next;
+};
+
+/// returns whether the corners around a vertex of a closed, consistently oriented surface
+/// form one cycle (the vertex is manifold): the triangle after `(p, v, q)` around `v` is the
+/// one whose previous vertex is `q`.
+bool is_single_fan(std::vector<Fan_corner> corners) {
+  std::sort(corners.begin(), corners.end(), [](const Fan_corner& a, const Fan_corner& b) { return a.previous < b.previous; });
+  for (std::size_t i = 1; i < corners.size(); ++i)
+    if (corners[i].previous == corners[i - 1].previous) return false;
+  std::size_t steps = 0;
+  std::uint32_t at = 0;
+  do {
+    const std::uint32_t wanted = corners[at].next;
+    auto it = std::lower_bound(corners.begin(), corners.end(), wanted,
+                               [](const Fan_corner& c, std::uint32_t value) { return c.previous < value; });
+    if (it == corners.end() || it->previous != wanted) return false;
+    at = static_cast<std::uint32_t>(it - corners.begin());
+    ++steps;
+  } while (at != 0 && steps <= corners.size());
+  return at == 0 && steps == corners.size();
+}
+
+/// returns whether a closed, consistently oriented surface whose highest vertex `top` is
+/// manifold (with the fan `corners`) has outward normals. Exact predicates; the test of
+/// CGAL's `is_outward_oriented` (Polygon_mesh_processing/orientation.h), done on the fan of
+/// the highest vertex alone: the edge of least slope at `top` and the projections to the xy
+/// plane of its two triangles decide.
+bool is_fan_of_top_vertex_outward(const std::vector<Point_3>& points, std::uint32_t top,
+                                  const std::vector<Fan_corner>& corners) {
+  const Kernel kernel;
+  const auto compare_slope = kernel.compare_slope_3_object();
+  const Point_3& p2 = points[top];
+  std::size_t least = 0;  // the halfedge previous -> top of least slope
+  for (std::size_t i = 1; i < corners.size(); ++i)
+    if (compare_slope(points[corners[i].previous], p2, points[corners[least].previous], p2) == CGAL::SMALLER) least = i;
+  const Point_3& p1 = points[corners[least].previous];
+  const Point_3& p3 = points[corners[least].next];  // third corner of that halfedge's triangle
+  const Point_3* p4 = nullptr;                       // third corner of the triangle across it
+  for (const Fan_corner& corner : corners)
+    if (corner.next == corners[least].previous) p4 = &points[corner.previous];
+  if (!p4) return true;  // cannot happen on a closed manifold fan
+  auto xy = [](const Point_3& p) { return Point_2(p.x(), p.y()); };
+  const CGAL::Orientation p1p2p3 = CGAL::orientation(xy(p1), xy(p2), xy(p3));
+  const CGAL::Orientation p2p1p4 = CGAL::orientation(xy(p2), xy(p1), xy(*p4));
+  if (p1p2p3 == CGAL::COLLINEAR) return p2p1p4 == CGAL::LEFT_TURN;
+  if (p2p1p4 == CGAL::COLLINEAR) return p1p2p3 == CGAL::LEFT_TURN;
+  if (p1p2p3 == p2p1p4) return p1p2p3 == CGAL::LEFT_TURN;
+  if (p1p2p3 == CGAL::LEFT_TURN) return CGAL::orientation(p1, p2, p3, *p4) == CGAL::NEGATIVE;
+  return CGAL::orientation(p2, p1, *p4, p3) == CGAL::NEGATIVE;
+}
+
+/// returns whether the closed component made of the triangles `members` is outward: the
+/// exact test of `is_fan_of_top_vertex_outward` at a highest vertex (exact comparison of z)
+/// that is manifold, or the sign of the component's signed volume (floating point, with a
+/// warning) when every highest vertex is non-manifold.
 bool is_component_outward(const Triangle_mesh& mesh, const std::vector<Point_3>& points,
                           const std::vector<std::uint32_t>& members, std::uint32_t component, Mesh_report& report) {
-  // the component alone, with its own vertices (no isolated vertex for CGAL to pick)
-  std::vector<Polygon> polygons;
-  std::vector<Point_3> part_points;
-  std::unordered_map<std::uint32_t, std::size_t> local;
-  polygons.reserve(members.size());
+  double top_z = -INFINITY;
+  for (std::uint32_t i : members)
+    for (std::uint32_t v : mesh.triangles[i]) top_z = std::max(top_z, points[v].z());
+  // the highest vertices in order of first use, each with its fan
+  std::vector<std::uint32_t> tops;
+  std::unordered_map<std::uint32_t, std::vector<Fan_corner>> fans;
   for (std::uint32_t i : members) {
-    Polygon polygon;
+    const Mesh_triangle& t = mesh.triangles[i];
     for (int k = 0; k < 3; ++k) {
-      auto [it, inserted] = local.try_emplace(mesh.triangles[i][k], part_points.size());
-      if (inserted) part_points.push_back(points[mesh.triangles[i][k]]);
-      polygon[k] = it->second;
+      if (points[t[k]].z() != top_z) continue;
+      auto [it, inserted] = fans.try_emplace(t[k]);
+      if (inserted) tops.push_back(t[k]);
+      it->second.push_back({t[(k + 2) % 3], t[(k + 1) % 3]});
     }
-    polygons.push_back(polygon);
   }
-  if (std::optional<Surface_mesh> sm = to_surface_mesh(part_points, polygons)) return PMP::is_outward_oriented(*sm);
+  for (std::uint32_t top : tops)
+    if (is_single_fan(fans[top])) return is_fan_of_top_vertex_outward(points, top, fans[top]);
   Triangle_mesh part;
   part.vertices = mesh.vertices;
   for (std::uint32_t i : members) part.triangles.push_back(mesh.triangles[i]);
@@ -298,12 +430,20 @@ bool is_component_outward(const Triangle_mesh& mesh, const std::vector<Point_3>&
   return mesh_properties(part).signed_volume > 0.0;
 }
 
+/// returns the triangles of each component, in increasing order.
+std::vector<std::vector<std::uint32_t>> members_of_components(const Components& components) {
+  std::vector<std::size_t> sizes(components.closed.size(), 0);
+  for (std::uint32_t c : components.of) ++sizes[c];
+  std::vector<std::vector<std::uint32_t>> members(components.closed.size());
+  for (std::size_t c = 0; c < members.size(); ++c) members[c].reserve(sizes[c]);
+  for (std::uint32_t i = 0; i < components.of.size(); ++i) members[components.of[i]].push_back(i);
+  return members;
+}
+
 /// turns every closed component outward on its own (see `is_component_outward`).
 void orient_components_outward(Triangle_mesh& mesh, const std::vector<Point_3>& points, const Components& components,
                                Mesh_report& report) {
-  std::vector<std::vector<std::uint32_t>> members_of(components.closed.size());
-  for (std::uint32_t i = 0; i < mesh.triangles.size(); ++i)
-    if (components.closed[components.of[i]]) members_of[components.of[i]].push_back(i);
+  const std::vector<std::vector<std::uint32_t>> members_of = members_of_components(components);
   for (std::uint32_t c = 0; c < components.closed.size(); ++c) {
     if (!components.closed[c]) continue;
     if (is_component_outward(mesh, points, members_of[c], c, report)) continue;
@@ -315,14 +455,15 @@ void orient_components_outward(Triangle_mesh& mesh, const std::vector<Point_3>& 
 /// several components, so that nested shells bound a volume, else component by component);
 /// without `fix`, only reports whether the mesh as given is closed, consistent and of
 /// positive volume.
-void orient_outward(Triangle_mesh& mesh, const std::vector<Point_3>& points, const Components& components, bool fix,
-                    Mesh_report& report) {
+void orient_outward(Triangle_mesh& mesh, const std::vector<Point_3>& points, const Edge_adjacency& edges,
+                    const Components& components, bool fix, Mesh_report& report) {
   if (!fix) {
     report.outward = report.closed && report.consistently_oriented && mesh_properties(mesh).signed_volume > 0.0;
     return;
   }
   if (!report.orientable) return;
-  if (report.closed && report.components > 1) report.outward = orient_mesh_to_bound_a_volume(mesh, points, report);
+  if (report.closed && report.components > 1)
+    report.outward = orient_mesh_to_bound_a_volume(mesh, points, edges, report);
   if (!report.outward) {
     orient_components_outward(mesh, points, components, report);
     report.outward = report.closed_components > 0;
@@ -332,67 +473,9 @@ void orient_outward(Triangle_mesh& mesh, const std::vector<Point_3>& points, con
 // ---------------------------------------------------------------------------------------
 // Self-intersections
 
-std::array<Point_3, 3> face_corners(const Surface_mesh& sm, Surface_mesh::Face_index face) {
-  std::array<Point_3, 3> corners;
-  int k = 0;
-  for (auto v : CGAL::vertices_around_face(sm.halfedge(face), sm))
-    if (k < 3) corners[k++] = sm.point(v);
-  return corners;
-}
-
-/// returns whether two triangles that share one or two corner positions meet only there
-/// (exact predicates): with one shared corner, neither opposite edge meets the other
-/// triangle; with two, the triangles are not coplanar on the same side of the shared edge.
-bool only_touching(const std::array<Point_3, 3>& a, const std::array<Point_3, 3>& b) {
-  std::vector<int> shared_a, shared_b;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      if (a[i] == b[j]) {
-        shared_a.push_back(i);
-        shared_b.push_back(j);
-      }
-  using Segment_3 = Kernel::Segment_3;
-  using Triangle_3 = Kernel::Triangle_3;
-  if (shared_a.size() == 1) {
-    const int i = shared_a[0], j = shared_b[0];
-    const Segment_3 edge_a(a[(i + 1) % 3], a[(i + 2) % 3]), edge_b(b[(j + 1) % 3], b[(j + 2) % 3]);
-    return !CGAL::do_intersect(edge_a, Triangle_3(b[0], b[1], b[2])) &&
-           !CGAL::do_intersect(edge_b, Triangle_3(a[0], a[1], a[2]));
-  }
-  if (shared_a.size() == 2) {
-    const Point_3& p = a[shared_a[0]];
-    const Point_3& q = a[shared_a[1]];
-    const Point_3& r = a[3 - shared_a[0] - shared_a[1]];
-    const Point_3& s = b[3 - shared_b[0] - shared_b[1]];
-    if (!CGAL::coplanar(p, q, r, s)) return true;
-    return CGAL::coplanar_orientation(p, q, r, s) == CGAL::NEGATIVE;
-  }
-  return false;
-}
-
-/// returns whether the surface intersects itself (exact predicates); empty when it cannot be
-/// made a polygon mesh even after `orient_polygon_soup`.
-std::optional<bool> does_self_intersect(const Triangle_mesh& mesh, const std::vector<Point_3>& points) {
-  std::vector<Point_3> soup_points = points;
-  std::vector<Polygon> soup = polygons_of(mesh);
-  if (std::optional<Surface_mesh> sm = to_surface_mesh(soup_points, soup)) return PMP::does_self_intersect(*sm);
-  // not a polygon mesh: orient_polygon_soup duplicates the non-manifold vertices, so faces
-  // around them touch at a point the mesh does not share; such touching is not an
-  // intersection (the same rule CGAL applies to faces sharing a vertex or an edge)
-  PMP::orient_polygon_soup(soup_points, soup);
-  std::optional<Surface_mesh> sm = to_surface_mesh(soup_points, soup);
-  if (!sm) return std::nullopt;
-  std::vector<std::pair<Surface_mesh::Face_index, Surface_mesh::Face_index>> pairs;
-  PMP::self_intersections(*sm, std::back_inserter(pairs));
-  return std::any_of(pairs.begin(), pairs.end(), [&](const auto& pair) {
-    return !only_touching(face_corners(*sm, pair.first), face_corners(*sm, pair.second));
-  });
-}
-
-/// runs the self-intersection test when asked and the mesh is within the limit (it is slow
-/// on big meshes), with a warning when the surface intersects itself or the test is skipped.
-void check_self_intersections(const Triangle_mesh& mesh, const std::vector<Point_3>& points,
-                              const Mesh_repair_options& options, Mesh_report& report) {
+/// runs the self-intersection test when asked and the mesh is within the limit, with a
+/// warning when the surface intersects itself or the test is skipped.
+void check_self_intersections(const Triangle_mesh& mesh, const Mesh_repair_options& options, Mesh_report& report) {
   if (!options.check_self_intersections) return;
   const std::size_t n = mesh.triangles.size();
   if (n > options.self_intersection_limit) {
@@ -400,8 +483,8 @@ void check_self_intersections(const Triangle_mesh& mesh, const std::vector<Point
                               std::to_string(options.self_intersection_limit) + ")");
     return;
   }
-  report.self_intersecting = does_self_intersect(mesh, points);
-  if (report.self_intersecting.value_or(false)) report.warnings.push_back("surface intersects itself");
+  report.self_intersecting = has_self_intersections(mesh);
+  if (*report.self_intersecting) report.warnings.push_back("surface intersects itself");
 }
 
 // ---------------------------------------------------------------------------------------
@@ -435,6 +518,7 @@ void set_volume_and_origin(const Components& components, Loaded_mesh& loaded) {
   } else if (report.orientable && report.closed_components > 0) {
     Triangle_mesh solid;
     solid.vertices = mesh.vertices;
+    solid.triangles.reserve(mesh.triangles.size());
     for (std::uint32_t i = 0; i < mesh.triangles.size(); ++i)
       if (components.closed[components.of[i]]) solid.triangles.push_back(mesh.triangles[i]);
     const Mesh_properties solid_properties = mesh_properties(solid);
@@ -459,6 +543,49 @@ void set_volume_and_origin(const Components& components, Loaded_mesh& loaded) {
   if (!(loaded.r_max > 0.0)) loaded.r_max = 1.0;
 }
 
+/// warns when the parts (edge-connected components) of an open mesh are wound against each
+/// other. Seen from a part's own centre `m` (the mean of its triangles' corners), the signed
+/// cone volumes `det(a - m, b - m, c - m)` of a part that curls one way (a cup, a tent, a
+/// closed shell) share one sign: positive when its normals face away from `m`. A part
+/// counts when its signed sum is at least half its absolute sum (floating point; a flat
+/// part does not count). Closed parts have been turned outward; an open part keeps its
+/// file's winding, which is its inward side, so parts of opposite signs give contact
+/// normals of opposite senses.
+void warn_about_parts_wound_against_each_other(const Loaded_mesh& loaded, const Components& components,
+                                               Mesh_report& report) {
+  if (report.closed || components.closed.size() < 2) return;
+  const Triangle_mesh& mesh = loaded.mesh;
+  const std::size_t count = components.closed.size();
+  std::vector<Vector3> centre(count, Vector3::Zero());
+  std::vector<std::size_t> corners(count, 0);
+  const Vector3 reference = 0.5 * (loaded.properties.box.min + loaded.properties.box.max);
+  for (std::uint32_t i = 0; i < mesh.triangles.size(); ++i) {
+    const auto [a, b, c] = mesh.corners(i);
+    centre[components.of[i]] += (a - reference) + (b - reference) + (c - reference);
+    corners[components.of[i]] += 3;
+  }
+  for (std::size_t c = 0; c < count; ++c) centre[c] = reference + centre[c] / static_cast<double>(corners[c]);
+  std::vector<double> signed_sum(count, 0.0), absolute_sum(count, 0.0);
+  for (std::uint32_t i = 0; i < mesh.triangles.size(); ++i) {
+    const std::uint32_t part = components.of[i];
+    const auto [a, b, c] = mesh.corners(i);
+    const double det = (a - centre[part]).dot((b - centre[part]).cross(c - centre[part]));
+    signed_sum[part] += det;
+    absolute_sum[part] += std::abs(det);
+  }
+  std::size_t outward = 0, inward = 0, open_counted = 0;
+  for (std::size_t c = 0; c < count; ++c) {
+    if (!(absolute_sum[c] > 0.0) || !(std::abs(signed_sum[c]) >= 0.5 * absolute_sum[c])) continue;
+    (signed_sum[c] > 0.0 ? outward : inward)++;
+    open_counted += !components.closed[c];
+  }
+  if (open_counted > 0 && outward > 0 && inward > 0)
+    report.warnings.push_back("open mesh wound inconsistently between parts: " + std::to_string(outward) +
+                              " parts face outward and " + std::to_string(inward) +
+                              " inward, each seen from its own centre (closed parts are turned outward; an open "
+                              "part keeps its file's winding, which gives its inward side)");
+}
+
 std::vector<Point_3> points_of(const Triangle_mesh& mesh) {
   std::vector<Point_3> points;
   points.reserve(mesh.vertices.size());
@@ -471,23 +598,37 @@ std::vector<Point_3> points_of(const Triangle_mesh& mesh) {
 Loaded_mesh prepare_mesh(Triangle_mesh mesh, const Mesh_repair_options& options, const std::string& where) {
   Loaded_mesh loaded;
   Mesh_report& report = loaded.report;
+  Mesh_stage_seconds& seconds = loaded.seconds;
+  auto start = Clock::now();
   check_finite_coordinates(mesh, where);
-  remove_repeated_index_triangles(mesh, where, report);
+  remove_repeated_index_triangles(mesh, where, report, loaded.source_triangle);
   remove_unused_vertices(mesh);
   const std::vector<Point_3> points = points_of(mesh);
   report.degenerate_triangles = count_zero_area_triangles(mesh, points);
+  seconds.clean = seconds_since(start);
 
+  start = Clock::now();
   Edge_adjacency edges = analyse_edges(mesh, report);
   Components components = find_components(edges, report);
+  seconds.edges = seconds_since(start);
+
+  start = Clock::now();
   orient_consistently(mesh, edges, options.fix_orientation, components, report);
-  orient_outward(mesh, points, components, options.fix_orientation, report);
-  check_self_intersections(mesh, points, options, report);
+  orient_outward(mesh, points, edges, components, options.fix_orientation, report);
+  seconds.orientation = seconds_since(start);
+
+  start = Clock::now();
+  check_self_intersections(mesh, options, report);
+  seconds.self_intersection = seconds_since(start);
   warn_about_counted_defects(options.fix_orientation, report);
 
+  start = Clock::now();
   report.vertices = mesh.vertices.size();
   report.triangles = mesh.triangles.size();
   loaded.mesh = std::move(mesh);
   set_volume_and_origin(components, loaded);
+  warn_about_parts_wound_against_each_other(loaded, components, report);
+  seconds.properties = seconds_since(start);
   return loaded;
 }
 

@@ -4,15 +4,19 @@
 #include <poinsot/io/mesh_io.h>
 
 #include <assimp/Importer.hpp>
+#include <assimp/commonMetaData.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <optional>
 #include <sstream>
-#include <unordered_map>
 
 namespace poinsot {
 namespace {
@@ -22,28 +26,6 @@ std::string one_line(std::string text) {
     if (c == '\n' || c == '\r') c = ' ';
   while (!text.empty() && text.back() == ' ') text.pop_back();
   return text;
-}
-
-struct Coordinate_key {
-  std::uint64_t bits[3];
-  bool operator==(const Coordinate_key& other) const { return std::memcmp(bits, other.bits, sizeof bits) == 0; }
-};
-
-struct Coordinate_hash {
-  std::size_t operator()(const Coordinate_key& key) const {
-    std::uint64_t h = 0x9E3779B97F4A7C15ull;
-    for (std::uint64_t b : key.bits) h = (h ^ b) * 0xBF58476D1CE4E5B9ull;
-    return static_cast<std::size_t>(h ^ (h >> 31));
-  }
-};
-
-Coordinate_key key_of(const Vector3& p) {
-  Coordinate_key key;
-  for (int k = 0; k < 3; ++k) {
-    const double value = p[k] == 0.0 ? 0.0 : p[k];  // -0 and +0 are one vertex
-    std::memcpy(&key.bits[k], &value, sizeof value);
-  }
-  return key;
 }
 
 /// Some headers (OFF, PLY) declare element counts that make assimp reserve or loop over
@@ -96,6 +78,246 @@ void check_declared_counts(const std::string& path, std::uintmax_t file_size) {
   }
 }
 
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+constexpr std::uint32_t none = UINT32_MAX;
+
+/// Welds vertices with identical coordinates (-0 and +0 are one vertex): an open-addressing
+/// hash table of vertex indices, numbering the vertices in order of first appearance.
+class Vertex_welder {
+ public:
+  explicit Vertex_welder(std::vector<Vector3>& vertices) : m_vertices(&vertices) { resize(1024); }
+
+  /// returns the index of `p` among the welded vertices, adding it when it is new.
+  std::uint32_t insert(Vector3 p) {
+    for (int k = 0; k < 3; ++k)
+      if (p[k] == 0.0) p[k] = 0.0;
+    for (std::size_t slot = hash(p) & m_mask;; slot = (slot + 1) & m_mask) {
+      const std::uint32_t index = m_slots[slot];
+      if (index == none) {
+        if (m_vertices->size() >= none - 1) throw Error("more than 4e9 distinct vertices");
+        m_slots[slot] = static_cast<std::uint32_t>(m_vertices->size());
+        m_vertices->push_back(p);
+        if (2 * m_vertices->size() > m_slots.size()) resize(2 * m_slots.size());
+        return static_cast<std::uint32_t>(m_vertices->size() - 1);
+      }
+      if ((*m_vertices)[index] == p) return index;
+    }
+  }
+
+  /// makes room for `count` more vertices without growing the table.
+  void reserve(std::size_t count) {
+    std::size_t size = m_slots.size();
+    while (size < 2 * (m_vertices->size() + count)) size *= 2;
+    if (size > m_slots.size()) resize(size);
+    m_vertices->reserve(m_vertices->size() + count);
+  }
+
+ private:
+  static std::size_t hash(const Vector3& p) {
+    std::uint64_t h = 0x9E3779B97F4A7C15ull;
+    for (int k = 0; k < 3; ++k) {
+      std::uint64_t bits;
+      const double value = p[k];
+      std::memcpy(&bits, &value, sizeof bits);
+      h = (h ^ bits) * 0xBF58476D1CE4E5B9ull;
+      h ^= h >> 29;
+    }
+    return static_cast<std::size_t>(h ^ (h >> 32));
+  }
+
+  void resize(std::size_t size) {
+    m_slots.assign(size, none);
+    m_mask = size - 1;
+    for (std::uint32_t i = 0; i < m_vertices->size(); ++i)
+      for (std::size_t slot = hash((*m_vertices)[i]) & m_mask;; slot = (slot + 1) & m_mask)
+        if (m_slots[slot] == none) {
+          m_slots[slot] = i;
+          break;
+        }
+  }
+
+  std::vector<Vector3>* m_vertices;
+  std::vector<std::uint32_t> m_slots;
+  std::size_t m_mask = 0;
+};
+
+/// returns the text of metadata entry `key` of `scene`, or "".
+std::string metadata_text(const aiScene* scene, const char* key) {
+  aiString value;
+  if (scene->mMetaData && scene->mMetaData->Get(key, value)) return value.C_Str();
+  return {};
+}
+
+/// returns the number metadata entry `key` of `scene` (double, float or integer), if any.
+std::optional<double> metadata_number(const aiScene* scene, const char* key) {
+  if (!scene->mMetaData) return std::nullopt;
+  for (unsigned i = 0; i < scene->mMetaData->mNumProperties; ++i) {
+    if (std::strcmp(scene->mMetaData->mKeys[i].C_Str(), key) != 0) continue;
+    const aiMetadataEntry& entry = scene->mMetaData->mValues[i];
+    if (!entry.mData) return std::nullopt;
+    switch (entry.mType) {
+      case AI_DOUBLE: return *static_cast<const double*>(entry.mData);
+      case AI_FLOAT: return *static_cast<const float*>(entry.mData);
+      case AI_INT32: return *static_cast<const std::int32_t*>(entry.mData);
+      default: return std::nullopt;
+    }
+  }
+  return std::nullopt;
+}
+
+/// returns a node transform in double precision.
+Eigen::Matrix4d matrix_of(const aiMatrix4x4& m) {
+  Eigen::Matrix4d result;
+  result << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3, m.d4;
+  return result;
+}
+
+std::string number_text(double value) {
+  std::ostringstream out;
+  out.precision(6);
+  out << value;
+  return out.str();
+}
+
+/// adds the unit conversions the importer made or the file declares to `warnings`:
+/// Collada's `<unit meter>` and `<up_axis>`, which assimp applies as the root node's scale
+/// and rotation, and FBX's `UnitScaleFactor`, which it only records.
+void report_units(const aiScene* scene, std::vector<std::string>& warnings) {
+  const std::string format = metadata_text(scene, AI_METADATA_SOURCE_FORMAT);
+  if (format.find("Collada") != std::string::npos) {
+    const Eigen::Matrix3d root = matrix_of(scene->mRootNode->mTransformation).topLeftCorner<3, 3>();
+    const double scale = std::cbrt(std::abs(root.determinant()));
+    if (scale > 0.0 && std::abs(scale - 1.0) > 1e-6)
+      warnings.push_back("Collada unit: coordinates multiplied by " + number_text(scale) +
+                         " to metres (the file's <unit meter>)");
+    if (scale > 0.0 && !(root / scale).isIdentity(1e-6))
+      warnings.push_back("Collada up axis: the model is rotated so that y is up (the file's <up_axis>)");
+  }
+  if (const std::optional<double> factor = metadata_number(scene, "UnitScaleFactor"))
+    warnings.push_back("FBX unit: 1 file unit = " + number_text(*factor) +
+                       " cm (UnitScaleFactor); coordinates are not converted (use --scale)");
+}
+
+/// adds a warning when the vertices lie so far from the origin, for their extent, that the
+/// single-precision coordinates assimp reads (every format, ASCII ones too: this assimp
+/// build has `ai_real` = float) lose more than about 1e-4 of the mesh's size.
+void report_float_precision(const Triangle_mesh& mesh, std::vector<std::string>& warnings) {
+  const Box_3 box = bounding_box(mesh);
+  const double size = (box.max - box.min).maxCoeff();
+  const double offset = std::max(box.min.cwiseAbs().maxCoeff(), box.max.cwiseAbs().maxCoeff());
+  if (!(size > 0.0) || !(offset > 1e3 * size)) return;
+  const double lost = offset / size * std::numeric_limits<float>::epsilon() / 2.0;
+  warnings.push_back("coordinates are " + number_text(offset / size) +
+                     " times the mesh's size away from the origin and were read in single precision: positions "
+                     "are rounded to about " + number_text(lost) +
+                     " of the size (move the model near the origin in the file)");
+}
+
+/// The faces of one assimp mesh before triangulation, when it has polygons: the index of
+/// each triangle in the file follows from how many triangles each polygon became.
+struct Polygon_faces {
+  std::vector<std::uint32_t> offsets;  // face f's indices are indices[offsets[f] .. offsets[f + 1])
+  std::vector<std::uint32_t> indices;
+};
+
+/// returns, for each face of `mesh` after assimp's triangulation, the index of the face it
+/// came from in `before`: n - 2 triangles per polygon of n corners, in order (assimp's
+/// TriangulateProcess), checked corner by corner; when the counts do not add up, each
+/// triangle goes to the first face from the current one on that holds its corners.
+std::vector<std::uint32_t> faces_before_triangulation(const aiMesh& mesh, const Polygon_faces& before) {
+  const std::size_t count = before.offsets.size() - 1;
+  auto holds = [&](std::size_t f, const aiFace& triangle) {
+    for (unsigned k = 0; k < triangle.mNumIndices; ++k)
+      if (std::find(before.indices.begin() + before.offsets[f], before.indices.begin() + before.offsets[f + 1],
+                    triangle.mIndices[k]) == before.indices.begin() + before.offsets[f + 1])
+        return false;
+    return true;
+  };
+  std::vector<std::uint32_t> source(mesh.mNumFaces, none);
+  std::size_t expected = 0;
+  for (std::size_t f = 0; f < count; ++f) {
+    const std::uint32_t corners = before.offsets[f + 1] - before.offsets[f];
+    expected += corners <= 3 ? 1 : corners - 2;
+  }
+  bool counted = expected == mesh.mNumFaces;
+  for (std::size_t f = 0, out = 0; counted && f < count; ++f) {
+    const std::uint32_t corners = before.offsets[f + 1] - before.offsets[f];
+    for (std::uint32_t j = 0; j < (corners <= 3 ? 1 : corners - 2); ++j, ++out) {
+      if (!holds(f, mesh.mFaces[out])) counted = false;
+      source[out] = static_cast<std::uint32_t>(f);
+    }
+  }
+  if (counted) return source;
+  std::size_t f = 0;
+  for (unsigned out = 0; out < mesh.mNumFaces; ++out) {
+    std::size_t g = f;
+    while (g < count && !holds(g, mesh.mFaces[out])) ++g;
+    if (g < count) f = g;
+    source[out] = g < count ? static_cast<std::uint32_t>(g) : none;
+  }
+  return source;
+}
+
+/// checks what the loader reads of a scene that assimp has not validated (its validation
+/// step is slow on big meshes): meshes, vertex arrays, face index arrays and indices.
+void check_scene(const aiScene* scene, const std::string& path) {
+  if (!scene->mRootNode) throw Error(path + ": cannot read mesh: the file has no scene graph");
+  if (scene->mNumMeshes > 0 && !scene->mMeshes) throw Error(path + ": cannot read mesh: missing mesh list");
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[m];
+    if (!mesh) continue;
+    if (mesh->mNumVertices > 0 && !mesh->mVertices)
+      throw Error(path + ": cannot read mesh: mesh " + std::to_string(m) + " has no vertex positions");
+    if (mesh->mNumFaces > 0 && !mesh->mFaces)
+      throw Error(path + ": cannot read mesh: mesh " + std::to_string(m) + " has no face list");
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices > 0 && !face.mIndices)
+        throw Error(path + ": mesh " + std::to_string(m) + " face " + std::to_string(f) + " has no indices");
+      for (unsigned k = 0; k < face.mNumIndices; ++k)
+        if (face.mIndices[k] >= mesh->mNumVertices)
+          throw Error(path + ": mesh " + std::to_string(m) + " face " + std::to_string(f) + " has an index out of range");
+    }
+  }
+}
+
+/// A mesh of the scene graph, placed by its node's transform.
+struct Placed_mesh {
+  unsigned mesh;
+  Eigen::Matrix4d transform;
+};
+
+/// returns the meshes the nodes place, depth first (a node's meshes, then its children),
+/// with their world transforms computed in double precision. Throws `Error` for a node that
+/// names a mesh the scene does not have or a hierarchy deeper than 10 000.
+std::vector<Placed_mesh> placed_meshes(const aiScene* scene, const std::string& path) {
+  std::vector<Placed_mesh> placed;
+  struct Visit {
+    const aiNode* node;
+    Eigen::Matrix4d parent;
+    std::size_t depth;
+  };
+  std::vector<Visit> stack{{scene->mRootNode, Eigen::Matrix4d::Identity(), 0}};
+  while (!stack.empty()) {
+    const Visit visit = stack.back();
+    stack.pop_back();
+    if (visit.depth > 10000) throw Error(path + ": cannot read mesh: node hierarchy deeper than 10000");
+    const Eigen::Matrix4d world = visit.parent * matrix_of(visit.node->mTransformation);
+    for (unsigned i = 0; i < visit.node->mNumMeshes; ++i) {
+      const unsigned m = visit.node->mMeshes ? visit.node->mMeshes[i] : scene->mNumMeshes;
+      if (m >= scene->mNumMeshes) throw Error(path + ": cannot read mesh: a node names mesh " + std::to_string(m) + " of " + std::to_string(scene->mNumMeshes));
+      placed.push_back({m, world});
+    }
+    if (visit.node->mNumChildren > 0 && !visit.node->mChildren) continue;
+    for (unsigned i = visit.node->mNumChildren; i-- > 0;)
+      if (visit.node->mChildren[i]) stack.push_back({visit.node->mChildren[i], world, visit.depth + 1});
+  }
+  return placed;
+}
+
 }  // namespace
 
 Loaded_mesh load_mesh(const std::string& path, const Mesh_load_options& options) {
@@ -110,12 +332,15 @@ Loaded_mesh load_mesh(const std::string& path, const Mesh_load_options& options)
     if (probe.peek() == std::ifstream::traits_type::eof()) throw Error(path + ": empty file");
   }
   check_declared_counts(path, std::filesystem::file_size(path, code));
+  Mesh_stage_seconds seconds;
+  auto start = Clock::now();
+  // No post-processing at import: assimp's validation, vertex joining and pre-transforming
+  // steps take most of the time on big meshes; the checks, node transforms (in double
+  // precision) and welding below do what this loader needs of them.
   Assimp::Importer importer;
-  importer.SetPropertyBool(AI_CONFIG_PP_PTV_NORMALIZE, false);
   const aiScene* scene = nullptr;
   try {
-    scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_PreTransformVertices |
-                                        aiProcess_SortByPType | aiProcess_ValidateDataStructure);
+    scene = importer.ReadFile(path, 0);
   } catch (const std::exception& e) {
     throw Error(path + ": cannot read mesh: " + one_line(e.what()));
   }
@@ -125,22 +350,83 @@ Loaded_mesh load_mesh(const std::string& path, const Mesh_load_options& options)
       throw Error(path + ": no triangles (points or lines only): not a surface mesh");
     throw Error(path + ": cannot read mesh: " + (reason.empty() ? "unknown format or malformed file" : reason));
   }
-
-  Triangle_mesh mesh;
-  std::size_t ignored = 0;
-  std::unordered_map<Coordinate_key, std::uint32_t, Coordinate_hash> index_of;
+  check_scene(scene, path);
+  // polygons: assimp's triangulation (ear clipping for concave ones), keeping which face each
+  // triangle came from
+  std::vector<std::optional<Polygon_faces>> polygons(scene->mNumMeshes);
+  bool has_polygons = false;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* source = scene->mMeshes[m];
     if (!source) continue;
-    std::vector<std::uint32_t> welded(source->mNumVertices);
+    bool polygon = false;
+    for (unsigned f = 0; f < source->mNumFaces && !polygon; ++f) polygon = source->mFaces[f].mNumIndices > 3;
+    if (!polygon) continue;
+    Polygon_faces& faces = polygons[m].emplace();
+    faces.offsets.reserve(source->mNumFaces + 1);
+    faces.offsets.push_back(0);
+    for (unsigned f = 0; f < source->mNumFaces; ++f) {
+      const aiFace& face = source->mFaces[f];
+      faces.indices.insert(faces.indices.end(), face.mIndices, face.mIndices + face.mNumIndices);
+      faces.offsets.push_back(static_cast<std::uint32_t>(faces.indices.size()));
+    }
+    has_polygons = true;
+  }
+  if (has_polygons) {
+    try {
+      scene = importer.ApplyPostProcessing(aiProcess_Triangulate);
+    } catch (const std::exception& e) {
+      throw Error(path + ": cannot read mesh: " + one_line(e.what()));
+    }
+    if (!scene) throw Error(path + ": cannot read mesh: " + one_line(importer.GetErrorString()));
+    check_scene(scene, path);
+  }
+  // the file's face numbers: mesh after mesh, a polygon's triangles with the polygon's number
+  std::vector<std::vector<std::uint32_t>> file_face(scene->mNumMeshes);
+  std::vector<std::uint32_t> face_offset(scene->mNumMeshes + 1, 0);
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* source = scene->mMeshes[m];
+    std::uint64_t faces = 0;
+    if (polygons[m]) {
+      faces = polygons[m]->offsets.size() - 1;
+      file_face[m] = faces_before_triangulation(*source, *polygons[m]);
+    } else if (source) {
+      faces = source->mNumFaces;
+    }
+    if (face_offset[m] + faces >= none) throw Error(path + ": more than 4e9 faces");
+    face_offset[m + 1] = static_cast<std::uint32_t>(face_offset[m] + faces);
+  }
+  polygons.clear();
+  seconds.import = seconds_since(start);
+
+  start = Clock::now();
+  Triangle_mesh mesh;
+  std::vector<std::uint32_t> source_face;
+  std::size_t ignored = 0;
+  const std::vector<Placed_mesh> placed = placed_meshes(scene, path);
+  std::size_t total_faces = 0;
+  for (const Placed_mesh& item : placed)
+    if (scene->mMeshes[item.mesh]) total_faces += scene->mMeshes[item.mesh]->mNumFaces;
+  mesh.triangles.reserve(total_faces);
+  source_face.reserve(total_faces);
+  Vertex_welder welder(mesh.vertices);
+  std::vector<std::uint32_t> welded;
+  for (const Placed_mesh& item : placed) {
+    const aiMesh* source = scene->mMeshes[item.mesh];
+    if (!source) continue;
+    // a mirroring transform reverses the winding, which turns the triangles back
+    const bool identity = item.transform.isIdentity(0.0);
+    const Eigen::Matrix4d transform = options.scale * item.transform;
+    const bool mirrored = item.transform.topLeftCorner<3, 3>().determinant() < 0.0;
+    welder.reserve(source->mNumVertices);
+    welded.resize(source->mNumVertices);
     for (unsigned i = 0; i < source->mNumVertices; ++i) {
       const aiVector3D& v = source->mVertices[i];
-      const Vector3 p = options.scale * Vector3(v.x, v.y, v.z);
+      const Vector3 local(v.x, v.y, v.z);
+      const Vector3 p = identity ? Vector3(options.scale * local)
+                                 : Vector3(transform.topLeftCorner<3, 3>() * local + transform.topRightCorner<3, 1>());
       if (!p.allFinite())
-        throw Error(path + ": mesh " + std::to_string(m) + " vertex " + std::to_string(i) + " is not finite");
-      auto [it, inserted] = index_of.try_emplace(key_of(p), static_cast<std::uint32_t>(mesh.vertices.size()));
-      if (inserted) mesh.vertices.push_back(p);
-      welded[i] = it->second;
+        throw Error(path + ": mesh " + std::to_string(item.mesh) + " vertex " + std::to_string(i) + " is not finite");
+      welded[i] = welder.insert(p);
     }
     for (unsigned f = 0; f < source->mNumFaces; ++f) {
       const aiFace& face = source->mFaces[f];
@@ -148,23 +434,31 @@ Loaded_mesh load_mesh(const std::string& path, const Mesh_load_options& options)
         ++ignored;
         continue;
       }
-      Mesh_triangle triangle;
-      for (int k = 0; k < 3; ++k) {
-        if (face.mIndices[k] >= source->mNumVertices)
-          throw Error(path + ": mesh " + std::to_string(m) + " face " + std::to_string(f) + " has an index out of range");
-        triangle[k] = welded[face.mIndices[k]];
-      }
+      Mesh_triangle triangle{welded[face.mIndices[0]], welded[face.mIndices[1]], welded[face.mIndices[2]]};
+      if (mirrored) std::swap(triangle[1], triangle[2]);
       mesh.triangles.push_back(triangle);
+      const std::uint32_t local_face = file_face[item.mesh].empty() ? f : file_face[item.mesh][f];
+      source_face.push_back(local_face == none ? none : face_offset[item.mesh] + local_face);
     }
   }
+  seconds.weld = seconds_since(start);
   if (mesh.triangles.empty()) {
     throw Error(path + ": no triangles (" + std::to_string(mesh.vertices.size()) + " vertices, " +
                 std::to_string(ignored) + " points or lines): not a surface mesh");
   }
+  std::vector<std::string> warnings;
+  report_units(scene, warnings);
+  report_float_precision(mesh, warnings);
+  importer.FreeScene();
+
   Loaded_mesh loaded = prepare_mesh(std::move(mesh), options, path);
+  for (std::uint32_t& index : loaded.source_triangle) index = source_face[index];
+  loaded.seconds.import = seconds.import;
+  loaded.seconds.weld = seconds.weld;
   loaded.report.ignored_primitives = ignored;
   if (ignored > 0)
     loaded.report.warnings.push_back(std::to_string(ignored) + " points or lines ignored (not surfaces)");
+  loaded.report.warnings.insert(loaded.report.warnings.end(), warnings.begin(), warnings.end());
   return loaded;
 }
 

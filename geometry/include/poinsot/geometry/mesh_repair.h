@@ -9,6 +9,7 @@
 #include <poinsot/geometry/mesh.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,6 +45,18 @@ struct Mesh_report {
   std::vector<std::string> warnings;      ///< one line each, for the user
 };
 
+/// Wall-clock seconds of each loading stage (`poinsot bench mesh` prints them). `import` and
+/// `weld` are set by io's `load_mesh` only.
+struct Mesh_stage_seconds {
+  double import = 0.0;             ///< reading the file (assimp)
+  double weld = 0.0;               ///< node transforms, unit scale and welding of identical vertices
+  double clean = 0.0;              ///< finite coordinates, repeated-index triangles, unused vertices, zero-area count
+  double edges = 0.0;              ///< edge classification and components
+  double orientation = 0.0;        ///< consistent, then outward orientation
+  double self_intersection = 0.0;  ///< the self-intersection test (0 when skipped)
+  double properties = 0.0;         ///< mass properties, volume, origin and `r_max`
+};
+
 /// A validated mesh with the quantities the grasp tests need (what `prepare_mesh` and io's
 /// `load_mesh` return).
 struct Loaded_mesh {
@@ -54,7 +67,21 @@ struct Loaded_mesh {
   Vector3 origin = Vector3::Zero();  ///< default origin `o`: volume centroid of the closed components, else the area
                                      ///< centroid (with a warning)
   double r_max = 1.0;                ///< largest distance from `origin` to a vertex (SPEC 1), > 0
+  /// for each triangle of `mesh`, the index of the face it came from: in the triangles given
+  /// to `prepare_mesh`, or (io's `load_mesh`) in the file, faces numbered in the file's order
+  /// (mesh after mesh as assimp lists them; a polygon's triangles share the polygon's index)
+  std::vector<std::uint32_t> source_triangle;
+  Mesh_stage_seconds seconds;        ///< time spent in each stage
 };
+
+/// returns whether the surface intersects itself: two triangles meet anywhere but in the
+/// vertices and the edge they share (vertices with equal coordinates are shared), or a
+/// triangle has zero area (CGAL's convention). Exact predicates, complete. O(n log n + k) for
+/// k pairs of triangles whose boxes overlap, pairs sharing a vertex of high degree excepted:
+/// those are paired by the directions of their opposite edges seen from that vertex, so a
+/// fan of d triangles costs O(d log d), not the d^2 of CGAL's `does_self_intersect`
+/// (mesh_repair_self_intersection.cpp says how).
+bool has_self_intersections(const Triangle_mesh& mesh);
 
 /// returns `mesh` validated and repaired (see `Mesh_report`) with its mass properties.
 /// Steps, in order: every coordinate must be finite; triangles with a repeated vertex index
@@ -64,14 +91,17 @@ struct Loaded_mesh {
 /// are flipped to agree with their edge neighbours (keeping each component's majority
 /// orientation); then closed components are turned outward — with CGAL's
 /// `orient_to_bound_a_volume` (exact predicates, nested shells bound their volume) when the
-/// whole mesh is a closed polygon mesh, else per closed component with CGAL's
-/// `is_outward_oriented` (exact), falling back to the sign of the component's signed volume
-/// (floating point) when a component is not a polygon mesh (non-manifold vertex). Then the
-/// optional self-intersection test (exact predicates; touching at a shared vertex or edge is
-/// not an intersection). The volume and origin come from the closed components (floating
-/// point). `where` names the mesh in messages. Throws `Error` when a coordinate is not
-/// finite, a triangle index is out of range, or no triangle with three distinct vertices is
-/// left.
+/// whole mesh is a closed polygon mesh of several components, else per closed component
+/// with the exact test of CGAL's `is_outward_oriented` at the component's highest vertex,
+/// falling back to the sign of the component's signed volume (floating point, with a
+/// warning) when that vertex is non-manifold. Then the optional self-intersection test
+/// (`has_self_intersections`: exact predicates; touching at a shared vertex or edge is not
+/// an intersection). The volume and origin come from the closed components (floating
+/// point). Each part of an open mesh keeps the winding of its file (the majority winding of
+/// its triangles), which is its inward side; a warning says when parts face the origin in
+/// opposite senses. `where` names the mesh in messages. Throws `Error` when a coordinate is
+/// not finite, a triangle index is out of range, or no triangle with three distinct vertices
+/// is left.
 Loaded_mesh prepare_mesh(Triangle_mesh mesh, const Mesh_repair_options& options, const std::string& where);
 
 }  // namespace poinsot
