@@ -30,6 +30,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/box_intersection_d.h>
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
@@ -126,23 +127,120 @@ struct Decide_pair {
   }
 };
 
-/// returns the bounding box of triangle `t`'s arc of directions seen from its corner `k`: a
-/// box that contains the arc for certain (the chord's box grown by the sagitta, which bounds
-/// how far the arc strays from its chord, and by a margin for the rounding of the unit
-/// vectors).
-CGAL::Bbox_3 arc_box(const Soup& soup, std::uint32_t t, int k) {
+/// An axis-aligned box in the principal frame, with the triangle it belongs to.
+struct Extent {
+  Vector3 low, high;
+  std::uint32_t triangle;
+};
+
+/// The vertices in the frame of their principal axes, `M (p - mean)` with M the transposed
+/// eigenvectors of their covariance (floating point): boxes are tighter there around a
+/// tilted cylinder's or disc's long, thin triangles. Only boxes use these coordinates; a
+/// margin covers their rounding, so a box still contains its triangle's image.
+struct Frame {
+  std::vector<Vector3> points;
+  double margin = 0.0;
+};
+
+Frame principal_frame(const Soup& soup) {
+  Frame frame;
+  const std::size_t n = soup.points.size();
+  Vector3 mean = Vector3::Zero();
+  double scale = 0.0;
+  for (const Point_3& p : soup.points) {
+    mean += Vector3(p.x(), p.y(), p.z()) / static_cast<double>(n);
+    scale = std::max({scale, std::abs(p.x()), std::abs(p.y()), std::abs(p.z())});
+  }
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (const Point_3& p : soup.points) {
+    const Vector3 d = Vector3(p.x(), p.y(), p.z()) - mean;
+    covariance += d * d.transpose();
+  }
+  Eigen::Matrix3d map = Eigen::Matrix3d::Identity();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+  if (solver.info() == Eigen::Success && solver.eigenvectors().allFinite()) map = solver.eigenvectors().transpose();
+  frame.points.reserve(n);
+  for (const Point_3& p : soup.points) frame.points.push_back(map * (Vector3(p.x(), p.y(), p.z()) - mean));
+  frame.margin = 1e-13 * (scale + mean.cwiseAbs().maxCoeff()) + 1e-300;
+  return frame;
+}
+
+/// returns the box of triangle `t` in the principal frame.
+Extent triangle_extent(const Soup& soup, const Frame& frame, std::uint32_t t) {
+  const auto& c = soup.triangles[t];
+  const Vector3 &a = frame.points[c[0]], &b = frame.points[c[1]], &d = frame.points[c[2]];
+  return {a.cwiseMin(b).cwiseMin(d).array() - frame.margin, a.cwiseMax(b).cwiseMax(d).array() + frame.margin, t};
+}
+
+/// returns the box of triangle `t`'s arc of directions seen from its corner `k` (in the
+/// principal frame): a box that contains the arc for certain (the chord's box grown by the
+/// sagitta, which bounds how far the arc strays from its chord, and by a margin for the
+/// rounding of the unit vectors).
+Extent arc_extent(const Soup& soup, const Frame& frame, std::uint32_t t, int k) {
   const auto& corners = soup.triangles[t];
-  const Point_3& hub = soup.points[corners[k]];
-  auto unit = [&](const Point_3& q) {
-    const Vector3 d(q.x() - hub.x(), q.y() - hub.y(), q.z() - hub.z());
+  const Vector3& hub = frame.points[corners[k]];
+  auto unit = [&](const Vector3& q) {
+    const Vector3 d = q - hub;
     return Vector3(d / d.norm());
   };
-  const Vector3 u = unit(soup.points[corners[(k + 1) % 3]]);
-  const Vector3 w = unit(soup.points[corners[(k + 2) % 3]]);
-  const double chord2 = (u - w).squaredNorm();
-  const double grow = chord2 / 4.0 + 1e-9;  // sagitta 1 - sqrt(1 - c^2 / 4) <= c^2 / 4
-  const Vector3 low = u.cwiseMin(w).array() - grow, high = u.cwiseMax(w).array() + grow;
-  return CGAL::Bbox_3(low.x(), low.y(), low.z(), high.x(), high.y(), high.z());
+  const Vector3 u = unit(frame.points[corners[(k + 1) % 3]]);
+  const Vector3 w = unit(frame.points[corners[(k + 2) % 3]]);
+  const double grow = (u - w).squaredNorm() / 4.0 + 1e-9;  // sagitta 1 - sqrt(1 - c^2 / 4) <= c^2 / 4
+  return {u.cwiseMin(w).array() - grow, u.cwiseMax(w).array() + grow, t};
+}
+
+/// returns the axes in the order `box_intersection_d` runs fastest on these boxes: the
+/// most selective axis (fewest overlapping pairs in a sample) first, the least selective
+/// second, the other last (measured: its scans run along the first axis, and a degenerate
+/// axis, such as the one across a flat fan, is worst last).
+std::array<int, 3> axis_order(const std::vector<Extent>& a, const std::vector<Extent>& b) {
+  std::array<std::size_t, 3> overlaps{0, 0, 0};
+  if (!a.empty() && !b.empty()) {
+    std::uint64_t state = 0x9E3779B97F4A7C15ull;
+    auto next = [&](std::size_t size) {
+      state ^= state << 13;
+      state ^= state >> 7;
+      state ^= state << 17;
+      return static_cast<std::size_t>(state % size);
+    };
+    for (int sample = 0; sample < 2000; ++sample) {
+      const Extent& x = a[next(a.size())];
+      const Extent& y = b[next(b.size())];
+      for (int k = 0; k < 3; ++k) overlaps[k] += x.low[k] <= y.high[k] && y.low[k] <= x.high[k];
+    }
+  }
+  std::array<int, 3> by_selectivity{0, 1, 2};
+  std::stable_sort(by_selectivity.begin(), by_selectivity.end(), [&](int x, int y) { return overlaps[x] < overlaps[y]; });
+  return {by_selectivity[0], by_selectivity[2], by_selectivity[1]};
+}
+
+std::vector<Box> boxes_of(const std::vector<Extent>& extents, const std::array<int, 3>& order) {
+  std::vector<Box> boxes;
+  boxes.reserve(extents.size());
+  for (const Extent& e : extents) {
+    double low[3], high[3];
+    for (int k = 0; k < 3; ++k) {
+      low[k] = e.low[order[k]];
+      high[k] = e.high[order[k]];
+    }
+    boxes.emplace_back(low, high, e.triangle);
+  }
+  return boxes;
+}
+
+/// decides every pair of triangles of `extents` whose boxes overlap.
+void decide_within(const std::vector<Extent>& extents, const Decide_pair& decide) {
+  if (extents.size() < 2) return;
+  std::vector<Box> boxes = boxes_of(extents, axis_order(extents, extents));
+  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), decide);
+}
+
+/// decides every pair of a triangle of `a` and one of `b` whose boxes overlap.
+void decide_between(const std::vector<Extent>& a, const std::vector<Extent>& b, const Decide_pair& decide) {
+  if (a.empty() || b.empty()) return;
+  const std::array<int, 3> order = axis_order(a, b);
+  std::vector<Box> first = boxes_of(a, order), second = boxes_of(b, order);
+  CGAL::box_intersection_d(first.begin(), first.end(), second.begin(), second.end(), decide);
 }
 
 }  // namespace
@@ -175,37 +273,31 @@ bool has_self_intersections(const Triangle_mesh& mesh) {
     group[i] = group_of_hub[best];
   }
   const Decide_pair decide{&soup};
+  const Frame frame = principal_frame(soup);
   try {
     // pairs sharing a hub, by the arcs seen from it (every triangle of its star, grouped
     // under it or not)
-    std::vector<std::vector<Box>> stars(hubs.size());
+    std::vector<std::vector<Extent>> stars(hubs.size());
     for (std::uint32_t i = 0; i < n; ++i)
       for (int k = 0; k < 3; ++k) {
         const std::uint32_t g = group_of_hub[soup.triangles[i][k]];
-        if (g != none) stars[g].emplace_back(arc_box(soup, i, k), i);
+        if (g != none) stars[g].push_back(arc_extent(soup, frame, i, k));
       }
-    for (std::vector<Box>& star : stars) {
-      CGAL::box_self_intersection_d(star.begin(), star.end(), decide);
+    for (std::vector<Extent>& star : stars) {
+      decide_within(star, decide);
       star = {};
     }
     // every other pair, by the triangles' boxes
-    std::vector<Box> ungrouped;
+    std::vector<Extent> ungrouped, grouped;
+    for (std::uint32_t i = 0; i < n; ++i) (group[i] == none ? ungrouped : grouped).push_back(triangle_extent(soup, frame, i));
+    decide_within(ungrouped, decide);
+    decide_between(ungrouped, grouped, decide);
     int bits = 0;
     while ((std::size_t{1} << bits) < hubs.size()) ++bits;
-    std::vector<Box> grouped;
-    for (std::uint32_t i = 0; i < n; ++i) {
-      const auto& t = soup.triangles[i];
-      const CGAL::Bbox_3 box = soup.points[t[0]].bbox() + soup.points[t[1]].bbox() + soup.points[t[2]].bbox();
-      (group[i] == none ? ungrouped : grouped).emplace_back(box, i);
-    }
-    CGAL::box_self_intersection_d(ungrouped.begin(), ungrouped.end(), decide);
-    if (!grouped.empty()) {
-      CGAL::box_intersection_d(ungrouped.begin(), ungrouped.end(), grouped.begin(), grouped.end(), decide);
-      for (int bit = 0; bit < bits; ++bit) {
-        std::vector<Box> zero, one;
-        for (const Box& box : grouped) ((group[box.info()] >> bit) & 1 ? one : zero).push_back(box);
-        CGAL::box_intersection_d(zero.begin(), zero.end(), one.begin(), one.end(), decide);
-      }
+    for (int bit = 0; bit < bits; ++bit) {
+      std::vector<Extent> zero, one;
+      for (const Extent& e : grouped) ((group[e.triangle] >> bit) & 1 ? one : zero).push_back(e);
+      decide_between(zero, one, decide);
     }
   } catch (const Intersection_found&) {
     return true;
