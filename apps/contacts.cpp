@@ -8,6 +8,7 @@
 #include "options.h"
 #include "progress.h"
 
+#include <poinsot/closure/spatial.h>
 #include <poinsot/closure/verdict.h>
 #include <poinsot/geometry/error.h>
 #include <poinsot/geometry/ray_scene.h>
@@ -16,10 +17,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <iostream>
 #include <memory>
+#include <thread>
 
 namespace poinsot::apps {
 namespace {
@@ -49,6 +55,180 @@ nlohmann::json vector_json(const Vector3& v) { return nlohmann::json::array({v.x
 
 void put_quality(nlohmann::json& line, const char* key, const std::optional<double>& value) {
   if (value && std::isfinite(*value)) line[key] = *value;
+}
+
+/// returns whether candidate `a` ranks before `b`: force closure first, then by the ranking
+/// measure, then by trial index (the order of `Contact_generator::generate`).
+bool ranks_before(const Contact_candidate& a, const Contact_candidate& b, Contact_ranking ranking) {
+  if (a.fc1.force_closure() != b.fc1.force_closure()) return a.fc1.force_closure();
+  if (a.fc1.force_closure()) {
+    if (ranking == Contact_ranking::r_ball) {
+      const double ra = a.hull && a.hull->quality.r_ball_l1 ? *a.hull->quality.r_ball_l1 : -INFINITY;
+      const double rb = b.hull && b.hull->quality.r_ball_l1 ? *b.hull->quality.r_ball_l1 : -INFINITY;
+      if (ra != rb) return ra > rb;
+    }
+    if (ranking == Contact_ranking::q2 && a.fc2 && b.fc2) {
+      const double qa = a.fc2->quality.q2.value_or(INFINITY), qb = b.fc2->quality.q2.value_or(INFINITY);
+      if (qa != qb) return qa < qb;
+    }
+    const double qa = a.fc1.quality.q1.value_or(INFINITY), qb = b.fc1.quality.q1.value_or(INFINITY);
+    if (qa != qb) return qa < qb;
+  }
+  return a.index < b.index;
+}
+
+/// The `Q1` order of a candidate (which candidates get `r_ball` with `q1` and `q2`
+/// ranking): force closure first, then by `Q1`, then by trial index.
+struct Q1_key {
+  bool force_closure;
+  double q1;
+  std::size_t index;
+  bool operator<(const Q1_key& other) const {
+    if (force_closure != other.force_closure) return force_closure;
+    if (force_closure && q1 != other.q1) return q1 < other.q1;
+    return index < other.index;
+  }
+};
+
+Q1_key q1_key(const Contact_candidate& c) {
+  return {c.fc1.force_closure(), c.fc1.quality.q1.value_or(INFINITY), c.index};
+}
+
+/// The best `capacity` items seen so far under `before` (a max-heap on the order, whose top
+/// is the worst kept).
+template <class Item, class Before>
+class Best_kept {
+ public:
+  Best_kept(std::size_t capacity, Before before) : m_capacity(capacity), m_before(before) {}
+  void offer(Item item) {
+    if (m_capacity == 0) return;
+    if (m_items.size() == m_capacity) {
+      if (!m_before(item, m_items.front())) return;
+      std::pop_heap(m_items.begin(), m_items.end(), m_before);
+      m_items.back() = std::move(item);
+    } else {
+      m_items.push_back(std::move(item));
+    }
+    std::push_heap(m_items.begin(), m_items.end(), m_before);
+  }
+  std::vector<Item> take() { return std::move(m_items); }
+
+ private:
+  std::size_t m_capacity;
+  Before m_before;
+  std::vector<Item> m_items;
+};
+
+/// runs trials `0 .. count-1` as `Contact_generator::generate` does but keeps only the
+/// best `keep` candidates (memory bounded by `keep`, not by `count`): the same candidates,
+/// verdicts and order as the first `keep` of `generate`'s, and the same counts. `r_ball` is
+/// measured as `generate` measures it: on every FC candidate with `r_ball` ranking, else on
+/// the kept candidates among the `hull_count` best by `Q1`. Each worker keeps its own best
+/// and its own checker (GLPK's environment is thread-local); the orders are total, so the
+/// outcome does not depend on the threads.
+struct Kept_result {
+  Contact_generation_result result;  ///< `candidates`: the best `keep`
+  std::size_t evaluated = 0;         ///< evaluated candidates, kept or not
+};
+
+Kept_result generate_best(const Contact_generator& generator, const Contact_generation_options& options,
+                          std::size_t keep) {
+  const auto started = std::chrono::steady_clock::now();
+  Spatial_options spatial;
+  spatial.cone = options.cone;
+  spatial.compute_linf = false;
+  spatial.certificate = false;
+  const Contact_ranking ranking = options.ranking;
+  auto by_rank = [ranking](const Contact_candidate& a, const Contact_candidate& b) { return ranks_before(a, b, ranking); };
+  using Kept = Best_kept<Contact_candidate, decltype(by_rank)>;
+  using Kept_keys = Best_kept<Q1_key, std::less<Q1_key>>;
+  const bool hull_all_fc = ranking == Contact_ranking::r_ball;
+  struct Worker {
+    Kept best;
+    Kept_keys hull_keys;
+    std::size_t evaluated = 0, ray_missed = 0, not_antipodal = 0, filtered = 0, force_closure = 0;
+    std::exception_ptr error;
+  };
+  const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
+  const int workers = options.threads > 0 ? options.threads : static_cast<int>(hardware);
+  std::vector<Worker> results;
+  for (int w = 0; w < workers; ++w)
+    results.push_back({Kept(keep, by_rank), Kept_keys(hull_all_fc ? 0 : options.hull_count, std::less<Q1_key>()), 0, 0, 0, 0, 0, nullptr});
+  constexpr std::size_t block = 32;
+  std::atomic<std::size_t> next{0}, done{0};
+  std::atomic<bool> failed{false};
+  auto work = [&](int w) {
+    Worker& worker = results[w];
+    try {
+      Spatial_checker checker(spatial);
+      for (std::size_t begin; !failed && (begin = next.fetch_add(block)) < options.count;) {
+        const std::size_t end = std::min(options.count, begin + block);
+        for (std::size_t i = begin; i < end; ++i) {
+          Contact_proposal proposal = generator.propose(i);
+          switch (proposal.status) {
+            case Candidate_status::accepted: break;
+            case Candidate_status::ray_missed: ++worker.ray_missed; continue;
+            case Candidate_status::not_antipodal: ++worker.not_antipodal; continue;
+            default: ++worker.filtered; continue;
+          }
+          Contact_candidate candidate;
+          candidate.index = i;
+          candidate.fc1 = checker.fc1(generator.grasp(proposal.contacts));
+          if (ranking == Contact_ranking::q2) candidate.fc2 = checker.fc2(generator.grasp(proposal.contacts));
+          if (hull_all_fc && candidate.fc1.force_closure()) candidate.hull = checker.hull(generator.grasp(proposal.contacts));
+          candidate.contacts = std::move(proposal.contacts);
+          candidate.triangles = std::move(proposal.triangles);
+          ++worker.evaluated;
+          worker.force_closure += candidate.fc1.force_closure();
+          worker.hull_keys.offer(q1_key(candidate));
+          worker.best.offer(std::move(candidate));
+        }
+        const std::size_t finished = done += end - begin;
+        if (w == 0 && options.progress) options.progress(finished);
+      }
+    } catch (...) {
+      worker.error = std::current_exception();
+      failed = true;
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int w = 1; w < workers; ++w) threads.emplace_back(work, w);
+  work(0);
+  for (std::thread& thread : threads) thread.join();
+  Kept_result kept;
+  Contact_generation_result& result = kept.result;
+  result.trials = options.count;
+  std::vector<Q1_key> hull_keys;
+  for (Worker& worker : results) {
+    if (worker.error) std::rethrow_exception(worker.error);
+    kept.evaluated += worker.evaluated;
+    result.ray_missed += worker.ray_missed;
+    result.not_antipodal += worker.not_antipodal;
+    result.filtered += worker.filtered;
+    result.force_closure += worker.force_closure;
+    for (Contact_candidate& candidate : worker.best.take()) result.candidates.push_back(std::move(candidate));
+    for (const Q1_key& key : worker.hull_keys.take()) hull_keys.push_back(key);
+  }
+  std::sort(result.candidates.begin(), result.candidates.end(), by_rank);
+  if (result.candidates.size() > keep) result.candidates.resize(keep);
+  if (!hull_all_fc) {
+    // r_ball on the kept candidates among the hull_count best by Q1 (of all evaluated)
+    std::sort(hull_keys.begin(), hull_keys.end());
+    if (hull_keys.size() > options.hull_count) hull_keys.resize(options.hull_count);
+    Spatial_checker checker(spatial);
+    for (Contact_candidate& candidate : result.candidates)
+      if (std::binary_search(hull_keys.begin(), hull_keys.end(), q1_key(candidate)))
+        candidate.hull = checker.hull(generator.grasp(candidate.contacts));
+  }
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return kept;
+}
+
+/// returns the file's own number of the face under triangle `triangle` of the loaded mesh
+/// (null when the loader could not tell).
+nlohmann::json file_face(const Loaded_mesh& loaded, std::uint32_t triangle) {
+  if (triangle >= loaded.source_triangle.size() || loaded.source_triangle[triangle] == UINT32_MAX) return nullptr;
+  return loaded.source_triangle[triangle];
 }
 
 int run_contacts(const Contacts_arguments& args) {
@@ -101,7 +281,17 @@ int run_contacts(const Contacts_arguments& args) {
   scene.commit();
   auto progress = std::make_shared<Progress>("contacts", static_cast<long long>(args.count));
   options.progress = [progress](std::size_t done) { progress->update(static_cast<long long>(done)); };
-  const Contact_generation_result result = generate_contacts(scene, object, loaded.origin, loaded.r_max, options);
+  // with --top, only the candidates printed or drawn are kept (memory does not grow with --count)
+  const std::size_t keep = args.top > 0 ? std::max<std::size_t>(args.top, args.out.empty() ? 0 : args.best) : 0;
+  const Contact_generator generator(scene, object, loaded.origin, loaded.r_max, options);
+  Kept_result kept;
+  if (keep > 0) {
+    kept = generate_best(generator, options, keep);
+  } else {
+    kept.result = generator.generate();
+    kept.evaluated = kept.result.candidates.size();
+  }
+  const Contact_generation_result& result = kept.result;
   progress->update(static_cast<long long>(args.count));
   progress->finish();
 
@@ -127,7 +317,7 @@ int run_contacts(const Contacts_arguments& args) {
       contacts.push_back({{"point", vector_json(contact.point)},
                           {"normal", vector_json(contact.normal)},
                           {"mu", contact.mu},
-                          {"triangle", candidate.triangles[i]}});
+                          {"triangle", file_face(loaded, candidate.triangles[i])}});
     }
     line["contacts"] = contacts;
     text += line.dump();
@@ -147,7 +337,7 @@ int run_contacts(const Contacts_arguments& args) {
 
   const Mesh_report& report = loaded.report;
   for (const std::string& warning : report.warnings) std::cerr << "poinsot contacts: warning: " << warning << "\n";
-  const double rate = result.seconds > 0 ? static_cast<double>(result.candidates.size()) / result.seconds : 0.0;
+  const double rate = result.seconds > 0 ? static_cast<double>(kept.evaluated) / result.seconds : 0.0;
   std::fprintf(stderr,
                "poinsot contacts: %s: %zu triangles, %s, volume %.6g, r_max %.6g\n"
                "poinsot contacts: %s, mu %.3g, seed %llu: %zu trials, %zu ray misses, %zu not antipodal, %zu filtered, "
@@ -155,8 +345,8 @@ int run_contacts(const Contacts_arguments& args) {
                args.mesh.c_str(), loaded.mesh.size(), report.closed ? "closed" : "open", loaded.volume, loaded.r_max,
                std::string(contact_kind_name(options.kind)).c_str(), args.mu,
                static_cast<unsigned long long>(args.seed), result.trials, result.ray_missed, result.not_antipodal,
-               result.filtered, result.candidates.size(), result.force_closure,
-               result.candidates.empty() ? 0.0 : 100.0 * result.force_closure / result.candidates.size(), result.seconds,
+               result.filtered, kept.evaluated, result.force_closure,
+               kept.evaluated == 0 ? 0.0 : 100.0 * result.force_closure / kept.evaluated, result.seconds,
                rate);
   if (!args.out.empty())
     std::fprintf(stderr, "poinsot contacts: wrote %s (best %d force-closure grasps)\n", args.out.c_str(),
@@ -169,6 +359,11 @@ const Command_registration registration{
     [](CLI::App& command) {
       auto args = std::make_shared<Contacts_arguments>();
       command.add_option("mesh", args->mesh, "mesh file (OBJ, STL, PLY, OFF, glTF/GLB, ...)")->required();
+      command.footer(
+          "Meshes: closed parts are turned outward. An open mesh, or an open part of one, keeps its file's "
+          "winding: its inward side, where the contact normals point, is the side from which its triangles' "
+          "corners turn clockwise (a warning says when parts are wound against each other). Output "
+          "\"triangle\" numbers are the file's own faces (a polygon's triangles share its number).");
       command.add_option("--kind", args->kind, "three-ray, four-ray or antipodal")->capture_default_str();
       command.add_option("--count", args->count, "trials (candidates proposed), 1 to 1e9")->check(integer_range<long long>(1, 1000000000))->capture_default_str();
       command.add_option("--mu", args->mu, "Coulomb friction coefficient")->capture_default_str();

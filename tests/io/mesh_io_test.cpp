@@ -12,6 +12,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace poinsot {
 namespace {
@@ -151,6 +152,87 @@ TEST(MeshIo, MissingUnknownAndTrianglelessFilesAreOneLineErrors) {
   }
 }
 
+bool warns(const Loaded_mesh& loaded, const std::string& fragment) {
+  for (const std::string& w : loaded.report.warnings)
+    if (w.find(fragment) != std::string::npos) return true;
+  return false;
+}
+
+TEST(MeshIo, SourceTrianglesAreTheFilesFaceNumbers) {
+  // six quads, two triangles each
+  const Loaded_mesh box = load_mesh(models + "/OBJ/box.obj");
+  ASSERT_EQ(box.source_triangle.size(), 12u);
+  std::vector<std::uint32_t> per_face(6, 0);
+  for (std::uint32_t face : box.source_triangle) {
+    ASSERT_LT(face, 6u);
+    ++per_face[face];
+  }
+  EXPECT_EQ(per_face, std::vector<std::uint32_t>(6, 2));
+  // one concave 66-gon: 64 triangles, all of face 0
+  const Loaded_mesh concave = load_mesh(models + "/OBJ/concave_polygon.obj");
+  EXPECT_EQ(concave.source_triangle, std::vector<std::uint32_t>(64, 0));
+  // a triangle file with a face dropped (repeated vertex) and a line: later faces keep their
+  // numbers
+  const std::string path = temporary_path("dropped.obj");
+  write_text(path, "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 1 2\nl 1 4\nf 1 2 4\nf 2 3 4\nf 3 1 4\n");
+  const Loaded_mesh tetrahedron = load_mesh(path);
+  ASSERT_EQ(tetrahedron.mesh.size(), 4u);
+  EXPECT_EQ(tetrahedron.report.removed_triangles, 1u);
+  EXPECT_EQ(tetrahedron.report.ignored_primitives, 1u);
+  EXPECT_TRUE(tetrahedron.report.closed);
+  EXPECT_EQ(tetrahedron.source_triangle, (std::vector<std::uint32_t>{0, 3, 4, 5}));
+}
+
+TEST(MeshIo, UnitConversionsAreReported) {
+  // assimp applies Collada's <unit meter="0.01"> and <up_axis> to the root node
+  const Loaded_mesh duck = load_mesh(models + "/Collada/duck.dae");
+  EXPECT_TRUE(warns(duck, "Collada unit: coordinates multiplied by 0.01")) << duck.report.warnings.size();
+  EXPECT_LT((duck.properties.box.max - duck.properties.box.min).maxCoeff(), 5.0);  // metres, not centimetres
+  EXPECT_TRUE(warns(load_mesh(models + "/Collada/cube_tristrips.dae"), "Collada up axis"));
+  EXPECT_TRUE(warns(load_mesh(models + "/FBX/box.fbx"), "FBX unit: 1 file unit = 100 cm"));
+  EXPECT_FALSE(warns(load_mesh(models + "/OFF/Cube.off"), "unit"));
+}
+
+TEST(MeshIo, CoordinatesFarFromTheOriginForTheirSizeAreReported) {
+  // assimp reads single precision: 1e5 away, a unit tetrahedron keeps about 7e-3 of its size
+  auto tetrahedron = [](double offset) {
+    std::ostringstream text;
+    text.precision(17);
+    for (const Vector3& p : {Vector3(0, 0, 0), Vector3(1, 0, 0), Vector3(0, 1, 0), Vector3(0, 0, 1)})
+      text << "v " << p.x() + offset << ' ' << p.y() << ' ' << p.z() << '\n';
+    text << "f 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\n";
+    return text.str();
+  };
+  const std::string far = temporary_path("far.obj"), near = temporary_path("near.obj");
+  write_text(far, tetrahedron(1e5));
+  write_text(near, tetrahedron(10.0));
+  EXPECT_TRUE(warns(load_mesh(far), "single precision"));
+  EXPECT_FALSE(warns(load_mesh(near), "single precision"));
+}
+
+TEST(MeshIo, MirroringNodeTransformsKeepTheFilesInwardSide) {
+  // one triangle, counter-clockwise about +z in its node, mirrored in x by the node: the
+  // loaded triangle still faces +z (the side the file's winding gives, glTF 2.0 3.7.2.1)
+  const std::string path = temporary_path("mirrored.gltf");
+  // positions (0,0,0) (1,0,0) (0,1,0) as float32, indices 0 1 2 as uint16 (+ padding)
+  const std::string buffer =
+      "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAABAAIAAAA=";
+  write_text(path, R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],)"
+                   R"("nodes":[{"mesh":0,"scale":[-1,1,1]}],)"
+                   R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],)"
+                   R"("buffers":[{"byteLength":44,"uri":"data:application/octet-stream;base64,)" +
+                       buffer + R"("}],)"
+                   R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":6}],)"
+                   R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]},)"
+                   R"({"bufferView":1,"componentType":5123,"count":3,"type":"SCALAR"}]})");
+  Mesh_load_options options;
+  options.check_self_intersections = false;
+  const Loaded_mesh loaded = load_mesh(path, options);
+  ASSERT_EQ(loaded.mesh.size(), 1u);
+  EXPECT_LT(bounding_box(loaded.mesh).min.x(), -0.5);  // mirrored
+  EXPECT_GT(triangle_normal(loaded.mesh, 0).z(), 0.0);
+}
+
 TEST(MeshIo, WrittenMarkersReloadAsMeshes) {
   const Triangle_mesh mesh = box(1.0, 1.0, 1.0);
   const std::vector<std::vector<Contact_3>> grasps = {
@@ -228,6 +310,58 @@ TEST(ContactsCommand, WritesRankedJsonLinesAndAViewableFile) {
   // the same seed on one thread prints the same candidates
   const Command_result again = run_poinsot("contacts " + models + "/OFF/Wuson.off --count 600 --seed 3 --threads 1");
   EXPECT_EQ(again.out, r.out);
+}
+
+TEST(ContactsCommand, TopKeepsOnlyThePrintedCandidatesWithTheSameOutput) {
+  // --top keeps a bounded heap of the best: the same lines and counts as the full ranking's
+  for (const std::string rank : {"q1", "q2", "r_ball"}) {
+    SCOPED_TRACE(rank);
+    const std::string common = "contacts " + models + "/OFF/Wuson.off --count 800 --seed 5 --threads 2 --rank " + rank;
+    const Command_result all = run_poinsot(common);
+    const Command_result top = run_poinsot(common + " --top 6 --hull-count 4");
+    const Command_result all_hull = run_poinsot(common + " --hull-count 4");
+    ASSERT_EQ(all.status, 0) << all.err;
+    ASSERT_EQ(top.status, 0) << top.err;
+    std::istringstream lines(all_hull.out);
+    std::string first_six;
+    for (std::string line; first_six.size() < top.out.size() && std::getline(lines, line);) first_six += line + "\n";
+    EXPECT_EQ(top.out, first_six);
+    EXPECT_EQ(std::count(top.out.begin(), top.out.end(), '\n'), 6);
+    // the summary's counts (all but the times)
+    auto counts = [](const std::string& err) {
+      const std::size_t at = err.find("trials");
+      return err.substr(at, err.find(" s (", at) - at - 6);
+    };
+    EXPECT_EQ(counts(top.err), counts(all.err));
+  }
+}
+
+TEST(ContactsCommand, TriangleNumbersAreTheFilesFaces) {
+  // a tetrahedron whose file starts with a face that is dropped (repeated vertex): the
+  // printed triangle of each contact is the file's face the contact lies on
+  const std::string path = temporary_path("tetrahedron.obj");
+  write_text(path, "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 1 2\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\n");
+  const std::vector<Vector3> v = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  const std::vector<std::array<int, 3>> faces = {{0, 0, 1}, {0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {2, 0, 3}};
+  const Command_result r = run_poinsot("contacts " + path + " --count 200 --seed 2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::istringstream lines(r.out);
+  std::size_t contacts = 0;
+  for (std::string line; std::getline(lines, line);) {
+    const nlohmann::json candidate = nlohmann::json::parse(line);
+    for (const auto& contact : candidate.at("contacts")) {
+      const std::size_t face = contact.at("triangle").get<std::size_t>();
+      ASSERT_GE(face, 1u);
+      ASSERT_LT(face, faces.size());
+      const auto& f = faces[face];
+      const Vector3 normal = (v[f[1]] - v[f[0]]).cross(v[f[2]] - v[f[0]]).normalized();
+      const Vector3 point(contact.at("point")[0].get<double>(), contact.at("point")[1].get<double>(),
+                          contact.at("point")[2].get<double>());
+      EXPECT_NEAR(normal.dot(point - v[f[0]]), 0.0, 1e-6) << line;  // Embree's hit, in single precision
+      ++contacts;
+    }
+  }
+  EXPECT_GT(contacts, 10u);
 }
 
 TEST(ContactsCommand, BadInputExitsTwoWithOneLineAndNoFile) {
