@@ -14,6 +14,8 @@
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <sys/mman.h>
+
 #include <algorithm>
 #include <chrono>
 #include <numeric>
@@ -33,6 +35,33 @@ using Clock = std::chrono::steady_clock;
 constexpr std::uint32_t none = UINT32_MAX;
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+/// returns `p` as a CGAL point (the same doubles).
+Point_3 point_of(const Vector3& p) { return {p.x(), p.y(), p.z()}; }
+
+/// gives `v` room for `n` elements and, for a big buffer, asks the kernel to back it with
+/// transparent huge pages: fewer page faults when it is first written (on this VM a page
+/// fault costs microseconds; 4 KB pages made a fifth of the time of loading a 1M-triangle
+/// mesh). Ignored where transparent huge pages are off.
+template <class T>
+void reserve_huge(std::vector<T>& v, std::size_t n) {
+  v.reserve(n);
+  constexpr std::uintptr_t huge = std::uintptr_t{2} << 20;
+  const std::size_t bytes = n * sizeof(T);
+  if (bytes < 2 * huge) return;
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(v.data()) + huge - 1) & ~(huge - 1);
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(v.data()) + bytes) & ~(huge - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+}
+
+/// returns a vector of `n` copies of `value`, in huge pages when big (`reserve_huge`).
+template <class T>
+std::vector<T> huge_vector(std::size_t n, T value) {
+  std::vector<T> v;
+  reserve_huge(v, n);
+  v.assign(n, value);
+  return v;
+}
 
 /// reverses triangle `t` and counts it in `report.flipped_triangles`.
 void flip(Mesh_triangle& t, Mesh_report& report) {
@@ -55,7 +84,7 @@ void check_finite_coordinates(const Triangle_mesh& mesh, const std::string& wher
 void remove_repeated_index_triangles(Triangle_mesh& mesh, const std::string& where, Mesh_report& report,
                                      std::vector<std::uint32_t>& source) {
   source.clear();
-  source.reserve(mesh.triangles.size());
+  reserve_huge(source, mesh.triangles.size());
   std::size_t kept = 0;
   for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
     const Mesh_triangle t = mesh.triangles[i];
@@ -76,7 +105,7 @@ void remove_repeated_index_triangles(Triangle_mesh& mesh, const std::string& whe
 /// drops the vertices no triangle uses (CGAL's orientation tests would pick an isolated
 /// vertex), renumbering the others in order of first use.
 void remove_unused_vertices(Triangle_mesh& mesh) {
-  std::vector<std::uint32_t> remap(mesh.vertices.size(), none);
+  std::vector<std::uint32_t> remap = huge_vector(mesh.vertices.size(), none);
   std::uint32_t used = 0;
   for (Mesh_triangle& t : mesh.triangles)
     for (std::uint32_t& index : t) {
@@ -88,16 +117,19 @@ void remove_unused_vertices(Triangle_mesh& mesh) {
     for (std::uint32_t i = 0; i < used && identity; ++i) identity = remap[i] == i;
     if (identity) return;
   }
-  std::vector<Vector3> kept(used);
+  std::vector<Vector3> kept;
+  reserve_huge(kept, used);
+  kept.resize(used);
   for (std::size_t i = 0; i < remap.size(); ++i)
     if (remap[i] != none) kept[remap[i]] = mesh.vertices[i];
   mesh.vertices = std::move(kept);
 }
 
 /// returns the number of triangles with collinear corners (exact predicate).
-std::size_t count_zero_area_triangles(const Triangle_mesh& mesh, const std::vector<Point_3>& points) {
+std::size_t count_zero_area_triangles(const Triangle_mesh& mesh) {
   std::size_t count = 0;
-  for (const Mesh_triangle& t : mesh.triangles) count += CGAL::collinear(points[t[0]], points[t[1]], points[t[2]]);
+  for (const Mesh_triangle& t : mesh.triangles)
+    count += CGAL::collinear(point_of(mesh.vertices[t[0]]), point_of(mesh.vertices[t[1]]), point_of(mesh.vertices[t[2]]));
   return count;
 }
 
@@ -106,7 +138,11 @@ std::size_t count_zero_area_triangles(const Triangle_mesh& mesh, const std::vect
 
 struct Union_find {
   std::vector<std::uint32_t> parent;
-  explicit Union_find(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
+  explicit Union_find(std::size_t n) {
+    reserve_huge(parent, n);
+    parent.resize(n);
+    std::iota(parent.begin(), parent.end(), 0u);
+  }
   std::uint32_t find(std::uint32_t i) {
     while (parent[i] != i) i = parent[i] = parent[parent[i]];
     return i;
@@ -133,13 +169,15 @@ struct Edge_adjacency {
 /// smaller vertex, then a sort of each vertex's few edges: linear for bounded degree.
 std::vector<std::uint32_t> slots_by_edge(const Triangle_mesh& mesh) {
   const std::size_t n = mesh.triangles.size();
-  std::vector<std::uint32_t> start(mesh.vertices.size() + 1, 0);
+  std::vector<std::uint32_t> start = huge_vector<std::uint32_t>(mesh.vertices.size() + 1, 0);
   for (const Mesh_triangle& t : mesh.triangles)
     for (int k = 0; k < 3; ++k) ++start[std::min(t[k], t[(k + 1) % 3]) + 1];
   std::partial_sum(start.begin(), start.end(), start.begin());
-  std::vector<std::uint32_t> slots(3 * n);
+  std::vector<std::uint32_t> slots = huge_vector<std::uint32_t>(3 * n, 0);
   {
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    std::vector<std::uint32_t> fill;
+    reserve_huge(fill, start.size() - 1);
+    fill.assign(start.begin(), start.end() - 1);
     for (std::uint32_t i = 0; i < n; ++i) {
       const Mesh_triangle& t = mesh.triangles[i];
       for (std::uint32_t k = 0; k < 3; ++k) slots[fill[std::min(t[k], t[(k + 1) % 3])]++] = 3 * i + k;
@@ -149,12 +187,20 @@ std::vector<std::uint32_t> slots_by_edge(const Triangle_mesh& mesh) {
     const Mesh_triangle& t = mesh.triangles[slot / 3];
     return std::max(t[slot % 3], t[(slot % 3 + 1) % 3]);
   };
+  // each vertex's few edges by larger vertex, then slot (so an edge's slots are in
+  // increasing triangle order): insertion sort for the usual handful, std::sort for hubs
+  auto before = [&](std::uint32_t a, std::uint32_t b) {
+    const std::uint32_t la = larger(a), lb = larger(b);
+    return la != lb ? la < lb : a < b;
+  };
   for (std::size_t v = 0; v + 1 < start.size(); ++v) {
-    // slots were filled in increasing triangle order: a stable sort on the larger vertex
-    // keeps each edge's slots in increasing triangle order
     const auto begin = slots.begin() + start[v], end = slots.begin() + start[v + 1];
-    if (end - begin > 1)
-      std::stable_sort(begin, end, [&](std::uint32_t a, std::uint32_t b) { return larger(a) < larger(b); });
+    if (end - begin > 16) {
+      std::sort(begin, end, before);
+      continue;
+    }
+    for (auto i = begin + (begin != end); i < end; ++i)
+      for (auto j = i; j != begin && before(*j, *(j - 1)); --j) std::iter_swap(j, j - 1);
   }
   return slots;
 }
@@ -164,8 +210,8 @@ std::vector<std::uint32_t> slots_by_edge(const Triangle_mesh& mesh) {
 Edge_adjacency analyse_edges(const Triangle_mesh& mesh, Mesh_report& report) {
   const std::size_t n = mesh.triangles.size();
   const std::vector<std::uint32_t> slots = slots_by_edge(mesh);
-  Edge_adjacency edges{std::vector<std::uint32_t>(3 * n, none), std::vector<std::uint8_t>(3 * n, 0),
-                       std::vector<std::uint8_t>(n, 0), Union_find(n)};
+  Edge_adjacency edges{huge_vector(3 * n, none), huge_vector<std::uint8_t>(3 * n, 0), huge_vector<std::uint8_t>(n, 0),
+                       Union_find(n)};
   auto key_of = [&](std::uint32_t slot) {
     const Mesh_triangle& t = mesh.triangles[slot / 3];
     return edge_key(t[slot % 3], t[(slot % 3 + 1) % 3]);
@@ -210,8 +256,8 @@ struct Components {
 Components find_components(Edge_adjacency& edges, Mesh_report& report) {
   const std::size_t n = edges.on_bad_edge.size();
   Components components;
-  components.of.resize(n);
-  std::vector<std::uint32_t> index_of_root(n, none);
+  components.of = huge_vector<std::uint32_t>(n, 0);
+  std::vector<std::uint32_t> index_of_root = huge_vector(n, none);
   for (std::uint32_t i = 0; i < n; ++i) {
     const std::uint32_t root = edges.connected.find(i);
     if (index_of_root[root] == none) {
@@ -237,8 +283,9 @@ Components find_components(Edge_adjacency& edges, Mesh_report& report) {
 void orient_consistently(Triangle_mesh& mesh, const Edge_adjacency& edges, bool fix, Components& components,
                          Mesh_report& report) {
   const std::size_t n = mesh.triangles.size();
-  std::vector<std::int8_t> flipped(n, -1);
+  std::vector<std::int8_t> flipped = huge_vector<std::int8_t>(n, -1);
   std::vector<std::uint32_t> patch;
+  reserve_huge(patch, n);
   for (std::uint32_t seed = 0; seed < n; ++seed) {
     if (flipped[seed] >= 0) continue;
     patch.clear();
@@ -314,6 +361,13 @@ bool has_non_manifold_vertex(const Triangle_mesh& mesh, const Edge_adjacency& ed
   return false;
 }
 
+std::vector<Point_3> points_of(const Triangle_mesh& mesh) {
+  std::vector<Point_3> points;
+  points.reserve(mesh.vertices.size());
+  for (const Vector3& p : mesh.vertices) points.push_back({p.x(), p.y(), p.z()});
+  return points;
+}
+
 /// returns whether the face of `sm` with index `face` runs the same way as `triangle`.
 bool same_cycle(const Surface_mesh& sm, Surface_mesh::Face_index face, const Mesh_triangle& triangle,
                 const std::vector<Point_3>& points) {
@@ -332,9 +386,9 @@ bool same_cycle(const Surface_mesh& sm, Surface_mesh::Face_index face, const Mes
 /// `orient_to_bound_a_volume`, exact predicates: nested shells bound the volume between
 /// them). Returns false, changing nothing, when the mesh is not a polygon mesh (a
 /// non-manifold vertex).
-bool orient_mesh_to_bound_a_volume(Triangle_mesh& mesh, const std::vector<Point_3>& points,
-                                   const Edge_adjacency& edges, Mesh_report& report) {
+bool orient_mesh_to_bound_a_volume(Triangle_mesh& mesh, const Edge_adjacency& edges, Mesh_report& report) {
   if (has_non_manifold_vertex(mesh, edges)) return false;
+  const std::vector<Point_3> points = points_of(mesh);
   Surface_mesh sm;
   PMP::polygon_soup_to_polygon_mesh(points, polygons_of(mesh), sm);
   if (sm.number_of_faces() != mesh.triangles.size()) return false;
@@ -375,19 +429,19 @@ bool is_single_fan(std::vector<Fan_corner> corners) {
 /// CGAL's `is_outward_oriented` (Polygon_mesh_processing/orientation.h), done on the fan of
 /// the highest vertex alone: the edge of least slope at `top` and the projections to the xy
 /// plane of its two triangles decide.
-bool is_fan_of_top_vertex_outward(const std::vector<Point_3>& points, std::uint32_t top,
-                                  const std::vector<Fan_corner>& corners) {
+bool is_fan_of_top_vertex_outward(const Triangle_mesh& mesh, std::uint32_t top, const std::vector<Fan_corner>& corners) {
   const Kernel kernel;
   const auto compare_slope = kernel.compare_slope_3_object();
-  const Point_3& p2 = points[top];
+  auto point = [&](std::uint32_t v) { return point_of(mesh.vertices[v]); };
+  const Point_3 p2 = point(top);
   std::size_t least = 0;  // the halfedge previous -> top of least slope
   for (std::size_t i = 1; i < corners.size(); ++i)
-    if (compare_slope(points[corners[i].previous], p2, points[corners[least].previous], p2) == CGAL::SMALLER) least = i;
-  const Point_3& p1 = points[corners[least].previous];
-  const Point_3& p3 = points[corners[least].next];  // third corner of that halfedge's triangle
-  const Point_3* p4 = nullptr;                       // third corner of the triangle across it
+    if (compare_slope(point(corners[i].previous), p2, point(corners[least].previous), p2) == CGAL::SMALLER) least = i;
+  const Point_3 p1 = point(corners[least].previous);
+  const Point_3 p3 = point(corners[least].next);  // third corner of that halfedge's triangle
+  std::optional<Point_3> p4;                       // third corner of the triangle across it
   for (const Fan_corner& corner : corners)
-    if (corner.next == corners[least].previous) p4 = &points[corner.previous];
+    if (corner.next == corners[least].previous) p4 = point(corner.previous);
   if (!p4) return true;  // cannot happen on a closed manifold fan
   auto xy = [](const Point_3& p) { return Point_2(p.x(), p.y()); };
   const CGAL::Orientation p1p2p3 = CGAL::orientation(xy(p1), xy(p2), xy(p3));
@@ -403,25 +457,25 @@ bool is_fan_of_top_vertex_outward(const std::vector<Point_3>& points, std::uint3
 /// exact test of `is_fan_of_top_vertex_outward` at a highest vertex (exact comparison of z)
 /// that is manifold, or the sign of the component's signed volume (floating point, with a
 /// warning) when every highest vertex is non-manifold.
-bool is_component_outward(const Triangle_mesh& mesh, const std::vector<Point_3>& points,
-                          const std::vector<std::uint32_t>& members, std::uint32_t component, Mesh_report& report) {
+bool is_component_outward(const Triangle_mesh& mesh, const std::vector<std::uint32_t>& members,
+                          std::uint32_t component, Mesh_report& report) {
   double top_z = -INFINITY;
   for (std::uint32_t i : members)
-    for (std::uint32_t v : mesh.triangles[i]) top_z = std::max(top_z, points[v].z());
+    for (std::uint32_t v : mesh.triangles[i]) top_z = std::max(top_z, mesh.vertices[v].z());
   // the highest vertices in order of first use, each with its fan
   std::vector<std::uint32_t> tops;
   std::unordered_map<std::uint32_t, std::vector<Fan_corner>> fans;
   for (std::uint32_t i : members) {
     const Mesh_triangle& t = mesh.triangles[i];
     for (int k = 0; k < 3; ++k) {
-      if (points[t[k]].z() != top_z) continue;
+      if (mesh.vertices[t[k]].z() != top_z) continue;
       auto [it, inserted] = fans.try_emplace(t[k]);
       if (inserted) tops.push_back(t[k]);
       it->second.push_back({t[(k + 2) % 3], t[(k + 1) % 3]});
     }
   }
   for (std::uint32_t top : tops)
-    if (is_single_fan(fans[top])) return is_fan_of_top_vertex_outward(points, top, fans[top]);
+    if (is_single_fan(fans[top])) return is_fan_of_top_vertex_outward(mesh, top, fans[top]);
   Triangle_mesh part;
   part.vertices = mesh.vertices;
   for (std::uint32_t i : members) part.triangles.push_back(mesh.triangles[i]);
@@ -435,18 +489,17 @@ std::vector<std::vector<std::uint32_t>> members_of_components(const Components& 
   std::vector<std::size_t> sizes(components.closed.size(), 0);
   for (std::uint32_t c : components.of) ++sizes[c];
   std::vector<std::vector<std::uint32_t>> members(components.closed.size());
-  for (std::size_t c = 0; c < members.size(); ++c) members[c].reserve(sizes[c]);
+  for (std::size_t c = 0; c < members.size(); ++c) reserve_huge(members[c], sizes[c]);
   for (std::uint32_t i = 0; i < components.of.size(); ++i) members[components.of[i]].push_back(i);
   return members;
 }
 
 /// turns every closed component outward on its own (see `is_component_outward`).
-void orient_components_outward(Triangle_mesh& mesh, const std::vector<Point_3>& points, const Components& components,
-                               Mesh_report& report) {
+void orient_components_outward(Triangle_mesh& mesh, const Components& components, Mesh_report& report) {
   const std::vector<std::vector<std::uint32_t>> members_of = members_of_components(components);
   for (std::uint32_t c = 0; c < components.closed.size(); ++c) {
     if (!components.closed[c]) continue;
-    if (is_component_outward(mesh, points, members_of[c], c, report)) continue;
+    if (is_component_outward(mesh, members_of[c], c, report)) continue;
     for (std::uint32_t i : members_of[c]) flip(mesh.triangles[i], report);
   }
 }
@@ -455,17 +508,17 @@ void orient_components_outward(Triangle_mesh& mesh, const std::vector<Point_3>& 
 /// several components, so that nested shells bound a volume, else component by component);
 /// without `fix`, only reports whether the mesh as given is closed, consistent and of
 /// positive volume.
-void orient_outward(Triangle_mesh& mesh, const std::vector<Point_3>& points, const Edge_adjacency& edges,
-                    const Components& components, bool fix, Mesh_report& report) {
+void orient_outward(Triangle_mesh& mesh, const Edge_adjacency& edges, const Components& components, bool fix,
+                    Mesh_report& report) {
   if (!fix) {
     report.outward = report.closed && report.consistently_oriented && mesh_properties(mesh).signed_volume > 0.0;
     return;
   }
   if (!report.orientable) return;
   if (report.closed && report.components > 1)
-    report.outward = orient_mesh_to_bound_a_volume(mesh, points, edges, report);
+    report.outward = orient_mesh_to_bound_a_volume(mesh, edges, report);
   if (!report.outward) {
-    orient_components_outward(mesh, points, components, report);
+    orient_components_outward(mesh, components, report);
     report.outward = report.closed_components > 0;
   }
 }
@@ -516,12 +569,14 @@ void set_volume_and_origin(const Components& components, Loaded_mesh& loaded) {
     loaded.volume = loaded.properties.signed_volume;
     loaded.origin = loaded.properties.volume_centroid;
   } else if (report.orientable && report.closed_components > 0) {
+    // the closed components on the same vertices (lent, not copied)
     Triangle_mesh solid;
-    solid.vertices = mesh.vertices;
-    solid.triangles.reserve(mesh.triangles.size());
+    solid.vertices = std::move(loaded.mesh.vertices);
+    reserve_huge(solid.triangles, mesh.triangles.size());
     for (std::uint32_t i = 0; i < mesh.triangles.size(); ++i)
       if (components.closed[components.of[i]]) solid.triangles.push_back(mesh.triangles[i]);
     const Mesh_properties solid_properties = mesh_properties(solid);
+    loaded.mesh.vertices = std::move(solid.vertices);
     if (solid_properties.signed_volume > 0.0) {
       loaded.volume = solid_properties.signed_volume;
       loaded.origin = solid_properties.volume_centroid;
@@ -586,12 +641,6 @@ void warn_about_parts_wound_against_each_other(const Loaded_mesh& loaded, const 
                               "part keeps its file's winding, which gives its inward side)");
 }
 
-std::vector<Point_3> points_of(const Triangle_mesh& mesh) {
-  std::vector<Point_3> points;
-  points.reserve(mesh.vertices.size());
-  for (const Vector3& p : mesh.vertices) points.push_back({p.x(), p.y(), p.z()});
-  return points;
-}
 
 }  // namespace
 
@@ -603,8 +652,7 @@ Loaded_mesh prepare_mesh(Triangle_mesh mesh, const Mesh_repair_options& options,
   check_finite_coordinates(mesh, where);
   remove_repeated_index_triangles(mesh, where, report, loaded.source_triangle);
   remove_unused_vertices(mesh);
-  const std::vector<Point_3> points = points_of(mesh);
-  report.degenerate_triangles = count_zero_area_triangles(mesh, points);
+  report.degenerate_triangles = count_zero_area_triangles(mesh);
   seconds.clean = seconds_since(start);
 
   start = Clock::now();
@@ -614,7 +662,7 @@ Loaded_mesh prepare_mesh(Triangle_mesh mesh, const Mesh_repair_options& options,
 
   start = Clock::now();
   orient_consistently(mesh, edges, options.fix_orientation, components, report);
-  orient_outward(mesh, points, edges, components, options.fix_orientation, report);
+  orient_outward(mesh, edges, components, options.fix_orientation, report);
   seconds.orientation = seconds_since(start);
 
   start = Clock::now();

@@ -7,14 +7,17 @@
 #include <assimp/commonMetaData.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <sys/mman.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <sstream>
 
@@ -80,6 +83,20 @@ void check_declared_counts(const std::string& path, std::uintmax_t file_size) {
 
 using Clock = std::chrono::steady_clock;
 
+/// gives `v` room for `n` elements and, for a big buffer, asks the kernel to back it with
+/// transparent huge pages: fewer page faults when it is first written (on this VM a page
+/// fault costs microseconds). Ignored where transparent huge pages are off.
+template <class T>
+void reserve_huge(std::vector<T>& v, std::size_t n) {
+  v.reserve(n);
+  constexpr std::uintptr_t huge = std::uintptr_t{2} << 20;
+  const std::size_t bytes = n * sizeof(T);
+  if (bytes < 2 * huge) return;
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(v.data()) + huge - 1) & ~(huge - 1);
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(v.data()) + bytes) & ~(huge - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+}
+
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 constexpr std::uint32_t none = UINT32_MAX;
@@ -98,6 +115,7 @@ class Vertex_welder {
       const std::uint32_t index = m_slots[slot];
       if (index == none) {
         if (m_vertices->size() >= none - 1) throw Error("more than 4e9 distinct vertices");
+        if (m_vertices->size() == m_vertices->capacity()) grow_vertices(m_vertices->size() / 2 + 1024);
         m_slots[slot] = static_cast<std::uint32_t>(m_vertices->size());
         m_vertices->push_back(p);
         if (2 * m_vertices->size() > m_slots.size()) resize(2 * m_slots.size());
@@ -112,23 +130,32 @@ class Vertex_welder {
     std::size_t size = m_slots.size();
     while (size < 2 * (m_vertices->size() + count)) size *= 2;
     if (size > m_slots.size()) resize(size);
-    m_vertices->reserve(m_vertices->size() + count);
+    grow_vertices(count);
   }
 
  private:
   static std::size_t hash(const Vector3& p) {
-    std::uint64_t h = 0x9E3779B97F4A7C15ull;
-    for (int k = 0; k < 3; ++k) {
-      std::uint64_t bits;
-      const double value = p[k];
-      std::memcpy(&bits, &value, sizeof bits);
-      h = (h ^ bits) * 0xBF58476D1CE4E5B9ull;
-      h ^= h >> 29;
-    }
+    std::uint64_t bits[3];
+    std::memcpy(bits, p.data(), sizeof bits);
+    std::uint64_t h = bits[0] * 0x9E3779B97F4A7C15ull ^ bits[1] * 0xBF58476D1CE4E5B9ull ^ bits[2] * 0x94D049BB133111EBull;
+    h ^= h >> 29;
+    h *= 0xBF58476D1CE4E5B9ull;
     return static_cast<std::size_t>(h ^ (h >> 32));
   }
 
+  /// makes room for `count` more vertices (in huge pages, `reserve_huge`); the table is
+  /// unchanged.
+  void grow_vertices(std::size_t count) {
+    if (m_vertices->capacity() >= m_vertices->size() + count) return;
+    std::vector<Vector3> larger;
+    reserve_huge(larger, m_vertices->size() + count);
+    larger.assign(m_vertices->begin(), m_vertices->end());
+    *m_vertices = std::move(larger);
+  }
+
   void resize(std::size_t size) {
+    m_slots = {};
+    reserve_huge(m_slots, size);
     m_slots.assign(size, none);
     m_mask = size - 1;
     for (std::uint32_t i = 0; i < m_vertices->size(); ++i)
@@ -318,25 +345,26 @@ std::vector<Placed_mesh> placed_meshes(const aiScene* scene, const std::string& 
   return placed;
 }
 
-}  // namespace
-
-Loaded_mesh load_mesh(const std::string& path, const Mesh_load_options& options) {
-  if (!(std::isfinite(options.scale) && options.scale > 0.0))
-    throw Error(path + ": scale must be finite and positive");
-  std::error_code code;
-  if (!std::filesystem::exists(path, code)) throw Error(path + ": no such file");
-  if (std::filesystem::is_directory(path, code)) throw Error(path + ": is a directory, not a mesh file");
-  {
-    std::ifstream probe(path, std::ios::binary);
-    if (!probe) throw Error(path + ": cannot open for reading");
-    if (probe.peek() == std::ifstream::traits_type::eof()) throw Error(path + ": empty file");
-  }
-  check_declared_counts(path, std::filesystem::file_size(path, code));
+/// What a reader gives `load_mesh`: the welded triangles, the file's face of each, and
+/// what it ignored or converted.
+struct Read_mesh {
+  Triangle_mesh mesh;
+  std::vector<std::uint32_t> source_face;
+  std::size_t ignored = 0;  ///< points and lines
+  std::vector<std::string> warnings;
   Mesh_stage_seconds seconds;
+};
+
+/// reads `path` with assimp: no post-processing at import (assimp's validation, vertex
+/// joining and pre-transforming steps take most of the time on big meshes; the checks,
+/// node transforms in double precision and welding here do what this loader needs of
+/// them), then assimp's triangulation when there are polygons.
+void read_with_assimp(const std::string& path, const Mesh_load_options& options, Read_mesh& read) {
+  Triangle_mesh& mesh = read.mesh;
+  std::vector<std::uint32_t>& source_face = read.source_face;
+  std::size_t& ignored = read.ignored;
+  Mesh_stage_seconds& seconds = read.seconds;
   auto start = Clock::now();
-  // No post-processing at import: assimp's validation, vertex joining and pre-transforming
-  // steps take most of the time on big meshes; the checks, node transforms (in double
-  // precision) and welding below do what this loader needs of them.
   Assimp::Importer importer;
   const aiScene* scene = nullptr;
   try {
@@ -399,15 +427,12 @@ Loaded_mesh load_mesh(const std::string& path, const Mesh_load_options& options)
   seconds.import = seconds_since(start);
 
   start = Clock::now();
-  Triangle_mesh mesh;
-  std::vector<std::uint32_t> source_face;
-  std::size_t ignored = 0;
   const std::vector<Placed_mesh> placed = placed_meshes(scene, path);
   std::size_t total_faces = 0;
   for (const Placed_mesh& item : placed)
     if (scene->mMeshes[item.mesh]) total_faces += scene->mMeshes[item.mesh]->mNumFaces;
-  mesh.triangles.reserve(total_faces);
-  source_face.reserve(total_faces);
+  reserve_huge(mesh.triangles, total_faces);
+  reserve_huge(source_face, total_faces);
   Vertex_welder welder(mesh.vertices);
   std::vector<std::uint32_t> welded;
   for (const Placed_mesh& item : placed) {
@@ -446,19 +471,102 @@ Loaded_mesh load_mesh(const std::string& path, const Mesh_load_options& options)
     throw Error(path + ": no triangles (" + std::to_string(mesh.vertices.size()) + " vertices, " +
                 std::to_string(ignored) + " points or lines): not a surface mesh");
   }
-  std::vector<std::string> warnings;
-  report_units(scene, warnings);
-  report_float_precision(mesh, warnings);
-  importer.FreeScene();
+  report_units(scene, read.warnings);
+}
+
+/// reads a binary STL file (an 80-byte header, a 32-bit triangle count, then 50 bytes a
+/// triangle: normal, three corners in float32, a 16-bit attribute) straight into `read`,
+/// welding as it goes (the same vertices, in the same order, as through assimp, which
+/// allocates every face on its own and is several times slower on big files). Returns false,
+/// reading nothing, when the file is not a binary STL with triangles: its size must be
+/// 84 + 50 n for the n it declares (assimp's own test), so an ASCII STL goes to assimp.
+bool read_binary_stl(const std::string& path, std::uintmax_t size, const Mesh_load_options& options, Read_mesh& read) {
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
+  if (!file || size < 84) return false;
+  unsigned char header[84];
+  if (std::fread(header, 1, sizeof header, file.get()) != sizeof header) return false;
+  std::uint32_t count = 0;
+  std::memcpy(&count, header + 80, sizeof count);
+  if (count == 0 || size != 84 + 50 * static_cast<std::uintmax_t>(count)) return false;
+  if (3ull * count >= none) throw Error(path + ": more than 4e9 vertices");
+  Triangle_mesh& mesh = read.mesh;
+  reserve_huge(mesh.triangles, count);
+  reserve_huge(read.source_face, count);
+  Vertex_welder welder(mesh.vertices);
+  welder.reserve(count / 2 + 16);  // a closed mesh has about n / 2 vertices
+  constexpr std::size_t chunk = 20000;  // records read at a time (1 MB)
+  std::vector<unsigned char> buffer(50 * chunk);
+  double reading = 0.0;
+  const auto start = Clock::now();
+  for (std::uint32_t first = 0; first < count;) {
+    const std::uint32_t records = static_cast<std::uint32_t>(std::min<std::size_t>(chunk, count - first));
+    const auto read_start = Clock::now();
+    if (std::fread(buffer.data(), 50, records, file.get()) != records)
+      throw Error(path + ": cannot read mesh: the file ended early");
+    reading += seconds_since(read_start);
+    for (std::uint32_t r = 0; r < records; ++r) {
+      const unsigned char* record = buffer.data() + 50 * r + 12;  // after the normal
+      Mesh_triangle triangle;
+      for (int k = 0; k < 3; ++k) {
+        float corner[3];
+        std::memcpy(corner, record + 12 * k, sizeof corner);
+        const Vector3 p = options.scale * Vector3(corner[0], corner[1], corner[2]);
+        if (!p.allFinite())
+          throw Error(path + ": mesh 0 vertex " + std::to_string(3ull * (first + r) + k) + " is not finite");
+        triangle[k] = welder.insert(p);
+      }
+      mesh.triangles.push_back(triangle);
+      read.source_face.push_back(first + r);
+    }
+    first += records;
+  }
+  read.seconds.import = reading;
+  read.seconds.weld = seconds_since(start) - reading;
+  return true;
+}
+
+/// returns whether `path` ends in ".stl", in any case.
+bool has_stl_extension(const std::string& path) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return extension == ".stl";
+}
+
+}  // namespace
+
+Loaded_mesh load_mesh(const std::string& path, const Mesh_load_options& options) {
+  if (!(std::isfinite(options.scale) && options.scale > 0.0))
+    throw Error(path + ": scale must be finite and positive");
+  std::error_code code;
+  if (!std::filesystem::exists(path, code)) throw Error(path + ": no such file");
+  if (std::filesystem::is_directory(path, code)) throw Error(path + ": is a directory, not a mesh file");
+  {
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe) throw Error(path + ": cannot open for reading");
+    if (probe.peek() == std::ifstream::traits_type::eof()) throw Error(path + ": empty file");
+  }
+  const std::uintmax_t size = std::filesystem::file_size(path, code);
+  check_declared_counts(path, size);
+  Read_mesh read;
+  if (!(has_stl_extension(path) && read_binary_stl(path, size, options, read))) {
+    read = Read_mesh{};
+    read_with_assimp(path, options, read);
+  }
+  Triangle_mesh& mesh = read.mesh;
+  if (mesh.triangles.empty()) {
+    throw Error(path + ": no triangles (" + std::to_string(mesh.vertices.size()) + " vertices, " +
+                std::to_string(read.ignored) + " points or lines): not a surface mesh");
+  }
+  report_float_precision(mesh, read.warnings);
 
   Loaded_mesh loaded = prepare_mesh(std::move(mesh), options, path);
-  for (std::uint32_t& index : loaded.source_triangle) index = source_face[index];
-  loaded.seconds.import = seconds.import;
-  loaded.seconds.weld = seconds.weld;
-  loaded.report.ignored_primitives = ignored;
-  if (ignored > 0)
-    loaded.report.warnings.push_back(std::to_string(ignored) + " points or lines ignored (not surfaces)");
-  loaded.report.warnings.insert(loaded.report.warnings.end(), warnings.begin(), warnings.end());
+  for (std::uint32_t& index : loaded.source_triangle) index = read.source_face[index];
+  loaded.seconds.import = read.seconds.import;
+  loaded.seconds.weld = read.seconds.weld;
+  loaded.report.ignored_primitives = read.ignored;
+  if (read.ignored > 0)
+    loaded.report.warnings.push_back(std::to_string(read.ignored) + " points or lines ignored (not surfaces)");
+  loaded.report.warnings.insert(loaded.report.warnings.end(), read.warnings.begin(), read.warnings.end());
   return loaded;
 }
 

@@ -1,0 +1,303 @@
+/// `poinsot bench mesh`: where the time of loading a big mesh goes, stage by stage (import,
+/// weld, cleaning, edges, orientation, self-intersection, mass properties, ray-scene build),
+/// for given files or for 1M-triangle meshes made at run time (assimp-testmodels' Wuson cut
+/// 17 x 17, and an icosphere: both written as GLB to a scratch folder); the self-intersection
+/// test on the fans of issue 11; and, with `--baseline BINARY` (an older `poinsot`), whole
+/// `poinsot contacts` processes of both binaries side by side on the same files (wall, CPU
+/// and memory, best of `--runs`), with ratios. Markdown tables on stdout.
+
+#include "command_registry.h"
+#include "cpu_time.h"
+#include "options.h"
+
+#include <poinsot/geometry/error.h>
+#include <poinsot/geometry/mesh_repair.h>
+#include <poinsot/geometry/ray_scene.h>
+#include <poinsot/io/mesh_io.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <numbers>
+#include <span>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char** environ;
+
+namespace poinsot::apps {
+namespace {
+
+struct Bench_mesh_arguments {
+  std::vector<std::string> files;
+  std::string model = "/usr/share/assimp/models/OFF/Wuson.off";
+  std::size_t triangles = 1000000;
+  std::string baseline;
+  int runs = 2;
+  bool self_intersection = true;
+  std::size_t count = 1000;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+/// One load of a file, stage by stage.
+struct Load_timing {
+  Mesh_stage_seconds stages;
+  double scene = 0.0;  ///< Ray_scene add_mesh + commit (Embree BVH)
+  double wall = 0.0;   ///< load_mesh and the scene, wall
+  double cpu = 0.0;    ///< the same, CPU seconds of the process (all threads)
+  std::size_t triangles = 0;
+  bool closed = false;
+  std::size_t components = 0;
+};
+
+/// loads `path` with the self-intersection test whatever the size (its time is reported, and
+/// left out of the totals: `load_mesh` skips it above 300 000 triangles by default).
+Load_timing time_load(const std::string& path) {
+  Load_timing timing;
+  const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = process_cpu_seconds();
+  Mesh_load_options options;
+  options.self_intersection_limit = SIZE_MAX;
+  const Loaded_mesh loaded = load_mesh(path, options);
+  const auto scene_start = std::chrono::steady_clock::now();
+  Ray_scene scene;
+  scene.add_mesh(loaded.mesh);
+  scene.commit();
+  timing.scene = seconds_since(scene_start);
+  timing.stages = loaded.seconds;
+  timing.wall = seconds_since(start) - timing.stages.self_intersection;
+  timing.cpu = process_cpu_seconds() - cpu_start - timing.stages.self_intersection;
+  timing.triangles = loaded.mesh.size();
+  timing.closed = loaded.report.closed;
+  timing.components = loaded.report.components;
+  return timing;
+}
+
+/// a closed cylinder of radius 1 and height 1 with `n` segments and fan caps (4 n triangles)
+Triangle_mesh fan_cylinder(int n) {
+  Triangle_mesh mesh;
+  mesh.vertices = {{0, 0, 0}, {0, 0, 1}};
+  for (int i = 0; i < n; ++i) {
+    const double angle = 2.0 * std::numbers::pi * i / n;
+    mesh.vertices.push_back({std::cos(angle), std::sin(angle), 0.0});
+    mesh.vertices.push_back({std::cos(angle), std::sin(angle), 1.0});
+  }
+  auto bottom = [&](int i) { return static_cast<std::uint32_t>(2 + 2 * (i % n)); };
+  auto top = [&](int i) { return static_cast<std::uint32_t>(3 + 2 * (i % n)); };
+  for (int i = 0; i < n; ++i) {
+    mesh.triangles.push_back({0, bottom(i + 1), bottom(i)});
+    mesh.triangles.push_back({1, top(i), top(i + 1)});
+    mesh.triangles.push_back({bottom(i), bottom(i + 1), top(i + 1)});
+    mesh.triangles.push_back({bottom(i), top(i + 1), top(i)});
+  }
+  return mesh;
+}
+
+/// a flat disc of `n` triangles around one hub
+Triangle_mesh flat_fan(int n) {
+  Triangle_mesh mesh;
+  mesh.vertices.push_back(Vector3::Zero());
+  for (int i = 0; i < n; ++i) {
+    const double angle = 2.0 * std::numbers::pi * i / n;
+    mesh.vertices.push_back({std::cos(angle), std::sin(angle), 0.0});
+  }
+  for (int i = 0; i < n; ++i)
+    mesh.triangles.push_back({0, static_cast<std::uint32_t>(1 + i), static_cast<std::uint32_t>(1 + (i + 1) % n)});
+  return mesh;
+}
+
+/// A whole process: wall time, CPU time of the child and its peak memory.
+struct Process_timing {
+  double wall = INFINITY;
+  double cpu = INFINITY;
+  double max_rss_mb = 0.0;
+  int status = -1;
+};
+
+/// runs `arguments` (argv[0] is the program) with stdout and stderr to /dev/null.
+Process_timing run_process(const std::vector<std::string>& arguments) {
+  std::vector<char*> argv;
+  for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  Process_timing timing;
+  const auto start = std::chrono::steady_clock::now();
+  pid_t pid = 0;
+  const int spawned = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0) throw Error("bench mesh: cannot run " + arguments[0]);
+  int status = 0;
+  rusage usage{};
+  wait4(pid, &status, 0, &usage);
+  timing.wall = seconds_since(start);
+  timing.cpu = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+               1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+  timing.max_rss_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;
+  timing.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return timing;
+}
+
+/// the faster of `runs` runs (the machine is shared: slower runs met more interference)
+Process_timing best_process(const std::vector<std::string>& arguments, int runs) {
+  Process_timing best;
+  for (int r = 0; r < runs; ++r) {
+    const Process_timing t = run_process(arguments);
+    if (t.wall < best.wall) best = t;
+  }
+  return best;
+}
+
+std::string this_binary() {
+  std::error_code code;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", code);
+  if (code) throw Error("bench mesh: cannot find this program's path");
+  return self.string();
+}
+
+int run_bench_mesh(const Bench_mesh_arguments& args) {
+  double load[3] = {0, 0, 0};
+  getloadavg(load, 3);
+  std::printf("# poinsot bench mesh\n\nload average at start %.2f (other processes share the %u cores); every figure "
+              "the faster of %d runs\n\n",
+              load[0], std::thread::hardware_concurrency(), args.runs);
+
+  // the files: given, or made at run time
+  std::vector<std::pair<std::string, std::string>> files;  // (label, path)
+  std::filesystem::path scratch;
+  if (args.files.empty()) {
+    scratch = std::filesystem::temp_directory_path() / ("poinsot_bench_mesh_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(scratch);
+    Mesh_load_options options;
+    options.check_self_intersections = false;
+    const Loaded_mesh model = load_mesh(args.model, options);
+    const int factor =
+        std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(args.triangles) / model.mesh.size()))));
+    Scene_part part;
+    part.name = "object";
+    part.mesh = subdivide_uniform(model.mesh, factor);
+    const std::string subdivided = (scratch / "subdivided.glb").string();
+    write_scene(subdivided, std::span<const Scene_part>(&part, 1));
+    files.push_back({std::filesystem::path(args.model).filename().string() + " cut " + std::to_string(factor) + " x " +
+                         std::to_string(factor) + " (GLB)",
+                     subdivided});
+    int levels = 0;
+    while (20.0 * std::pow(4.0, levels) < static_cast<double>(args.triangles)) ++levels;
+    part.mesh = icosphere(levels, 1.0);
+    const std::string sphere = (scratch / "icosphere.glb").string();
+    write_scene(sphere, std::span<const Scene_part>(&part, 1));
+    files.push_back({"icosphere, " + std::to_string(levels) + " levels (GLB, closed)", sphere});
+  } else {
+    for (const std::string& file : args.files) files.push_back({std::filesystem::path(file).filename().string(), file});
+  }
+
+  std::printf("## Loading, stage by stage (s, wall; `load_mesh` then the Embree scene)\n\n"
+              "| file | triangles | closed | components | import | weld | clean | edges | orientation | "
+              "self-intersection | properties | scene build | total wall | total CPU |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const auto& [label, path] : files) {
+    Load_timing best;
+    best.wall = INFINITY;
+    for (int r = 0; r < args.runs; ++r) {
+      const Load_timing t = time_load(path);
+      if (t.wall < best.wall) best = t;
+    }
+    const Mesh_stage_seconds& s = best.stages;
+    std::printf("| %s | %zu | %s | %zu | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f |\n",
+                label.c_str(), best.triangles, best.closed ? "yes" : "no", best.components, s.import, s.weld, s.clean,
+                s.edges, s.orientation, s.self_intersection, s.properties, best.scene, best.wall, best.cpu);
+  }
+  std::printf("\nThe totals leave the self-intersection test out: `load_mesh` skips it above 300 000 triangles by "
+              "default (`self_intersection_limit`); here it ran whatever the size.\n\n");
+
+  if (args.self_intersection) {
+    std::printf("## Self-intersection test on fans (issue 11: 26 s and 50 s with CGAL's does_self_intersect)\n\n"
+                "| mesh | triangles | intersects | wall s | CPU s |\n|---|---|---|---|---|\n");
+    const std::vector<std::pair<std::string, Triangle_mesh>> fans = {
+        {"cylinder with 10 000-segment fan caps", fan_cylinder(10000)}, {"flat fan", flat_fan(20000)}};
+    for (const auto& [name, mesh] : fans) {
+      double wall = INFINITY, cpu = INFINITY;
+      bool found = false;
+      for (int r = 0; r < args.runs; ++r) {
+        const auto start = std::chrono::steady_clock::now();
+        const double cpu_start = thread_cpu_seconds();
+        found = has_self_intersections(mesh);
+        cpu = std::min(cpu, thread_cpu_seconds() - cpu_start);
+        wall = std::min(wall, seconds_since(start));
+      }
+      std::printf("| %s | %zu | %s | %.3f | %.3f |\n", name.c_str(), mesh.size(), found ? "yes" : "no", wall, cpu);
+    }
+    std::printf("\n");
+  }
+
+  if (!args.baseline.empty()) {
+    const std::string self = this_binary();
+    std::printf("## Whole `poinsot contacts FILE --count %zu --top 3` processes, this build against %s\n\n"
+                "| file | build | wall s | CPU s | max RSS MB | baseline / this (wall) | baseline / this (CPU) |\n"
+                "|---|---|---|---|---|---|---|\n",
+                args.count, args.baseline.c_str());
+    for (const auto& [label, path] : files) {
+      const std::vector<std::string> tail = {"contacts", path, "--count", std::to_string(args.count), "--top", "3"};
+      std::vector<std::string> old_command = {args.baseline}, new_command = {self};
+      old_command.insert(old_command.end(), tail.begin(), tail.end());
+      new_command.insert(new_command.end(), tail.begin(), tail.end());
+      // alternate, so that both meet the same load
+      Process_timing old_best, new_best;
+      for (int r = 0; r < args.runs; ++r) {
+        const Process_timing o = run_process(old_command), n = run_process(new_command);
+        if (o.wall < old_best.wall) old_best = o;
+        if (n.wall < new_best.wall) new_best = n;
+      }
+      std::printf("| %s | baseline | %.2f | %.2f | %.0f | | |\n", label.c_str(), old_best.wall, old_best.cpu,
+                  old_best.max_rss_mb);
+      std::printf("| %s | this | %.2f | %.2f | %.0f | %.1f | %.1f |\n", label.c_str(), new_best.wall, new_best.cpu,
+                  new_best.max_rss_mb, old_best.wall / new_best.wall, old_best.cpu / new_best.cpu);
+      if (old_best.status != 0 || new_best.status != 0)
+        std::printf("| %s | exit statuses %d (baseline), %d (this) | | | | | |\n", label.c_str(), old_best.status,
+                    new_best.status);
+    }
+    std::printf("\n");
+  }
+  if (!scratch.empty()) {
+    std::error_code code;
+    std::filesystem::remove_all(scratch, code);
+  }
+  return 0;
+}
+
+const Command_registration registration{
+    "bench", "mesh",
+    "mesh loading stage by stage on 1M-triangle meshes (or given files), the self-intersection test on fans, and "
+    "whole contacts processes against an older build",
+    [](CLI::App& command) {
+      auto args = std::make_shared<Bench_mesh_arguments>();
+      command.add_option("files", args->files, "mesh files (default: 1M-triangle meshes made at run time)");
+      command.add_option("--model", args->model, "model to subdivide when no file is given")->capture_default_str();
+      add_integer_option<std::size_t>(command, "--triangles", args->triangles, 1, 100000000,
+                                      "made meshes have at least this many triangles, 1 to 1e8");
+      command.add_option("--baseline", args->baseline, "an older poinsot binary to compare whole contacts runs with");
+      add_integer_option(command, "--runs", args->runs, 1, 100, "runs of each measurement (the fastest counts), 1 to 100");
+      add_integer_option<std::size_t>(command, "--count", args->count, 1, 1000000000,
+                                      "contacts trials in the whole-process runs, 1 to 1e9");
+      command.add_flag("!--no-self-intersection", args->self_intersection, "skip the fans' self-intersection test");
+      return [args] { return run_bench_mesh(*args); };
+    }};
+
+}  // namespace
+}  // namespace poinsot::apps
