@@ -26,6 +26,13 @@ double refine_hit(const Triangle_mesh& mesh, std::uint32_t triangle, const Vecto
   return std::abs(t - fallback) <= 1e-4 * (1.0 + std::abs(fallback)) ? t : fallback;
 }
 
+double stop_margin(double tolerance, const Vector3& normal, const Vector3& motion) {
+  const double length = motion.norm();
+  if (!(length > 0.0)) return 0.0;
+  const double cosine = normal.norm() > 0.0 ? std::abs(normal.dot(motion)) / (normal.norm() * length) : 1.0;
+  return 0.5 * tolerance / (length * std::max(cosine, 0.5));
+}
+
 namespace {
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
@@ -34,6 +41,8 @@ constexpr int max_ca_steps = 500;      // GraspIt's moveDOFToContacts fail-safe,
 constexpr int chords_per_chunk = 8;    // chords cast together between two broad-phase checks
 constexpr double simultaneous = 1e-9;  // events closer than this in `s` are simultaneous
 constexpr double back_facing = 0.05;   // a sample moving against its normal by more than this is culled
+/// conservative advancement aims at a gap of this many contact tolerances and stops below 1/2
+constexpr double target_gap = 0.4;
 
 /// What a link's search for its first contact found, valid while its motion is unchanged; all
 /// values relative to the current state.
@@ -43,6 +52,11 @@ struct Link_search {
   double event = infinity;   ///< the stop of the first contact, once found
   std::vector<double> shape_skip;                 ///< per link shape: clear of every surface before this
   std::vector<std::vector<double>> cluster_skip;  ///< per link shape, per cluster
+  /// per link shape: the scene's feature points its sweep may reach before `points_until`, and
+  /// per point the parameter before which it cannot be reached
+  std::vector<std::vector<std::uint32_t>> points;
+  std::vector<std::vector<double>> point_skip;
+  std::vector<double> points_until;
 
   void shift(double ds) {
     if (!valid) return;
@@ -51,13 +65,18 @@ struct Link_search {
     for (double& s : shape_skip) s -= ds;
     for (std::vector<double>& c : cluster_skip)
       for (double& s : c) s -= ds;
+    for (std::vector<double>& c : point_skip)
+      for (double& s : c) s -= ds;
+    for (double& s : points_until) s -= ds;
   }
 };
 
 class Closing {
  public:
-  Closing(const Prepared_hand& hand, const Hand_state& start, Query_counters& counters)
-      : m_hand(hand), m_options(hand.options), m_counters(counters), m_start(start), m_state(start) {
+  /// `verify`: check every interval's end by distance queries and stop a link that slipped past a
+  /// contact where it first touches (bisection in the interval; the slow path)
+  Closing(const Prepared_hand& hand, const Hand_state& start, Query_counters& counters, bool verify)
+      : m_hand(hand), m_options(hand.options), m_counters(counters), m_verify(verify), m_state(start) {
     const Hand& h = hand.hand;
     m_joint_moving.assign(h.joints.size(), false);
     m_dof_active.assign(h.dofs.size(), false);
@@ -118,6 +137,7 @@ class Closing {
         ds = std::min(ds, events[l]);
       }
       ds = std::max(ds, 0.0);
+      if (m_verify) ds = verify_interval(events, ds);
       m_state = advance(m_state, m_rates, ds);
       for (Link_search& search : m_searches) search.shift(ds);
       for (std::size_t l = 0; l < m_hand.links.size(); ++l)
@@ -266,7 +286,7 @@ class Closing {
           const Vector3 normal = sep->on_other - sep->on_shape;
           const Vector3 relative = point_velocity(m_hand, frames, m_rates, sa.link, sep->on_shape) -
                                    point_velocity(m_hand, frames, m_rates, sb.link, sep->on_other);
-          approaching = relative.dot(normal) > 0.0;
+          approaching = relative.dot(normal) > 1e-6 * relative.norm() * normal.norm();
         }
         if (approaching) {
           if (m_motions[sa.link].moving) stops.push_back(sa.link);
@@ -274,7 +294,7 @@ class Closing {
         }
         continue;
       }
-      step = std::min(step, (sep->distance - 0.25 * tolerance) / speed);
+      step = std::min(step, (sep->distance - target_gap * tolerance) / speed);
     }
     return step;
   }
@@ -289,6 +309,9 @@ class Closing {
       const std::vector<int>& shapes = m_hand.links[link].shapes;
       cache.shape_skip.assign(shapes.size(), 0.0);
       cache.cluster_skip.resize(shapes.size());
+      cache.points.resize(shapes.size());
+      cache.point_skip.resize(shapes.size());
+      cache.points_until.assign(shapes.size(), -infinity);
       for (std::size_t i = 0; i < shapes.size(); ++i)
         cache.cluster_skip[i].assign(m_hand.shapes[shapes[i]].clusters.size(), 0.0);
     }
@@ -299,6 +322,13 @@ class Closing {
     if (event < infinity) cache.event = event;
     else cache.clear_until = cap;
     return event;
+  }
+
+  /// whether some mesh's bounding box lies within `reach` of `point`
+  bool near_a_mesh(const Vector3& point, double reach) const {
+    for (const Box_3& box : m_hand.scene.boxes)
+      if ((box.min - point).cwiseMax(point - box.max).cwiseMax(0.0).squaredNorm() <= reach * reach) return true;
+    return false;
   }
 
   /// the table: the first node interval where the shape's lowest point comes within
@@ -328,8 +358,9 @@ class Closing {
     return infinity;
   }
 
-  /// rays: chords of the motion from `from` to `to`, cast chunk by chunk; returns the stop of the
-  /// first contact (the touching point `contact_tolerance / 2` along its path before the hit)
+  /// rays: chords of the motion from `from` to `to`, cast chunk by chunk (a broad phase on each
+  /// chunk's shapes and clusters), chord by chord within a chunk; returns the stop of the first
+  /// contact (the touching point `contact_tolerance / 2` along its path before the hit)
   double search_rays(int link, double from, double to, Link_search& cache) {
     const Link_motion& motion = m_motions[link];
     if (!(to > from)) return infinity;
@@ -344,10 +375,22 @@ class Closing {
     const double deviation = chord_deviation(motion, rho + motion.linear * (to - from), std::min(h, to - from));
     const double margin = tolerance + deviation;
 
+    struct Active_cluster {
+      const Sample_cluster* cluster;
+      int first_chord;
+    };
+    struct Active_shape {
+      const Prepared_shape* shape;
+      std::vector<Active_cluster> clusters;
+      std::vector<std::uint32_t> points;  // feature points near its sweep
+      std::vector<int> point_first_chord; // per point: the first chord that may reach it
+      std::vector<Transform3> inverse;    // object frame to shape frame, per node
+    };
     std::vector<double> nodes;
     std::vector<Transform3> poses;
+    std::vector<Active_shape> active;
     std::vector<Ray> rays;
-    std::vector<std::pair<std::size_t, int>> ray_origin;  // (sample, chord) per ray
+    std::vector<std::pair<double, double>> ray_chord;  // per ray: chord start and length in s
     std::vector<std::optional<Ray_hit>> hits;
     for (double s = from; s < to;) {
       nodes.clear();
@@ -355,8 +398,15 @@ class Closing {
       nodes.push_back(s);
       for (int k = 0; k < per_chunk && nodes.back() < to; ++k) nodes.push_back(std::min(to, nodes.back() + h));
       for (double node : nodes) poses.push_back(link_frame_at(m_hand, m_state, m_rates, link, node));
+      const int chords = static_cast<int>(nodes.size()) - 1;
       const double chunk_end = nodes.back();
+      auto first_chord_after = [&](double skip) {
+        int k = 0;
+        while (k < chords && nodes[k + 1] <= skip) ++k;
+        return k;
+      };
       double best = infinity;
+      active.clear();
       for (std::size_t i = 0; i < link_shapes.size(); ++i) {
         const Prepared_shape& shape = m_hand.shapes[link_shapes[i]];
         if (scene.table_z) best = std::min(best, table_event(link, shape, nodes, poses));
@@ -365,6 +415,10 @@ class Closing {
         if (cache.shape_skip[i] <= s) {
           const double speed = speed_bound(motion, shape.centre, shape.radius, to - s);
           const double reach = shape.radius + speed * (to - s) + margin;
+          if (!near_a_mesh(poses[0] * shape.centre, reach)) {
+            cache.shape_skip[i] = to;
+            continue;
+          }
           ++m_counters.closest_point_queries;
           const std::optional<Closest_point> nearest = scene.rays.closest_point(poses[0] * shape.centre, reach);
           if (!nearest) {
@@ -375,39 +429,93 @@ class Closing {
           cache.shape_skip[i] = clear > 0.0 ? s + clear / speed : s;
           if (cache.shape_skip[i] >= chunk_end) continue;
         }
-        // forward rays from the samples of the clusters near a surface
-        rays.clear();
-        ray_origin.clear();
+        Active_shape a{&shape, {}, {}, {}, {}};
         for (std::size_t c = 0; c < shape.clusters.size(); ++c) {
           const Sample_cluster& cluster = shape.clusters[c];
           double& skip = cache.cluster_skip[i][c];
           if (skip >= chunk_end) continue;
           if (skip <= s) {
-            const double speed = speed_bound(motion, cluster.centre, cluster.radius, to - s);
-            const double reach = cluster.radius + speed * (to - s) + margin;
-            ++m_counters.closest_point_queries;
-            const std::optional<Closest_point> nearest = scene.rays.closest_point(poses[0] * cluster.centre, reach);
-            if (!nearest) {
-              skip = to;
+            // the cluster's sweep against the meshes' bounding boxes (free); rays are cheaper than
+            // a closest-point query per cluster
+            const double speed = speed_bound(motion, cluster.centre, cluster.radius, chunk_end - s);
+            const double reach = cluster.radius + speed * (chunk_end - s) + margin;
+            if (!near_a_mesh(poses[0] * cluster.centre, reach)) {
+              skip = chunk_end;
               continue;
             }
-            const double clear = nearest->distance - cluster.radius - margin;
-            skip = clear > 0.0 ? s + clear / speed : s;
+          }
+          a.clusters.push_back({&cluster, first_chord_after(skip)});
+        }
+        // the scene's feature points that the shape's sweep may reach: listed once for the rest of
+        // the window, each skipped until the shape's travel could bring it within reach
+        const Vector3 c0 = poses[0] * shape.centre;
+        if (cache.points_until[i] < chunk_end) {
+          const double speed = speed_bound(motion, shape.centre, shape.radius, to - s);
+          const double within = shape.radius + speed * (to - s) + margin;
+          cache.points[i].clear();
+          const Box_3 ball{c0 - Vector3::Constant(within), c0 + Vector3::Constant(within)};
+          scene.feature_grid.for_each_in_box(ball, scene.feature_points, [&](std::uint32_t point) {
+            if ((scene.feature_points[point] - c0).squaredNorm() <= within * within) cache.points[i].push_back(point);
+          });
+          cache.point_skip[i].assign(cache.points[i].size(), -infinity);
+          cache.points_until[i] = to;
+        }
+        const Transform3 to_shape = (poses[0] * shape.shape->pose).inverse();
+        for (std::size_t q = 0; q < cache.points[i].size(); ++q) {
+          double& skip = cache.point_skip[i][q];
+          if (skip >= chunk_end) continue;
+          if (skip <= s) {
+            const std::uint32_t point = cache.points[i][q];
+            Vector3 unused;
+            const double d = shape.mesh_rays ? 0.0
+                                             : point_distance(shape.shape->geometry, nullptr,
+                                                              to_shape * scene.feature_points[point], unused);
+            // the gap from a fixed point to the shape closes at most as fast as the shape's points move
+            const double speed = speed_bound(motion, shape.centre, shape.radius, to - s);
+            skip = d > margin ? s + (d - margin) / speed : s;
             if (skip >= chunk_end) continue;
           }
-          for (std::size_t n = cluster.begin; n < cluster.end; ++n) {
-            const Shape_sample& sample = shape.samples[n];
-            Vector3 here = poses[0] * sample.point;
-            for (std::size_t k = 0; k + 1 < nodes.size(); ++k) {
-              const Vector3 there = poses[k + 1] * sample.point;
-              const Vector3 chord = there - here;
+          a.points.push_back(cache.points[i][q]);
+          a.point_first_chord.push_back(first_chord_after(skip));
+        }
+        if (!a.points.empty())
+          for (const Transform3& pose : poses) a.inverse.push_back((pose * shape.shape->pose).inverse());
+        active.push_back(std::move(a));
+      }
+      // chord by chord: the first chord with a hit holds the earliest contact
+      for (int k = 0; k < chords && nodes[k] < best; ++k) {
+        const double step = nodes[k + 1] - nodes[k];
+        rays.clear();
+        ray_chord.clear();
+        double found = infinity;
+        for (const Active_shape& a : active) {
+          const Prepared_shape& shape = *a.shape;
+          for (const Active_cluster& ac : a.clusters) {
+            if (ac.first_chord > k) continue;
+            for (std::size_t n = ac.cluster->begin; n < ac.cluster->end; ++n) {
+              const Shape_sample& sample = shape.samples[n];
+              const Vector3 here = poses[k] * sample.point;
+              const Vector3 chord = poses[k + 1] * sample.point - here;
               const double length = chord.norm();
               if (length > 1e-12 &&
                   (sample.feature || (poses[k].linear() * sample.normal).dot(chord) >= -back_facing * length)) {
                 rays.push_back(Ray{here, chord, 0.0, 1.0});
-                ray_origin.emplace_back(n, static_cast<int>(k));
+                ray_chord.emplace_back(nodes[k], step);
               }
-              here = there;
+            }
+          }
+          // reverse rays: the feature points along the inverse motion, against the shape
+          for (std::size_t q = 0; q < a.points.size(); ++q) {
+            if (a.point_first_chord[q] > k) continue;
+            const std::uint32_t point = a.points[q];
+            const Vector3& p = scene.feature_points[point];
+            const Vector3 here = a.inverse[k] * p;
+            const Vector3 there = a.inverse[k + 1] * p;
+            ++m_counters.rays;
+            if (const std::optional<double> lambda = segment_entry(shape.shape->geometry, shape.mesh_rays.get(), here, there)) {
+              const Vector3 along = there - here;
+              const Vector3 normal = surface_normal(shape.shape->geometry, here + *lambda * along);
+              found = std::min(found, nodes[k] + (*lambda - stop_margin(tolerance, normal, along)) * step);
             }
           }
         }
@@ -420,37 +528,12 @@ class Closing {
             const Ray_hit& hit = *hits[r];
             if (scene.closed[hit.geometry] && hit.normal.dot(rays[r].direction) >= 0.0) continue;  // leaving a solid
             const double t = refine_hit(scene.mesh(hit.geometry), hit.triangle, rays[r].origin, rays[r].direction, hit.t);
-            const int k = ray_origin[r].second;
-            const double length = rays[r].direction.norm();
-            const double step = nodes[k + 1] - nodes[k];
-            best = std::min(best, nodes[k] + (t - 0.5 * tolerance / length) * step);
+            found = std::min(found, ray_chord[r].first + (t - stop_margin(tolerance, hit.normal, rays[r].direction)) *
+                                                             ray_chord[r].second);
           }
         }
-        // reverse rays: the scene's feature points along the inverse motion, against the shape
-        Box_3 swept{Vector3::Constant(infinity), Vector3::Constant(-infinity)};
-        for (const Transform3& pose : poses) {
-          const Vector3 c = pose * shape.centre;
-          swept.min = swept.min.cwiseMin(c - Vector3::Constant(shape.radius + margin));
-          swept.max = swept.max.cwiseMax(c + Vector3::Constant(shape.radius + margin));
-        }
-        std::vector<Transform3> inverse;
-        scene.feature_grid.for_each_in_box(swept, scene.feature_points, [&](std::uint32_t point) {
-          if (inverse.empty())
-            for (const Transform3& pose : poses) inverse.push_back((pose * shape.shape->pose).inverse());
-          const Vector3& p = scene.feature_points[point];
-          Vector3 here = inverse[0] * p;
-          for (std::size_t k = 0; k + 1 < nodes.size(); ++k) {
-            const Vector3 there = inverse[k + 1] * p;
-            ++m_counters.rays;
-            if (const std::optional<double> lambda = segment_entry(shape.shape->geometry, shape.mesh_rays.get(), here, there)) {
-              const double length = (there - here).norm();
-              const double step = nodes[k + 1] - nodes[k];
-              best = std::min(best, nodes[k] + (*lambda - 0.5 * tolerance / std::max(length, 1e-300)) * step);
-              break;
-            }
-            here = there;
-          }
-        });
+        best = std::min(best, found);
+        if (found < infinity) break;
       }
       if (best < infinity) return std::max(best, 0.0);
       s = chunk_end;
@@ -492,21 +575,59 @@ class Closing {
         if (!approaching) {
           const Hand_state at = advance(m_state, m_rates, s);
           const std::vector<Transform3> at_frames = link_frames(m_hand, at);
-          approaching = point_velocity(m_hand, at_frames, m_rates, link, nearest.on_shape).dot(nearest.on_other - nearest.on_shape) > 0.0;
+          const Vector3 velocity = point_velocity(m_hand, at_frames, m_rates, link, nearest.on_shape);
+          const Vector3 normal = nearest.on_other - nearest.on_shape;
+          approaching = velocity.dot(normal) > 1e-6 * velocity.norm() * normal.norm();  // not sliding along
         }
         if (approaching) return s;
         s += 0.5 * tolerance / speed;  // sliding along or leaving the surface
         continue;
       }
-      s += (distance - 0.25 * tolerance) / speed;
+      s += (distance - target_gap * tolerance) / speed;
     }
     return s < to ? s : infinity;  // the fail-safe stops the link where it is
+  }
+
+  /// the most negative signed distance of `link` to the object, the obstacles and the table
+  double link_penetration(int link, const Transform3& frame) {
+    double worst = infinity;
+    for (int s : m_hand.links[link].shapes) {
+      const Prepared_shape& shape = m_hand.shapes[s];
+      const Transform3 world = m_hand.shape_world(s, frame);
+      ++m_counters.closest_point_queries;
+      if (m_hand.scene.rays.closest_point(frame * shape.centre, shape.radius)) {
+        worst = std::min(worst, m_hand.object_separation(s, world, false, m_counters).distance);
+        worst = std::min(worst, m_hand.scene_penetration(s, world, 0.0, m_counters));
+      } else if (m_hand.scene.table_z) {
+        worst = std::min(worst, table_gap(*shape.shape, world, *m_hand.scene.table_z));
+      }
+    }
+    return worst;
+  }
+
+  /// the slow path: a moving link that overlaps something at the end of the interval gets an event
+  /// where it first touches; returns the (possibly shortened) interval
+  double verify_interval(std::vector<double>& events, double ds) {
+    if (!(ds > 0.0)) return ds;
+    double shortest = ds;
+    for (std::size_t l = 0; l < m_hand.links.size(); ++l) {
+      if (!m_motions[l].moving || m_hand.links[l].shapes.empty()) continue;
+      const int link = static_cast<int>(l);
+      if (link_penetration(link, link_frame_at(m_hand, m_state, m_rates, link, ds)) >= 0.0) continue;
+      const double floor = std::min(0.0, link_penetration(link, link_frame_at(m_hand, m_state, m_rates, link, 0.0)));
+      const double lambda = bisect_feasible(
+          [&](double f) { return link_penetration(link, link_frame_at(m_hand, m_state, m_rates, link, f * ds)) >= floor; },
+          1e-7);
+      events[l] = std::min(events[l], lambda * ds);
+      shortest = std::min(shortest, events[l]);
+    }
+    return shortest;
   }
 
   const Prepared_hand& m_hand;
   const Closing_options& m_options;
   Query_counters& m_counters;
-  Hand_state m_start;
+  bool m_verify = false;
   Hand_state m_state;
   std::vector<bool> m_joint_moving;
   std::vector<bool> m_dof_active;
@@ -595,10 +716,16 @@ Hand_state validate(const Prepared_hand& hand, const Hand_state& start, Hand_sta
 
 }  // namespace
 
-Hand_state close_fingers(const Prepared_hand& hand, const Hand_state& start, Query_counters& counters) {
-  Closing closing(hand, start, counters);
-  const Hand_state closed = closing.run();
-  return validate(hand, start, closed, counters);
+Closed_state close_fingers(const Prepared_hand& hand, const Hand_state& start, Query_counters& counters) {
+  // the fast path: motion by the options' method only, then one validation; a link that slipped
+  // past a contact between samples (an edge-edge contact) sends the closing down the slow path
+  const Closing_options& options = hand.options;
+  Closed_state closed{Closing(hand, start, counters, false).run(), {}};
+  closed.report = hand.report(link_frames(hand, closed.state), options.contact_tolerance, options.penetration_tolerance, counters);
+  if (!closed.report.any_offending) return closed;
+  closed.state = validate(hand, start, Closing(hand, start, counters, true).run(), counters);
+  closed.report = hand.report(link_frames(hand, closed.state), options.contact_tolerance, options.penetration_tolerance, counters);
+  return closed;
 }
 
 }  // namespace poinsot::detail

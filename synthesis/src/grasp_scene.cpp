@@ -53,11 +53,17 @@ void check_mesh(const Triangle_mesh& mesh, const std::string& name) {
         throw Error(name + ": triangle " + std::to_string(i) + " has vertex index " + std::to_string(v) + " out of range");
 }
 
-/// Sharp vertices (incident face normals more than `angle` apart, or on the boundary), and points
-/// every `spacing` along sharp or boundary edges; returns whether the mesh is closed.
-bool add_features(const Triangle_mesh& mesh, std::uint32_t geometry, double angle, double spacing,
+/// returns how far a crease of `angle` (rad) between edges `length` long can stand out between
+/// samples `spacing` apart: `spacing angle / 4` for one crease in a sample cell, and the sag
+/// `spacing^2 angle / (8 length)` of the smooth surface a finer tessellation approximates.
+double crease_height(double angle, double length, double spacing) {
+  return 0.25 * spacing * angle * std::max(1.0, spacing / (2.0 * std::max(length, 1e-12)));
+}
+
+/// Sharp vertices and points every `spacing` along sharp edges (those whose `crease_height`
+/// exceeds `height`), and the boundary's; returns whether the mesh is closed.
+bool add_features(const Triangle_mesh& mesh, std::uint32_t geometry, double height, double spacing,
                   std::vector<Vector3>& points, std::vector<std::uint32_t>& owner) {
-  const double cos_angle = std::cos(angle);
   std::vector<Vector3> unit(mesh.size(), Vector3::Zero());
   for (std::size_t t = 0; t < mesh.size(); ++t) {
     const Vector3 n = triangle_normal(mesh, t);
@@ -74,12 +80,22 @@ bool add_features(const Triangle_mesh& mesh, std::uint32_t geometry, double angl
   bool closed = true;
   std::vector<bool> sharp_vertex(mesh.vertices.size(), false);
   std::vector<bool> used(mesh.vertices.size(), false);
+  std::vector<double> edge_length(mesh.vertices.size(), 0.0);  // longest incident edge
+  for (const auto& [edge, faces] : edges) {
+    const double length = (mesh.vertices[edge.first] - mesh.vertices[edge.second]).norm();
+    edge_length[edge.first] = std::max(edge_length[edge.first], length);
+    edge_length[edge.second] = std::max(edge_length[edge.second], length);
+  }
   for (const auto& [edge, faces] : edges) {
     used[edge.first] = used[edge.second] = true;
+    const double length = (mesh.vertices[edge.first] - mesh.vertices[edge.second]).norm();
     bool sharp = faces.size() != 2;
     if (faces.size() != 2) closed = false;
     for (std::size_t i = 0; i < faces.size() && !sharp; ++i)
-      for (std::size_t j = i + 1; j < faces.size() && !sharp; ++j) sharp = unit[faces[i]].dot(unit[faces[j]]) < cos_angle;
+      for (std::size_t j = i + 1; j < faces.size() && !sharp; ++j) {
+        const double angle = std::acos(std::clamp(unit[faces[i]].dot(unit[faces[j]]), -1.0, 1.0));
+        sharp = crease_height(angle, length, spacing) > height;
+      }
     if (!sharp) continue;
     sharp_vertex[edge.first] = sharp_vertex[edge.second] = true;
     const Vector3& a = mesh.vertices[edge.first];
@@ -90,16 +106,19 @@ bool add_features(const Triangle_mesh& mesh, std::uint32_t geometry, double angl
       owner.push_back(geometry);
     }
   }
-  // a vertex is sharp when an incident face normal leaves the cone of `angle` about another:
-  // compare every incident normal with the first
+  // a vertex is sharp on a sharp edge, or when its incident face normals spread (twice the
+  // largest angle to the first one bounds their spread) into a crease higher than `height`
   std::vector<Vector3> first(mesh.vertices.size(), Vector3::Zero());
+  std::vector<double> spread(mesh.vertices.size(), 0.0);
   for (std::size_t t = 0; t < mesh.size(); ++t) {
     if (unit[t].isZero()) continue;
     for (std::uint32_t v : mesh.triangles[t]) {
       if (first[v].isZero()) first[v] = unit[t];
-      else if (first[v].dot(unit[t]) < cos_angle) sharp_vertex[v] = true;
+      else spread[v] = std::max(spread[v], std::acos(std::clamp(first[v].dot(unit[t]), -1.0, 1.0)));
     }
   }
+  for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
+    if (crease_height(spread[v], edge_length[v], spacing) > height) sharp_vertex[v] = true;
   for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
     if (used[v] && sharp_vertex[v]) {
       points.push_back(mesh.vertices[v]);
@@ -142,7 +161,7 @@ Grasp_scene::Grasp_scene(const Triangle_mesh& object, std::span<const Triangle_m
     s.boxes.push_back(bounding_box(mesh));
     s.bounds = g == 0 ? s.boxes[0] : detail::merge(s.bounds, s.boxes[g]);
     s.closed.push_back(
-        detail::add_features(mesh, g, feature_angle, feature_spacing, s.feature_points, s.feature_geometry));
+        detail::add_features(mesh, g, feature_height, feature_spacing, s.feature_points, s.feature_geometry));
   }
   s.rays.commit();
   s.feature_grid.build(s.feature_points, 4.0 * feature_spacing);

@@ -18,6 +18,7 @@ constexpr int max_ca_steps = 500;
 struct Approach_hits {
   double object = infinity;
   double blocking = infinity;
+  double object_stop = infinity;  ///< where to stop: contact_tolerance / 2 along the normal before the object
 };
 
 Hand_state translated(const Hand_state& state, const Vector3& direction, double t) {
@@ -81,8 +82,12 @@ Approach_hits approach_by_rays(const Prepared_hand& hand, const Hand_state& star
     const Ray_hit& hit = *found[r];
     if (scene.closed[hit.geometry] && hit.normal.dot(z) >= 0.0) continue;
     const double t = refine_hit(scene.mesh(hit.geometry), hit.triangle, rays[r].origin, z, hit.t);
-    double& best = hit.geometry == 0 ? hits.object : hits.blocking;
-    best = std::min(best, t);
+    if (hit.geometry == 0) {
+      hits.object = std::min(hits.object, t);
+      hits.object_stop = std::min(hits.object_stop, t - stop_margin(hand.options.contact_tolerance, hit.normal, z));
+    } else {
+      hits.blocking = std::min(hits.blocking, t);
+    }
   }
   // reverse rays: the scene's feature points along -z against every shape, as far as matters
   double reach = std::min(hits.object, hits.blocking);
@@ -121,8 +126,15 @@ Approach_hits approach_by_rays(const Prepared_hand& hand, const Hand_state& star
       const std::optional<double> lambda =
           segment_entry(shape.shape->geometry, shape.mesh_rays.get(), here, here - length * z_local);
       if (!lambda) return;
-      double& best = scene.feature_geometry[point] == 0 ? hits.object : hits.blocking;
-      best = std::min(best, *lambda * length);
+      const double t = *lambda * length;
+      if (scene.feature_geometry[point] == 0) {
+        hits.object = std::min(hits.object, t);
+        const Vector3 entry = here - t * z_local;
+        hits.object_stop = std::min(
+            hits.object_stop, t - stop_margin(hand.options.contact_tolerance, surface_normal(shape.shape->geometry, entry), z_local));
+      } else {
+        hits.blocking = std::min(hits.blocking, t);
+      }
     });
   }
   return hits;
@@ -161,17 +173,23 @@ Approach_hits approach_by_advancement(const Prepared_hand& hand, const Hand_stat
     if (distance < 0.5 * tolerance) {
       const bool approaching = object < blocking
                                    ? (!nearest.has_points || nearest.distance <= 0.0 ||
-                                      z.dot(nearest.on_other - nearest.on_shape) > 0.0)
+                                      z.dot(nearest.on_other - nearest.on_shape) >
+                                          1e-6 * (nearest.on_other - nearest.on_shape).norm())
                                    : true;
       if (approaching) {
-        (object <= blocking ? hits.object : hits.blocking) = t + 0.5 * tolerance;  // a gap of about tol/2 left
+        if (object <= blocking) {
+          hits.object = t + 0.5 * tolerance;
+          hits.object_stop = t;  // a Euclidean gap in [0.4, 0.5) contact tolerances left
+        } else {
+          hits.blocking = t + 0.5 * tolerance;
+        }
         return hits;
       }
       t += 0.5 * tolerance;
       continue;
     }
     if (near > far && !(scene.table_z && z.z() < 0.0)) return hits;  // past every mesh: missed
-    t += distance - 0.25 * tolerance;
+    t += distance - 0.4 * tolerance;  // conservative: a translation along z moves no point farther
   }
   return hits;
 }
@@ -179,7 +197,6 @@ Approach_hits approach_by_advancement(const Prepared_hand& hand, const Hand_stat
 }  // namespace
 
 Approach_result approach(const Prepared_hand& hand, const Hand_state& start, const Vector3& z, Query_counters& counters) {
-  const double tolerance = hand.options.contact_tolerance;
   const Approach_hits hits = hand.options.method == Closing_method::rays ? approach_by_rays(hand, start, z, counters)
                                                                         : approach_by_advancement(hand, start, z, counters);
   Approach_result result;
@@ -192,7 +209,7 @@ Approach_result approach(const Prepared_hand& hand, const Hand_state& start, con
     return result;
   }
   result.outcome = Posture_outcome::closed;
-  double t = std::max(0.0, hits.object - 0.5 * tolerance);
+  double t = std::max(0.0, hits.object_stop);
   // validation: no overlap with the object beyond the tolerance, no collision with the scene
   auto penetration = [&](double travel) {
     const std::vector<Transform3> frames = link_frames(hand, translated(start, z, travel));

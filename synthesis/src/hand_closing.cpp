@@ -45,15 +45,20 @@ struct Posture_executor::Impl {
   Impl(const Hand& hand, const Grasp_scene& scene, const Closing_options& options) : prepared(hand, scene, options) {}
   detail::Prepared_hand prepared;
 
-  Closed_hand closed_hand(const detail::Hand_state& state, int back_off, detail::Query_counters& counters) const {
+  Closed_hand closed_hand(const detail::Closed_state& result, int back_off, detail::Query_counters& counters) const {
+    const detail::Hand_state& state = result.state;
     Closed_hand closed;
     closed.palm = state.palm;
     closed.dofs = state.dofs;
     closed.joints = state.joints;
     closed.back_off = back_off;
     const std::vector<Transform3> frames = detail::link_frames(prepared, state);
-    closed.contacts = detail::find_contacts(prepared, frames, counters);
-    closed.min_distance = prepared.object_distance(frames, false, counters);
+    closed.contacts = detail::find_contacts(prepared, frames, result.report, counters);
+    // the report holds every shape within the contact tolerance of a surface: its minimum is the
+    // hand's when it is within the tolerance; otherwise the exact minimum is needed
+    closed.min_distance = result.report.near_object_distance();
+    if (!(closed.min_distance <= prepared.options.contact_tolerance))
+      closed.min_distance = prepared.object_distance(frames, false, counters);
     return closed;
   }
 };
@@ -119,7 +124,10 @@ Posture_execution Posture_executor::execute(const Hand_posture& posture) const {
     if (!(execution.closings.back().min_distance <= options.contact_tolerance)) break;  // no longer touches
     detail::Hand_state backed = open;
     backed.palm.translation() = approach_position - (i * d_back) * z;
-    if (hand.collides(detail::link_frames(hand, backed), options.penetration_tolerance, true, counters)) break;
+    // on the approach's path the open hand is clear of everything; beyond its start, check
+    if (i * d_back > approached.distance &&
+        hand.collides(detail::link_frames(hand, backed), options.penetration_tolerance, true, counters))
+      break;
     Closed_hand closed = m_impl->closed_hand(detail::close_fingers(hand, backed, counters), i, counters);
     if (!(closed.min_distance <= options.contact_tolerance)) break;
     execution.closings.push_back(std::move(closed));

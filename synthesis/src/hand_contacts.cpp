@@ -3,6 +3,7 @@
 
 #include "posture_steps.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace poinsot::detail {
@@ -49,23 +50,36 @@ bool project_on_object(const Prepared_hand& hand, const Vector3& p, int hint, Ve
   return true;
 }
 
+/// returns whether `p` (on triangle `t`) lies on the triangle's boundary (a barycentric
+/// coordinate below 1e-7)
+bool on_triangle_boundary(const Triangle_mesh& mesh, std::uint32_t t, const Vector3& p) {
+  const auto [a, b, c] = mesh.corners(t);
+  const Vector3 n = (b - a).cross(c - a);
+  const double area = n.squaredNorm();
+  if (!(area > 0.0)) return true;
+  const double u = (c - b).cross(p - b).dot(n) / area;
+  const double v = (a - c).cross(p - c).dot(n) / area;
+  const double w = 1.0 - u - v;
+  return std::min({u, v, w}) < 1e-7;
+}
+
 }  // namespace
 
 std::vector<Hand_contact> find_contacts(const Prepared_hand& hand, const std::vector<Transform3>& frames,
-                                        Query_counters& counters) {
+                                        const Pose_report& report, Query_counters& counters) {
   const Grasp_scene::Impl& scene = hand.scene;
   const double tolerance = hand.options.contact_tolerance;
   std::vector<Hand_contact> contacts;
   for (std::size_t l = 0; l < hand.hand.links.size(); ++l) {
     const Hand_link& link = hand.hand.links[l];
     if (!link.contact) continue;
+    const std::size_t first = contacts.size();
+    bool pad_touches = false;
     for (int s : hand.links[l].shapes) {
       const Prepared_shape& shape = hand.shapes[s];
-      ++counters.closest_point_queries;
-      if (!scene.rays.closest_point(frames[l] * shape.centre, shape.radius + tolerance)) continue;
+      if (!report.object[s] || report.object[s]->distance > tolerance) continue;
       const Transform3 world = hand.shape_world(s, frames[l]);
-      const Separation sep = hand.object_separation(s, world, false, counters);
-      if (sep.distance > tolerance) continue;
+      const Separation& sep = *report.object[s];
       Hand_contact contact;
       contact.link = static_cast<int>(l);
       contact.shape = shape.index;
@@ -73,28 +87,54 @@ std::vector<Hand_contact> find_contacts(const Prepared_hand& hand, const std::ve
       contact.mu = link.mu.value_or(hand.hand.search.mu);
       contact.model = link.model;
       contact.torsion = link.torsion;
-      bool placed = false;
-      if (link.model == Contact_model::soft && !shape.samples.empty()) {
-        // the patch: object points nearest the samples within the tolerance
-        Vector3 sum = Vector3::Zero();
-        std::size_t count = 0;
-        for (const Shape_sample& sample : shape.samples) {
+      // the patch: object points nearest the samples within the tolerance (samples facing away
+      // from the object cannot be within it, except on edges)
+      Vector3 towards = Vector3::Zero();
+      if (sep.has_points && (sep.on_other - sep.on_shape).norm() > 1e-9)
+        towards = (sep.on_other - sep.on_shape).normalized();
+      Vector3 on_object = Vector3::Zero();
+      std::size_t count = 0;
+      // the object's sharp points within the tolerance of the shape (an edge or a vertex lying on it)
+      const Vector3 centre = frames[l] * shape.centre;
+      const Vector3 reach = Vector3::Constant(shape.radius + tolerance);
+      const Transform3 to_shape = world.inverse();
+      scene.feature_grid.for_each_in_box(Box_3{centre - reach, centre + reach}, scene.feature_points, [&](std::uint32_t i) {
+        if (scene.feature_geometry[i] != 0) return;
+        Vector3 nearest;
+        const Vector3& p = scene.feature_points[i];
+        if (point_distance(shape.shape->geometry, shape.mesh_rays.get(), to_shape * p, nearest) <= tolerance) {
+          on_object += p;
+          ++count;
+        }
+      });
+      for (const Sample_cluster& cluster : shape.clusters) {
+        ++counters.closest_point_queries;
+        if (!scene.rays.closest_point(frames[l] * cluster.centre, cluster.radius + tolerance)) continue;
+        for (std::size_t n = cluster.begin; n < cluster.end; ++n) {
+          const Shape_sample& sample = shape.samples[n];
+          if (!sample.feature && !towards.isZero() && (frames[l].linear() * sample.normal).dot(towards) < 0.1) continue;
+          const Vector3 p = frames[l] * sample.point;
           ++counters.closest_point_queries;
-          const std::optional<Closest_point> nearest = scene.rays.closest_point(frames[l] * sample.point, tolerance);
+          const std::optional<Closest_point> nearest = scene.rays.closest_point(p, tolerance);
           if (nearest && nearest->geometry == 0) {
-            sum += nearest->point;
+            on_object += nearest->point;
             ++count;
           }
         }
-        if (count > 0) placed = project_on_object(hand, sum / static_cast<double>(count), sep.triangle, contact.point, contact.triangle, counters);
+      }
+      bool placed = false;
+      if (count >= 2) {
+        // a patch (a face or an edge lying on the object): its centre, projected
+        on_object /= static_cast<double>(count);
+        placed = project_on_object(hand, on_object, sep.triangle, contact.point, contact.triangle, counters);
       }
       if (!placed) {
-        const Vector3 from = sep.has_points ? sep.on_other : Vector3(frames[l] * shape.centre);
         if (sep.has_points && sep.distance > 0.0 && sep.triangle >= 0) {
           contact.point = sep.on_other;  // FCL's nearest point on the object
           contact.triangle = static_cast<std::uint32_t>(sep.triangle);
           placed = true;
         } else {
+          const Vector3 from = sep.has_points ? sep.on_other : Vector3(frames[l] * shape.centre);
           placed = project_on_object(hand, from, sep.triangle, contact.point, contact.triangle, counters);
         }
       }
@@ -102,8 +142,28 @@ std::vector<Hand_contact> find_contacts(const Prepared_hand& hand, const std::ve
       const Vector3 outward = triangle_normal(scene.object, contact.triangle);
       if (!(outward.norm() > 0.0)) continue;
       contact.normal = -outward.normalized();
+      // on an edge or a vertex of the object the face is arbitrary: there the normal comes from
+      // the nearest pair of points (FCL), whose direction lies in the object's normal cone at its
+      // object point (the face normal when that point is inside a face)
+      if (on_triangle_boundary(scene.object, contact.triangle, contact.point) && sep.has_points && sep.distance > 0.0 &&
+          sep.triangle >= 0) {
+        const auto nearest_triangle = static_cast<std::uint32_t>(sep.triangle);
+        const Vector3 along = sep.on_other - sep.on_shape;
+        if (!on_triangle_boundary(scene.object, nearest_triangle, sep.on_other)) {
+          contact.normal = -triangle_normal(scene.object, nearest_triangle).normalized();
+        } else if (along.norm() > 1e-9) {
+          const Vector3 direction = along.normalized();
+          if (direction.dot(contact.normal) < 1.0 - 1e-6) contact.normal = direction;
+        }
+      }
       contacts.push_back(contact);
+      pad_touches = pad_touches || shape.shape->pad;
     }
+    // a touching pad is the link's preferred contact: its other touching shapes are dropped
+    if (pad_touches)
+      contacts.erase(std::remove_if(contacts.begin() + static_cast<std::ptrdiff_t>(first), contacts.end(),
+                                    [&](const Hand_contact& c) { return !hand.hand.links[c.link].shapes[c.shape].pad; }),
+                     contacts.end());
   }
   return contacts;
 }

@@ -198,22 +198,24 @@ constexpr double infinity = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
-std::vector<Shape_sample> sample_shape(const Hand_shape& shape, double spacing, double cluster_size,
+std::vector<Shape_sample> sample_shape(const Hand_shape& shape, double spacing, double sag, double cluster_size,
                                        std::vector<Sample_cluster>& clusters) {
   Sample_builder builder;
+  // curved surfaces: finer, so that the surface stands out between samples by at most `sag`
+  auto curved = [&](double radius) { return std::min(spacing, std::sqrt(8.0 * radius * sag)); };
   std::visit(
       [&](const auto& s) {
         using S = std::decay_t<decltype(s)>;
         if constexpr (std::is_same_v<S, Box_shape>) {
           sample_box(s, spacing, builder);
         } else if constexpr (std::is_same_v<S, Capsule_shape>) {
-          sample_cylinder_side(s.radius, s.half_length, spacing, builder);
-          sample_sphere_cap(Vector3(s.half_length, 0, 0), s.radius, 1, spacing, builder);
-          sample_sphere_cap(Vector3(-s.half_length, 0, 0), s.radius, -1, spacing, builder);
+          sample_cylinder_side(s.radius, s.half_length, curved(s.radius), builder);
+          sample_sphere_cap(Vector3(s.half_length, 0, 0), s.radius, 1, curved(s.radius), builder);
+          sample_sphere_cap(Vector3(-s.half_length, 0, 0), s.radius, -1, curved(s.radius), builder);
         } else if constexpr (std::is_same_v<S, Cylinder_shape>) {
-          sample_cylinder(s, spacing, builder);
+          sample_cylinder(s, curved(s.radius), builder);
         } else if constexpr (std::is_same_v<S, Sphere_shape>) {
-          sample_sphere_cap(Vector3::Zero(), s.radius, 0, spacing, builder);
+          sample_sphere_cap(Vector3::Zero(), s.radius, 0, curved(s.radius), builder);
         } else {
           sample_mesh(*s.mesh, spacing, builder);
         }
@@ -288,6 +290,80 @@ double inner_radius(const Shape_geometry& geometry) {
         else if constexpr (std::is_same_v<S, Cylinder_shape>) return std::min(s.radius, s.half_length);
         else if constexpr (std::is_same_v<S, Sphere_shape>) return s.radius;
         else return 0.0;
+      },
+      geometry);
+}
+
+double point_distance(const Shape_geometry& geometry, const Ray_scene* mesh_rays, const Vector3& p, Vector3& nearest) {
+  return std::visit(
+      [&](const auto& s) -> double {
+        using S = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<S, Box_shape>) {
+          nearest = p.cwiseMax(-s.half_extents).cwiseMin(s.half_extents);
+          return (p - nearest).norm();
+        } else if constexpr (std::is_same_v<S, Sphere_shape>) {
+          const double r = p.norm();
+          if (r <= s.radius) {
+            nearest = p;
+            return 0.0;
+          }
+          nearest = (s.radius / r) * p;
+          return r - s.radius;
+        } else if constexpr (std::is_same_v<S, Capsule_shape>) {
+          const Vector3 axis(std::clamp(p.x(), -s.half_length, s.half_length), 0, 0);
+          const double r = (p - axis).norm();
+          if (r <= s.radius) {
+            nearest = p;
+            return 0.0;
+          }
+          nearest = axis + (s.radius / r) * (p - axis);
+          return r - s.radius;
+        } else if constexpr (std::is_same_v<S, Cylinder_shape>) {
+          const double radial = std::hypot(p.y(), p.z());
+          const double x = std::clamp(p.x(), -s.half_length, s.half_length);
+          const double scale = radial > s.radius ? s.radius / radial : 1.0;
+          nearest = Vector3(x, scale * p.y(), scale * p.z());
+          return (p - nearest).norm();
+        } else {
+          if (!mesh_rays) return infinity;
+          const std::optional<Closest_point> c = mesh_rays->closest_point(p);
+          if (!c) return infinity;
+          nearest = c->point;
+          return c->distance;
+        }
+      },
+      geometry);
+}
+
+Vector3 surface_normal(const Shape_geometry& geometry, const Vector3& p) {
+  return std::visit(
+      [&](const auto& s) -> Vector3 {
+        using S = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<S, Box_shape>) {
+          int axis = 0;
+          double best = -infinity;
+          for (int k = 0; k < 3; ++k) {
+            const double closeness = std::abs(p[k]) - s.half_extents[k];  // 0 on that face
+            if (closeness > best) {
+              best = closeness;
+              axis = k;
+            }
+          }
+          Vector3 n = Vector3::Zero();
+          n[axis] = p[axis] >= 0.0 ? 1.0 : -1.0;
+          return n;
+        } else if constexpr (std::is_same_v<S, Sphere_shape>) {
+          return p.norm() > 0.0 ? Vector3(p.normalized()) : Vector3::UnitZ();
+        } else if constexpr (std::is_same_v<S, Capsule_shape>) {
+          const Vector3 radial = p - Vector3(std::clamp(p.x(), -s.half_length, s.half_length), 0, 0);
+          return radial.norm() > 0.0 ? Vector3(radial.normalized()) : Vector3::UnitY();
+        } else if constexpr (std::is_same_v<S, Cylinder_shape>) {
+          const double radial = std::hypot(p.y(), p.z());
+          if (std::abs(p.x()) - s.half_length > radial - s.radius) return Vector3(p.x() >= 0.0 ? 1.0 : -1.0, 0, 0);
+          return radial > 0.0 ? Vector3(0, p.y() / radial, p.z() / radial) : Vector3::UnitY();
+        } else {
+          return Vector3::Zero();
+        }
       },
       geometry);
 }

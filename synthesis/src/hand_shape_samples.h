@@ -7,7 +7,7 @@
 /// Spacing: every surface point of a box face, a cylinder side, a capsule side or a mesh
 /// triangle lies within `spacing / sqrt(2)` of a sample (cell centres of grids of cells at most
 /// `spacing` wide); spheres, capsule caps and cylinder caps carry one Fibonacci or Vogel point
-/// per `spacing^2` of area. Box edges and corners, cylinder rims, capsule poles and mesh edges
+/// per `spacing^2` of area. Curved surfaces use a finer spacing (`sample_shape`). Box edges and corners, cylinder rims, capsule poles and mesh edges
 /// and vertices are sampled too and flagged as features (never culled by their normal).
 
 #include <poinsot/geometry/hand.h>
@@ -37,8 +37,10 @@ struct Sample_cluster {
 };
 
 /// returns the samples of `shape` in the link frame (the shape's pose applied), reordered so that
-/// each cluster (cubes of side `cluster_size`) is contiguous, and fills `clusters`.
-std::vector<Shape_sample> sample_shape(const Hand_shape& shape, double spacing, double cluster_size,
+/// each cluster (cubes of side `cluster_size`) is contiguous, and fills `clusters`. Curved
+/// surfaces of radius `r` are sampled at `min(spacing, sqrt(8 r sag))`, so that they stand out
+/// between samples by at most `sag`.
+std::vector<Shape_sample> sample_shape(const Hand_shape& shape, double spacing, double sag, double cluster_size,
                                        std::vector<Sample_cluster>& clusters);
 
 /// returns the centre (shape frame) and radius of a sphere containing the shape.
@@ -46,6 +48,15 @@ void bounding_sphere(const Shape_geometry& geometry, Vector3& centre, double& ra
 
 /// returns the radius of a ball inside the shape around its bounding-sphere centre (0 for a mesh).
 double inner_radius(const Shape_geometry& geometry);
+
+/// returns the distance from `p` (shape frame) to the shape, 0 inside, and its nearest point on
+/// the shape in `nearest` (shape frame; `p` itself inside). Exact up to rounding for primitives;
+/// `mesh_rays` (the mesh shape's scene) gives it for a mesh, whose inside is not detected.
+double point_distance(const Shape_geometry& geometry, const Ray_scene* mesh_rays, const Vector3& p, Vector3& nearest);
+
+/// returns the outward unit normal of the shape at the surface point `p` (shape frame); for a
+/// mesh, zero (unknown).
+Vector3 surface_normal(const Shape_geometry& geometry, const Vector3& p);
 
 /// returns the parameter `lambda` in [0, 1] at which the segment `p0 + lambda (p1 - p0)` (shape
 /// frame) first enters the shape, or nothing when it does not, or starts inside. `mesh_rays` is

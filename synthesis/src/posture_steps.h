@@ -24,19 +24,32 @@ struct Approach_result {
 Approach_result approach(const Prepared_hand& hand, const Hand_state& start, const Vector3& direction,
                          Query_counters& counters);
 
+/// A closed hand and the report of its pose (within `contact_tolerance`).
+struct Closed_state {
+  Hand_state state;
+  Pose_report report;
+};
+
 /// closes the hand from `start` (GraspIt autoGrasp semantics, hand_closing.h) by the options'
 /// method, validates the final pose and bisects offending joints back; returns the closed state.
-Hand_state close_fingers(const Prepared_hand& hand, const Hand_state& start, Query_counters& counters);
+Closed_state close_fingers(const Prepared_hand& hand, const Hand_state& start, Query_counters& counters);
 
-/// returns the contacts of the posed hand (`frames`: link frames), ordered by link then shape.
+/// returns the contacts of the posed hand (`frames`: link frames; `report`: its pose report with
+/// `near >= contact_tolerance`), ordered by link then shape.
 std::vector<Hand_contact> find_contacts(const Prepared_hand& hand, const std::vector<Transform3>& frames,
-                                        Query_counters& counters);
+                                        const Pose_report& report, Query_counters& counters);
 
 /// returns the parameter `t` of the ray `origin + t direction` at the plane of triangle
 /// `triangle` of `mesh`, in double (refines Embree's float `t`); `fallback` when the ray is
 /// parallel to the plane.
 double refine_hit(const Triangle_mesh& mesh, std::uint32_t triangle, const Vector3& origin, const Vector3& direction,
                   double fallback);
+
+/// returns the parameter step (in units of `motion`) that leaves a gap of `tolerance / 2` along
+/// the normal before a hit: `tolerance / 2 / (|motion| cos)`, the cosine between the surface normal
+/// and the motion clamped at 0.5 (a grazing hit backs off at most `tolerance` along the path, so
+/// a link sliding along a surface within the tolerance is not stopped by what lies ahead of it). `normal` may be zero (unknown: along the path).
+double stop_margin(double tolerance, const Vector3& normal, const Vector3& motion);
 
 /// Largest `lambda` in [0, 1] for which `feasible(lambda)` holds, by bisection, given that
 /// `feasible(0)` holds (GraspIt's `interpolateJoints`); stops when the bracket is below `resolution`.

@@ -39,7 +39,8 @@ Prepared_hand::Prepared_hand(const Hand& hand_, const Grasp_scene& scene_, const
       bounding_sphere(s.shape->geometry, centre, s.radius);
       s.centre = s.shape->pose * centre;
       s.inner = inner_radius(s.shape->geometry);
-      if (with_samples) s.samples = sample_shape(*s.shape, options.sample_spacing, cluster_size, s.clusters);
+      if (with_samples)
+        s.samples = sample_shape(*s.shape, options.sample_spacing, 0.25 * options.contact_tolerance, cluster_size, s.clusters);
       if (const auto* mesh = std::get_if<Mesh_shape>(&s.shape->geometry)) {
         s.mesh_rays = std::make_shared<Ray_scene>();
         s.mesh_rays->add_mesh(*mesh->mesh);
@@ -137,6 +138,45 @@ std::optional<Separation> Prepared_hand::self_separation(std::size_t pair, const
   if ((ca - cb).norm() - sa.radius - sb.radius > cutoff) return std::nullopt;
   ++counters.distance_queries;
   return shape_shape_separation(sa.fcl, shape_world(a, frames[sa.link]), sb.fcl, shape_world(b, frames[sb.link]));
+}
+
+double Pose_report::near_object_distance() const {
+  double best = infinity;
+  for (const std::optional<Separation>& sep : object)
+    if (sep) best = std::min(best, sep->distance);
+  return best;
+}
+
+Pose_report Prepared_hand::report(const std::vector<Transform3>& frames, double near, double tolerance,
+                                  Query_counters& counters) const {
+  Pose_report out;
+  out.object.assign(shapes.size(), std::nullopt);
+  out.offending.assign(hand.links.size(), false);
+  auto mark = [&](int link) {
+    out.offending[link] = true;
+    out.any_offending = true;
+  };
+  for (std::size_t s = 0; s < shapes.size(); ++s) {
+    const Prepared_shape& shape = shapes[s];
+    const Transform3 world = shape_world(static_cast<int>(s), frames[shape.link]);
+    ++counters.closest_point_queries;
+    const std::optional<Closest_point> nearest = scene.rays.closest_point(frames[shape.link] * shape.centre, shape.radius + near);
+    if (nearest) {
+      out.object[s] = object_separation(static_cast<int>(s), world, false, counters);
+      if (out.object[s]->distance < -tolerance) mark(shape.link);
+    }
+    const double others = nearest ? scene_penetration(static_cast<int>(s), world, 0.0, counters)
+                                  : (scene.table_z ? table_gap(*shape.shape, world, *scene.table_z) : infinity);
+    if (others < -tolerance) mark(shape.link);
+  }
+  for (std::size_t p = 0; p < self_pairs.size(); ++p) {
+    const std::optional<Separation> sep = self_separation(p, frames, 0.0, counters);
+    if (sep && sep->distance < -tolerance) {
+      mark(shapes[self_pairs[p].first].link);
+      mark(shapes[self_pairs[p].second].link);
+    }
+  }
+  return out;
 }
 
 bool Prepared_hand::collides(const std::vector<Transform3>& frames, double tolerance, bool with_object,

@@ -26,6 +26,16 @@ struct Query_counters {
   std::uint64_t closest_point_queries = 0;
 };
 
+/// The distances of one posed hand that a closed pose needs (validation, contacts, the minimum
+/// distance), computed once: FCL queries only for the shapes within `near` of a surface.
+struct Pose_report {
+  std::vector<std::optional<Separation>> object;  ///< per shape: its separation from the object, when near
+  std::vector<bool> offending;                    ///< per link: penetrates something deeper than the tolerance
+  bool any_offending = false;
+  /// returns the minimum over the near shapes (+infinity when none is near)
+  double near_object_distance() const;
+};
+
 struct Prepared_shape {
   int link = 0;
   int index = 0;  ///< in the link's `shapes`
@@ -84,6 +94,12 @@ class Prepared_hand {
   /// `offending` (by link) when given.
   bool collides(const std::vector<Transform3>& links, double tolerance, bool with_object, Query_counters& counters,
                 std::vector<bool>* offending = nullptr) const;
+
+  /// returns the report of the posed hand: separations from the object of the shapes within
+  /// `near` (mm) of a surface, and the links penetrating the object, an obstacle, the table or
+  /// another link deeper than `tolerance` (no inside test: a closing moves continuously from
+  /// outside).
+  Pose_report report(const std::vector<Transform3>& links, double near, double tolerance, Query_counters& counters) const;
 
   /// returns whether links `a` and `b` are linked by a joint or listed in `ignore_pairs`.
   bool adjacent(int a, int b) const;

@@ -16,19 +16,22 @@
 ///   sample, so a curved surface of radius `r` may stand out between samples by at most
 ///   `spacing^2 / (8 r)`.
 /// * Samples are cast along the motion against the scene (Embree), and the scene's feature
-///   points (vertices and points every `Grasp_scene::feature_spacing` along edges whose faces
-///   meet at more than `Grasp_scene::feature_angle`) are cast along the inverse motion
+///   points (sharp vertices and points every `Grasp_scene::feature_spacing` along sharp edges,
+///   see `Grasp_scene::feature_height`) are cast along the inverse motion
 ///   against the hand's shapes (analytic ray-box/sphere/capsule/cylinder intersection, Embree
 ///   for mesh shapes). Vertex-face contacts, both ways, are therefore found up to rounding.
 /// * A revolute motion is cast as chords of at most `max_chord_angle` of the chain's summed
 ///   joint rates. A chord of angle `a` at distance `rho` from the axis deviates from the arc
-///   by `rho (1 - cos(a / 2)) <= rho a^2 / 8` (0.005 mm at `rho` = 100 mm for the default
-///   0.02 rad); for a chain of revolute joints of summed angle `a` the bound is
-///   `rho_max a^2 / 8`. Prismatic and palm motions are straight rays (no chord error).
+///   by `rho (1 - cos(a / 2)) <= rho a^2 / 8` (0.031 mm at `rho` = 100 mm for the default
+///   0.05 rad, 0.005 mm for 0.02 rad); for a chain of revolute joints of summed angle `a` the
+///   bound is `rho_max a^2 / 8`. Prismatic and palm motions are straight rays (no chord error).
 /// * The table `z = table_z` is handled analytically (the exact lowest point of each posed
 ///   box, capsule, sphere, cylinder or mesh), not sampled.
-/// * Each contact stops the moving point `contact_tolerance / 2` along its path before it
-///   would touch, so the gap is in `[0, contact_tolerance / 2]` up to the bounds above.
+/// * Each contact stops the moving point where its gap along the surface normal at the hit is
+///   `contact_tolerance / 2` (at most twice that along the path, for grazing hits), so the
+///   gap is in `[0, contact_tolerance / 2]` up to the bounds above; the sag between samples is
+///   covered by that gap for curvature radii of at least `spacing^2 / (4 contact_tolerance)`
+///   (5 mm for the defaults).
 /// * The final pose of every approach and closing is validated by distance queries (FCL) and,
 ///   if a link penetrates beyond `penetration_tolerance` (an edge-edge contact between
 ///   samples, a curved shape between samples), the offending joints are bisected back
@@ -63,10 +66,15 @@ namespace poinsot {
 /// inside it counts as penetrating. An open mesh is a surface: hits from both sides count.
 class Grasp_scene {
  public:
-  /// Spacing of the feature points along the scene's sharp edges (mm), and the angle between
-  /// face normals above which an edge or vertex is sharp (rad, 1 degree).
+  /// Feature points are cast back against the hand: the vertices and points every
+  /// `feature_spacing` (mm) along the edges that can stand out by more than `feature_height`
+  /// (mm) between hand samples `feature_spacing` apart. A crease of angle `a` between edges of
+  /// length `l` stands out by `feature_spacing a / 4 max(1, feature_spacing / (2 l))`: one crease
+  /// in a sample cell, or the sag of the smooth surface a fine tessellation approximates. A
+  /// cube's edges are features; an icosphere of radius 25 mm refined 5 times is smooth (its
+  /// sag between samples, 0.02 mm, is left to the stop's gap).
   static constexpr double feature_spacing = 2.0;
-  static constexpr double feature_angle = 0.017453292519943295;
+  static constexpr double feature_height = 0.025;
 
   /// throws `Error` for an empty mesh, a non-finite vertex, a vertex index out of range or a
   /// non-finite `table_z`, naming the mesh ("obstacle 2: vertex 7 is not finite").
@@ -99,7 +107,7 @@ struct Closing_options {
   Closing_method method = Closing_method::rays;
   double contact_tolerance = 0.2;       ///< mm: closer than this is contact (GraspIt `Contact::THRESHOLD`), > 0
   double penetration_tolerance = 0.05;  ///< mm: the validated pose may penetrate at most this much, >= 0
-  double max_chord_angle = 0.02;        ///< rad: arcs of revolute motion are cast as chords of at most this angle, in (0, 0.5]
+  double max_chord_angle = 0.05;        ///< rad: arcs of revolute motion are cast as chords of at most this angle, in (0, 0.5]
   double sample_spacing = 2.0;          ///< mm: largest spacing of the samples on the hand's shapes, > 0
   int max_back_offs = 40;               ///< cap on back-off iterations (SPEC 8 stop rule, risk 4), >= 0
   double d_back = 0.0;                  ///< mm; 0 means the hand's `search.d_back`
@@ -118,7 +126,9 @@ struct Closing_options {
 /// hard link it is the point of the object nearest the shape (FCL). For a soft link it is the
 /// centre of the contact patch: the mean of the object points nearest the shape's samples that
 /// lie within `contact_tolerance`, projected onto the object (a flat pad flush on a flat face
-/// gives its patch centre; the patch's torsional resistance is the link's `torsion`).
+/// gives its patch centre; the patch's torsional resistance is the link's `torsion`). When a pad
+/// shape (`Hand_shape::pad`) of a link touches, that link's other touching shapes give no contact
+/// (a Franka finger's end plate sits 0.02 mm behind its pad).
 struct Hand_contact {
   Vector3 point = Vector3::Zero();
   Vector3 normal = Vector3::UnitZ();  ///< unit, inward: minus the outward normal of `triangle`
