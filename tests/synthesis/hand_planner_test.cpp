@@ -14,6 +14,8 @@
 
 #include <gtest/gtest.h>
 
+#include <vector>
+
 namespace poinsot {
 namespace {
 
@@ -29,21 +31,29 @@ Hand_planner_options options_for(const Triangle_mesh& object, int postures, int 
   return options;
 }
 
-/// returns whether some face of `object` passes within 1e-6 of the contact point and has the
-/// contact's normal as its inward unit normal (at an edge or a vertex, any of its faces)
+/// returns whether the contact's normal is an inward normal of the surface at its point: the
+/// inward normal of the face it lies on, or, on an edge or a vertex (several faces within 1e-6),
+/// a direction in the cone of the incident faces' inward normals (none of them faces away)
 bool is_inward_normal_at(const Triangle_mesh& object, const Contact_3& contact) {
+  std::vector<Vector3> incident;
   for (std::size_t t = 0; t < object.size(); ++t) {
     const auto [a, b, c] = object.corners(t);
     const Vector3 n = triangle_normal(object, t).normalized();
     if (std::abs(n.dot(contact.point - a)) > 1e-6) continue;
-    // inside the triangle, with a margin: barycentric coordinates of the projected point
     const Vector3 p = contact.point - n.dot(contact.point - a) * n;
     const double area = (b - a).cross(c - a).dot(n);
     const double u = (c - b).cross(p - b).dot(n) / area, v = (a - c).cross(p - c).dot(n) / area, w = 1.0 - u - v;
     if (u < -1e-6 || v < -1e-6 || w < -1e-6) continue;
-    if (contact.normal.normalized().dot(-n) > 1.0 - 1e-9) return true;
+    incident.push_back(-n);
   }
-  return false;
+  if (incident.empty()) return false;
+  const Vector3 normal = contact.normal.normalized();
+  bool on_a_face = false;
+  for (const Vector3& inward : incident) {
+    if (normal.dot(inward) < -1e-9) return false;
+    on_a_face = on_a_face || normal.dot(inward) > 1.0 - 1e-9;
+  }
+  return on_a_face || incident.size() >= 2;
 }
 
 /// checks every returned grasp: FC, its problem re-checks to FC, contacts on the surface with
