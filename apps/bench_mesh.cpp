@@ -59,28 +59,36 @@ struct Load_timing {
   double scene = 0.0;  ///< Ray_scene add_mesh + commit (Embree BVH)
   double wall = 0.0;   ///< load_mesh and the scene, wall
   double cpu = 0.0;    ///< the same, CPU seconds of the process (all threads)
+  double self_intersection_cpu = 0.0;
+  bool self_intersecting = false;
   std::size_t triangles = 0;
   bool closed = false;
   std::size_t components = 0;
 };
 
-/// loads `path` with the self-intersection test whatever the size (its time is reported, and
-/// left out of the totals: `load_mesh` skips it above 300 000 triangles by default).
+/// loads `path` as `contacts` does and builds its ray scene, then times the
+/// self-intersection test on the loaded mesh on its own (`load_mesh` skips it above 300 000
+/// triangles by default, so it is left out of the totals).
 Load_timing time_load(const std::string& path) {
   Load_timing timing;
   const auto start = std::chrono::steady_clock::now();
   const double cpu_start = process_cpu_seconds();
   Mesh_load_options options;
-  options.self_intersection_limit = SIZE_MAX;
+  options.check_self_intersections = false;
   const Loaded_mesh loaded = load_mesh(path, options);
   const auto scene_start = std::chrono::steady_clock::now();
   Ray_scene scene;
   scene.add_mesh(loaded.mesh);
   scene.commit();
   timing.scene = seconds_since(scene_start);
+  timing.wall = seconds_since(start);
+  timing.cpu = process_cpu_seconds() - cpu_start;
   timing.stages = loaded.seconds;
-  timing.wall = seconds_since(start) - timing.stages.self_intersection;
-  timing.cpu = process_cpu_seconds() - cpu_start - timing.stages.self_intersection;
+  const auto test_start = std::chrono::steady_clock::now();
+  const double test_cpu = thread_cpu_seconds();
+  timing.self_intersecting = has_self_intersections(loaded.mesh);
+  timing.stages.self_intersection = seconds_since(test_start);
+  timing.self_intersection_cpu = thread_cpu_seconds() - test_cpu;
   timing.triangles = loaded.mesh.size();
   timing.closed = loaded.report.closed;
   timing.components = loaded.report.components;
@@ -154,16 +162,6 @@ Process_timing run_process(const std::vector<std::string>& arguments) {
   return timing;
 }
 
-/// the faster of `runs` runs (the machine is shared: slower runs met more interference)
-Process_timing best_process(const std::vector<std::string>& arguments, int runs) {
-  Process_timing best;
-  for (int r = 0; r < runs; ++r) {
-    const Process_timing t = run_process(arguments);
-    if (t.wall < best.wall) best = t;
-  }
-  return best;
-}
-
 std::string this_binary() {
   std::error_code code;
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", code);
@@ -208,8 +206,8 @@ int run_bench_mesh(const Bench_mesh_arguments& args) {
   }
 
   std::printf("## Loading, stage by stage (s, wall; `load_mesh` then the Embree scene)\n\n"
-              "| file | triangles | closed | components | import | weld | clean | edges | orientation | "
-              "self-intersection | properties | scene build | total wall | total CPU |\n"
+              "| file | triangles | closed | components | import | weld | clean | edges | orientation | properties | "
+              "scene build | total wall | total CPU | self-intersection test (wall, CPU) |\n"
               "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& [label, path] : files) {
     Load_timing best;
@@ -219,12 +217,14 @@ int run_bench_mesh(const Bench_mesh_arguments& args) {
       if (t.wall < best.wall) best = t;
     }
     const Mesh_stage_seconds& s = best.stages;
-    std::printf("| %s | %zu | %s | %zu | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f |\n",
+    std::printf("| %s | %zu | %s | %zu | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f, %.3f (%s) |\n",
                 label.c_str(), best.triangles, best.closed ? "yes" : "no", best.components, s.import, s.weld, s.clean,
-                s.edges, s.orientation, s.self_intersection, s.properties, best.scene, best.wall, best.cpu);
+                s.edges, s.orientation, s.properties, best.scene, best.wall, best.cpu, s.self_intersection,
+                best.self_intersection_cpu, best.self_intersecting ? "intersects" : "none");
   }
-  std::printf("\nThe totals leave the self-intersection test out: `load_mesh` skips it above 300 000 triangles by "
-              "default (`self_intersection_limit`); here it ran whatever the size.\n\n");
+  std::printf("\nTotals: `load_mesh` as `contacts` runs it and the Embree scene; total CPU is the process's, "
+              "all threads (Embree builds on both cores). The self-intersection test is timed apart on the loaded "
+              "mesh: `load_mesh` skips it above 300 000 triangles by default (`self_intersection_limit`).\n\n");
 
   if (args.self_intersection) {
     std::printf("## Self-intersection test on fans (issue 11: 26 s and 50 s with CGAL's does_self_intersect)\n\n"

@@ -385,7 +385,7 @@ const Command_registration registration{
                          "every contact at least this far above the support plane (the plane under the mesh)");
       command.add_option("--support-normal", args->support_normal, "support plane normal X Y Z (default 0 0 1)")
           ->expected(3);
-      command.add_option("--top", args->top, "print only the best N candidates (0: all), up to 1e9")->check(integer_range<long long>(0, 1000000000))->capture_default_str();
+      command.add_option("--top", args->top, "print only the best N candidates, keeping only them (and --best) in memory (0: all), up to 1e9")->check(integer_range<long long>(0, 1000000000))->capture_default_str();
       command.add_flag("--no-self-intersection-check", args->no_self_check, "skip the self-intersection test");
       return [args] { return run_contacts(*args); };
     }};

@@ -364,6 +364,16 @@ TEST(ContactsCommand, TriangleNumbersAreTheFilesFaces) {
   EXPECT_GT(contacts, 10u);
 }
 
+TEST(BenchMeshCommand, PrintsTheStagesAndComparesWholeProcesses) {
+  // smoke test on a shipped model; this build stands in for the baseline
+  const Command_result r = run_poinsot("bench mesh " + models + "/OFF/Wuson.off --runs 1 --count 20 --baseline " +
+                                       std::string(POINSOT_BINARY));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("| Wuson.off | 3732 | no | 54 |"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| cylinder with 10 000-segment fan caps | 40000 | no |"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| Wuson.off | this |"), std::string::npos) << r.out;
+}
+
 TEST(ContactsCommand, BadInputExitsTwoWithOneLineAndNoFile) {
   const std::string out = temporary_path("never.glb");
   std::filesystem::remove(out);

@@ -19,8 +19,10 @@ namespace poinsot {
 /// Options of `prepare_mesh`.
 struct Mesh_repair_options {
   bool fix_orientation = true;                   ///< make orientation consistent and closed components outward
-  bool check_self_intersections = true;          ///< CGAL PMP self-intersection test (exact predicates)
-  std::size_t self_intersection_limit = 300000;  ///< skip that test above this many triangles (it is slow)
+  bool check_self_intersections = true;          ///< the exact self-intersection test (`has_self_intersections`)
+  /// skip that test above this many triangles (about 3 us of CPU a triangle here: a
+  /// 1.3M-triangle sphere takes 4.6 s, more than loading it)
+  std::size_t self_intersection_limit = 300000;
 };
 
 /// What validation found (and fixed). Counts refer to the mesh given to `prepare_mesh` (io's
