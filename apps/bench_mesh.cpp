@@ -21,6 +21,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <numbers>
 #include <span>
@@ -47,6 +48,7 @@ struct Bench_mesh_arguments {
   int runs = 2;
   bool self_intersection = true;
   std::size_t count = 1000;
+  std::string keep;  ///< folder for the made meshes (kept); default a temporary one, removed
 };
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
@@ -162,6 +164,40 @@ Process_timing run_process(const std::vector<std::string>& arguments) {
   return timing;
 }
 
+/// returns the printf-formatted text.
+template <class... Values>
+std::string format(const char* pattern, Values... values) {
+  const int size = std::snprintf(nullptr, 0, pattern, values...);
+  std::string text(static_cast<std::size_t>(std::max(size, 0)) + 1, '\0');
+  std::snprintf(text.data(), text.size(), pattern, values...);
+  text.pop_back();
+  return text;
+}
+
+/// runs `make` in a child process, so that the memory it takes does not count in the peak
+/// memory of the processes this one starts later (Linux carries a parent's peak over into
+/// the children it starts).
+void in_child_process(const std::function<void()>& make) {
+  std::fflush(stdout);
+  std::fflush(stderr);
+  const pid_t pid = fork();
+  if (pid < 0) throw Error("bench mesh: cannot start a process to make the meshes");
+  if (pid == 0) {
+    int status = 0;
+    try {
+      make();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "poinsot: error: %s\n", e.what());
+      status = 2;
+    }
+    std::fflush(stderr);
+    _exit(status);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw Error("bench mesh: making the meshes failed");
+}
+
 std::string this_binary() {
   std::error_code code;
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", code);
@@ -180,31 +216,68 @@ int run_bench_mesh(const Bench_mesh_arguments& args) {
   std::vector<std::pair<std::string, std::string>> files;  // (label, path)
   std::filesystem::path scratch;
   if (args.files.empty()) {
-    scratch = std::filesystem::temp_directory_path() / ("poinsot_bench_mesh_" + std::to_string(::getpid()));
+    scratch = args.keep.empty()
+                  ? std::filesystem::temp_directory_path() / ("poinsot_bench_mesh_" + std::to_string(::getpid()))
+                  : std::filesystem::path(args.keep);
     std::filesystem::create_directories(scratch);
     Mesh_load_options options;
     options.check_self_intersections = false;
-    const Loaded_mesh model = load_mesh(args.model, options);
+    const std::size_t model_size = load_mesh(args.model, options).mesh.size();
     const int factor =
-        std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(args.triangles) / model.mesh.size()))));
-    Scene_part part;
-    part.name = "object";
-    part.mesh = subdivide_uniform(model.mesh, factor);
-    const std::string subdivided = (scratch / "subdivided.glb").string();
-    write_scene(subdivided, std::span<const Scene_part>(&part, 1));
+        std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(args.triangles) / model_size))));
+    int levels = 0;
+    while (20.0 * std::pow(4.0, levels) < static_cast<double>(args.triangles)) ++levels;
+    const std::string subdivided = (scratch / "subdivided.glb").string(), sphere = (scratch / "icosphere.glb").string();
+    in_child_process([&] {
+      Mesh_load_options load_options;
+      load_options.check_self_intersections = false;
+      Scene_part part;
+      part.name = "object";
+      part.mesh = subdivide_uniform(load_mesh(args.model, load_options).mesh, factor);
+      write_scene(subdivided, std::span<const Scene_part>(&part, 1));
+      part.mesh = icosphere(levels, 1.0);
+      write_scene(sphere, std::span<const Scene_part>(&part, 1));
+    });
     files.push_back({std::filesystem::path(args.model).filename().string() + " cut " + std::to_string(factor) + " x " +
                          std::to_string(factor) + " (GLB)",
                      subdivided});
-    int levels = 0;
-    while (20.0 * std::pow(4.0, levels) < static_cast<double>(args.triangles)) ++levels;
-    part.mesh = icosphere(levels, 1.0);
-    const std::string sphere = (scratch / "icosphere.glb").string();
-    write_scene(sphere, std::span<const Scene_part>(&part, 1));
     files.push_back({"icosphere, " + std::to_string(levels) + " levels (GLB, closed)", sphere});
   } else {
     for (const std::string& file : args.files) files.push_back({std::filesystem::path(file).filename().string(), file});
   }
 
+  // whole processes first, while this process is small: Linux carries a parent's peak
+  // memory over into the children it starts
+  std::string processes;
+  if (!args.baseline.empty()) {
+    std::string& out = processes;
+    const std::string self = this_binary();
+    out += format("## Whole `poinsot contacts FILE --count %zu --top 3` processes, this build against %s\n\n"
+                "| file | build | wall s | CPU s | max RSS MB | baseline / this (wall) | baseline / this (CPU) |\n"
+                "|---|---|---|---|---|---|---|\n",
+                args.count, args.baseline.c_str());
+    for (const auto& [label, path] : files) {
+      const std::vector<std::string> tail = {"contacts", path, "--count", std::to_string(args.count), "--top", "3"};
+      std::vector<std::string> old_command = {args.baseline}, new_command = {self};
+      old_command.insert(old_command.end(), tail.begin(), tail.end());
+      new_command.insert(new_command.end(), tail.begin(), tail.end());
+      // alternate, so that both meet the same load
+      Process_timing old_best, new_best;
+      for (int r = 0; r < args.runs; ++r) {
+        const Process_timing o = run_process(old_command), n = run_process(new_command);
+        if (o.wall < old_best.wall) old_best = o;
+        if (n.wall < new_best.wall) new_best = n;
+      }
+      out += format("| %s | baseline | %.2f | %.2f | %.0f | | |\n", label.c_str(), old_best.wall, old_best.cpu,
+                  old_best.max_rss_mb);
+      out += format("| %s | this | %.2f | %.2f | %.0f | %.1f | %.1f |\n", label.c_str(), new_best.wall, new_best.cpu,
+                  new_best.max_rss_mb, old_best.wall / new_best.wall, old_best.cpu / new_best.cpu);
+      if (old_best.status != 0 || new_best.status != 0)
+        out += format("| %s | exit statuses %d (baseline), %d (this) | | | | | |\n", label.c_str(), old_best.status,
+                    new_best.status);
+    }
+    out += format("\n");
+  }
   std::printf("## Loading, stage by stage (s, wall; `load_mesh` then the Embree scene)\n\n"
               "| file | triangles | closed | components | import | weld | clean | edges | orientation | properties | "
               "scene build | total wall | total CPU | self-intersection test (wall, CPU) |\n"
@@ -246,35 +319,8 @@ int run_bench_mesh(const Bench_mesh_arguments& args) {
     std::printf("\n");
   }
 
-  if (!args.baseline.empty()) {
-    const std::string self = this_binary();
-    std::printf("## Whole `poinsot contacts FILE --count %zu --top 3` processes, this build against %s\n\n"
-                "| file | build | wall s | CPU s | max RSS MB | baseline / this (wall) | baseline / this (CPU) |\n"
-                "|---|---|---|---|---|---|---|\n",
-                args.count, args.baseline.c_str());
-    for (const auto& [label, path] : files) {
-      const std::vector<std::string> tail = {"contacts", path, "--count", std::to_string(args.count), "--top", "3"};
-      std::vector<std::string> old_command = {args.baseline}, new_command = {self};
-      old_command.insert(old_command.end(), tail.begin(), tail.end());
-      new_command.insert(new_command.end(), tail.begin(), tail.end());
-      // alternate, so that both meet the same load
-      Process_timing old_best, new_best;
-      for (int r = 0; r < args.runs; ++r) {
-        const Process_timing o = run_process(old_command), n = run_process(new_command);
-        if (o.wall < old_best.wall) old_best = o;
-        if (n.wall < new_best.wall) new_best = n;
-      }
-      std::printf("| %s | baseline | %.2f | %.2f | %.0f | | |\n", label.c_str(), old_best.wall, old_best.cpu,
-                  old_best.max_rss_mb);
-      std::printf("| %s | this | %.2f | %.2f | %.0f | %.1f | %.1f |\n", label.c_str(), new_best.wall, new_best.cpu,
-                  new_best.max_rss_mb, old_best.wall / new_best.wall, old_best.cpu / new_best.cpu);
-      if (old_best.status != 0 || new_best.status != 0)
-        std::printf("| %s | exit statuses %d (baseline), %d (this) | | | | | |\n", label.c_str(), old_best.status,
-                    new_best.status);
-    }
-    std::printf("\n");
-  }
-  if (!scratch.empty()) {
+  std::fputs(processes.c_str(), stdout);
+  if (!scratch.empty() && args.keep.empty()) {
     std::error_code code;
     std::filesystem::remove_all(scratch, code);
   }
@@ -295,6 +341,7 @@ const Command_registration registration{
       add_integer_option(command, "--runs", args->runs, 1, 100, "runs of each measurement (the fastest counts), 1 to 100");
       add_integer_option<std::size_t>(command, "--count", args->count, 1, 1000000000,
                                       "contacts trials in the whole-process runs, 1 to 1e9");
+      command.add_option("--keep", args->keep, "write the made meshes to this folder and keep them");
       command.add_flag("!--no-self-intersection", args->self_intersection, "skip the fans' self-intersection test");
       return [args] { return run_bench_mesh(*args); };
     }};
