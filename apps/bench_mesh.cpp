@@ -208,9 +208,10 @@ std::string this_binary() {
 int run_bench_mesh(const Bench_mesh_arguments& args) {
   double load[3] = {0, 0, 0};
   getloadavg(load, 3);
-  std::printf("# poinsot bench mesh\n\nload average at start %.2f (other processes share the %u cores); every figure "
-              "the faster of %d runs\n\n",
-              load[0], std::thread::hardware_concurrency(), args.runs);
+  std::printf(
+      "# poinsot bench mesh\n\nload average at start %.2f (other processes share the %u cores); every figure "
+      "the faster of %d runs\n\n",
+      load[0], std::thread::hardware_concurrency(), args.runs);
 
   // the files: given, or made at run time
   std::vector<std::pair<std::string, std::string>> files;  // (label, path)
@@ -252,10 +253,11 @@ int run_bench_mesh(const Bench_mesh_arguments& args) {
   if (!args.baseline.empty()) {
     std::string& out = processes;
     const std::string self = this_binary();
-    out += format("## Whole `poinsot contacts FILE --count %zu --top 3` processes, this build against %s\n\n"
-                "| file | build | wall s | CPU s | max RSS MB | baseline / this (wall) | baseline / this (CPU) |\n"
-                "|---|---|---|---|---|---|---|\n",
-                args.count, args.baseline.c_str());
+    out += format(
+        "## Whole `poinsot contacts FILE --count %zu --top 3` processes, this build against %s\n\n"
+        "| file | build | wall s | CPU s | max RSS MB | baseline / this (wall) | baseline / this (CPU) |\n"
+        "|---|---|---|---|---|---|---|\n",
+        args.count, args.baseline.c_str());
     for (const auto& [label, path] : files) {
       const std::vector<std::string> tail = {"contacts", path, "--count", std::to_string(args.count), "--top", "3"};
       std::vector<std::string> old_command = {args.baseline}, new_command = {self};
@@ -269,19 +271,20 @@ int run_bench_mesh(const Bench_mesh_arguments& args) {
         if (n.wall < new_best.wall) new_best = n;
       }
       out += format("| %s | baseline | %.2f | %.2f | %.0f | | |\n", label.c_str(), old_best.wall, old_best.cpu,
-                  old_best.max_rss_mb);
+                    old_best.max_rss_mb);
       out += format("| %s | this | %.2f | %.2f | %.0f | %.1f | %.1f |\n", label.c_str(), new_best.wall, new_best.cpu,
-                  new_best.max_rss_mb, old_best.wall / new_best.wall, old_best.cpu / new_best.cpu);
+                    new_best.max_rss_mb, old_best.wall / new_best.wall, old_best.cpu / new_best.cpu);
       if (old_best.status != 0 || new_best.status != 0)
         out += format("| %s | exit statuses %d (baseline), %d (this) | | | | | |\n", label.c_str(), old_best.status,
-                    new_best.status);
+                      new_best.status);
     }
     out += format("\n");
   }
-  std::printf("## Loading, stage by stage (s, wall; `load_mesh` then the Embree scene)\n\n"
-              "| file | triangles | closed | components | import | weld | clean | edges | orientation | properties | "
-              "scene build | total wall | total CPU | self-intersection test (wall, CPU) |\n"
-              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "## Loading, stage by stage (s, wall; `load_mesh` then the Embree scene)\n\n"
+      "| file | triangles | closed | components | import | weld | clean | edges | orientation | properties | "
+      "scene build | total wall | total CPU | self-intersection test (wall, CPU) |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& [label, path] : files) {
     Load_timing best;
     best.wall = INFINITY;
@@ -290,18 +293,21 @@ int run_bench_mesh(const Bench_mesh_arguments& args) {
       if (t.wall < best.wall) best = t;
     }
     const Mesh_stage_seconds& s = best.stages;
-    std::printf("| %s | %zu | %s | %zu | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f, %.3f (%s) |\n",
-                label.c_str(), best.triangles, best.closed ? "yes" : "no", best.components, s.import, s.weld, s.clean,
-                s.edges, s.orientation, s.properties, best.scene, best.wall, best.cpu, s.self_intersection,
-                best.self_intersection_cpu, best.self_intersecting ? "intersects" : "none");
+    std::printf(
+        "| %s | %zu | %s | %zu | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f, %.3f (%s) |\n",
+        label.c_str(), best.triangles, best.closed ? "yes" : "no", best.components, s.import, s.weld, s.clean, s.edges,
+        s.orientation, s.properties, best.scene, best.wall, best.cpu, s.self_intersection, best.self_intersection_cpu,
+        best.self_intersecting ? "intersects" : "none");
   }
-  std::printf("\nTotals: `load_mesh` as `contacts` runs it and the Embree scene; total CPU is the process's, "
-              "all threads (Embree builds on both cores). The self-intersection test is timed apart on the loaded "
-              "mesh: `load_mesh` skips it above 300 000 triangles by default (`self_intersection_limit`).\n\n");
+  std::printf(
+      "\nTotals: `load_mesh` as `contacts` runs it and the Embree scene; total CPU is the process's, "
+      "all threads (Embree builds on both cores). The self-intersection test is timed apart on the loaded "
+      "mesh: `load_mesh` skips it above 300 000 triangles by default (`self_intersection_limit`).\n\n");
 
   if (args.self_intersection) {
-    std::printf("## Self-intersection test on fans (issue 11: 26 s and 50 s with CGAL's does_self_intersect)\n\n"
-                "| mesh | triangles | intersects | wall s | CPU s |\n|---|---|---|---|---|\n");
+    std::printf(
+        "## Self-intersection test on fans (issue 11: 26 s and 50 s with CGAL's does_self_intersect)\n\n"
+        "| mesh | triangles | intersects | wall s | CPU s |\n|---|---|---|---|---|\n");
     const std::vector<std::pair<std::string, Triangle_mesh>> fans = {
         {"cylinder with 10 000-segment fan caps", fan_cylinder(10000)}, {"flat fan", flat_fan(20000)}};
     for (const auto& [name, mesh] : fans) {
@@ -338,7 +344,8 @@ const Command_registration registration{
       add_integer_option<std::size_t>(command, "--triangles", args->triangles, 1, 100000000,
                                       "made meshes have at least this many triangles, 1 to 1e8");
       command.add_option("--baseline", args->baseline, "an older poinsot binary to compare whole contacts runs with");
-      add_integer_option(command, "--runs", args->runs, 1, 100, "runs of each measurement (the fastest counts), 1 to 100");
+      add_integer_option(command, "--runs", args->runs, 1, 100,
+                         "runs of each measurement (the fastest counts), 1 to 100");
       add_integer_option<std::size_t>(command, "--count", args->count, 1, 1000000000,
                                       "contacts trials in the whole-process runs, 1 to 1e9");
       command.add_option("--keep", args->keep, "write the made meshes to this folder and keep them");

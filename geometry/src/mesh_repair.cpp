@@ -129,7 +129,8 @@ void remove_unused_vertices(Triangle_mesh& mesh) {
 std::size_t count_zero_area_triangles(const Triangle_mesh& mesh) {
   std::size_t count = 0;
   for (const Mesh_triangle& t : mesh.triangles)
-    count += CGAL::collinear(point_of(mesh.vertices[t[0]]), point_of(mesh.vertices[t[1]]), point_of(mesh.vertices[t[2]]));
+    count +=
+        CGAL::collinear(point_of(mesh.vertices[t[0]]), point_of(mesh.vertices[t[1]]), point_of(mesh.vertices[t[2]]));
   return count;
 }
 
@@ -158,7 +159,7 @@ std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
 /// How the triangles meet along their edges. Edge `k` of triangle `t` runs from corner `k`
 /// to corner `k + 1`; its slot is `3 t + k`.
 struct Edge_adjacency {
-  std::vector<std::uint32_t> neighbour;    // per slot: the triangle across a manifold edge, else `none`
+  std::vector<std::uint32_t> neighbour;      // per slot: the triangle across a manifold edge, else `none`
   std::vector<std::uint8_t> same_direction;  // per slot: both traverse the edge the same way
   std::vector<std::uint8_t> on_bad_edge;     // per triangle: has a boundary or non-manifold edge
   Union_find connected;                      // triangles sharing any edge
@@ -355,8 +356,10 @@ bool has_non_manifold_vertex(const Triangle_mesh& mesh, const Edge_adjacency& ed
     for (std::uint32_t k = 0; k < 3; ++k) {
       const std::uint32_t v = mesh.triangles[t][k];
       const std::uint32_t root = corners.find(3 * t + k);
-      if (root_of[v] == none) root_of[v] = root;
-      else if (root_of[v] != root) return true;
+      if (root_of[v] == none)
+        root_of[v] = root;
+      else if (root_of[v] != root)
+        return true;
     }
   return false;
 }
@@ -408,7 +411,8 @@ struct Fan_corner {
 /// form one cycle (the vertex is manifold): the triangle after `(p, v, q)` around `v` is the
 /// one whose previous vertex is `q`.
 bool is_single_fan(std::vector<Fan_corner> corners) {
-  std::sort(corners.begin(), corners.end(), [](const Fan_corner& a, const Fan_corner& b) { return a.previous < b.previous; });
+  std::sort(corners.begin(), corners.end(),
+            [](const Fan_corner& a, const Fan_corner& b) { return a.previous < b.previous; });
   for (std::size_t i = 1; i < corners.size(); ++i)
     if (corners[i].previous == corners[i - 1].previous) return false;
   std::size_t steps = 0;
@@ -429,7 +433,8 @@ bool is_single_fan(std::vector<Fan_corner> corners) {
 /// CGAL's `is_outward_oriented` (Polygon_mesh_processing/orientation.h), done on the fan of
 /// the highest vertex alone: the edge of least slope at `top` and the projections to the xy
 /// plane of its two triangles decide.
-bool is_fan_of_top_vertex_outward(const Triangle_mesh& mesh, std::uint32_t top, const std::vector<Fan_corner>& corners) {
+bool is_fan_of_top_vertex_outward(const Triangle_mesh& mesh, std::uint32_t top,
+                                  const std::vector<Fan_corner>& corners) {
   const Kernel kernel;
   const auto compare_slope = kernel.compare_slope_3_object();
   auto point = [&](std::uint32_t v) { return point_of(mesh.vertices[v]); };
@@ -439,7 +444,7 @@ bool is_fan_of_top_vertex_outward(const Triangle_mesh& mesh, std::uint32_t top, 
     if (compare_slope(point(corners[i].previous), p2, point(corners[least].previous), p2) == CGAL::SMALLER) least = i;
   const Point_3 p1 = point(corners[least].previous);
   const Point_3 p3 = point(corners[least].next);  // third corner of that halfedge's triangle
-  std::optional<Point_3> p4;                       // third corner of the triangle across it
+  std::optional<Point_3> p4;                      // third corner of the triangle across it
   for (const Fan_corner& corner : corners)
     if (corner.next == corners[least].previous) p4 = point(corner.previous);
   if (!p4) return true;  // cannot happen on a closed manifold fan
@@ -457,8 +462,8 @@ bool is_fan_of_top_vertex_outward(const Triangle_mesh& mesh, std::uint32_t top, 
 /// exact test of `is_fan_of_top_vertex_outward` at a highest vertex (exact comparison of z)
 /// that is manifold, or the sign of the component's signed volume (floating point, with a
 /// warning) when every highest vertex is non-manifold.
-bool is_component_outward(const Triangle_mesh& mesh, const std::vector<std::uint32_t>& members,
-                          std::uint32_t component, Mesh_report& report) {
+bool is_component_outward(const Triangle_mesh& mesh, const std::vector<std::uint32_t>& members, std::uint32_t component,
+                          Mesh_report& report) {
   double top_z = -INFINITY;
   for (std::uint32_t i : members)
     for (std::uint32_t v : mesh.triangles[i]) top_z = std::max(top_z, mesh.vertices[v].z());
@@ -515,8 +520,7 @@ void orient_outward(Triangle_mesh& mesh, const Edge_adjacency& edges, const Comp
     return;
   }
   if (!report.orientable) return;
-  if (report.closed && report.components > 1)
-    report.outward = orient_mesh_to_bound_a_volume(mesh, edges, report);
+  if (report.closed && report.components > 1) report.outward = orient_mesh_to_bound_a_volume(mesh, edges, report);
   if (!report.outward) {
     orient_components_outward(mesh, components, report);
     report.outward = report.closed_components > 0;
@@ -640,7 +644,6 @@ void warn_about_parts_wound_against_each_other(const Loaded_mesh& loaded, const 
                               " inward, each seen from its own centre (closed parts are turned outward; an open "
                               "part keeps its file's winding, which gives its inward side)");
 }
-
 
 }  // namespace
 

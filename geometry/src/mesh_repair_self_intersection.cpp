@@ -82,7 +82,8 @@ Soup soup_of(const Triangle_mesh& mesh) {
     class_of[order[i]] = static_cast<std::uint32_t>(soup.points.size() - 1);
   }
   soup.triangles.reserve(mesh.triangles.size());
-  for (const Mesh_triangle& t : mesh.triangles) soup.triangles.push_back({class_of[t[0]], class_of[t[1]], class_of[t[2]]});
+  for (const Mesh_triangle& t : mesh.triangles)
+    soup.triangles.push_back({class_of[t[0]], class_of[t[1]], class_of[t[2]]});
   return soup;
 }
 
@@ -210,7 +211,8 @@ std::array<int, 3> axis_order(const std::vector<Extent>& a, const std::vector<Ex
     }
   }
   std::array<int, 3> by_selectivity{0, 1, 2};
-  std::stable_sort(by_selectivity.begin(), by_selectivity.end(), [&](int x, int y) { return overlaps[x] < overlaps[y]; });
+  std::stable_sort(by_selectivity.begin(), by_selectivity.end(),
+                   [&](int x, int y) { return overlaps[x] < overlaps[y]; });
   return {by_selectivity[0], by_selectivity[2], by_selectivity[1]};
 }
 
@@ -263,7 +265,8 @@ bool has_self_intersections(const Triangle_mesh& mesh) {
   for (std::uint32_t i = 0; i < n; ++i) {
     std::uint32_t best = none;
     for (std::uint32_t v : soup.triangles[i])
-      if (degree[v] >= hub_degree && (best == none || degree[v] > degree[best] || (degree[v] == degree[best] && v < best)))
+      if (degree[v] >= hub_degree &&
+          (best == none || degree[v] > degree[best] || (degree[v] == degree[best] && v < best)))
         best = v;
     if (best == none) continue;
     if (group_of_hub[best] == none) {
@@ -289,7 +292,8 @@ bool has_self_intersections(const Triangle_mesh& mesh) {
     }
     // every other pair, by the triangles' boxes
     std::vector<Extent> ungrouped, grouped;
-    for (std::uint32_t i = 0; i < n; ++i) (group[i] == none ? ungrouped : grouped).push_back(triangle_extent(soup, frame, i));
+    for (std::uint32_t i = 0; i < n; ++i)
+      (group[i] == none ? ungrouped : grouped).push_back(triangle_extent(soup, frame, i));
     decide_within(ungrouped, decide);
     decide_between(ungrouped, grouped, decide);
     int bits = 0;

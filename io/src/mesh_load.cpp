@@ -3,11 +3,11 @@
 #include <poinsot/geometry/error.h>
 #include <poinsot/io/mesh_io.h>
 
-#include <assimp/Importer.hpp>
 #include <assimp/commonMetaData.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <sys/mman.h>
+#include <assimp/Importer.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -137,7 +137,8 @@ class Vertex_welder {
   static std::size_t hash(const Vector3& p) {
     std::uint64_t bits[3];
     std::memcpy(bits, p.data(), sizeof bits);
-    std::uint64_t h = bits[0] * 0x9E3779B97F4A7C15ull ^ bits[1] * 0xBF58476D1CE4E5B9ull ^ bits[2] * 0x94D049BB133111EBull;
+    std::uint64_t h =
+        bits[0] * 0x9E3779B97F4A7C15ull ^ bits[1] * 0xBF58476D1CE4E5B9ull ^ bits[2] * 0x94D049BB133111EBull;
     h ^= h >> 29;
     h *= 0xBF58476D1CE4E5B9ull;
     return static_cast<std::size_t>(h ^ (h >> 32));
@@ -186,10 +187,14 @@ std::optional<double> metadata_number(const aiScene* scene, const char* key) {
     const aiMetadataEntry& entry = scene->mMetaData->mValues[i];
     if (!entry.mData) return std::nullopt;
     switch (entry.mType) {
-      case AI_DOUBLE: return *static_cast<const double*>(entry.mData);
-      case AI_FLOAT: return *static_cast<const float*>(entry.mData);
-      case AI_INT32: return *static_cast<const std::int32_t*>(entry.mData);
-      default: return std::nullopt;
+      case AI_DOUBLE:
+        return *static_cast<const double*>(entry.mData);
+      case AI_FLOAT:
+        return *static_cast<const float*>(entry.mData);
+      case AI_INT32:
+        return *static_cast<const std::int32_t*>(entry.mData);
+      default:
+        return std::nullopt;
     }
   }
   return std::nullopt;
@@ -239,8 +244,8 @@ void report_float_precision(const Triangle_mesh& mesh, std::vector<std::string>&
   const double lost = offset / size * std::numeric_limits<float>::epsilon() / 2.0;
   warnings.push_back("coordinates are " + number_text(offset / size) +
                      " times the mesh's size away from the origin and were read in single precision: positions "
-                     "are rounded to about " + number_text(lost) +
-                     " of the size (move the model near the origin in the file)");
+                     "are rounded to about " +
+                     number_text(lost) + " of the size (move the model near the origin in the file)");
 }
 
 /// The faces of one assimp mesh before triangulation, when it has polygons: the index of
@@ -306,7 +311,8 @@ void check_scene(const aiScene* scene, const std::string& path) {
         throw Error(path + ": mesh " + std::to_string(m) + " face " + std::to_string(f) + " has no indices");
       for (unsigned k = 0; k < face.mNumIndices; ++k)
         if (face.mIndices[k] >= mesh->mNumVertices)
-          throw Error(path + ": mesh " + std::to_string(m) + " face " + std::to_string(f) + " has an index out of range");
+          throw Error(path + ": mesh " + std::to_string(m) + " face " + std::to_string(f) +
+                      " has an index out of range");
     }
   }
 }
@@ -335,7 +341,9 @@ std::vector<Placed_mesh> placed_meshes(const aiScene* scene, const std::string& 
     const Eigen::Matrix4d world = visit.parent * matrix_of(visit.node->mTransformation);
     for (unsigned i = 0; i < visit.node->mNumMeshes; ++i) {
       const unsigned m = visit.node->mMeshes ? visit.node->mMeshes[i] : scene->mNumMeshes;
-      if (m >= scene->mNumMeshes) throw Error(path + ": cannot read mesh: a node names mesh " + std::to_string(m) + " of " + std::to_string(scene->mNumMeshes));
+      if (m >= scene->mNumMeshes)
+        throw Error(path + ": cannot read mesh: a node names mesh " + std::to_string(m) + " of " +
+                    std::to_string(scene->mNumMeshes));
       placed.push_back({m, world});
     }
     if (visit.node->mNumChildren > 0 && !visit.node->mChildren) continue;
@@ -493,7 +501,7 @@ bool read_binary_stl(const std::string& path, std::uintmax_t size, const Mesh_lo
   reserve_huge(mesh.triangles, count);
   reserve_huge(read.source_face, count);
   Vertex_welder welder(mesh.vertices);
-  welder.reserve(count / 2 + 16);  // a closed mesh has about n / 2 vertices
+  welder.reserve(count / 2 + 16);       // a closed mesh has about n / 2 vertices
   constexpr std::size_t chunk = 20000;  // records read at a time (1 MB)
   std::vector<unsigned char> buffer(50 * chunk);
   double reading = 0.0;
@@ -535,8 +543,7 @@ bool has_stl_extension(const std::string& path) {
 }  // namespace
 
 Loaded_mesh load_mesh(const std::string& path, const Mesh_load_options& options) {
-  if (!(std::isfinite(options.scale) && options.scale > 0.0))
-    throw Error(path + ": scale must be finite and positive");
+  if (!(std::isfinite(options.scale) && options.scale > 0.0)) throw Error(path + ": scale must be finite and positive");
   std::error_code code;
   if (!std::filesystem::exists(path, code)) throw Error(path + ": no such file");
   if (std::filesystem::is_directory(path, code)) throw Error(path + ": is a directory, not a mesh file");

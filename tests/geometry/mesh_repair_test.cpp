@@ -163,7 +163,8 @@ TEST(MeshRepair, OutwardTestAtTheHighestVertexMatchesTheSignOfTheVolume) {
   for (std::size_t s = 0; s < shapes.size(); ++s)
     for (std::size_t r = 0; r < rotations.size(); ++r)
       for (bool inside_out : {false, true}) {
-        SCOPED_TRACE("shape " + std::to_string(s) + " rotation " + std::to_string(r) + (inside_out ? " inside out" : ""));
+        SCOPED_TRACE("shape " + std::to_string(s) + " rotation " + std::to_string(r) +
+                     (inside_out ? " inside out" : ""));
         Triangle_mesh mesh = shapes[s];
         for (Vector3& p : mesh.vertices) p = rotations[r] * p;
         if (inside_out)

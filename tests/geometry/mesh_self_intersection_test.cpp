@@ -163,7 +163,8 @@ TEST(MeshSelfIntersection, FansCrossingFansAreFound) {
   Triangle_mesh stack;
   for (int k = 0; k < 9; ++k) append(stack, flat_fan(200, {0, 0, 0.1 * k}));
   EXPECT_FALSE(timed_check(stack, "nine parallel fans"));
-  append(stack, flat_fan(200, {0, 0.5, 0.2}, Vector3::UnitX(), (Vector3::UnitY() + 0.001 * Vector3::UnitZ()).normalized()));
+  append(stack,
+         flat_fan(200, {0, 0.5, 0.2}, Vector3::UnitX(), (Vector3::UnitY() + 0.001 * Vector3::UnitZ()).normalized()));
   EXPECT_TRUE(timed_check(stack, "nine parallel fans and a tilted one"));
 }
 

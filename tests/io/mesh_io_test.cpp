@@ -44,14 +44,18 @@ TEST(MeshIo, LoadsEachFormatOfTheTestModels) {
     bool has_volume;  // some closed component bounds a volume
   };
   // Wuson and the spider are closed bodies with open parts attached (eyes, legs)
-  const std::vector<Case> cases = {
-      {"OBJ/box.obj", true, true},           {"OBJ/spider.obj", false, true},
-      {"STL/Spider_ascii.stl", false, true}, {"STL/Spider_binary.stl", false, true},
-      {"STL/sphereWithHole.stl", false, false}, {"STL/Wuson.stl", false, true},
-      {"PLY/cube.ply", true, true},          {"PLY/cube_binary.ply", true, true},
-      {"OFF/Cube.off", true, true},          {"OFF/Wuson.off", false, true},
-      {"glTF2/BoxTextured-glTF-Binary/BoxTextured.glb", true, true},
-      {"glTF2/BoxTextured-glTF/BoxTextured.gltf", true, true}};
+  const std::vector<Case> cases = {{"OBJ/box.obj", true, true},
+                                   {"OBJ/spider.obj", false, true},
+                                   {"STL/Spider_ascii.stl", false, true},
+                                   {"STL/Spider_binary.stl", false, true},
+                                   {"STL/sphereWithHole.stl", false, false},
+                                   {"STL/Wuson.stl", false, true},
+                                   {"PLY/cube.ply", true, true},
+                                   {"PLY/cube_binary.ply", true, true},
+                                   {"OFF/Cube.off", true, true},
+                                   {"OFF/Wuson.off", false, true},
+                                   {"glTF2/BoxTextured-glTF-Binary/BoxTextured.glb", true, true},
+                                   {"glTF2/BoxTextured-glTF/BoxTextured.gltf", true, true}};
   for (const Case& c : cases) {
     SCOPED_TRACE(c.file);
     const Loaded_mesh loaded = load_mesh(models + "/" + c.file);
@@ -60,8 +64,12 @@ TEST(MeshIo, LoadsEachFormatOfTheTestModels) {
     EXPECT_EQ(loaded.report.boundary_edges == 0, c.closed);
     EXPECT_GT(loaded.r_max, 0.0);
     EXPECT_EQ(loaded.volume > 0.0, c.has_volume);
-    if (c.closed) { EXPECT_TRUE(loaded.report.outward); }
-    if (!c.has_volume) { EXPECT_EQ(loaded.origin, loaded.properties.area_centroid); }
+    if (c.closed) {
+      EXPECT_TRUE(loaded.report.outward);
+    }
+    if (!c.has_volume) {
+      EXPECT_EQ(loaded.origin, loaded.properties.area_centroid);
+    }
   }
   // the same cube in four formats: volume 1 (edge 1) about its centre
   for (const std::string file : {"OBJ/box.obj", "PLY/cube.ply", "PLY/cube_binary.ply", "OFF/Cube.off"}) {
@@ -215,16 +223,18 @@ TEST(MeshIo, MirroringNodeTransformsKeepTheFilesInwardSide) {
   // loaded triangle still faces +z (the side the file's winding gives, glTF 2.0 3.7.2.1)
   const std::string path = temporary_path("mirrored.gltf");
   // positions (0,0,0) (1,0,0) (0,1,0) as float32, indices 0 1 2 as uint16 (+ padding)
-  const std::string buffer =
-      "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAABAAIAAAA=";
-  write_text(path, R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],)"
-                   R"("nodes":[{"mesh":0,"scale":[-1,1,1]}],)"
-                   R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],)"
-                   R"("buffers":[{"byteLength":44,"uri":"data:application/octet-stream;base64,)" +
-                       buffer + R"("}],)"
-                   R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":6}],)"
-                   R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]},)"
-                   R"({"bufferView":1,"componentType":5123,"count":3,"type":"SCALAR"}]})");
+  const std::string buffer = "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAABAAIAAAA=";
+  write_text(
+      path,
+      R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],)"
+      R"("nodes":[{"mesh":0,"scale":[-1,1,1]}],)"
+      R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],)"
+      R"("buffers":[{"byteLength":44,"uri":"data:application/octet-stream;base64,)" +
+          buffer +
+          R"("}],)"
+          R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":6}],)"
+          R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]},)"
+          R"({"bufferView":1,"componentType":5123,"count":3,"type":"SCALAR"}]})");
   Mesh_load_options options;
   options.check_self_intersections = false;
   const Loaded_mesh loaded = load_mesh(path, options);
@@ -236,8 +246,7 @@ TEST(MeshIo, MirroringNodeTransformsKeepTheFilesInwardSide) {
 TEST(MeshIo, WrittenMarkersReloadAsMeshes) {
   const Triangle_mesh mesh = box(1.0, 1.0, 1.0);
   const std::vector<std::vector<Contact_3>> grasps = {
-      {{{0.5, 0.5, 0.0}, {0, 0, 1}, 0.5}, {{0.5, 0.5, 1.0}, {0, 0, -1}, 0.5}},
-      {{{0.0, 0.5, 0.5}, {1, 0, 0}, 0.0}}};
+      {{{0.5, 0.5, 0.0}, {0, 0, 1}, 0.5}, {{0.5, 0.5, 1.0}, {0, 0, -1}, 0.5}}, {{{0.0, 0.5, 0.5}, {1, 0, 0}, 0.0}}};
   for (const std::string extension : {".ply", ".glb", ".gltf"}) {
     SCOPED_TRACE(extension);
     const std::string path = temporary_path("markers" + extension);
@@ -260,8 +269,8 @@ TEST(MeshIo, WrittenMarkersReloadAsMeshes) {
 // The `poinsot contacts` command line on shipped meshes (exit codes, outputs, bad input).
 #include <nlohmann/json.hpp>
 
-#include <cstdio>
 #include <sys/wait.h>
+#include <cstdio>
 
 namespace poinsot {
 namespace {
@@ -288,7 +297,8 @@ Command_result run_poinsot(const std::string& arguments) {
 TEST(ContactsCommand, WritesRankedJsonLinesAndAViewableFile) {
   const std::string out = temporary_path("best.glb");
   std::filesystem::remove(out);
-  const Command_result r = run_poinsot("contacts " + models + "/OFF/Wuson.off --count 600 --seed 3 --threads 2 --out " + out);
+  const Command_result r =
+      run_poinsot("contacts " + models + "/OFF/Wuson.off --count 600 --seed 3 --threads 2 --out " + out);
   ASSERT_EQ(r.status, 0) << r.err;
   std::istringstream lines(r.out);
   std::size_t count = 0;

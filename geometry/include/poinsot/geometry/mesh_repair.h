@@ -18,8 +18,8 @@ namespace poinsot {
 
 /// Options of `prepare_mesh`.
 struct Mesh_repair_options {
-  bool fix_orientation = true;                   ///< make orientation consistent and closed components outward
-  bool check_self_intersections = true;          ///< the exact self-intersection test (`has_self_intersections`)
+  bool fix_orientation = true;           ///< make orientation consistent and closed components outward
+  bool check_self_intersections = true;  ///< the exact self-intersection test (`has_self_intersections`)
   /// skip that test above this many triangles (about 3 us of CPU a triangle here: a
   /// 1.3M-triangle sphere takes 4.6 s, more than loading it)
   std::size_t self_intersection_limit = 300000;
@@ -73,7 +73,7 @@ struct Loaded_mesh {
   /// to `prepare_mesh`, or (io's `load_mesh`) in the file, faces numbered in the file's order
   /// (mesh after mesh as assimp lists them; a polygon's triangles share the polygon's index)
   std::vector<std::uint32_t> source_triangle;
-  Mesh_stage_seconds seconds;        ///< time spent in each stage
+  Mesh_stage_seconds seconds;  ///< time spent in each stage
 };
 
 /// returns whether the surface intersects itself: two triangles meet anywhere but in the
