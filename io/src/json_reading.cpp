@@ -120,4 +120,45 @@ std::string read_text_file(const std::string& path, const std::string& what) {
   return text;
 }
 
+std::vector<Json_document> json_documents(std::string_view text, const std::string& source, const std::string& what) {
+  const std::string prefix = source + ": ";
+  auto is_blank = [](std::string_view part) { return part.find_first_not_of(" \t\r\n\f\v") == std::string_view::npos; };
+  if (is_blank(text)) throw Error(prefix + what + " (the input is empty)");
+  if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
+    const auto [line, column] = line_and_column(text, nul);
+    throw Error(prefix + "NUL byte at byte " + std::to_string(nul + 1) + " (line " + std::to_string(line) + ", column " +
+                std::to_string(column) + ")");
+  }
+  try {
+    Json document = Json::parse(text.begin(), text.end());
+    const std::size_t first = text.find_first_not_of(" \t\r\n\f\v");
+    std::vector<Json_document> documents;
+    documents.push_back({line_and_column(text, first).first, prefix, std::move(document)});
+    return documents;
+  } catch (const Json::exception& whole_error) {
+    std::vector<std::pair<std::size_t, std::string_view>> lines;
+    std::size_t start = 0, number = 1;
+    while (start <= text.size()) {
+      std::size_t end = text.find('\n', start);
+      if (end == std::string_view::npos) end = text.size();
+      const std::string_view line = text.substr(start, end - start);
+      if (!is_blank(line)) lines.emplace_back(number, line);
+      start = end + 1;
+      ++number;
+    }
+    if (lines.empty() || !Json::accept(lines.front().second.begin(), lines.front().second.end()))
+      throw Error(prefix + malformed(text, whole_error));
+    std::vector<Json_document> documents;
+    for (const auto& [line_number, line] : lines) {
+      std::string line_prefix = prefix + "line " + std::to_string(line_number) + ": ";
+      try {
+        documents.push_back({line_number, line_prefix, Json::parse(line.begin(), line.end())});
+      } catch (const Json::exception& error) {
+        throw Error(line_prefix + malformed(line, error));
+      }
+    }
+    return documents;
+  }
+}
+
 }  // namespace poinsot::json_reading

@@ -16,6 +16,7 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 namespace poinsot::json_reading {
 
@@ -97,5 +98,19 @@ std::string malformed(std::string_view text, const Json::exception& exception);
 /// is missing, a directory, or cannot be read (`what` names the expected content in the
 /// directory message: "a grasp problem file").
 std::string read_text_file(const std::string& path, const std::string& what);
+
+/// One JSON document of an input: its 1-based first line and the message prefix that names it
+/// ("source: " for a single document, "source: line N: " in JSON Lines).
+struct Json_document {
+  std::size_t line = 1;
+  std::string prefix;
+  Json value;
+};
+
+/// splits `text` into its JSON documents: one JSON value (possibly over many lines), or JSON
+/// Lines (one value per line, blank lines skipped). Throws `Error` naming `source` when the
+/// input is empty (`what` names the expected content: "no fixture layout"), holds a NUL byte,
+/// or is malformed (byte, line and column).
+std::vector<Json_document> json_documents(std::string_view text, const std::string& source, const std::string& what);
 
 }  // namespace poinsot::json_reading
