@@ -42,32 +42,15 @@ Fixture_load<D> gravity_load(double mass, const Eigen::Matrix<double, D, 1>& cen
 
 namespace {
 
-constexpr double infinity = std::numeric_limits<double>::infinity();
-
 /// returns a motion along which `wrench` does positive work while every contact opens or
-/// slides (max w . y subject to G y >= 0, |y| <= 1), or nothing when the
-/// contacts can resist the wrench with some non-negative forces (Farkas).
+/// slides (see `opening_motion`), or nothing when the contacts can resist the wrench with some
+/// non-negative forces (Farkas).
 template <int D>
 std::optional<Part_motion> escape_motion(const Fixture_layout<D>& layout, const Eigen::VectorXd& scaled_wrench,
                                          double scale) {
   std::vector<std::size_t> every(layout.contacts.size());
   for (std::size_t i = 0; i < every.size(); ++i) every[i] = i;
-  const Eigen::MatrixXd rows = floating_rows<D>(layout, every, true, scale);
-  detail::Lp_problem problem;
-  problem.A = rows;
-  problem.row_lower = Eigen::VectorXd::Zero(rows.rows());
-  problem.row_upper = Eigen::VectorXd::Constant(rows.rows(), infinity);
-  problem.column_lower = Eigen::VectorXd::Constant(rows.cols(), -1.0);
-  problem.column_upper = Eigen::VectorXd::Constant(rows.cols(), 1.0);
-  problem.objective = scaled_wrench;
-  problem.maximize = true;
-  detail::Lp_solver solver;
-  const detail::Lp_result result = solver.solve(problem);
-  if (result.status != detail::Lp_status::optimal) throw Solver_failure("fixture: GLPK failed on the escape-motion LP");
-  if (!(result.objective > lp_tolerance)) return std::nullopt;
-  Eigen::VectorXd twist = result.x;
-  twist.tail<twist_size<D> - D>() /= scale;
-  return part_motion<D>(twist, layout.origin);
+  return opening_motion<D>(floating_rows<D>(layout, every, true, scale), scaled_wrench, scale, layout.origin);
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include "fixture_common.h"
+#include "lp_solver.h"
 
 #include <poinsot/geometry/error.h>
 
@@ -116,13 +117,45 @@ Part_motion exact_motion(const std::vector<Rational>& twist, const Vector<D>& or
   return motion;
 }
 
+template <int D>
+std::optional<Part_motion> opening_motion(const Eigen::MatrixXd& rows, const Eigen::VectorXd& objective, double scale,
+                                          const Vector<D>& origin) {
+  constexpr Eigen::Index rotations = static_cast<Eigen::Index>(twist_size<D>) - D;
+  detail::Lp_problem problem;
+  problem.A = rows;
+  problem.row_lower = Eigen::VectorXd::Zero(rows.rows());
+  problem.row_upper = Eigen::VectorXd::Constant(rows.rows(), std::numeric_limits<double>::infinity());
+  problem.objective = objective;
+  problem.maximize = true;
+  detail::Lp_solver solver;
+  for (const bool translation_only : {true, false}) {
+    problem.column_lower = Eigen::VectorXd::Constant(rows.cols(), -1.0);
+    problem.column_upper = Eigen::VectorXd::Constant(rows.cols(), 1.0);
+    if (translation_only) {
+      problem.column_lower.tail(rotations).setZero();
+      problem.column_upper.tail(rotations).setZero();
+    }
+    const detail::Lp_result result = solver.solve(problem);
+    if (result.status != detail::Lp_status::optimal) throw Solver_failure("fixture: GLPK failed on a motion LP");
+    if (!(result.objective > lp_tolerance)) continue;
+    Eigen::VectorXd twist = result.x;
+    twist.tail(rotations) /= scale;
+    std::vector<Rational> exact(twist_size<D>);
+    for (std::size_t k = 0; k < exact.size(); ++k) exact[k] = Rational(twist[static_cast<Eigen::Index>(k)]);
+    return exact_motion<D>(exact, origin);
+  }
+  return std::nullopt;
+}
+
 #define POINSOT_FIXTURE_COMMON(D)                                                                                     \
   template void validate_layout<D>(const Fixture_layout<D>&);                                                        \
   template std::vector<std::size_t> contacts_with_role<D>(const Fixture_layout<D>&, Fixture_role);                   \
   template Rational_matrix exact_rows<D>(const Fixture_layout<D>&, const std::vector<std::size_t>&, bool);            \
   template Eigen::MatrixXd floating_rows<D>(const Fixture_layout<D>&, const std::vector<std::size_t>&, bool, double); \
   template double rotation_scale<D>(const Fixture_layout<D>&);                                                       \
-  template Part_motion exact_motion<D>(const std::vector<Rational>&, const Vector<D>&);
+  template Part_motion exact_motion<D>(const std::vector<Rational>&, const Vector<D>&);                              \
+  template std::optional<Part_motion> opening_motion<D>(const Eigen::MatrixXd&, const Eigen::VectorXd&, double,        \
+                                                        const Vector<D>&);
 POINSOT_FIXTURE_COMMON(2)
 POINSOT_FIXTURE_COMMON(3)
 #undef POINSOT_FIXTURE_COMMON

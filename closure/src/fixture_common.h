@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 namespace poinsot::fixture_detail {
@@ -52,6 +53,14 @@ Eigen::MatrixXd floating_rows(const Fixture_layout<D>& layout, const std::vector
 /// that makes the rotation columns of the LPs commensurate with the translation ones.
 template <int D>
 double rotation_scale(const Fixture_layout<D>& layout);
+
+/// returns the motion `y` (rotations scaled by `scale`, every coordinate in [-1, 1]) that
+/// maximises `objective . y` while opening or sliding every row (`rows y >= 0`), preferring a
+/// pure translation when one reaches a positive optimum; nothing when the optimum is at most
+/// `lp_tolerance`. GLPK's floating-point simplex; throws `Solver_failure` when it fails.
+template <int D>
+std::optional<Part_motion> opening_motion(const Eigen::MatrixXd& rows, const Eigen::VectorXd& objective, double scale,
+                                          const Vector<D>& origin);
 
 /// returns the screw form of an exact twist about `origin`, kinds decided exactly.
 template <int D>

@@ -3,7 +3,6 @@
 /// matrix, 3-2-1 datums, unloading motions, form closure with the clamps.
 
 #include "fixture_common.h"
-#include "lp_solver.h"
 
 #include <poinsot/closure/fixture.h>
 #include <poinsot/closure/planar_geometric.h>
@@ -135,36 +134,13 @@ std::vector<Datum> datums(const Fixture_layout<D>& layout, const std::vector<std
   return result;
 }
 
-/// returns a motion that opens every locator, the most in total (LP: max sum G dq subject to
-/// G dq >= 0 and every twist coordinate in [-1, 1], rotations scaled by the layout's size;
-/// GLPK's simplex), preferring a translation (the usual way to load a part) when one exists;
-/// or nothing when none exists.
+/// returns a motion that opens every locator, the most in total (sum G dq; see
+/// `opening_motion`), or nothing when none exists.
 template <int D>
 std::optional<Part_motion> unloading_motion(const Fixture_layout<D>& layout, const std::vector<std::size_t>& locators) {
   const double scale = rotation_scale<D>(layout);
   const Eigen::MatrixXd rows = floating_rows<D>(layout, locators, true, scale);
-  detail::Lp_problem problem;
-  problem.A = rows;
-  problem.row_lower = Eigen::VectorXd::Zero(rows.rows());
-  problem.row_upper = Eigen::VectorXd::Constant(rows.rows(), std::numeric_limits<double>::infinity());
-  problem.objective = rows.colwise().sum().transpose();
-  problem.maximize = true;
-  detail::Lp_solver solver;
-  for (const bool translation_only : {true, false}) {
-    problem.column_lower = Eigen::VectorXd::Constant(rows.cols(), -1.0);
-    problem.column_upper = Eigen::VectorXd::Constant(rows.cols(), 1.0);
-    if (translation_only) {
-      problem.column_lower.tail<twist_size<D> - D>().setZero();
-      problem.column_upper.tail<twist_size<D> - D>().setZero();
-    }
-    const detail::Lp_result result = solver.solve(problem);
-    if (result.status != detail::Lp_status::optimal) throw Solver_failure("fixture: GLPK failed on the unloading LP");
-    if (!(result.objective > lp_tolerance)) continue;
-    Eigen::VectorXd twist = result.x;
-    twist.tail<twist_size<D> - D>() /= scale;
-    return part_motion<D>(twist, layout.origin);
-  }
-  return std::nullopt;
+  return opening_motion<D>(rows, rows.colwise().sum().transpose(), scale, layout.origin);
 }
 
 template <int D>
