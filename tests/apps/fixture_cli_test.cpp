@@ -148,4 +148,19 @@ TEST_F(FixtureCli, ThreeDimensionalPictureIsAScene) {
   EXPECT_GT(fs::file_size(glb), 1000u);
 }
 
+TEST_F(FixtureCli, BenchFixtureRunsAndItsLpAgreesWithTheExactVerdict) {
+  const Cli_run result = run("bench fixture --layouts 40");
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_THAT(result.out, HasSubstr("2D: 40 layouts"));
+  EXPECT_THAT(result.out, HasSubstr("3D: 40 layouts"));
+  // Both headers end with the count of located form-closure layouts without a plan: 0.
+  std::size_t at = 0, checks = 0;
+  while ((at = result.out.find(" located and in form closure without one", at)) != std::string::npos) {
+    EXPECT_EQ(result.out.substr(at - 2, 2), " 0") << result.out;
+    ++at;
+    ++checks;
+  }
+  EXPECT_EQ(checks, 2u);
+}
+
 }  // namespace
