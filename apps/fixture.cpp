@@ -47,18 +47,7 @@ Eigen::Matrix<double, D, 1> datum_point(const std::string& text) {
   std::vector<double> values;
   std::stringstream stream(text);
   std::string part;
-  while (std::getline(stream, part, ',')) {
-    std::size_t used = 0;
-    double value = 0.0;
-    try {
-      value = std::stod(part, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != part.size() || !std::isfinite(value))
-      throw Error("--datum: \"" + text + "\" is not a list of finite numbers");
-    values.push_back(value);
-  }
+  while (std::getline(stream, part, ',')) values.push_back(number_from_text(part, "--datum"));
   if (values.size() != static_cast<std::size_t>(D))
     throw Error("--datum: \"" + text + "\" has " + std::to_string(values.size()) + " coordinates, the layout has dimension " +
                 std::to_string(D));

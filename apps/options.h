@@ -5,9 +5,13 @@
 /// truncated): a value outside the range, a sign on an unsigned option or a non-number is a
 /// one-line usage error (exit 2) naming the option.
 
+#include <poinsot/geometry/error.h>
+
 #include <CLI/CLI.hpp>
 
 #include <charconv>
+#include <cmath>
+#include <exception>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -57,6 +61,20 @@ inline CLI::Option* add_threads_option(CLI::App& command, int& threads) {
 /// returns a validator refusing an empty string (an output path given as "").
 inline CLI::Validator non_empty_path() {
   return CLI::Validator([](std::string& text) -> std::string { return text.empty() ? "an empty path" : ""; }, "PATH");
+}
+
+/// returns the number `text` holds in full (std::stod; "1e3", "-0.5"); throws `Error`
+/// "WHAT: 'TEXT' is not a number" otherwise, or when it is not finite.
+inline double number_from_text(const std::string& text, const std::string& what) {
+  std::size_t used = 0;
+  double value = 0.0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(value)) throw Error(what + ": '" + text + "' is not a number");
+  return value;
 }
 
 }  // namespace poinsot::apps

@@ -50,22 +50,10 @@ struct Synth2d_arguments {
   int stagnation = Annealing_schedule{}.stagnation_steps;
 };
 
-double parse_number(const std::string& text, const std::string& what) {
-  std::size_t used = 0;
-  double value = 0.0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size()) throw Error(what + ": '" + text + "' is not a number");
-  return value;
-}
-
 Boundary_interval parse_interval(const std::string& text, const std::string& what) {
   const auto colon = text.find(':');
   if (colon == std::string::npos) throw Error(what + ": '" + text + "' is not BEGIN:END");
-  return {parse_number(text.substr(0, colon), what), parse_number(text.substr(colon + 1), what)};
+  return {number_from_text(text.substr(0, colon), what), number_from_text(text.substr(colon + 1), what)};
 }
 
 nlohmann::json vector_json(const Vector2& v) { return nlohmann::json::array({v.x(), v.y()}); }
@@ -195,7 +183,7 @@ int run_synth2d(const Synth2d_arguments& arguments) {
     for (const std::string& text : arguments.contact_intervals) {
       const auto colon = text.find(':');
       if (colon == std::string::npos) throw Error("--contact-interval: '" + text + "' is not I:BEGIN:END");
-      const double index = parse_number(text.substr(0, colon), "--contact-interval");
+      const double index = number_from_text(text.substr(0, colon), "--contact-interval");
       if (index != std::floor(index) || index < 0 || index >= options.contacts)
         throw Error("--contact-interval: contact index '" + text.substr(0, colon) + "' is not in 0.." +
                     std::to_string(options.contacts - 1));
