@@ -32,6 +32,7 @@ struct Synth2d_arguments {
   int contacts = 0;
   double mu = 0.364;
   bool fixture = false;
+  int clamps = 0;
   std::vector<double> contact_mu;
   std::string objective = "qg";
   int top = 1;
@@ -73,11 +74,18 @@ nlohmann::json qualities_json(const Planar_layout& layout) {
   return q;
 }
 
-nlohmann::json layout_json(const Planar_layout& layout, std::size_t rank) {
-  nlohmann::json contacts = nlohmann::json::array();
+/// returns the layout's JSON; for a fixture (`clamp` not empty) each contact has its `role`, and
+/// `fixture_layout` is the layout as a file `poinsot fixture analyse` reads unchanged.
+nlohmann::json layout_json(const Planar_layout& layout, std::size_t rank, const std::vector<bool>& clamp) {
+  nlohmann::json contacts = nlohmann::json::array(), fixture_contacts = nlohmann::json::array();
   for (std::size_t i = 0; i < layout.s.size(); ++i) {
     const Contact_2& c = layout.grasp.contacts[i];
     contacts.push_back({{"s", layout.s[i]}, {"point", vector_json(c.point)}, {"normal", vector_json(c.normal)}, {"mu", c.mu}});
+    if (!clamp.empty()) {
+      const char* role = clamp[i] ? "clamp" : "locator";
+      contacts.back()["role"] = role;
+      fixture_contacts.push_back({{"point", vector_json(c.point)}, {"normal", vector_json(c.normal)}, {"role", role}});
+    }
   }
   nlohmann::json methods = nlohmann::json::object();
   bool agree = true;
@@ -87,7 +95,7 @@ nlohmann::json layout_json(const Planar_layout& layout, std::size_t rank) {
     methods[std::string(method_name(v->method))] = entry;
     agree = agree && v->force_closure() == layout.geometric.force_closure();
   }
-  return {{"rank", rank},
+  nlohmann::json json = {{"rank", rank},
           {"s", layout.s},
           {"objective", number_or_null(layout.objective)},
           {"closure", std::string(closure_name(layout.geometric.closure))},
@@ -95,6 +103,9 @@ nlohmann::json layout_json(const Planar_layout& layout, std::size_t rank) {
           {"qualities", qualities_json(layout)},
           {"methods", methods},
           {"methods_agree", agree}};
+  if (!clamp.empty())
+    json["fixture_layout"] = {{"dimension", 2}, {"origin", vector_json(layout.grasp.origin)}, {"contacts", fixture_contacts}};
+  return json;
 }
 
 
@@ -169,6 +180,16 @@ int run_synth2d(const Synth2d_arguments& arguments) {
   options.mu = arguments.fixture ? 0.0 : arguments.mu;
   options.contact_mu = arguments.contact_mu;
   options.objective = parse_planar_objective(arguments.objective);
+  if (options.objective == Planar_objective::d_optimality && !arguments.fixture)
+    throw Error("--objective dopt: the D-optimality of a locating matrix needs --fixture");
+  if (arguments.clamps > 0 && !arguments.fixture) throw Error("--clamps: clamps are fixture roles, give --fixture");
+  if (arguments.clamps >= options.contacts)
+    throw Error("--clamps: " + std::to_string(arguments.clamps) + " clamps leave no locator among " +
+                std::to_string(options.contacts) + " contacts");
+  if (arguments.fixture) {
+    options.clamp.assign(static_cast<std::size_t>(options.contacts), false);
+    for (int i = options.contacts - arguments.clamps; i < options.contacts; ++i) options.clamp[static_cast<std::size_t>(i)] = true;
+  }
   options.top = arguments.top;
   options.distinct_distance = arguments.distinct;
   options.seed = arguments.seed;
@@ -218,7 +239,7 @@ int run_synth2d(const Synth2d_arguments& arguments) {
     output["proven_impossible"] = result.proven_impossible;
   }
   nlohmann::json layouts = nlohmann::json::array();
-  for (std::size_t k = 0; k < result.layouts.size(); ++k) layouts.push_back(layout_json(result.layouts[k], k + 1));
+  for (std::size_t k = 0; k < result.layouts.size(); ++k) layouts.push_back(layout_json(result.layouts[k], k + 1, options.clamp));
   output["layouts"] = layouts;
   output["distinct_distance"] = options.distinct_distance;
   output["search"] = {{"method", "simulated_annealing"},
@@ -252,8 +273,13 @@ const Command_registration registration{
       command.add_flag("--fixture", arguments->fixture, "fixture mode: frictionless locators (mu = 0), 4 by default");
       command.add_option("--contact-mu", arguments->contact_mu, "per-contact friction MU0,MU1,... (overrides --mu)")
           ->delimiter(',');
-      command.add_option("--objective", arguments->objective, "qg (default), lp or rball")
-          ->check(CLI::IsMember({"qg", "lp", "rball"}));
+      command.add_option("--clamps", arguments->clamps,
+                         "fixture mode: the last K contacts are clamps, the others locators (default 0); the D-optimality "
+                         "objective counts the locators")
+          ->check(integer_range<long long>(0, 99));
+      command.add_option("--objective", arguments->objective,
+                         "qg (default), lp, rball, or dopt (fixtures: det(G^T G) of the locators, lever arms / r_max)")
+          ->check(CLI::IsMember({"qg", "lp", "rball", "dopt"}));
       command.add_option("--top", arguments->top, "number of distinct layouts to return, 1 to 1000 (default 1)")
           ->check(integer_range<long long>(1, 1000));
       command.add_option("--distinct", arguments->distinct,

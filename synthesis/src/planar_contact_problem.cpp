@@ -4,6 +4,8 @@
 #include <poinsot/geometry/error.h>
 #include <poinsot/geometry/wrench.h>
 
+#include <Eigen/LU>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -57,6 +59,20 @@ double distance_to_hull(const Wrenches_2& points) {
   return x.norm();
 }
 
+/// returns det(G^T G) of the locators' locating matrix (SPEC 11): rows `[n, (c - o) x n / r_max]`
+/// with unit normals. Floating point.
+double scaled_d_optimality(const Grasp_2& grasp, const std::vector<bool>& clamp) {
+  Eigen::Matrix3d normal_matrix = Eigen::Matrix3d::Zero();
+  for (std::size_t i = 0; i < grasp.contacts.size(); ++i) {
+    if (!clamp.empty() && clamp[i]) continue;
+    const Vector2 n = unit_normal(grasp.contacts[i]);
+    const Vector2 r = (grasp.contacts[i].point - grasp.origin) / grasp.r_max;
+    const Eigen::Vector3d g(n.x(), n.y(), r.x() * n.y() - r.y() * n.x());
+    normal_matrix += g * g.transpose();
+  }
+  return normal_matrix.determinant();
+}
+
 Planar_contact_problem::Planar_contact_problem(const Planar_boundary& boundary, const Planar_synthesis_options& options)
     : m_boundary(boundary), m_options(options), m_contacts(options.contacts), m_checker([&] {
         Geometric_options geometric = options.geometric;
@@ -88,6 +104,12 @@ Planar_contact_problem::Planar_contact_problem(const Planar_boundary& boundary, 
     throw Error("minimum arc-length spacing must be finite and >= 0");
   if (!(std::isfinite(constraints.min_euclidean_spacing) && constraints.min_euclidean_spacing >= 0.0))
     throw Error("minimum Euclidean spacing must be finite and >= 0");
+  if (!options.clamp.empty() && static_cast<int>(options.clamp.size()) != m_contacts)
+    throw Error("the clamp roles list " + std::to_string(options.clamp.size()) + " values for " + std::to_string(m_contacts) +
+                " contacts");
+  if (options.objective == Planar_objective::d_optimality &&
+      m_contacts - std::count(options.clamp.begin(), options.clamp.end(), true) < 3)
+    throw Error("the D-optimality objective needs at least 3 locators");
   if (options.top < 1) throw Error("top must be >= 1");
   if (!(std::isfinite(options.distinct_distance) && options.distinct_distance > 0.0 && options.distinct_distance <= 0.5))
     throw Error("distinct distance must be in (0, 0.5]");
@@ -96,7 +118,8 @@ Planar_contact_problem::Planar_contact_problem(const Planar_boundary& boundary, 
         m_intervals[i].size() == m_intervals[0].size() &&
         std::equal(m_intervals[i].begin(), m_intervals[i].end(), m_intervals[0].begin(),
                    [](const Boundary_interval& a, const Boundary_interval& b) { return a.begin == b.begin && a.end == b.end; });
-    if (m_mu[i] != m_mu[0] || !same_intervals) m_interchangeable = false;
+    const bool same_role = options.clamp.empty() || options.clamp[i] == options.clamp[0];
+    if (m_mu[i] != m_mu[0] || !same_intervals || !same_role) m_interchangeable = false;
   }
   m_grasp.origin = boundary.centroid();
   m_grasp.r_max = boundary.r_max();
@@ -194,6 +217,7 @@ double Planar_contact_problem::objective_of_energy(double energy) const {
     case Planar_objective::q_g: return -energy;
     case Planar_objective::lp: return -1.0 / energy - 1.0;
     case Planar_objective::r_ball: return -energy;
+    case Planar_objective::d_optimality: return -energy;
   }
   return -energy;
 }
@@ -225,6 +249,10 @@ double Planar_contact_problem::energy(const State& state) {
       energy = -objective;
       break;
     }
+    case Planar_objective::d_optimality:
+      objective = scaled_d_optimality(m_grasp, m_options.clamp);
+      energy = -objective;
+      break;
   }
   archive_layout(state.s, energy, objective);
   return energy;

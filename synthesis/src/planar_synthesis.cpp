@@ -17,6 +17,7 @@ std::string_view objective_name(Planar_objective objective) {
     case Planar_objective::q_g: return "qg";
     case Planar_objective::lp: return "lp";
     case Planar_objective::r_ball: return "rball";
+    case Planar_objective::d_optimality: return "dopt";
   }
   return "qg";
 }
@@ -25,7 +26,8 @@ Planar_objective parse_planar_objective(std::string_view name) {
   if (name == "qg") return Planar_objective::q_g;
   if (name == "lp") return Planar_objective::lp;
   if (name == "rball") return Planar_objective::r_ball;
-  throw Error("unknown objective '" + std::string(name) + "' (expected qg, lp or rball)");
+  if (name == "dopt") return Planar_objective::d_optimality;
+  throw Error("unknown objective '" + std::string(name) + "' (expected qg, lp, rball or dopt)");
 }
 
 bool Boundary_interval::contains(double s) const {

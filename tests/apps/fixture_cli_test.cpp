@@ -148,6 +148,41 @@ TEST_F(FixtureCli, ThreeDimensionalPictureIsAScene) {
   EXPECT_GT(fs::file_size(glb), 1000u);
 }
 
+/// synth2d --fixture with roles and the D-optimality objective: its layouts carry a
+/// `fixture_layout` that `fixture analyse` reads unchanged, whose (unscaled) D-optimality is
+/// the objective times r_max^2, and which beats the Q_G-optimised layout's on the same budget.
+TEST_F(FixtureCli, Synth2dDOptimalFixtureIsAnalysedUnchanged) {
+  const std::string shape = std::string(POINSOT_DATA_DIR) + "/synthesis/l_shape.json";
+  double d_optimality[2] = {0.0, 0.0};
+  int k = 0;
+  for (const std::string objective : {"dopt", "qg"}) {
+    const Cli_run synth = run("synth2d '" + shape + "' --fixture --contacts 4 --clamps 1 --seed 1 --objective " + objective);
+    ASSERT_EQ(synth.status, 0) << synth.err;
+    const Json result = Json::parse(synth.out);
+    const Json& layout = result["layouts"][0];
+    EXPECT_EQ(layout["contacts"][3]["role"], "clamp");
+    EXPECT_EQ(layout["contacts"][0]["role"], "locator");
+    const Cli_run analysed = run("fixture analyse '" + file("layout.json", layout["fixture_layout"].dump()) + "'");
+    ASSERT_EQ(analysed.status, 0) << analysed.err;
+    const Json report = analysed.json_lines().at(0);
+    EXPECT_TRUE(report["form_closure"].get<bool>());
+    EXPECT_TRUE(report["deterministic"].get<bool>());
+    d_optimality[k] = report["accuracy"]["d_optimality"].get<double>();
+    if (objective == "dopt") {
+      const double r_max = result["shape"]["r_max"].get<double>();
+      EXPECT_NEAR(d_optimality[k], layout["objective"].get<double>() * r_max * r_max, 1e-9 * d_optimality[k]);
+    }
+    ++k;
+  }
+  EXPECT_GT(d_optimality[0], d_optimality[1]);
+  const Cli_run without_fixture = run("synth2d '" + shape + "' --objective dopt");
+  EXPECT_EQ(without_fixture.status, 2);
+  EXPECT_THAT(without_fixture.err, HasSubstr("needs --fixture"));
+  const Cli_run all_clamps = run("synth2d '" + shape + "' --fixture --contacts 4 --clamps 4");
+  EXPECT_EQ(all_clamps.status, 2);
+  EXPECT_THAT(all_clamps.err, HasSubstr("leave no locator"));
+}
+
 TEST_F(FixtureCli, BenchFixtureRunsAndItsLpAgreesWithTheExactVerdict) {
   const Cli_run result = run("bench fixture --layouts 40");
   ASSERT_EQ(result.status, 0) << result.err;

@@ -41,9 +41,13 @@ enum class Planar_objective {
   q_g,     ///< Q_G of the central-axis test (eq. 3.7), larger is better
   lp,      ///< the LP variant's mean optimum (eq. 3.10), smaller is better
   r_ball,  ///< the Ferrari-Canny L1 epsilon of the exact hull, larger is better
+  /// fixtures (SPEC 11): D-optimality `det(G^T G)` of the locators' locating matrix (unit
+  /// normals, lever arms divided by `r_max`, so it is scale-free), larger is better; form
+  /// closure of every contact stays the constraint
+  d_optimality,
 };
 
-/// returns "qg", "lp" or "rball"; `parse_planar_objective` is its inverse (throws `Error`).
+/// returns "qg", "lp", "rball" or "dopt"; `parse_planar_objective` is its inverse (throws `Error`).
 std::string_view objective_name(Planar_objective objective);
 Planar_objective parse_planar_objective(std::string_view name);
 
@@ -77,6 +81,9 @@ struct Planar_synthesis_options {
   /// per-contact friction (a clamp may have friction, a locator none). Size 0 or `contacts`.
   std::vector<double> contact_mu;
   Planar_objective objective = Planar_objective::q_g;
+  /// fixtures: which contacts are clamps (size 0: every contact is a locator, or `contacts`);
+  /// the D-optimality objective counts the locators only.
+  std::vector<bool> clamp;
   Geometric_options geometric;  ///< weights `w1`, `w2` of Q_G
   Planar_constraints constraints;
   int top = 1;  ///< number of distinct layouts to return (>= 1)
