@@ -57,25 +57,6 @@ void put_quality(nlohmann::json& line, const char* key, const std::optional<doub
   if (value && std::isfinite(*value)) line[key] = *value;
 }
 
-/// returns whether candidate `a` ranks before `b`: force closure first, then by the ranking
-/// measure, then by trial index (the order of `Contact_generator::generate`).
-bool ranks_before(const Contact_candidate& a, const Contact_candidate& b, Contact_ranking ranking) {
-  if (a.fc1.force_closure() != b.fc1.force_closure()) return a.fc1.force_closure();
-  if (a.fc1.force_closure()) {
-    if (ranking == Contact_ranking::r_ball) {
-      const double ra = a.hull && a.hull->quality.r_ball_l1 ? *a.hull->quality.r_ball_l1 : -INFINITY;
-      const double rb = b.hull && b.hull->quality.r_ball_l1 ? *b.hull->quality.r_ball_l1 : -INFINITY;
-      if (ra != rb) return ra > rb;
-    }
-    if (ranking == Contact_ranking::q2 && a.fc2 && b.fc2) {
-      const double qa = a.fc2->quality.q2.value_or(INFINITY), qb = b.fc2->quality.q2.value_or(INFINITY);
-      if (qa != qb) return qa < qb;
-    }
-    const double qa = a.fc1.quality.q1.value_or(INFINITY), qb = b.fc1.quality.q1.value_or(INFINITY);
-    if (qa != qb) return qa < qb;
-  }
-  return a.index < b.index;
-}
 
 /// The `Q1` order of a candidate (which candidates get `r_ball` with `q1` and `q2`
 /// ranking): force closure first, then by `Q1`, then by trial index.

@@ -69,7 +69,9 @@ void put_in_canonical_order(Contact_proposal& proposal) {
   proposal.triangles = std::move(triangles);
 }
 
-bool better(const Contact_candidate& a, const Contact_candidate& b, Contact_ranking ranking) {
+}  // namespace
+
+bool ranks_before(const Contact_candidate& a, const Contact_candidate& b, Contact_ranking ranking) {
   if (a.fc1.force_closure() != b.fc1.force_closure()) return a.fc1.force_closure();
   if (a.fc1.force_closure()) {
     if (ranking == Contact_ranking::r_ball) {
@@ -86,8 +88,6 @@ bool better(const Contact_candidate& a, const Contact_candidate& b, Contact_rank
   }
   return a.index < b.index;
 }
-
-}  // namespace
 
 std::string_view contact_kind_name(Contact_kind kind) {
   switch (kind) {
@@ -267,10 +267,10 @@ Contact_generation_result Contact_generator::generate() const {
     }
   }
   const Contact_ranking ranking = m_options.ranking;
-  auto by_rank = [ranking](const Contact_candidate& a, const Contact_candidate& b) { return better(a, b, ranking); };
+  auto by_rank = [ranking](const Contact_candidate& a, const Contact_candidate& b) { return ranks_before(a, b, ranking); };
   // r_ball (Qhull in R^6): on every FC candidate for r_ball ranking, else on the best few
   std::sort(result.candidates.begin(), result.candidates.end(),
-            [](const Contact_candidate& a, const Contact_candidate& b) { return better(a, b, Contact_ranking::q1); });
+            [](const Contact_candidate& a, const Contact_candidate& b) { return ranks_before(a, b, Contact_ranking::q1); });
   const std::size_t hull_count =
       ranking == Contact_ranking::r_ball ? result.force_closure : std::min(m_options.hull_count, result.candidates.size());
   std::atomic<std::size_t> next_hull{0};

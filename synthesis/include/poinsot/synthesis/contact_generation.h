@@ -95,6 +95,11 @@ struct Contact_candidate {
   std::optional<Verdict> hull;  ///< Ferrari-Canny (`r_ball_l1`) when measured
 };
 
+/// returns whether candidate `a` ranks before `b` under `ranking` (the order of the generator's
+/// results, best first): force closure first, then the ranking's measure (`r_ball` descending,
+/// `q2` or `Q1` ascending, `Q1` breaking ties), then the trial index. Exact on the stored values.
+[[nodiscard]] bool ranks_before(const Contact_candidate& a, const Contact_candidate& b, Contact_ranking ranking);
+
 /// The outcome of a run.
 struct Contact_generation_result {
   std::vector<Contact_candidate> candidates;  ///< evaluated candidates, best first
