@@ -12,6 +12,7 @@
 
 #include <poinsot/geometry/error.h>
 #include <poinsot/geometry/mesh_repair.h>
+#include <poinsot/geometry/primitive_mesh.h>
 #include <poinsot/geometry/ray_scene.h>
 #include <poinsot/io/mesh_io.h>
 
@@ -95,39 +96,6 @@ Load_timing time_load(const std::string& path) {
   timing.closed = loaded.report.closed;
   timing.components = loaded.report.components;
   return timing;
-}
-
-/// a closed cylinder of radius 1 and height 1 with `n` segments and fan caps (4 n triangles)
-Triangle_mesh fan_cylinder(int n) {
-  Triangle_mesh mesh;
-  mesh.vertices = {{0, 0, 0}, {0, 0, 1}};
-  for (int i = 0; i < n; ++i) {
-    const double angle = 2.0 * std::numbers::pi * i / n;
-    mesh.vertices.push_back({std::cos(angle), std::sin(angle), 0.0});
-    mesh.vertices.push_back({std::cos(angle), std::sin(angle), 1.0});
-  }
-  auto bottom = [&](int i) { return static_cast<std::uint32_t>(2 + 2 * (i % n)); };
-  auto top = [&](int i) { return static_cast<std::uint32_t>(3 + 2 * (i % n)); };
-  for (int i = 0; i < n; ++i) {
-    mesh.triangles.push_back({0, bottom(i + 1), bottom(i)});
-    mesh.triangles.push_back({1, top(i), top(i + 1)});
-    mesh.triangles.push_back({bottom(i), bottom(i + 1), top(i + 1)});
-    mesh.triangles.push_back({bottom(i), top(i + 1), top(i)});
-  }
-  return mesh;
-}
-
-/// a flat disc of `n` triangles around one hub
-Triangle_mesh flat_fan(int n) {
-  Triangle_mesh mesh;
-  mesh.vertices.push_back(Vector3::Zero());
-  for (int i = 0; i < n; ++i) {
-    const double angle = 2.0 * std::numbers::pi * i / n;
-    mesh.vertices.push_back({std::cos(angle), std::sin(angle), 0.0});
-  }
-  for (int i = 0; i < n; ++i)
-    mesh.triangles.push_back({0, static_cast<std::uint32_t>(1 + i), static_cast<std::uint32_t>(1 + (i + 1) % n)});
-  return mesh;
 }
 
 /// A whole process: wall time, CPU time of the child and its peak memory.
@@ -309,7 +277,7 @@ int run_bench_mesh(const Bench_mesh_arguments& args) {
         "## Self-intersection test on fans (issue 11: 26 s and 50 s with CGAL's does_self_intersect)\n\n"
         "| mesh | triangles | intersects | wall s | CPU s |\n|---|---|---|---|---|\n");
     const std::vector<std::pair<std::string, Triangle_mesh>> fans = {
-        {"cylinder with 10 000-segment fan caps", fan_cylinder(10000)}, {"flat fan", flat_fan(20000)}};
+        {"cylinder with 10 000-segment fan caps", fan_cylinder_mesh(10000)}, {"flat fan", flat_fan_mesh(20000)}};
     for (const auto& [name, mesh] : fans) {
       double wall = INFINITY, cpu = INFINITY;
       bool found = false;

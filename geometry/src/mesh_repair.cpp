@@ -7,6 +7,7 @@
 /// mesh of several components (nested shells) outward with `orient_to_bound_a_volume`.
 
 #include <poinsot/geometry/error.h>
+#include <poinsot/geometry/huge_pages.h>
 #include <poinsot/geometry/mesh_repair.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -14,7 +15,6 @@
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Surface_mesh.h>
 
-#include <sys/mman.h>
 
 #include <algorithm>
 #include <chrono>
@@ -38,21 +38,6 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 
 /// returns `p` as a CGAL point (the same doubles).
 Point_3 point_of(const Vector3& p) { return {p.x(), p.y(), p.z()}; }
-
-/// gives `v` room for `n` elements and, for a big buffer, asks the kernel to back it with
-/// transparent huge pages: fewer page faults when it is first written (on this VM a page
-/// fault costs microseconds; 4 KB pages made a fifth of the time of loading a 1M-triangle
-/// mesh). Ignored where transparent huge pages are off.
-template <class T>
-void reserve_huge(std::vector<T>& v, std::size_t n) {
-  v.reserve(n);
-  constexpr std::uintptr_t huge = std::uintptr_t{2} << 20;
-  const std::size_t bytes = n * sizeof(T);
-  if (bytes < 2 * huge) return;
-  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(v.data()) + huge - 1) & ~(huge - 1);
-  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(v.data()) + bytes) & ~(huge - 1);
-  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-}
 
 /// returns a vector of `n` copies of `value`, in huge pages when big (`reserve_huge`).
 template <class T>

@@ -104,4 +104,35 @@ void append_mesh(Triangle_mesh& to, const Triangle_mesh& from) {
   for (const Mesh_triangle& t : from.triangles) to.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
 }
 
+Triangle_mesh flat_fan_mesh(int n, const Vector3& centre, const Vector3& u, const Vector3& v, double radius) {
+  Triangle_mesh mesh;
+  mesh.vertices.push_back(centre);
+  for (int i = 0; i < n; ++i) {
+    const double angle = 2.0 * std::numbers::pi * i / n;
+    mesh.vertices.push_back(centre + radius * (std::cos(angle) * u + std::sin(angle) * v));
+  }
+  for (int i = 0; i < n; ++i)
+    mesh.triangles.push_back({0, static_cast<std::uint32_t>(1 + i), static_cast<std::uint32_t>(1 + (i + 1) % n)});
+  return mesh;
+}
+
+Triangle_mesh fan_cylinder_mesh(int n) {
+  Triangle_mesh mesh;
+  mesh.vertices = {{0, 0, 0}, {0, 0, 1}};
+  for (int i = 0; i < n; ++i) {
+    const double angle = 2.0 * std::numbers::pi * i / n;
+    mesh.vertices.push_back({std::cos(angle), std::sin(angle), 0.0});
+    mesh.vertices.push_back({std::cos(angle), std::sin(angle), 1.0});
+  }
+  auto bottom = [&](int i) { return static_cast<std::uint32_t>(2 + 2 * (i % n)); };
+  auto top = [&](int i) { return static_cast<std::uint32_t>(3 + 2 * (i % n)); };
+  for (int i = 0; i < n; ++i) {
+    mesh.triangles.push_back({0, bottom(i + 1), bottom(i)});
+    mesh.triangles.push_back({1, top(i), top(i + 1)});
+    mesh.triangles.push_back({bottom(i), bottom(i + 1), top(i + 1)});
+    mesh.triangles.push_back({bottom(i), top(i + 1), top(i)});
+  }
+  return mesh;
+}
+
 }  // namespace poinsot

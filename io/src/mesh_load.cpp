@@ -1,12 +1,12 @@
 /// Loading meshes through assimp (the only file that includes it).
 
 #include <poinsot/geometry/error.h>
+#include <poinsot/geometry/huge_pages.h>
 #include <poinsot/io/mesh_io.h>
 
 #include <assimp/commonMetaData.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
-#include <sys/mman.h>
 #include <assimp/Importer.hpp>
 
 #include <algorithm>
@@ -82,20 +82,6 @@ void check_declared_counts(const std::string& path, std::uintmax_t file_size) {
 }
 
 using Clock = std::chrono::steady_clock;
-
-/// gives `v` room for `n` elements and, for a big buffer, asks the kernel to back it with
-/// transparent huge pages: fewer page faults when it is first written (on this VM a page
-/// fault costs microseconds). Ignored where transparent huge pages are off.
-template <class T>
-void reserve_huge(std::vector<T>& v, std::size_t n) {
-  v.reserve(n);
-  constexpr std::uintptr_t huge = std::uintptr_t{2} << 20;
-  const std::size_t bytes = n * sizeof(T);
-  if (bytes < 2 * huge) return;
-  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(v.data()) + huge - 1) & ~(huge - 1);
-  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(v.data()) + bytes) & ~(huge - 1);
-  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-}
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 

@@ -22,6 +22,16 @@ namespace poinsot {
 /// returns the cone of axis `z`, base disc of `radius` at `z = 0`, apex at `z = height`.
 [[nodiscard]] Triangle_mesh cone_mesh(double radius, double height, int segments = 32);
 
+/// returns a flat disc of `n` triangles around the hub (vertex 0) at `centre`, in the plane
+/// spanned by `u` and `v`, rim radius `radius`: the worst case of naive self-intersection
+/// tests (every triangle shares the hub), used by `bench mesh` and the tests.
+[[nodiscard]] Triangle_mesh flat_fan_mesh(int n, const Vector3& centre = Vector3::Zero(), const Vector3& u = Vector3::UnitX(),
+                                          const Vector3& v = Vector3::UnitY(), double radius = 1.0);
+
+/// returns the closed cylinder of radius 1 and height 1 (axis z, base at z = 0) with `n`
+/// segments and fan caps: 4 n triangles, outward.
+[[nodiscard]] Triangle_mesh fan_cylinder_mesh(int n);
+
 /// returns a hand shape's mesh in its own frame (a mesh shape: its mesh).
 [[nodiscard]] Triangle_mesh shape_mesh(const Shape_geometry& shape, int segments = 24);
 
