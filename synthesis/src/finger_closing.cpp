@@ -52,9 +52,12 @@ struct Link_search {
   double event = infinity;   ///< the stop of the first contact, once found
   std::vector<double> shape_skip;                 ///< per link shape: clear of every surface before this
   std::vector<std::vector<double>> cluster_skip;  ///< per link shape, per cluster
-  /// per link shape: the scene's feature points its sweep may reach before `points_until`, and
-  /// per point the parameter before which it cannot be reached
-  std::vector<std::vector<std::uint32_t>> points;
+  /// per link shape: the feature-point cells its sweep may reach before `points_until`, the
+  /// offset of each cell's points in `point_skip`, and per cell and per point the parameter
+  /// before which it cannot be reached
+  std::vector<std::vector<std::uint32_t>> cells;
+  std::vector<std::vector<std::uint32_t>> cell_offset;
+  std::vector<std::vector<double>> cell_skip;
   std::vector<std::vector<double>> point_skip;
   std::vector<double> points_until;
 
@@ -66,6 +69,8 @@ struct Link_search {
     for (std::vector<double>& c : cluster_skip)
       for (double& s : c) s -= ds;
     for (std::vector<double>& c : point_skip)
+      for (double& s : c) s -= ds;
+    for (std::vector<double>& c : cell_skip)
       for (double& s : c) s -= ds;
     for (double& s : points_until) s -= ds;
   }
@@ -248,14 +253,28 @@ class Closing {
         if (m_anchor[d] >= 0) stop_dof(static_cast<int>(d));
   }
 
+  /// a link whose motion changed searches again from the current state; when its joints only
+  /// slowed down or stopped (and its chain does not mix rotation and translation), its broad-phase
+  /// skips stay valid: they are lower bounds from distances and speed bounds, not from the path
   void invalidate_changed_searches() {
     const Hand& h = m_hand.hand;
     const bool first = m_previous_rates.joints.empty();
     const bool palm_changed = first || m_previous_rates.palm != m_rates.palm;
     for (std::size_t l = 0; l < h.links.size(); ++l) {
-      bool changed = palm_changed;
-      for (int j : m_hand.links[l].chain) changed = changed || m_previous_rates.joints[j] != m_rates.joints[j];
-      if (changed) m_searches[l] = Link_search{};
+      bool changed = palm_changed, slower = !palm_changed;
+      for (int j : m_hand.links[l].chain) {
+        changed = changed || m_previous_rates.joints[j] != m_rates.joints[j];
+        slower = slower && std::abs(m_rates.joints[j]) <= std::abs(m_previous_rates.joints[j]);
+      }
+      if (!changed) continue;
+      Link_search& search = m_searches[l];
+      const bool mixed = m_motions[l].angular > 0.0 && m_motions[l].linear > 0.0;
+      if (slower && !mixed && search.valid) {
+        search.event = infinity;
+        search.clear_until = 0.0;
+      } else {
+        search = Link_search{};
+      }
     }
     m_previous_rates = m_rates;
   }
@@ -309,7 +328,9 @@ class Closing {
       const std::vector<int>& shapes = m_hand.links[link].shapes;
       cache.shape_skip.assign(shapes.size(), 0.0);
       cache.cluster_skip.resize(shapes.size());
-      cache.points.resize(shapes.size());
+      cache.cells.resize(shapes.size());
+      cache.cell_offset.resize(shapes.size());
+      cache.cell_skip.resize(shapes.size());
       cache.point_skip.resize(shapes.size());
       cache.points_until.assign(shapes.size(), -infinity);
       for (std::size_t i = 0; i < shapes.size(); ++i)
@@ -446,37 +467,54 @@ class Closing {
           }
           a.clusters.push_back({&cluster, first_chord_after(skip)});
         }
-        // the scene's feature points that the shape's sweep may reach: listed once for the rest of
-        // the window, each skipped until the shape's travel could bring it within reach
+        // the scene's feature points that the shape's sweep may reach: their grid cells listed once
+        // for the rest of the window, each cell and each point skipped until the shape's travel
+        // could bring it within reach (the gap from a fixed point closes at most as fast as the
+        // shape's points move)
+        const Point_grid& grid = scene.feature_grid;
         const Vector3 c0 = poses[0] * shape.centre;
+        const double speed = speed_bound(motion, shape.centre, shape.radius, to - s);
         if (cache.points_until[i] < chunk_end) {
-          const double speed = speed_bound(motion, shape.centre, shape.radius, to - s);
-          const double within = shape.radius + speed * (to - s) + margin;
-          cache.points[i].clear();
-          const Box_3 ball{c0 - Vector3::Constant(within), c0 + Vector3::Constant(within)};
-          scene.feature_grid.for_each_in_box(ball, scene.feature_points, [&](std::uint32_t point) {
-            if ((scene.feature_points[point] - c0).squaredNorm() <= within * within) cache.points[i].push_back(point);
-          });
-          cache.point_skip[i].assign(cache.points[i].size(), -infinity);
+          const double within = shape.radius + speed * (to - s) + margin + grid.cell_radius();
+          cache.cells[i].clear();
+          cache.cell_offset[i].clear();
+          std::uint32_t offset = 0;
+          grid.for_each_cell_in_box(Box_3{c0 - Vector3::Constant(within), c0 + Vector3::Constant(within)},
+                                    [&](std::uint32_t c) {
+                                      if ((grid.cells()[c].centre - c0).squaredNorm() > within * within) return;
+                                      cache.cells[i].push_back(c);
+                                      cache.cell_offset[i].push_back(offset);
+                                      offset += grid.cells()[c].end - grid.cells()[c].begin;
+                                    });
+          cache.cell_skip[i].assign(cache.cells[i].size(), -infinity);
+          cache.point_skip[i].assign(offset, -infinity);
           cache.points_until[i] = to;
         }
         const Transform3 to_shape = (poses[0] * shape.shape->pose).inverse();
-        for (std::size_t q = 0; q < cache.points[i].size(); ++q) {
-          double& skip = cache.point_skip[i][q];
-          if (skip >= chunk_end) continue;
-          if (skip <= s) {
-            const std::uint32_t point = cache.points[i][q];
-            Vector3 unused;
-            const double d = shape.mesh_rays ? 0.0
-                                             : point_distance(shape.shape->geometry, nullptr,
-                                                              to_shape * scene.feature_points[point], unused);
-            // the gap from a fixed point to the shape closes at most as fast as the shape's points move
-            const double speed = speed_bound(motion, shape.centre, shape.radius, to - s);
-            skip = d > margin ? s + (d - margin) / speed : s;
-            if (skip >= chunk_end) continue;
+        auto distance_to_shape = [&](const Vector3& p) {
+          Vector3 unused;
+          return shape.mesh_rays ? 0.0 : point_distance(shape.shape->geometry, nullptr, to_shape * p, unused);
+        };
+        auto skip_after = [&](double d) { return d > margin ? s + (d - margin) / speed : s; };
+        for (std::size_t ci = 0; ci < cache.cells[i].size(); ++ci) {
+          double& cell_skip = cache.cell_skip[i][ci];
+          if (cell_skip >= chunk_end) continue;
+          const Point_grid::Cell& cell = grid.cells()[cache.cells[i][ci]];
+          if (cell_skip <= s) {
+            cell_skip = skip_after(distance_to_shape(cell.centre) - grid.cell_radius());
+            if (cell_skip >= chunk_end) continue;
           }
-          a.points.push_back(cache.points[i][q]);
-          a.point_first_chord.push_back(first_chord_after(skip));
+          for (std::uint32_t q = cell.begin; q < cell.end; ++q) {
+            double& skip = cache.point_skip[i][cache.cell_offset[i][ci] + (q - cell.begin)];
+            if (skip >= chunk_end) continue;
+            const std::uint32_t point = grid.order()[q];
+            if (skip <= s) {
+              skip = skip_after(distance_to_shape(scene.feature_points[point]));
+              if (skip >= chunk_end) continue;
+            }
+            a.points.push_back(point);
+            a.point_first_chord.push_back(first_chord_after(skip));
+          }
         }
         if (!a.points.empty())
           for (const Transform3& pose : poses) a.inverse.push_back((pose * shape.shape->pose).inverse());

@@ -39,6 +39,16 @@ void Point_grid::build(const std::vector<Vector3>& points, double cell_size) {
   m_order.resize(points.size());
   std::vector<std::uint32_t> fill(m_start.begin(), m_start.end() - 1);
   for (std::size_t i = 0; i < points.size(); ++i) m_order[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+  m_cells.clear();
+  m_cell_index.assign(cells, -1);
+  for (int x = 0; x < m_dims[0]; ++x)
+    for (int y = 0; y < m_dims[1]; ++y)
+      for (int z = 0; z < m_dims[2]; ++z) {
+        const std::size_t c = (static_cast<std::size_t>(x) * m_dims[1] + y) * m_dims[2] + z;
+        if (m_start[c] == m_start[c + 1]) continue;
+        m_cell_index[c] = static_cast<std::int32_t>(m_cells.size());
+        m_cells.push_back({m_origin + m_cell * Vector3(x + 0.5, y + 0.5, z + 0.5), m_start[c], m_start[c + 1]});
+      }
 }
 
 namespace {

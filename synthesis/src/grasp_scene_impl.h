@@ -16,10 +16,38 @@
 
 namespace poinsot::detail {
 
-/// A uniform grid over points, for the points inside an axis-aligned box.
+/// A uniform grid over points, for the points inside an axis-aligned box, and its non-empty
+/// cells (each within `cell_radius()` of its centre) for a broad phase over groups of points.
 class Point_grid {
  public:
   void build(const std::vector<Vector3>& points, double cell_size);
+
+  /// A non-empty cell: its centre and its points `order()[begin, end)`.
+  struct Cell {
+    Vector3 centre = Vector3::Zero();
+    std::uint32_t begin = 0, end = 0;
+  };
+  const std::vector<Cell>& cells() const { return m_cells; }
+  const std::vector<std::uint32_t>& order() const { return m_order; }
+  /// every point of a cell lies within this distance of its centre
+  double cell_radius() const { return 0.8660254037844386 * m_cell; }
+  /// calls `visit(c)` for every non-empty cell `c` (index into `cells()`) meeting `box`.
+  template <typename Visit>
+  void for_each_cell_in_box(const Box_3& box, Visit&& visit) const {
+    if (m_start.empty()) return;
+    std::array<int, 3> low, high;
+    for (int k = 0; k < 3; ++k) {
+      low[k] = std::max(0, cell_coordinate(box.min[k], k));
+      high[k] = std::min(m_dims[k] - 1, cell_coordinate(box.max[k], k));
+      if (low[k] > high[k]) return;
+    }
+    for (int x = low[0]; x <= high[0]; ++x)
+      for (int y = low[1]; y <= high[1]; ++y)
+        for (int z = low[2]; z <= high[2]; ++z) {
+          const std::int32_t c = m_cell_index[(static_cast<std::size_t>(x) * m_dims[1] + y) * m_dims[2] + z];
+          if (c >= 0) visit(static_cast<std::uint32_t>(c));
+        }
+  }
   /// calls `visit(i)` for every point index `i` inside `box` (ascending cell order, deterministic).
   template <typename Visit>
   void for_each_in_box(const Box_3& box, const std::vector<Vector3>& points, Visit&& visit) const {
@@ -53,6 +81,8 @@ class Point_grid {
   std::array<int, 3> m_dims{0, 0, 0};
   std::vector<std::uint32_t> m_start;  // per cell, into m_order (size cells + 1)
   std::vector<std::uint32_t> m_order;
+  std::vector<Cell> m_cells;             // the non-empty cells
+  std::vector<std::int32_t> m_cell_index;  // per grid cell: its index in m_cells, or -1
 };
 
 }  // namespace poinsot::detail

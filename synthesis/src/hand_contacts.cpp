@@ -87,8 +87,9 @@ std::vector<Hand_contact> find_contacts(const Prepared_hand& hand, const std::ve
       contact.mu = link.mu.value_or(hand.hand.search.mu);
       contact.model = link.model;
       contact.torsion = link.torsion;
-      // the patch: object points nearest the samples within the tolerance (samples facing away
-      // from the object cannot be within it, except on edges)
+      // the patch: the object's sharp points within the tolerance of the shape and, for a soft link,
+      // the object points nearest its samples within the tolerance (samples facing away from the
+      // object cannot be within it, except on edges)
       Vector3 towards = Vector3::Zero();
       if (sep.has_points && (sep.on_other - sep.on_shape).norm() > 1e-9)
         towards = (sep.on_other - sep.on_shape).normalized();
@@ -107,7 +108,11 @@ std::vector<Hand_contact> find_contacts(const Prepared_hand& hand, const std::ve
           ++count;
         }
       });
-      for (const Sample_cluster& cluster : shape.clusters) {
+      // a soft link's patch also holds its own samples within the tolerance (a pad flush on a smooth
+      // face touches no sharp point); a hard link's point is FCL's nearest unless an edge or a
+      // face of sharp points lies on it
+      for (const Sample_cluster& cluster : link.model == Contact_model::soft ? shape.clusters
+                                                                             : std::vector<Sample_cluster>{}) {
         ++counters.closest_point_queries;
         if (!scene.rays.closest_point(frames[l] * cluster.centre, cluster.radius + tolerance)) continue;
         for (std::size_t n = cluster.begin; n < cluster.end; ++n) {

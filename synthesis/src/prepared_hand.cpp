@@ -41,6 +41,24 @@ Prepared_hand::Prepared_hand(const Hand& hand_, const Grasp_scene& scene_, const
       s.inner = inner_radius(s.shape->geometry);
       if (with_samples)
         s.samples = sample_shape(*s.shape, options.sample_spacing, 0.25 * options.contact_tolerance, cluster_size, s.clusters);
+      if (const auto* box = std::get_if<Box_shape>(&s.shape->geometry);
+          box && box->half_extents.minCoeff() > 0.5 * fcl_piece_size) {
+        int n[3];
+        for (int k = 0; k < 3; ++k) n[k] = std::max(1, static_cast<int>(std::ceil(2.0 * box->half_extents[k] / fcl_piece_size)));
+        if (n[0] * n[1] * n[2] > 1) {
+          const Vector3 half(box->half_extents.x() / n[0], box->half_extents.y() / n[1], box->half_extents.z() / n[2]);
+          for (int i = 0; i < n[0]; ++i)
+            for (int j = 0; j < n[1]; ++j)
+              for (int k = 0; k < n[2]; ++k) {
+                Fcl_piece piece;
+                piece.centre = -box->half_extents + Vector3((2 * i + 1) * half.x(), (2 * j + 1) * half.y(), (2 * k + 1) * half.z());
+                piece.pose.translation() = piece.centre;
+                piece.radius = half.norm();
+                piece.fcl = make_fcl_shape(Hand_shape{Box_shape{half}, Transform3::Identity(), false});
+                s.pieces.push_back(std::move(piece));
+              }
+        }
+      }
       if (const auto* mesh = std::get_if<Mesh_shape>(&s.shape->geometry)) {
         s.mesh_rays = std::make_shared<Ray_scene>();
         s.mesh_rays->add_mesh(*mesh->mesh);
@@ -73,11 +91,51 @@ bool Prepared_hand::adjacent(int a, int b) const {
   return false;
 }
 
+Separation Prepared_hand::mesh_separation(int s, const Transform3& world, std::uint32_t geometry,
+                                          Query_counters& counters) const {
+  const Prepared_shape& shape = shapes[s];
+  const fcl::BVHModel<fcl::OBBRSSd>& mesh = *scene.fcl_meshes[geometry];
+  if (shape.pieces.empty()) {
+    ++counters.distance_queries;
+    return shape_mesh_separation(shape.fcl, world, mesh);
+  }
+  // the pieces nearest the mesh's bounding box first; a piece farther than the best separation
+  // (or, once overlapping, clear of every surface) cannot change the answer
+  struct Candidate {
+    double bound;
+    std::size_t piece;
+  };
+  std::vector<Candidate> candidates;
+  candidates.reserve(shape.pieces.size());
+  for (std::size_t p = 0; p < shape.pieces.size(); ++p)
+    candidates.push_back({box_distance(scene.boxes[geometry], world * shape.pieces[p].centre) - shape.pieces[p].radius, p});
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+    return a.bound < b.bound || (a.bound == b.bound && a.piece < b.piece);
+  });
+  Separation best;
+  best.distance = infinity;
+  for (const Candidate& c : candidates) {
+    const Fcl_piece& piece = shape.pieces[c.piece];
+    const double reach = std::max(best.distance, 0.0);
+    if (c.bound > reach) break;
+    if (std::isfinite(reach)) {
+      // the distance from the piece's centre to the nearest surface of the scene bounds the piece's
+      // distance to this mesh from below
+      ++counters.closest_point_queries;
+      const std::optional<Closest_point> nearest = scene.rays.closest_point(world * piece.centre, piece.radius + reach);
+      if (!nearest || nearest->distance - piece.radius > reach) continue;
+    }
+    ++counters.distance_queries;
+    const Separation sep = shape_mesh_separation(piece.fcl, world * piece.pose, mesh);
+    if (sep.distance < best.distance) best = sep;
+  }
+  return best;
+}
+
 Separation Prepared_hand::object_separation(int s, const Transform3& world, bool check_inside,
                                             Query_counters& counters) const {
   const Prepared_shape& shape = shapes[s];
-  ++counters.distance_queries;
-  Separation out = shape_mesh_separation(shape.fcl, world, *scene.fcl_meshes[0]);
+  Separation out = mesh_separation(s, world, 0, counters);
   if (check_inside && out.distance > 0.0 && scene.closed[0]) {
     const Vector3 centre = world * (shape.shape->pose.inverse() * shape.centre);
     if (scene.inside(0, centre, counters.rays)) out.distance = -(out.distance + shape.inner);
@@ -91,8 +149,7 @@ double Prepared_hand::scene_penetration(int s, const Transform3& world, double c
   const Vector3 centre = world * (shape.shape->pose.inverse() * shape.centre);
   for (std::uint32_t g = 1; g < scene.mesh_count(); ++g) {
     if (box_distance(scene.boxes[g], centre) > shape.radius + cutoff) continue;
-    ++counters.distance_queries;
-    Separation sep = shape_mesh_separation(shape.fcl, world, *scene.fcl_meshes[g]);
+    Separation sep = mesh_separation(static_cast<int>(s), world, g, counters);
     if (sep.distance > 0.0 && scene.closed[g] && scene.inside(g, centre, counters.rays))
       sep.distance = -(sep.distance + shape.inner);
     worst = std::min(worst, sep.distance);

@@ -36,6 +36,19 @@ struct Pose_report {
   double near_object_distance() const;
 };
 
+/// A piece of a thick box as its own FCL box: FCL bounds a box by an OBBRSS whose swept-sphere
+/// radius is half the box's smallest extent, which for a box tens of millimetres thick in every
+/// direction prunes nothing near a fine mesh (a Franka palm against 20 000 triangles takes
+/// milliseconds per query). A box whose smallest half extent exceeds `fcl_piece_size / 2` is cut
+/// into pieces at most `fcl_piece_size` wide.
+struct Fcl_piece {
+  Fcl_shape fcl;
+  Transform3 pose = Transform3::Identity();  ///< piece frame in the shape frame
+  Vector3 centre = Vector3::Zero();          ///< in the shape frame
+  double radius = 0.0;
+};
+constexpr double fcl_piece_size = 16.0;
+
 struct Prepared_shape {
   int link = 0;
   int index = 0;  ///< in the link's `shapes`
@@ -47,6 +60,7 @@ struct Prepared_shape {
   std::vector<Shape_sample> samples;
   std::vector<Sample_cluster> clusters;
   std::shared_ptr<Ray_scene> mesh_rays;  ///< mesh shapes: the mesh in its shape frame
+  std::vector<Fcl_piece> pieces;          ///< a big box cut into pieces; empty: `fcl` is the whole shape
 };
 
 struct Prepared_link {
@@ -71,6 +85,10 @@ class Prepared_hand {
 
   /// returns the pose of shape `s` (shape frame in the object frame) for the link frames `links`.
   Transform3 shape_world(int s, const Transform3& link_frame) const { return link_frame * shapes[s].shape->pose; }
+
+  /// returns the signed separation of posed shape `s` from mesh `geometry` (the pieces of a big
+  /// box queried nearest first, skipped when their bounding sphere is clear of the scene).
+  Separation mesh_separation(int s, const Transform3& shape_world, std::uint32_t geometry, Query_counters& counters) const;
 
   /// returns the signed separation of posed shape `s` from the object; with `check_inside`, a
   /// shape whose centre lies inside the closed object while its surface is clear counts as wholly

@@ -122,16 +122,20 @@ struct Closing_options {
 /// A contact found by closing: on the object's surface, with the object's inward normal there
 /// (SPEC 1), the link that touches and that link's contact model.
 ///
-/// One contact per touching shape (a shape within `contact_tolerance` of the object). For a
-/// hard link it is the point of the object nearest the shape (FCL). For a soft link it is the
-/// centre of the contact patch: the mean of the object points nearest the shape's samples that
-/// lie within `contact_tolerance`, projected onto the object (a flat pad flush on a flat face
-/// gives its patch centre; the patch's torsional resistance is the link's `torsion`). When a pad
+/// One contact per touching shape (a shape within `contact_tolerance` of the object), at the
+/// centre of its contact patch projected onto the object. The patch holds the object's feature
+/// points (`Grasp_scene::feature_height`) within `contact_tolerance` of the shape and, for a soft
+/// link, the object points nearest the shape's samples within `contact_tolerance` (a flat pad
+/// flush on a flat face gives its patch centre; the patch's torsional resistance is the link's
+/// `torsion`). With fewer than two such points the contact is the point of the object nearest
+/// the shape (FCL). The normal is the inward normal of the face the point lies on; on an edge or
+/// a vertex of the object it is the direction of the nearest pair of points, which lies in the
+/// object's normal cone there. When a pad
 /// shape (`Hand_shape::pad`) of a link touches, that link's other touching shapes give no contact
 /// (a Franka finger's end plate sits 0.02 mm behind its pad).
 struct Hand_contact {
   Vector3 point = Vector3::Zero();
-  Vector3 normal = Vector3::UnitZ();  ///< unit, inward: minus the outward normal of `triangle`
+  Vector3 normal = Vector3::UnitZ();  ///< unit, inward (minus the outward normal of `triangle` inside a face)
   int link = 0;
   int shape = 0;                      ///< index in the link's `shapes`
   std::uint32_t triangle = 0;         ///< the object triangle the point lies on
