@@ -26,6 +26,21 @@ double refine_hit(const Triangle_mesh& mesh, std::uint32_t triangle, const Vecto
   return std::abs(t - fallback) <= 1e-4 * (1.0 + std::abs(fallback)) ? t : fallback;
 }
 
+std::optional<double> edge_edge_translation(const Vector3& b0, const Vector3& b1, const Vector3& t, const Vector3& p,
+                                            const Vector3& q) {
+  const Vector3 e = b1 - b0, f = p - q, r = p - b0;
+  // [e t f] (u, lambda, w) = r, by Cramer's rule
+  const Vector3 tf = t.cross(f);
+  const double det = e.dot(tf);
+  const double scale = e.norm() * t.norm() * f.norm();
+  if (!(std::abs(det) > 1e-9 * scale)) return std::nullopt;
+  const double u = r.dot(tf) / det;
+  const double lambda = e.dot(r.cross(f)) / det;
+  const double w = e.dot(t.cross(r)) / det;
+  if (u < 0.0 || u > 1.0 || w < 0.0 || w > 1.0 || lambda < 0.0 || lambda > 1.0) return std::nullopt;
+  return lambda;
+}
+
 double stop_margin(double tolerance, const Vector3& normal, const Vector3& motion) {
   const double length = motion.norm();
   if (!(length > 0.0)) return 0.0;
@@ -78,10 +93,11 @@ struct Link_search {
 
 class Closing {
  public:
-  /// `verify`: check every interval's end by distance queries and stop a link that slipped past a
-  /// contact where it first touches (bisection in the interval; the slow path)
-  Closing(const Prepared_hand& hand, const Hand_state& start, Query_counters& counters, bool verify)
-      : m_hand(hand), m_options(hand.options), m_counters(counters), m_verify(verify), m_state(start) {
+  /// `verify` (per link; empty: none): check those links at every interval's end by distance
+  /// queries and stop one that slipped past a contact where it first touches (bisection in the
+  /// interval; the slow path)
+  Closing(const Prepared_hand& hand, const Hand_state& start, Query_counters& counters, std::vector<bool> verify = {})
+      : m_hand(hand), m_options(hand.options), m_counters(counters), m_verify(std::move(verify)), m_state(start) {
     const Hand& h = hand.hand;
     m_joint_moving.assign(h.joints.size(), false);
     m_dof_active.assign(h.dofs.size(), false);
@@ -142,9 +158,10 @@ class Closing {
         ds = std::min(ds, events[l]);
       }
       ds = std::max(ds, 0.0);
-      if (m_verify) ds = verify_interval(events, ds);
+      if (!m_verify.empty()) ds = verify_interval(events, ds);
       m_state = advance(m_state, m_rates, ds);
       for (Link_search& search : m_searches) search.shift(ds);
+      for (double& safe : m_pair_safe) safe -= ds;
       for (std::size_t l = 0; l < m_hand.links.size(); ++l)
         if (events[l] <= ds + simultaneous) stop_link(static_cast<int>(l));
       apply_limits(simultaneous);
@@ -260,6 +277,10 @@ class Closing {
     const Hand& h = m_hand.hand;
     const bool first = m_previous_rates.joints.empty();
     const bool palm_changed = first || m_previous_rates.palm != m_rates.palm;
+    bool any_faster = palm_changed;
+    for (std::size_t j = 0; j < h.joints.size() && !any_faster && !first; ++j)
+      any_faster = std::abs(m_rates.joints[j]) > std::abs(m_previous_rates.joints[j]);
+    if (any_faster) m_pair_safe.clear();
     for (std::size_t l = 0; l < h.links.size(); ++l) {
       bool changed = palm_changed, slower = !palm_changed;
       for (int j : m_hand.links[l].chain) {
@@ -285,21 +306,49 @@ class Closing {
     return m_motions[link].moving ? speed_bound(m_motions[link], shape.centre, shape.radius, window) : 0.0;
   }
 
-  /// returns a step in `s` no self pair can close below `contact_tolerance / 4` within; fills
-  /// `stops` with the links of pairs already in contact and approaching
+  /// returns a step in `s` within which no self pair comes closer than the target gap; fills
+  /// `stops` with the links of pairs already in contact and approaching. Pairs are taken in the
+  /// order of the step their bounding spheres allow; a pair whose spheres allow more than the step
+  /// found so far needs no distance query (that bound is kept for the next intervals, while no
+  /// speed grows)
   double self_step(const std::vector<Transform3>& frames, double cap, std::vector<int>& stops) {
     const double tolerance = m_options.contact_tolerance;
     double step = cap;
+    m_pair_safe.resize(m_hand.self_pairs.size(), -infinity);
+    struct Candidate {
+      double bound;
+      std::size_t pair;
+      double speed;
+    };
+    std::vector<Candidate> candidates;
     for (std::size_t p = 0; p < m_hand.self_pairs.size(); ++p) {
       const auto [a, b] = m_hand.self_pairs[p];
       const Prepared_shape& sa = m_hand.shapes[a];
       const Prepared_shape& sb = m_hand.shapes[b];
       if (!m_motions[sa.link].moving && !m_motions[sb.link].moving) continue;
+      if (m_pair_safe[p] > 0.0) {
+        step = std::min(step, m_pair_safe[p]);
+        continue;
+      }
       const double speed = link_speed(sa.link, sa, cap) + link_speed(sb.link, sb, cap);
       if (!(speed > 0.0)) continue;
-      const std::optional<Separation> sep = m_hand.self_separation(p, frames, speed * cap + tolerance, m_counters);
-      if (!sep) continue;
+      const double gap = (frames[sa.link] * sa.centre - frames[sb.link] * sb.centre).norm() - sa.radius - sb.radius;
+      candidates.push_back({(gap - target_gap * tolerance) / speed, p, speed});
+    }
+    std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
+      return x.bound < y.bound || (x.bound == y.bound && x.pair < y.pair);
+    });
+    for (const Candidate& c : candidates) {
+      if (c.bound >= step) {
+        m_pair_safe[c.pair] = c.bound;
+        continue;
+      }
+      const auto [a, b] = m_hand.self_pairs[c.pair];
+      const Prepared_shape& sa = m_hand.shapes[a];
+      const Prepared_shape& sb = m_hand.shapes[b];
+      const std::optional<Separation> sep = m_hand.self_separation(c.pair, frames, infinity, m_counters);
       if (sep->distance < 0.5 * tolerance) {
+        m_pair_safe[c.pair] = -infinity;
         bool approaching = !sep->has_points || sep->distance <= 0.0;
         if (!approaching) {
           const Vector3 normal = sep->on_other - sep->on_shape;
@@ -313,7 +362,8 @@ class Closing {
         }
         continue;
       }
-      step = std::min(step, (sep->distance - target_gap * tolerance) / speed);
+      m_pair_safe[c.pair] = (sep->distance - target_gap * tolerance) / c.speed;
+      step = std::min(step, m_pair_safe[c.pair]);
     }
     return step;
   }
@@ -346,10 +396,14 @@ class Closing {
   }
 
   /// whether some mesh's bounding box lies within `reach` of `point`
-  bool near_a_mesh(const Vector3& point, double reach) const {
+  bool near_a_mesh(const Vector3& point, double reach) const { return box_gap(point) <= reach; }
+
+  /// the distance from `point` to the nearest mesh's bounding box
+  double box_gap(const Vector3& point) const {
+    double gap = infinity;
     for (const Box_3& box : m_hand.scene.boxes)
-      if ((box.min - point).cwiseMax(point - box.max).cwiseMax(0.0).squaredNorm() <= reach * reach) return true;
-    return false;
+      gap = std::min(gap, (box.min - point).cwiseMax(point - box.max).cwiseMax(0.0).norm());
+    return gap;
   }
 
   /// the table: the first node interval where the shape's lowest point comes within
@@ -456,14 +510,12 @@ class Closing {
           double& skip = cache.cluster_skip[i][c];
           if (skip >= chunk_end) continue;
           if (skip <= s) {
-            // the cluster's sweep against the meshes' bounding boxes (free); rays are cheaper than
-            // a closest-point query per cluster
+            // the cluster's sweep against the meshes' bounding boxes (free; rays are cheaper than a
+            // closest-point query per cluster): skipped until its travel could bring it there
             const double speed = speed_bound(motion, cluster.centre, cluster.radius, chunk_end - s);
-            const double reach = cluster.radius + speed * (chunk_end - s) + margin;
-            if (!near_a_mesh(poses[0] * cluster.centre, reach)) {
-              skip = chunk_end;
-              continue;
-            }
+            const double gap = box_gap(poses[0] * cluster.centre) - cluster.radius - margin;
+            skip = gap > 0.0 ? s + gap / speed : s;
+            if (skip >= chunk_end) continue;
           }
           a.clusters.push_back({&cluster, first_chord_after(skip)});
         }
@@ -555,6 +607,28 @@ class Closing {
               const Vector3 normal = surface_normal(shape.shape->geometry, here + *lambda * along);
               found = std::min(found, nodes[k] + (*lambda - stop_margin(tolerance, normal, along)) * step);
             }
+          }
+        }
+        // a translating box: its edges against the scene's sharp edges, exactly (the samples and the
+        // feature points along edges leave an edge-edge contact up to a spacing times a slope)
+        if (motion.angular == 0.0) {
+          const Vector3 t = poses[k + 1].translation() - poses[k].translation();
+          for (const Active_shape& a : active) {
+            if (a.shape->edges.empty()) continue;
+            const Vector3 c = poses[k] * a.shape->centre;
+            const Vector3 reach = Vector3::Constant(a.shape->radius + margin);
+            const Box_3 swept{c.cwiseMin(c + t) - reach, c.cwiseMax(c + t) + reach};
+            scene.edge_grid.for_each_in_box(swept, scene.feature_edges, [&](std::uint32_t e) {
+              const Feature_edge& edge = scene.feature_edges[e];
+              for (const auto& [e0, e1] : a.shape->edges) {
+                const Vector3 b0 = poses[k] * e0, b1 = poses[k] * e1;
+                ++m_counters.rays;
+                if (const std::optional<double> lambda = edge_edge_translation(b0, b1, t, edge.a, edge.b)) {
+                  const Vector3 normal = (b1 - b0).cross(edge.b - edge.a);
+                  found = std::min(found, nodes[k] + (*lambda - stop_margin(tolerance, normal, t)) * step);
+                }
+              }
+            });
           }
         }
         if (!rays.empty()) {
@@ -649,7 +723,7 @@ class Closing {
     if (!(ds > 0.0)) return ds;
     double shortest = ds;
     for (std::size_t l = 0; l < m_hand.links.size(); ++l) {
-      if (!m_motions[l].moving || m_hand.links[l].shapes.empty()) continue;
+      if (!m_verify[l] || !m_motions[l].moving || m_hand.links[l].shapes.empty()) continue;
       const int link = static_cast<int>(l);
       if (link_penetration(link, link_frame_at(m_hand, m_state, m_rates, link, ds)) >= 0.0) continue;
       const double floor = std::min(0.0, link_penetration(link, link_frame_at(m_hand, m_state, m_rates, link, 0.0)));
@@ -665,7 +739,7 @@ class Closing {
   const Prepared_hand& m_hand;
   const Closing_options& m_options;
   Query_counters& m_counters;
-  bool m_verify = false;
+  std::vector<bool> m_verify;  // per link, or empty
   Hand_state m_state;
   std::vector<bool> m_joint_moving;
   std::vector<bool> m_dof_active;
@@ -674,6 +748,7 @@ class Closing {
   Hand_rates m_previous_rates;
   std::vector<Link_motion> m_motions;
   std::vector<Link_search> m_searches;
+  std::vector<double> m_pair_safe;  // per self pair: no contact before this (relative to the state)
 };
 
 // ---- validation ------------------------------------------------------------------------------
@@ -758,10 +833,17 @@ Closed_state close_fingers(const Prepared_hand& hand, const Hand_state& start, Q
   // the fast path: motion by the options' method only, then one validation; a link that slipped
   // past a contact between samples (an edge-edge contact) sends the closing down the slow path
   const Closing_options& options = hand.options;
-  Closed_state closed{Closing(hand, start, counters, false).run(), {}};
+  Closed_state closed{Closing(hand, start, counters).run(), {}};
   closed.report = hand.report(link_frames(hand, closed.state), options.contact_tolerance, options.penetration_tolerance, counters);
   if (!closed.report.any_offending) return closed;
-  closed.state = validate(hand, start, Closing(hand, start, counters, true).run(), counters);
+  // the slow path checks the offending links and every link their chains move
+  std::vector<bool> verify = closed.report.offending;
+  for (std::size_t l = 0; l < hand.links.size(); ++l)
+    for (std::size_t m = 0; m < hand.links.size(); ++m)
+      if (closed.report.offending[m] && !hand.links[m].chain.empty() && !hand.links[l].chain.empty() &&
+          hand.links[l].chain.front() == hand.links[m].chain.front())
+        verify[l] = true;
+  closed.state = validate(hand, start, Closing(hand, start, counters, verify).run(), counters);
   closed.report = hand.report(link_frames(hand, closed.state), options.contact_tolerance, options.penetration_tolerance, counters);
   return closed;
 }

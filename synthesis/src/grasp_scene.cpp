@@ -51,6 +51,35 @@ void Point_grid::build(const std::vector<Vector3>& points, double cell_size) {
       }
 }
 
+void Segment_grid::build(const std::vector<Feature_edge>& edges, double cell_size) {
+  m_start.clear();
+  m_items.clear();
+  if (edges.empty()) return;
+  Vector3 low = edges[0].a, high = edges[0].a;
+  for (const Feature_edge& e : edges) {
+    low = low.cwiseMin(e.a).cwiseMin(e.b);
+    high = high.cwiseMax(e.a).cwiseMax(e.b);
+  }
+  m_origin = low;
+  m_cell = std::max(cell_size, (high - low).maxCoeff() / 64.0);
+  if (!(m_cell > 0.0)) m_cell = 1.0;
+  for (int k = 0; k < 3; ++k) m_dims[k] = 1 + static_cast<int>(std::floor((high[k] - low[k]) / m_cell));
+  const std::size_t cells = static_cast<std::size_t>(m_dims[0]) * m_dims[1] * m_dims[2];
+  std::vector<std::vector<std::uint32_t>> lists(cells);
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const Vector3 a = edges[i].a.cwiseMin(edges[i].b), b = edges[i].a.cwiseMax(edges[i].b);
+    for (int x = clamped(a[0], 0); x <= clamped(b[0], 0); ++x)
+      for (int y = clamped(a[1], 1); y <= clamped(b[1], 1); ++y)
+        for (int z = clamped(a[2], 2); z <= clamped(b[2], 2); ++z)
+          lists[(static_cast<std::size_t>(x) * m_dims[1] + y) * m_dims[2] + z].push_back(static_cast<std::uint32_t>(i));
+  }
+  m_start.assign(cells + 1, 0);
+  for (std::size_t c = 0; c < cells; ++c) {
+    m_start[c + 1] = m_start[c] + static_cast<std::uint32_t>(lists[c].size());
+    m_items.insert(m_items.end(), lists[c].begin(), lists[c].end());
+  }
+}
+
 namespace {
 
 void check_mesh(const Triangle_mesh& mesh, const std::string& name) {
@@ -73,7 +102,7 @@ double crease_height(double angle, double length, double spacing) {
 /// Sharp vertices and points every `spacing` along sharp edges (those whose `crease_height`
 /// exceeds `height`), and the boundary's; returns whether the mesh is closed.
 bool add_features(const Triangle_mesh& mesh, std::uint32_t geometry, double height, double spacing,
-                  std::vector<Vector3>& points, std::vector<std::uint32_t>& owner) {
+                  std::vector<Vector3>& points, std::vector<std::uint32_t>& owner, std::vector<Feature_edge>& sharp_edges) {
   std::vector<Vector3> unit(mesh.size(), Vector3::Zero());
   for (std::size_t t = 0; t < mesh.size(); ++t) {
     const Vector3 n = triangle_normal(mesh, t);
@@ -110,6 +139,7 @@ bool add_features(const Triangle_mesh& mesh, std::uint32_t geometry, double heig
     sharp_vertex[edge.first] = sharp_vertex[edge.second] = true;
     const Vector3& a = mesh.vertices[edge.first];
     const Vector3& b = mesh.vertices[edge.second];
+    sharp_edges.push_back({a, b, geometry});
     const int k = static_cast<int>(std::ceil((b - a).norm() / spacing - 1e-9));
     for (int i = 1; i < k; ++i) {
       points.push_back(a + (static_cast<double>(i) / k) * (b - a));
@@ -171,10 +201,11 @@ Grasp_scene::Grasp_scene(const Triangle_mesh& object, std::span<const Triangle_m
     s.boxes.push_back(bounding_box(mesh));
     s.bounds = g == 0 ? s.boxes[0] : detail::merge(s.bounds, s.boxes[g]);
     s.closed.push_back(
-        detail::add_features(mesh, g, feature_height, feature_spacing, s.feature_points, s.feature_geometry));
+        detail::add_features(mesh, g, feature_height, feature_spacing, s.feature_points, s.feature_geometry, s.feature_edges));
   }
   s.rays.commit();
   s.feature_grid.build(s.feature_points, 4.0 * feature_spacing);
+  s.edge_grid.build(s.feature_edges, 4.0 * feature_spacing);
 }
 
 Grasp_scene::~Grasp_scene() = default;

@@ -10,11 +10,19 @@
 
 #include "hand_fcl.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
 
 namespace poinsot::detail {
+
+/// A sharp edge of a scene mesh (its end points are feature points too).
+struct Feature_edge {
+  Vector3 a = Vector3::Zero();
+  Vector3 b = Vector3::Zero();
+  std::uint32_t geometry = 0;
+};
 
 /// A uniform grid over points, for the points inside an axis-aligned box, and its non-empty
 /// cells (each within `cell_radius()` of its centre) for a broad phase over groups of points.
@@ -85,6 +93,52 @@ class Point_grid {
   std::vector<std::int32_t> m_cell_index;  // per grid cell: its index in m_cells, or -1
 };
 
+/// A uniform grid over segments (each listed in every cell its bounding box meets), for the
+/// segments whose bounding box meets a query box.
+class Segment_grid {
+ public:
+  void build(const std::vector<Feature_edge>& edges, double cell_size);
+  /// calls `visit(i)` once for every edge index `i` whose bounding box meets `box`.
+  template <typename Visit>
+  void for_each_in_box(const Box_3& box, const std::vector<Feature_edge>& edges, Visit&& visit) const {
+    if (m_start.empty()) return;
+    std::array<int, 3> low, high;
+    for (int k = 0; k < 3; ++k) {
+      low[k] = std::max(0, coordinate(box.min[k], k));
+      high[k] = std::min(m_dims[k] - 1, coordinate(box.max[k], k));
+      if (low[k] > high[k]) return;
+    }
+    for (int x = low[0]; x <= high[0]; ++x)
+      for (int y = low[1]; y <= high[1]; ++y)
+        for (int z = low[2]; z <= high[2]; ++z) {
+          const std::size_t cell = (static_cast<std::size_t>(x) * m_dims[1] + y) * m_dims[2] + z;
+          for (std::uint32_t i = m_start[cell]; i < m_start[cell + 1]; ++i) {
+            const Feature_edge& e = edges[m_items[i]];
+            const Vector3 a = e.a.cwiseMin(e.b), b = e.a.cwiseMax(e.b);
+            if ((a.array() > box.max.array()).any() || (b.array() < box.min.array()).any()) continue;
+            // visit an edge from the first cell of the query that holds it
+            const std::array<int, 3> first{std::max(low[0], clamped(a[0], 0)), std::max(low[1], clamped(a[1], 1)),
+                                           std::max(low[2], clamped(a[2], 2))};
+            if (first[0] == x && first[1] == y && first[2] == z) visit(m_items[i]);
+          }
+        }
+  }
+
+ private:
+  int coordinate(double x, int axis) const {
+    const double c = std::floor((x - m_origin[axis]) / m_cell);
+    if (c < -1.0) return -1;
+    if (c > m_dims[axis]) return m_dims[axis];
+    return static_cast<int>(c);
+  }
+  int clamped(double x, int axis) const { return std::clamp(coordinate(x, axis), 0, m_dims[axis] - 1); }
+  Vector3 m_origin = Vector3::Zero();
+  double m_cell = 1.0;
+  std::array<int, 3> m_dims{0, 0, 0};
+  std::vector<std::uint32_t> m_start;
+  std::vector<std::uint32_t> m_items;
+};
+
 }  // namespace poinsot::detail
 
 namespace poinsot {
@@ -101,6 +155,8 @@ struct Grasp_scene::Impl {
   std::vector<Vector3> feature_points;
   std::vector<std::uint32_t> feature_geometry;
   detail::Point_grid feature_grid;
+  std::vector<detail::Feature_edge> feature_edges;  ///< the sharp edges (for exact edge-edge contacts of translating boxes)
+  detail::Segment_grid edge_grid;
 
   const Triangle_mesh& mesh(std::uint32_t geometry) const { return geometry == 0 ? object : obstacles[geometry - 1]; }
   std::uint32_t mesh_count() const { return static_cast<std::uint32_t>(1 + obstacles.size()); }

@@ -105,6 +105,32 @@ Approach_hits approach_by_rays(const Prepared_hand& hand, const Hand_state& star
       near = std::min(near, z.dot(frames[shape.link] * shape.centre) - shape.radius);
     reach = std::max(0.0, far - near);
   }
+  // boxes: their edges against the scene's sharp edges, exactly
+  for (const Prepared_shape& shape : hand.shapes) {
+    if (shape.edges.empty()) continue;
+    const Transform3& frame = frames[shape.link];
+    const Vector3 centre = frame * shape.centre;
+    const double length = reach + hand.options.contact_tolerance;
+    const Box_3 swept{centre.cwiseMin(centre + length * z) - Vector3::Constant(shape.radius),
+                      centre.cwiseMax(centre + length * z) + Vector3::Constant(shape.radius)};
+    scene.edge_grid.for_each_in_box(swept, scene.feature_edges, [&](std::uint32_t e) {
+      const Feature_edge& edge = scene.feature_edges[e];
+      for (const auto& [e0, e1] : shape.edges) {
+        const Vector3 b0 = frame * e0, b1 = frame * e1;
+        ++counters.rays;
+        const std::optional<double> lambda = edge_edge_translation(b0, b1, length * z, edge.a, edge.b);
+        if (!lambda) continue;
+        const double t = *lambda * length;
+        if (edge.geometry == 0) {
+          hits.object = std::min(hits.object, t);
+          hits.object_stop = std::min(
+              hits.object_stop, t - stop_margin(hand.options.contact_tolerance, (b1 - b0).cross(edge.b - edge.a), z));
+        } else {
+          hits.blocking = std::min(hits.blocking, t);
+        }
+      }
+    });
+  }
   for (std::size_t s = 0; s < hand.shapes.size(); ++s) {
     const Prepared_shape& shape = hand.shapes[s];
     const Transform3 world = hand.shape_world(static_cast<int>(s), frames[shape.link]);

@@ -51,6 +51,13 @@ double refine_hit(const Triangle_mesh& mesh, std::uint32_t triangle, const Vecto
 /// a link sliding along a surface within the tolerance is not stopped by what lies ahead of it). `normal` may be zero (unknown: along the path).
 double stop_margin(double tolerance, const Vector3& normal, const Vector3& motion);
 
+/// returns the `lambda` in [0, 1] at which the segment [b0, b1] translated by `lambda t` first
+/// meets the segment [p, q] (solving `b0 + u (b1 - b0) + lambda t = p + w (q - p)` for `u, w` in
+/// [0, 1]), or nothing when it does not or the three directions are (nearly) coplanar (a
+/// parallel pair meets at an end point first, which the vertex rays find).
+std::optional<double> edge_edge_translation(const Vector3& b0, const Vector3& b1, const Vector3& t, const Vector3& p,
+                                            const Vector3& q);
+
 /// Largest `lambda` in [0, 1] for which `feasible(lambda)` holds, by bisection, given that
 /// `feasible(0)` holds (GraspIt's `interpolateJoints`); stops when the bracket is below `resolution`.
 template <typename Feasible>

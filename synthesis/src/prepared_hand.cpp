@@ -41,6 +41,18 @@ Prepared_hand::Prepared_hand(const Hand& hand_, const Grasp_scene& scene_, const
       s.inner = inner_radius(s.shape->geometry);
       if (with_samples)
         s.samples = sample_shape(*s.shape, options.sample_spacing, 0.25 * options.contact_tolerance, cluster_size, s.clusters);
+      if (const auto* box = std::get_if<Box_shape>(&s.shape->geometry)) {
+        const Vector3& h = box->half_extents;
+        for (int axis = 0; axis < 3; ++axis)
+          for (int corner = 0; corner < 4; ++corner) {
+            Vector3 a = h, b = h;
+            const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+            a[axis] = -h[axis];
+            a[u] = b[u] = (corner & 1) ? h[u] : -h[u];
+            a[v] = b[v] = (corner & 2) ? h[v] : -h[v];
+            s.edges.emplace_back(s.shape->pose * a, s.shape->pose * b);
+          }
+      }
       if (const auto* box = std::get_if<Box_shape>(&s.shape->geometry);
           box && box->half_extents.minCoeff() > 0.5 * fcl_piece_size) {
         int n[3];

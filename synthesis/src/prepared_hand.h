@@ -61,6 +61,7 @@ struct Prepared_shape {
   std::vector<Sample_cluster> clusters;
   std::shared_ptr<Ray_scene> mesh_rays;  ///< mesh shapes: the mesh in its shape frame
   std::vector<Fcl_piece> pieces;          ///< a big box cut into pieces; empty: `fcl` is the whole shape
+  std::vector<std::pair<Vector3, Vector3>> edges;  ///< a box's 12 edges, link frame (exact edge-edge contacts)
 };
 
 struct Prepared_link {
