@@ -54,9 +54,10 @@ struct Spatial_options {
   bool certified = true;        ///< exact verdicts (see the file comment); false: floating point with `tolerance`
   double tolerance = 1e-9;      ///< feasibility tolerance of the floating-point simplex (and the verdict's when not certified)
   Spatial_lp_solver solver = Spatial_lp_solver::dense;  ///< LP solver of the default mode
-  /// compute the certificate (spanning wrenches or unresisted wrench). It comes from the LPs
-  /// that decide the verdict, so it costs little; a planner's inner loop may still turn it
-  /// off (the closure status, marginal included, is unaffected).
+  /// compute the certificate (`Spatial_wrench_certificate`: spanning wrenches or unresisted
+  /// wrench; off: `std::monostate`). It comes from the LPs that decide the verdict, so it costs
+  /// little; a planner's inner loop may still turn it off (the closure status, marginal
+  /// included, is unaffected).
   bool certificate = true;
   bool compute_linf = true;     ///< hull: also the Linf r_ball (Minkowski sum)
   /// hull: the Linf r_ball is computed only when the Minkowski sum has at most this many
@@ -66,7 +67,10 @@ struct Spatial_options {
   long linf_max_points = 200;
 };
 
-/// A reusable spatial checker: keeps its LP workspaces between grasps. One per thread.
+/// A reusable spatial checker: keeps the grasp's layout, its LP workspaces and buffers between
+/// grasps. Once they have grown, FC_Test_1 on an FC grasp of the same size allocates only its
+/// list of spanning columns (and the certificate, when asked for); a grasp that is not FC
+/// still allocates for its separators and note. One per thread.
 /// Every method validates the grasp and throws `Error` on bad input (no contact, a contact
 /// that fails `validate_contact`, `r_max` not finite and positive, fewer than 3 pyramid edges),
 /// and `Solver_failure` when GLPK fails on valid input.

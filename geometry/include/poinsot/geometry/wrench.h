@@ -22,8 +22,8 @@ Wrenches_2 primitive_wrenches(const Grasp_2& grasp);
 /// * a soft contact's two torsional wrenches (SPEC 9, `|tau_n| <= gamma f_n`):
 ///   `force = zhat`, pitch `+gamma` and `-gamma`.
 /// `direction` is the same wrench's force as exact data, the one the exact verdicts are
-/// decided on: `force` itself for a pyramid edge, and the input normal as given (not
-/// normalised) for the other two kinds, so that structural degeneracies -- forces through one
+/// decided on: `force` itself for a pyramid edge, and the input normal scaled by a power of
+/// two (exact; not normalised) for the other two kinds, so that structural degeneracies -- forces through one
 /// line, coplanar frictionless normals -- stay exact whatever the rounding of `zhat`. The
 /// exact wrench of `direction` is a positive multiple of the wrench of `force` up to that
 /// rounding.
@@ -39,6 +39,11 @@ struct Primitive_wrench_3 {
 /// frictional contact (one edge when `mu = 0`), then, for a soft contact, its two torsional
 /// wrenches. \pre the contacts are valid (`validate_contact`).
 std::vector<Primitive_wrench_3> primitive_wrench_sources(const Grasp_3& grasp, const Cone_options_3& options);
+
+/// fills `sources` (cleared first) with the same wrenches, reusing its capacity: a caller that
+/// keeps the vector between grasps allocates nothing once it has grown (a checker's hot loop).
+void primitive_wrench_sources(const Grasp_3& grasp, const Cone_options_3& options,
+                              std::vector<Primitive_wrench_3>& sources);
 
 /// returns the spatial primitive wrenches `(f, t)` of `primitive_wrench_sources` as columns
 /// about `o` with the torque divided by `r_max`. Floating point.
