@@ -513,8 +513,20 @@ class Closing {
             // the cluster's sweep against the meshes' bounding boxes (free; rays are cheaper than a
             // closest-point query per cluster): skipped until its travel could bring it there
             const double speed = speed_bound(motion, cluster.centre, cluster.radius, chunk_end - s);
-            const double gap = box_gap(poses[0] * cluster.centre) - cluster.radius - margin;
-            skip = gap > 0.0 ? s + gap / speed : s;
+            const Vector3 centre = poses[0] * cluster.centre;
+            const double gap = box_gap(centre) - cluster.radius - margin;
+            if (gap > 0.0) {
+              skip = s + gap / speed;
+            } else {
+              // inside a mesh's box: the exact distance to the scene, within the chunk's reach
+              // (a miss means the cluster cannot get there before the chunk's end)
+              const double travel = speed * (chunk_end - s);
+              ++m_counters.closest_point_queries;
+              const std::optional<Closest_point> nearest =
+                  scene.rays.closest_point(centre, cluster.radius + margin + travel);
+              const double clear = nearest ? nearest->distance - cluster.radius - margin : travel;
+              skip = clear > 0.0 ? std::min(chunk_end, s + clear / speed) : s;
+            }
             if (skip >= chunk_end) continue;
           }
           a.clusters.push_back({&cluster, first_chord_after(skip)});

@@ -6,6 +6,7 @@
 
 #include "posture_steps.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -37,6 +38,27 @@ void check_links(const Hand& hand, std::span<const Transform3> links) {
                 std::to_string(hand.links.size()) + " links");
   for (std::size_t l = 0; l < links.size(); ++l)
     if (!is_rigid(links[l])) throw Error("hand '" + hand.name + "': link " + std::to_string(l) + " transform is not a finite rigid transform");
+}
+
+/// the second stop rule of the back-off loop (`Closing_options::stop_when_fingers_limited`)
+bool fingers_limited_without_grasp(const detail::Prepared_hand& hand, const Closed_hand& closed) {
+  const bool all_soft = std::all_of(closed.contacts.begin(), closed.contacts.end(),
+                                    [](const Hand_contact& c) { return c.model == Contact_model::soft; });
+  const std::size_t needed = all_soft && !closed.contacts.empty() ? 2 : 3;
+  if (closed.contacts.size() >= needed) return false;
+  const Hand& h = hand.hand;
+  int closing = 0, limited = 0;
+  for (std::size_t d = 0; d < h.dofs.size(); ++d) {
+    if (!hand.closing_dof[d] || h.dofs[d].close == 0.0) continue;
+    ++closing;
+    const Hand_dof& dof = h.dofs[d];
+    const double slack = 1e-9 * (1.0 + dof.max - dof.min);
+    bool touches = false;  // some link the DOF moves touches the object
+    for (const Hand_contact& c : closed.contacts)
+      for (int j : hand.links[c.link].chain) touches = touches || h.joints[j].dof == static_cast<int>(d);
+    if (!touches || (dof.close > 0 ? closed.dofs[d] >= dof.max - slack : closed.dofs[d] <= dof.min + slack)) ++limited;
+  }
+  return closing > 0 && limited >= std::max(1, closing - 1);
 }
 
 }  // namespace
@@ -122,6 +144,7 @@ Posture_execution Posture_executor::execute(const Hand_posture& posture) const {
   const double d_back = options.d_back > 0.0 ? options.d_back : h.search.d_back;
   for (int i = 1; i <= options.max_back_offs; ++i) {
     if (!(execution.closings.back().min_distance <= options.contact_tolerance)) break;  // no longer touches
+    if (options.stop_when_fingers_limited && fingers_limited_without_grasp(hand, execution.closings.back())) break;
     detail::Hand_state backed = open;
     backed.palm.translation() = approach_position - (i * d_back) * z;
     // on the approach's path the open hand is clear of everything; beyond its start, check

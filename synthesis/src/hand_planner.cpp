@@ -68,6 +68,54 @@ double non_fc_energy(const std::vector<Contact_3>& contacts, const Verdict* fc1)
   return 100.0 + 10.0 * missing + 5.0 * mean.norm() + (not_in_equilibrium ? 5.0 : 0.0);
 }
 
+/// The checker of the hot loop: the verdict and `Q1` only (no certificate; the hull without
+/// the Linf r_ball, which only the returned grasps need).
+Spatial_options loop_spatial_options(int cone_edges) {
+  Spatial_options spatial;
+  spatial.cone.edges = cone_edges;
+  spatial.certificate = false;
+  spatial.compute_linf = false;
+  return spatial;
+}
+
+/// FC_Test_1 with a usable `Q1`. `Q1 = 1^T x*` of an LP whose right-hand side is a unit force,
+/// so it is positive; the certified LP reports its objective only when its basis was solved,
+/// and a grasp that is FC by a margin below floating-point resolution (exactly FC, the
+/// floating-point LP infeasible) has no optimum to report: it came back as `Q1 = 0`, the best
+/// possible energy (the bench cylinder's "best Q1 0.000, r_ball 0.000"). Such a verdict keeps its
+/// exact closure but loses `Q1` (with a note); the floating-point LP's optimum is used when
+/// the certified one was not obtained but the floating-point one exists.
+Verdict fc1_with_quality(Spatial_checker& checker, Spatial_checker& floating, const Grasp_3& grasp) {
+  Verdict fc1 = checker.fc1(grasp);
+  if (!fc1.force_closure()) return fc1;
+  const std::optional<double> q1 = fc1.quality.q1;
+  if (q1 && std::isfinite(*q1) && *q1 > 0.0) return fc1;
+  fc1.quality.q1.reset();
+  const Verdict estimate = floating.fc1(grasp);
+  const std::optional<double> q = estimate.quality.q1;
+  if (estimate.force_closure() && q && std::isfinite(*q) && *q > 0.0) {
+    fc1.quality.q1 = q;
+    fc1.note += std::string(fc1.note.empty() ? "" : "; ") + "Q1 from the floating-point LP (the exact LP's optimum was not obtained)";
+  } else {
+    fc1.note += std::string(fc1.note.empty() ? "" : "; ") +
+                "no Q1: force closure by a margin below floating-point resolution (the LP has no floating-point optimum)";
+  }
+  return fc1;
+}
+
+Spatial_checker floating_checker(int cone_edges) {
+  Spatial_options spatial = loop_spatial_options(cone_edges);
+  spatial.certified = false;
+  return Spatial_checker(spatial);
+}
+
+/// the energy of an FC closing: `Q1`, or `1 - r_ball`; an FC grasp without a `Q1` ranks after
+/// every grasp with one and before every non-FC closing (energies >= 100)
+double fc_energy(Grasp_objective objective, const Verdict& fc1, double r_ball) {
+  if (objective == Grasp_objective::r_ball) return 1.0 - r_ball;
+  return fc1.quality.q1 ? std::min(*fc1.quality.q1, 90.0) : 95.0;
+}
+
 /// One annealing chain's state and tallies.
 struct Chain {
   std::vector<Planned_grasp> candidates;
@@ -77,17 +125,18 @@ struct Chain {
 
 class Chain_runner {
  public:
-  Chain_runner(const Hand& hand, const Grasp_scene& scene, const Hand_planner_options& options, int index)
-      : m_hand(hand), m_scene(scene), m_options(options), m_index(index) {
-    Spatial_options spatial;
-    spatial.cone.edges = hand.search.cone_edges;
-    m_checker = Spatial_checker(spatial);
-  }
+  Chain_runner(const Hand& hand, const Posture_executor& executor, const Hand_planner_options& options, int index)
+      : m_hand(hand),
+        m_executor(executor),
+        m_options(options),
+        m_index(index),
+        m_checker(loop_spatial_options(hand.search.cone_edges)),
+        m_floating(floating_checker(hand.search.cone_edges)) {}
 
   /// evaluates one posture: returns its energy and whether it was invalid
   std::pair<double, bool> evaluate(const Posture_variables& posture, long long posture_index, Chain& chain) {
     Hand_posture start{posture_palm(m_hand, m_options.frame, posture), posture_dofs(m_hand, posture)};
-    const Posture_execution execution = execute_posture(m_hand, m_scene, start, m_options.closing);
+    const Posture_execution execution = m_executor.execute(start);
     Hand_planner_summary& s = chain.summary;
     ++s.postures;
     s.rays_cast += execution.rays_cast;
@@ -114,16 +163,21 @@ class Chain_runner {
       }
       ++s.scored;
       Grasp_3 grasp = canonical_contact_order({std::move(contacts), m_options.frame.centre, m_options.frame.r_max});
-      Verdict fc1 = m_checker.fc1(grasp);
+      Verdict fc1 = fc1_with_quality(m_checker, m_floating, grasp);
       if (!fc1.force_closure()) {
         best = std::min(best, non_fc_energy(grasp.contacts, &fc1));
         continue;
       }
       ++s.force_closure;
       fc = true;
-      Verdict hull = m_checker.hull(grasp);
-      const double r_ball = hull.quality.r_ball_l1.value_or(0.0);
-      const double energy = m_options.objective == Grasp_objective::q1 ? fc1.quality.q1.value_or(invalid_energy) : 1.0 - r_ball;
+      // the hull only when the objective needs it (the returned grasps get theirs at the end)
+      Verdict hull;
+      double r_ball = 0.0;
+      if (m_options.objective == Grasp_objective::r_ball) {
+        hull = m_checker.hull(grasp);
+        r_ball = hull.quality.r_ball_l1.value_or(0.0);
+      }
+      const double energy = fc_energy(m_options.objective, fc1, r_ball);
       best = std::min(best, energy);
       chain.candidates.push_back({std::move(closed), std::move(grasp), m_hand.search.cone_edges, std::move(fc1),
                                   std::move(hull), posture, m_index, posture_index, static_cast<int>(k), energy});
@@ -138,17 +192,18 @@ class Chain_runner {
 
  private:
   const Hand& m_hand;
-  const Grasp_scene& m_scene;
+  const Posture_executor& m_executor;
   const Hand_planner_options& m_options;
   int m_index;
   Spatial_checker m_checker;
+  Spatial_checker m_floating;
 };
 
-Chain run_chain(const Hand& hand, const Grasp_scene& scene, const Hand_planner_options& options, const Budgets& budgets,
+Chain run_chain(const Hand& hand, const Posture_executor& executor, const Hand_planner_options& options, const Budgets& budgets,
                 int index, int postures, int max_invalid, std::atomic<long long>& done, long long total) {
   Chain chain;
   if (postures <= 0) return chain;
-  Chain_runner runner(hand, scene, options, index);
+  Chain_runner runner(hand, executor, options, index);
   Random random(Random::derive_seed(options.seed, static_cast<std::uint64_t>(index)));
   auto report = [&] {
     const long long now = ++done;
@@ -212,9 +267,10 @@ std::optional<Scored_closing> score_closing(const Closed_hand& closed, const Pos
   Spatial_options options;
   options.cone.edges = cone_edges;
   Spatial_checker checker(options);
+  Spatial_checker floating = floating_checker(cone_edges);
   Scored_closing scored;
   scored.grasp = canonical_contact_order({std::move(contacts), frame.centre, frame.r_max});
-  scored.fc1 = checker.fc1(scored.grasp);
+  scored.fc1 = fc1_with_quality(checker, floating, scored.grasp);
   scored.hull = checker.hull(scored.grasp);
   return scored;
 }
@@ -226,6 +282,8 @@ Hand_planner_result plan_hand_grasps(const Hand& hand, const Grasp_scene& scene,
   const Budgets budgets = resolve_budgets(hand, options);
   std::vector<Chain> chains(static_cast<std::size_t>(options.chains));
   std::atomic<long long> done{0};
+  // one executor for every chain (prepared once: samples, FCL shapes; `execute` is thread-safe)
+  const Posture_executor executor(hand, scene, options.closing);
   const int workers = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
   tbb::task_arena arena(workers);
   arena.execute([&] {
@@ -233,7 +291,7 @@ Hand_planner_result plan_hand_grasps(const Hand& hand, const Grasp_scene& scene,
       // the budgets split evenly over the chains, the remainder to the first ones
       const int postures = budgets.postures / options.chains + (c < budgets.postures % options.chains ? 1 : 0);
       const int invalid = budgets.max_invalid / options.chains + (c < budgets.max_invalid % options.chains ? 1 : 0);
-      chains[c] = run_chain(hand, scene, options, budgets, c, postures, invalid, done, budgets.postures);
+      chains[c] = run_chain(hand, executor, options, budgets, c, postures, invalid, done, budgets.postures);
     });
   });
 
@@ -257,6 +315,16 @@ Hand_planner_result plan_hand_grasps(const Hand& hand, const Grasp_scene& scene,
       return same_grasp(kept, candidate, options.distinct_distance);
     });
     if (!repeated) result.grasps.push_back(std::move(candidate));
+  }
+  // the returned grasps' full verdicts: certificate, hull with the Linf r_ball (the loop's
+  // checker skipped them); the closure and Q1 are the loop's (same LPs, same order)
+  Spatial_options full;
+  full.cone.edges = hand.search.cone_edges;
+  Spatial_checker checker(full);
+  Spatial_checker floating = floating_checker(hand.search.cone_edges);
+  for (Planned_grasp& grasp : result.grasps) {
+    grasp.fc1 = fc1_with_quality(checker, floating, grasp.grasp);
+    grasp.hull = checker.hull(grasp.grasp);
   }
   result.summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

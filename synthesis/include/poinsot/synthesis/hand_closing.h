@@ -111,6 +111,13 @@ struct Closing_options {
   double sample_spacing = 2.0;          ///< mm: largest spacing of the samples on the hand's shapes, > 0
   int max_back_offs = 40;               ///< cap on back-off iterations (SPEC 8 stop rule, risk 4), >= 0
   double d_back = 0.0;                  ///< mm; 0 means the hand's `search.d_back`
+  /// the back-off loop's second stop rule (hands-research risk 4, GraspIt's `grasp_tester`
+  /// Barrett rule): stop after a closing with fewer contacts than the minimum (3; 2 when every
+  /// contact is soft) whose fingers closed to their limits or past the object (every closing
+  /// DOF but at most one at its closing limit or moving no link that touches: 2 of the
+  /// Barrett's 3). Backing off further only takes the fingers farther from the object.
+  /// false: stop only when the closed hand no longer touches.
+  bool stop_when_fingers_limited = true;
   /// A parallel jaw (a rigid DOF driving prismatic joints on two or more chains that start at
   /// the palm): when one finger touches, the palm follows that finger's axis so that the
   /// touching finger stays in place while the others keep closing, as the arm's compliance

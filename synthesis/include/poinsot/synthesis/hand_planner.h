@@ -8,7 +8,9 @@
 ///
 /// Energy (minimised; finite for every posture, graded for non-FC ones, never +inf, so
 /// Metropolis never sees `inf - inf`; hands-research risk 3):
-///   force closure:   `Q1` (objective q1) or `1 - r_ball` (objective r_ball);
+///   force closure:   `Q1` capped at 90 (objective q1) or `1 - r_ball` (objective r_ball); an
+///                     FC grasp without a `Q1` (FC by a margin below floating-point resolution:
+///                     the LP has no optimum to report, see `score_closing`) 95;
 ///   touching, not FC: `100 + 10 * (contacts missing below the minimum) + 5 * |mean unit normal|
 ///                     + 5 when not in equilibrium` (the mean normal is 0 for balanced pushes);
 ///   invalid posture (start pose in collision, approach missing the object or blocked, no
@@ -103,6 +105,10 @@ struct Hand_planner_result {
 
 /// scores one closed hand (exact FC_Test_1 with the canonical order, and `r_ball`); returns
 /// nothing when it has fewer contacts than the minimum (3; 2 when every contact is soft).
+/// `fc1.quality.q1` is always a positive LP optimum or empty: the exact LP's when it was
+/// solved, else the floating-point LP's; a grasp that is FC only by a margin below
+/// floating-point resolution has none (its `note` says so) instead of the `Q1 = 0` that
+/// would rank it best.
 struct Scored_closing {
   Grasp_3 grasp;
   Verdict fc1;
