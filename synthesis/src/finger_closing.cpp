@@ -12,6 +12,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
+#include <vector>
 
 namespace poinsot::detail {
 
@@ -461,12 +463,22 @@ class Closing {
       std::vector<int> point_first_chord; // per point: the first chord that may reach it
       std::vector<Transform3> inverse;    // object frame to shape frame, per node
     };
-    std::vector<double> nodes;
-    std::vector<Transform3> poses;
-    std::vector<Active_shape> active;
-    std::vector<Ray> rays;
-    std::vector<std::pair<double, double>> ray_chord;  // per ray: chord start and length in s
-    std::vector<std::optional<Ray_hit>> hits;
+    // the buffers live on with the thread (a closing calls this per link and event, a posture
+    // closes some twenty times): no allocation, and no page faults on the large ray arrays
+    struct Scratch {
+      std::vector<double> nodes;
+      std::vector<Transform3> poses;
+      std::vector<Active_shape> active;  // the first `used` are this chunk's
+      std::vector<Ray> rays;
+      std::vector<std::pair<double, double>> ray_chord;  // per ray: chord start and length in s
+      std::vector<std::optional<Ray_hit>> hits;
+    };
+    static thread_local Scratch scratch;
+    std::vector<double>& nodes = scratch.nodes;
+    std::vector<Transform3>& poses = scratch.poses;
+    std::vector<Ray>& rays = scratch.rays;
+    std::vector<std::pair<double, double>>& ray_chord = scratch.ray_chord;
+    std::vector<std::optional<Ray_hit>>& hits = scratch.hits;
     for (double s = from; s < to;) {
       nodes.clear();
       poses.clear();
@@ -481,7 +493,7 @@ class Closing {
         return k;
       };
       double best = infinity;
-      active.clear();
+      std::size_t used = 0;
       for (std::size_t i = 0; i < link_shapes.size(); ++i) {
         const Prepared_shape& shape = m_hand.shapes[link_shapes[i]];
         if (scene.table_z) best = std::min(best, table_event(link, shape, nodes, poses));
@@ -504,7 +516,13 @@ class Closing {
           cache.shape_skip[i] = clear > 0.0 ? s + clear / speed : s;
           if (cache.shape_skip[i] >= chunk_end) continue;
         }
-        Active_shape a{&shape, {}, {}, {}, {}};
+        if (used == scratch.active.size()) scratch.active.emplace_back();
+        Active_shape& a = scratch.active[used++];
+        a.shape = &shape;
+        a.clusters.clear();
+        a.points.clear();
+        a.point_first_chord.clear();
+        a.inverse.clear();
         for (std::size_t c = 0; c < shape.clusters.size(); ++c) {
           const Sample_cluster& cluster = shape.clusters[c];
           double& skip = cache.cluster_skip[i][c];
@@ -582,8 +600,8 @@ class Closing {
         }
         if (!a.points.empty())
           for (const Transform3& pose : poses) a.inverse.push_back((pose * shape.shape->pose).inverse());
-        active.push_back(std::move(a));
       }
+      const std::span<const Active_shape> active(scratch.active.data(), used);
       // chord by chord: the first chord with a hit holds the earliest contact
       for (int k = 0; k < chords && nodes[k] < best; ++k) {
         const double step = nodes[k + 1] - nodes[k];
