@@ -141,7 +141,7 @@ class Closing {
       for (std::size_t d = 0; d < m_dof_active.size(); ++d)
         if (m_dof_active[d]) ds_cap = std::min(ds_cap, remaining_to_dof_limit(static_cast<int>(d)));
       if (!(ds_cap > simultaneous)) {
-        apply_limits(0.0);
+        apply_limits(simultaneous);
         continue;
       }
       // self-contacts: conservative advancement on the self pairs
@@ -204,8 +204,9 @@ class Closing {
   /// stops the joints that reached a limit (within `slack`) and the DOFs at their closing limit
   void apply_limits(double slack) {
     const Hand& h = m_hand.hand;
-    const std::vector<Transform3> frames = link_frames(m_hand, m_state);
-    const Hand_rates rates = compute_rates(frames);
+    // the frames matter only for an anchored (centring) jaw's palm rate, which no limit test reads
+    const bool anchored = std::any_of(m_anchor.begin(), m_anchor.end(), [](int a) { return a >= 0; });
+    const Hand_rates rates = compute_rates(anchored ? link_frames(m_hand, m_state) : std::vector<Transform3>{});
     for (std::size_t j = 0; j < h.joints.size(); ++j)
       if (m_joint_moving[j] && remaining_to_limit(static_cast<int>(j), rates) <= slack) {
         const Hand_joint& joint = h.joints[j];
@@ -308,6 +309,47 @@ class Closing {
     return m_motions[link].moving ? speed_bound(m_motions[link], shape.centre, shape.radius, window) : 0.0;
   }
 
+  /// returns a step (at most `cap`) within which the pair `(sa, sb)` of links without a
+  /// translation cannot close its gap by `room`, from their relative motion: every pair of points
+  /// of the two shapes approaches at the normal component of `u(q) = v_b(q) - v_a(q)` (the rigid
+  /// velocity field of `a` evaluated at the point `q` of `b`; the `omega_a x (q_b - q_a)` term is
+  /// normal to their join), and along the window `|u| <= U0 + K s` with `U0 = |u(c_b)| +
+  /// |omega_b - omega_a| r_b` and `K = 2 W_b^2 R_b + W_a^2 R_a + W_a (S_a + S_b)` (the chains'
+  /// accelerations; `R` bounds on the distances of `b`'s points to the chains' axes, `S` speed
+  /// bounds). Two fingers closing side by side have a small `u`, where the sum of their speeds
+  /// would allow only tiny steps. Returns 0 when it does not apply.
+  double relative_step(const Prepared_shape& sa, const Prepared_shape& sb, const std::vector<Transform3>& frames,
+                       double room, double cap) const {
+    const Link_motion& ma = m_motions[sa.link];
+    const Link_motion& mb = m_motions[sb.link];
+    if (ma.linear > 0.0 || mb.linear > 0.0 || !(room > 0.0)) return 0.0;
+    const Hand& h = m_hand.hand;
+    const Vector3 cb = frames[sb.link] * sb.centre;
+    Vector3 wa = Vector3::Zero(), wb = Vector3::Zero();
+    double ra = 0.0;
+    for (int j : m_hand.links[sa.link].chain) {
+      if (h.joints[j].type != Joint_type::revolute || m_rates.joints[j] == 0.0) continue;
+      const Joint_axis axis = joint_axis(h, frames, j);
+      wa += m_rates.joints[j] * axis.direction;
+      ra = std::max(ra, (cb - axis.point).norm());
+    }
+    for (int j : m_hand.links[sb.link].chain)
+      if (h.joints[j].type == Joint_type::revolute && m_rates.joints[j] != 0.0)
+        wb += m_rates.joints[j] * joint_axis(h, frames, j).direction;
+    const Vector3 u0 = point_velocity(m_hand, frames, m_rates, sb.link, cb) - point_velocity(m_hand, frames, m_rates, sa.link, cb);
+    const double speed_a = link_speed(sa.link, sa, cap), speed_b = link_speed(sb.link, sb, cap);
+    double reach_b = 0.0;
+    for (double reach : mb.reach) reach_b = std::max(reach_b, reach);
+    const double r_b = reach_b + sb.centre.norm() + sb.radius;
+    const double r_a = ra + sb.radius + (speed_a + speed_b) * cap;
+    const double u = u0.norm() + (wb - wa).norm() * sb.radius;
+    const double k = 2.0 * mb.angular * mb.angular * r_b + ma.angular * ma.angular * r_a + ma.angular * (speed_a + speed_b);
+    double t = infinity;
+    if (k > 0.0) t = 2.0 * room / (u + std::sqrt(u * u + 2.0 * k * room));  // the root of u t + k t^2 / 2 = room
+    else if (u > 0.0) t = room / u;
+    return std::min(t, cap);
+  }
+
   /// returns a step in `s` within which no self pair comes closer than the target gap; fills
   /// `stops` with the links of pairs already in contact and approaching. Pairs are taken in the
   /// order of the step their bounding spheres allow; a pair whose spheres allow more than the step
@@ -328,7 +370,7 @@ class Closing {
       const Prepared_shape& sa = m_hand.shapes[a];
       const Prepared_shape& sb = m_hand.shapes[b];
       if (!m_motions[sa.link].moving && !m_motions[sb.link].moving) continue;
-      if (m_pair_safe[p] > 0.0) {
+      if (m_pair_safe[p] > simultaneous) {  // (a bound run down to rounding is queried again)
         step = std::min(step, m_pair_safe[p]);
         continue;
       }
@@ -364,8 +406,17 @@ class Closing {
         }
         continue;
       }
-      m_pair_safe[c.pair] = (sep->distance - target_gap * tolerance) / c.speed;
-      step = std::min(step, m_pair_safe[c.pair]);
+      const double room = sep->distance - target_gap * tolerance;
+      m_pair_safe[c.pair] = room / c.speed;
+      const double relative = relative_step(sa, sb, frames, room, cap);
+      if (relative > m_pair_safe[c.pair]) {
+        // the relative bound holds only for these rates (a finger that stops can speed the pair
+        // up): used for this interval, not kept
+        step = std::min(step, relative);
+        m_pair_safe[c.pair] = -infinity;
+      } else {
+        step = std::min(step, m_pair_safe[c.pair]);
+      }
     }
     return step;
   }
