@@ -12,6 +12,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
+#include <vector>
 
 namespace poinsot::detail {
 
@@ -24,6 +26,21 @@ double refine_hit(const Triangle_mesh& mesh, std::uint32_t triangle, const Vecto
   const double t = n.dot(a - origin) / denominator;
   // keep Embree's answer when the refinement moves it by more than the float noise
   return std::abs(t - fallback) <= 1e-4 * (1.0 + std::abs(fallback)) ? t : fallback;
+}
+
+std::optional<double> edge_edge_translation(const Vector3& b0, const Vector3& b1, const Vector3& t, const Vector3& p,
+                                            const Vector3& q) {
+  const Vector3 e = b1 - b0, f = p - q, r = p - b0;
+  // [e t f] (u, lambda, w) = r, by Cramer's rule
+  const Vector3 tf = t.cross(f);
+  const double det = e.dot(tf);
+  const double scale = e.norm() * t.norm() * f.norm();
+  if (!(std::abs(det) > 1e-9 * scale)) return std::nullopt;
+  const double u = r.dot(tf) / det;
+  const double lambda = e.dot(r.cross(f)) / det;
+  const double w = e.dot(t.cross(r)) / det;
+  if (u < 0.0 || u > 1.0 || w < 0.0 || w > 1.0 || lambda < 0.0 || lambda > 1.0) return std::nullopt;
+  return lambda;
 }
 
 double stop_margin(double tolerance, const Vector3& normal, const Vector3& motion) {
@@ -52,9 +69,12 @@ struct Link_search {
   double event = infinity;   ///< the stop of the first contact, once found
   std::vector<double> shape_skip;                 ///< per link shape: clear of every surface before this
   std::vector<std::vector<double>> cluster_skip;  ///< per link shape, per cluster
-  /// per link shape: the scene's feature points its sweep may reach before `points_until`, and
-  /// per point the parameter before which it cannot be reached
-  std::vector<std::vector<std::uint32_t>> points;
+  /// per link shape: the feature-point cells its sweep may reach before `points_until`, the
+  /// offset of each cell's points in `point_skip`, and per cell and per point the parameter
+  /// before which it cannot be reached
+  std::vector<std::vector<std::uint32_t>> cells;
+  std::vector<std::vector<std::uint32_t>> cell_offset;
+  std::vector<std::vector<double>> cell_skip;
   std::vector<std::vector<double>> point_skip;
   std::vector<double> points_until;
 
@@ -67,16 +87,19 @@ struct Link_search {
       for (double& s : c) s -= ds;
     for (std::vector<double>& c : point_skip)
       for (double& s : c) s -= ds;
+    for (std::vector<double>& c : cell_skip)
+      for (double& s : c) s -= ds;
     for (double& s : points_until) s -= ds;
   }
 };
 
 class Closing {
  public:
-  /// `verify`: check every interval's end by distance queries and stop a link that slipped past a
-  /// contact where it first touches (bisection in the interval; the slow path)
-  Closing(const Prepared_hand& hand, const Hand_state& start, Query_counters& counters, bool verify)
-      : m_hand(hand), m_options(hand.options), m_counters(counters), m_verify(verify), m_state(start) {
+  /// `verify` (per link; empty: none): check those links at every interval's end by distance
+  /// queries and stop one that slipped past a contact where it first touches (bisection in the
+  /// interval; the slow path)
+  Closing(const Prepared_hand& hand, const Hand_state& start, Query_counters& counters, std::vector<bool> verify = {})
+      : m_hand(hand), m_options(hand.options), m_counters(counters), m_verify(std::move(verify)), m_state(start) {
     const Hand& h = hand.hand;
     m_joint_moving.assign(h.joints.size(), false);
     m_dof_active.assign(h.dofs.size(), false);
@@ -118,7 +141,7 @@ class Closing {
       for (std::size_t d = 0; d < m_dof_active.size(); ++d)
         if (m_dof_active[d]) ds_cap = std::min(ds_cap, remaining_to_dof_limit(static_cast<int>(d)));
       if (!(ds_cap > simultaneous)) {
-        apply_limits(0.0);
+        apply_limits(simultaneous);
         continue;
       }
       // self-contacts: conservative advancement on the self pairs
@@ -137,9 +160,10 @@ class Closing {
         ds = std::min(ds, events[l]);
       }
       ds = std::max(ds, 0.0);
-      if (m_verify) ds = verify_interval(events, ds);
+      if (!m_verify.empty()) ds = verify_interval(events, ds);
       m_state = advance(m_state, m_rates, ds);
       for (Link_search& search : m_searches) search.shift(ds);
+      for (double& safe : m_pair_safe) safe -= ds;
       for (std::size_t l = 0; l < m_hand.links.size(); ++l)
         if (events[l] <= ds + simultaneous) stop_link(static_cast<int>(l));
       apply_limits(simultaneous);
@@ -180,8 +204,9 @@ class Closing {
   /// stops the joints that reached a limit (within `slack`) and the DOFs at their closing limit
   void apply_limits(double slack) {
     const Hand& h = m_hand.hand;
-    const std::vector<Transform3> frames = link_frames(m_hand, m_state);
-    const Hand_rates rates = compute_rates(frames);
+    // the frames matter only for an anchored (centring) jaw's palm rate, which no limit test reads
+    const bool anchored = std::any_of(m_anchor.begin(), m_anchor.end(), [](int a) { return a >= 0; });
+    const Hand_rates rates = compute_rates(anchored ? link_frames(m_hand, m_state) : std::vector<Transform3>{});
     for (std::size_t j = 0; j < h.joints.size(); ++j)
       if (m_joint_moving[j] && remaining_to_limit(static_cast<int>(j), rates) <= slack) {
         const Hand_joint& joint = h.joints[j];
@@ -248,14 +273,32 @@ class Closing {
         if (m_anchor[d] >= 0) stop_dof(static_cast<int>(d));
   }
 
+  /// a link whose motion changed searches again from the current state; when its joints only
+  /// slowed down or stopped (and its chain does not mix rotation and translation), its broad-phase
+  /// skips stay valid: they are lower bounds from distances and speed bounds, not from the path
   void invalidate_changed_searches() {
     const Hand& h = m_hand.hand;
     const bool first = m_previous_rates.joints.empty();
     const bool palm_changed = first || m_previous_rates.palm != m_rates.palm;
+    bool any_faster = palm_changed;
+    for (std::size_t j = 0; j < h.joints.size() && !any_faster && !first; ++j)
+      any_faster = std::abs(m_rates.joints[j]) > std::abs(m_previous_rates.joints[j]);
+    if (any_faster) m_pair_safe.clear();
     for (std::size_t l = 0; l < h.links.size(); ++l) {
-      bool changed = palm_changed;
-      for (int j : m_hand.links[l].chain) changed = changed || m_previous_rates.joints[j] != m_rates.joints[j];
-      if (changed) m_searches[l] = Link_search{};
+      bool changed = palm_changed, slower = !palm_changed;
+      for (int j : m_hand.links[l].chain) {
+        changed = changed || m_previous_rates.joints[j] != m_rates.joints[j];
+        slower = slower && std::abs(m_rates.joints[j]) <= std::abs(m_previous_rates.joints[j]);
+      }
+      if (!changed) continue;
+      Link_search& search = m_searches[l];
+      const bool mixed = m_motions[l].angular > 0.0 && m_motions[l].linear > 0.0;
+      if (slower && !mixed && search.valid) {
+        search.event = infinity;
+        search.clear_until = 0.0;
+      } else {
+        search = Link_search{};
+      }
     }
     m_previous_rates = m_rates;
   }
@@ -266,21 +309,90 @@ class Closing {
     return m_motions[link].moving ? speed_bound(m_motions[link], shape.centre, shape.radius, window) : 0.0;
   }
 
-  /// returns a step in `s` no self pair can close below `contact_tolerance / 4` within; fills
-  /// `stops` with the links of pairs already in contact and approaching
+  /// returns a step (at most `cap`) within which the pair `(sa, sb)` of links without a
+  /// translation cannot close its gap by `room`, from their relative motion: every pair of points
+  /// of the two shapes approaches at the normal component of `u(q) = v_b(q) - v_a(q)` (the rigid
+  /// velocity field of `a` evaluated at the point `q` of `b`; the `omega_a x (q_b - q_a)` term is
+  /// normal to their join), and along the window `|u| <= U0 + K s` with `U0 = |u(c_b)| +
+  /// |omega_b - omega_a| r_b` and `K = 2 W_b^2 R_b + W_a^2 R_a + W_a (S_a + S_b)` (the chains'
+  /// accelerations; `R` bounds on the distances of `b`'s points to the chains' axes, `S` speed
+  /// bounds). Two fingers closing side by side have a small `u`, where the sum of their speeds
+  /// would allow only tiny steps. Returns 0 when it does not apply.
+  double relative_step(const Prepared_shape& sa, const Prepared_shape& sb, const std::vector<Transform3>& frames,
+                       double room, double cap) const {
+    const Link_motion& ma = m_motions[sa.link];
+    const Link_motion& mb = m_motions[sb.link];
+    if (ma.linear > 0.0 || mb.linear > 0.0 || !(room > 0.0)) return 0.0;
+    const Hand& h = m_hand.hand;
+    const Vector3 cb = frames[sb.link] * sb.centre;
+    Vector3 wa = Vector3::Zero(), wb = Vector3::Zero();
+    double ra = 0.0;
+    for (int j : m_hand.links[sa.link].chain) {
+      if (h.joints[j].type != Joint_type::revolute || m_rates.joints[j] == 0.0) continue;
+      const Joint_axis axis = joint_axis(h, frames, j);
+      wa += m_rates.joints[j] * axis.direction;
+      ra = std::max(ra, (cb - axis.point).norm());
+    }
+    for (int j : m_hand.links[sb.link].chain)
+      if (h.joints[j].type == Joint_type::revolute && m_rates.joints[j] != 0.0)
+        wb += m_rates.joints[j] * joint_axis(h, frames, j).direction;
+    const Vector3 u0 = point_velocity(m_hand, frames, m_rates, sb.link, cb) - point_velocity(m_hand, frames, m_rates, sa.link, cb);
+    const double speed_a = link_speed(sa.link, sa, cap), speed_b = link_speed(sb.link, sb, cap);
+    double reach_b = 0.0;
+    for (double reach : mb.reach) reach_b = std::max(reach_b, reach);
+    const double r_b = reach_b + sb.centre.norm() + sb.radius;
+    const double r_a = ra + sb.radius + (speed_a + speed_b) * cap;
+    const double u = u0.norm() + (wb - wa).norm() * sb.radius;
+    const double k = 2.0 * mb.angular * mb.angular * r_b + ma.angular * ma.angular * r_a + ma.angular * (speed_a + speed_b);
+    double t = infinity;
+    if (k > 0.0) t = 2.0 * room / (u + std::sqrt(u * u + 2.0 * k * room));  // the root of u t + k t^2 / 2 = room
+    else if (u > 0.0) t = room / u;
+    return std::min(t, cap);
+  }
+
+  /// returns a step in `s` within which no self pair comes closer than the target gap; fills
+  /// `stops` with the links of pairs already in contact and approaching. Pairs are taken in the
+  /// order of the step their bounding spheres allow; a pair whose spheres allow more than the step
+  /// found so far needs no distance query (that bound is kept for the next intervals, while no
+  /// speed grows)
   double self_step(const std::vector<Transform3>& frames, double cap, std::vector<int>& stops) {
     const double tolerance = m_options.contact_tolerance;
     double step = cap;
+    m_pair_safe.resize(m_hand.self_pairs.size(), -infinity);
+    struct Candidate {
+      double bound;
+      std::size_t pair;
+      double speed;
+    };
+    std::vector<Candidate> candidates;
     for (std::size_t p = 0; p < m_hand.self_pairs.size(); ++p) {
       const auto [a, b] = m_hand.self_pairs[p];
       const Prepared_shape& sa = m_hand.shapes[a];
       const Prepared_shape& sb = m_hand.shapes[b];
       if (!m_motions[sa.link].moving && !m_motions[sb.link].moving) continue;
+      if (m_pair_safe[p] > simultaneous) {  // (a bound run down to rounding is queried again)
+        step = std::min(step, m_pair_safe[p]);
+        continue;
+      }
       const double speed = link_speed(sa.link, sa, cap) + link_speed(sb.link, sb, cap);
       if (!(speed > 0.0)) continue;
-      const std::optional<Separation> sep = m_hand.self_separation(p, frames, speed * cap + tolerance, m_counters);
-      if (!sep) continue;
+      const double gap = (frames[sa.link] * sa.centre - frames[sb.link] * sb.centre).norm() - sa.radius - sb.radius;
+      candidates.push_back({(gap - target_gap * tolerance) / speed, p, speed});
+    }
+    std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
+      return x.bound < y.bound || (x.bound == y.bound && x.pair < y.pair);
+    });
+    for (const Candidate& c : candidates) {
+      if (c.bound >= step) {
+        m_pair_safe[c.pair] = c.bound;
+        continue;
+      }
+      const auto [a, b] = m_hand.self_pairs[c.pair];
+      const Prepared_shape& sa = m_hand.shapes[a];
+      const Prepared_shape& sb = m_hand.shapes[b];
+      const std::optional<Separation> sep = m_hand.self_separation(c.pair, frames, infinity, m_counters);
       if (sep->distance < 0.5 * tolerance) {
+        m_pair_safe[c.pair] = -infinity;
         bool approaching = !sep->has_points || sep->distance <= 0.0;
         if (!approaching) {
           const Vector3 normal = sep->on_other - sep->on_shape;
@@ -294,7 +406,17 @@ class Closing {
         }
         continue;
       }
-      step = std::min(step, (sep->distance - target_gap * tolerance) / speed);
+      const double room = sep->distance - target_gap * tolerance;
+      m_pair_safe[c.pair] = room / c.speed;
+      const double relative = relative_step(sa, sb, frames, room, cap);
+      if (relative > m_pair_safe[c.pair]) {
+        // the relative bound holds only for these rates (a finger that stops can speed the pair
+        // up): used for this interval, not kept
+        step = std::min(step, relative);
+        m_pair_safe[c.pair] = -infinity;
+      } else {
+        step = std::min(step, m_pair_safe[c.pair]);
+      }
     }
     return step;
   }
@@ -309,7 +431,9 @@ class Closing {
       const std::vector<int>& shapes = m_hand.links[link].shapes;
       cache.shape_skip.assign(shapes.size(), 0.0);
       cache.cluster_skip.resize(shapes.size());
-      cache.points.resize(shapes.size());
+      cache.cells.resize(shapes.size());
+      cache.cell_offset.resize(shapes.size());
+      cache.cell_skip.resize(shapes.size());
       cache.point_skip.resize(shapes.size());
       cache.points_until.assign(shapes.size(), -infinity);
       for (std::size_t i = 0; i < shapes.size(); ++i)
@@ -325,10 +449,14 @@ class Closing {
   }
 
   /// whether some mesh's bounding box lies within `reach` of `point`
-  bool near_a_mesh(const Vector3& point, double reach) const {
+  bool near_a_mesh(const Vector3& point, double reach) const { return box_gap(point) <= reach; }
+
+  /// the distance from `point` to the nearest mesh's bounding box
+  double box_gap(const Vector3& point) const {
+    double gap = infinity;
     for (const Box_3& box : m_hand.scene.boxes)
-      if ((box.min - point).cwiseMax(point - box.max).cwiseMax(0.0).squaredNorm() <= reach * reach) return true;
-    return false;
+      gap = std::min(gap, (box.min - point).cwiseMax(point - box.max).cwiseMax(0.0).norm());
+    return gap;
   }
 
   /// the table: the first node interval where the shape's lowest point comes within
@@ -386,12 +514,22 @@ class Closing {
       std::vector<int> point_first_chord; // per point: the first chord that may reach it
       std::vector<Transform3> inverse;    // object frame to shape frame, per node
     };
-    std::vector<double> nodes;
-    std::vector<Transform3> poses;
-    std::vector<Active_shape> active;
-    std::vector<Ray> rays;
-    std::vector<std::pair<double, double>> ray_chord;  // per ray: chord start and length in s
-    std::vector<std::optional<Ray_hit>> hits;
+    // the buffers live on with the thread (a closing calls this per link and event, a posture
+    // closes some twenty times): no allocation, and no page faults on the large ray arrays
+    struct Scratch {
+      std::vector<double> nodes;
+      std::vector<Transform3> poses;
+      std::vector<Active_shape> active;  // the first `used` are this chunk's
+      std::vector<Ray> rays;
+      std::vector<std::pair<double, double>> ray_chord;  // per ray: chord start and length in s
+      std::vector<std::optional<Ray_hit>> hits;
+    };
+    static thread_local Scratch scratch;
+    std::vector<double>& nodes = scratch.nodes;
+    std::vector<Transform3>& poses = scratch.poses;
+    std::vector<Ray>& rays = scratch.rays;
+    std::vector<std::pair<double, double>>& ray_chord = scratch.ray_chord;
+    std::vector<std::optional<Ray_hit>>& hits = scratch.hits;
     for (double s = from; s < to;) {
       nodes.clear();
       poses.clear();
@@ -406,7 +544,7 @@ class Closing {
         return k;
       };
       double best = infinity;
-      active.clear();
+      std::size_t used = 0;
       for (std::size_t i = 0; i < link_shapes.size(); ++i) {
         const Prepared_shape& shape = m_hand.shapes[link_shapes[i]];
         if (scene.table_z) best = std::min(best, table_event(link, shape, nodes, poses));
@@ -429,59 +567,92 @@ class Closing {
           cache.shape_skip[i] = clear > 0.0 ? s + clear / speed : s;
           if (cache.shape_skip[i] >= chunk_end) continue;
         }
-        Active_shape a{&shape, {}, {}, {}, {}};
+        if (used == scratch.active.size()) scratch.active.emplace_back();
+        Active_shape& a = scratch.active[used++];
+        a.shape = &shape;
+        a.clusters.clear();
+        a.points.clear();
+        a.point_first_chord.clear();
+        a.inverse.clear();
         for (std::size_t c = 0; c < shape.clusters.size(); ++c) {
           const Sample_cluster& cluster = shape.clusters[c];
           double& skip = cache.cluster_skip[i][c];
           if (skip >= chunk_end) continue;
           if (skip <= s) {
-            // the cluster's sweep against the meshes' bounding boxes (free); rays are cheaper than
-            // a closest-point query per cluster
+            // the cluster's sweep against the meshes' bounding boxes (free; rays are cheaper than a
+            // closest-point query per cluster): skipped until its travel could bring it there
             const double speed = speed_bound(motion, cluster.centre, cluster.radius, chunk_end - s);
-            const double reach = cluster.radius + speed * (chunk_end - s) + margin;
-            if (!near_a_mesh(poses[0] * cluster.centre, reach)) {
-              skip = chunk_end;
-              continue;
+            const Vector3 centre = poses[0] * cluster.centre;
+            const double gap = box_gap(centre) - cluster.radius - margin;
+            if (gap > 0.0) {
+              skip = s + gap / speed;
+            } else {
+              // inside a mesh's box: the exact distance to the scene, within the chunk's reach
+              // (a miss means the cluster cannot get there before the chunk's end)
+              const double travel = speed * (chunk_end - s);
+              ++m_counters.closest_point_queries;
+              const std::optional<Closest_point> nearest =
+                  scene.rays.closest_point(centre, cluster.radius + margin + travel);
+              const double clear = nearest ? nearest->distance - cluster.radius - margin : travel;
+              skip = clear > 0.0 ? std::min(chunk_end, s + clear / speed) : s;
             }
+            if (skip >= chunk_end) continue;
           }
           a.clusters.push_back({&cluster, first_chord_after(skip)});
         }
-        // the scene's feature points that the shape's sweep may reach: listed once for the rest of
-        // the window, each skipped until the shape's travel could bring it within reach
+        // the scene's feature points that the shape's sweep may reach: their grid cells listed once
+        // for the rest of the window, each cell and each point skipped until the shape's travel
+        // could bring it within reach (the gap from a fixed point closes at most as fast as the
+        // shape's points move)
+        const Point_grid& grid = scene.feature_grid;
         const Vector3 c0 = poses[0] * shape.centre;
+        const double speed = speed_bound(motion, shape.centre, shape.radius, to - s);
         if (cache.points_until[i] < chunk_end) {
-          const double speed = speed_bound(motion, shape.centre, shape.radius, to - s);
-          const double within = shape.radius + speed * (to - s) + margin;
-          cache.points[i].clear();
-          const Box_3 ball{c0 - Vector3::Constant(within), c0 + Vector3::Constant(within)};
-          scene.feature_grid.for_each_in_box(ball, scene.feature_points, [&](std::uint32_t point) {
-            if ((scene.feature_points[point] - c0).squaredNorm() <= within * within) cache.points[i].push_back(point);
-          });
-          cache.point_skip[i].assign(cache.points[i].size(), -infinity);
+          const double within = shape.radius + speed * (to - s) + margin + grid.cell_radius();
+          cache.cells[i].clear();
+          cache.cell_offset[i].clear();
+          std::uint32_t offset = 0;
+          grid.for_each_cell_in_box(Box_3{c0 - Vector3::Constant(within), c0 + Vector3::Constant(within)},
+                                    [&](std::uint32_t c) {
+                                      if ((grid.cells()[c].centre - c0).squaredNorm() > within * within) return;
+                                      cache.cells[i].push_back(c);
+                                      cache.cell_offset[i].push_back(offset);
+                                      offset += grid.cells()[c].end - grid.cells()[c].begin;
+                                    });
+          cache.cell_skip[i].assign(cache.cells[i].size(), -infinity);
+          cache.point_skip[i].assign(offset, -infinity);
           cache.points_until[i] = to;
         }
         const Transform3 to_shape = (poses[0] * shape.shape->pose).inverse();
-        for (std::size_t q = 0; q < cache.points[i].size(); ++q) {
-          double& skip = cache.point_skip[i][q];
-          if (skip >= chunk_end) continue;
-          if (skip <= s) {
-            const std::uint32_t point = cache.points[i][q];
-            Vector3 unused;
-            const double d = shape.mesh_rays ? 0.0
-                                             : point_distance(shape.shape->geometry, nullptr,
-                                                              to_shape * scene.feature_points[point], unused);
-            // the gap from a fixed point to the shape closes at most as fast as the shape's points move
-            const double speed = speed_bound(motion, shape.centre, shape.radius, to - s);
-            skip = d > margin ? s + (d - margin) / speed : s;
-            if (skip >= chunk_end) continue;
+        auto distance_to_shape = [&](const Vector3& p) {
+          Vector3 unused;
+          return shape.mesh_rays ? 0.0 : point_distance(shape.shape->geometry, nullptr, to_shape * p, unused);
+        };
+        auto skip_after = [&](double d) { return d > margin ? s + (d - margin) / speed : s; };
+        for (std::size_t ci = 0; ci < cache.cells[i].size(); ++ci) {
+          double& cell_skip = cache.cell_skip[i][ci];
+          if (cell_skip >= chunk_end) continue;
+          const Point_grid::Cell& cell = grid.cells()[cache.cells[i][ci]];
+          if (cell_skip <= s) {
+            cell_skip = skip_after(distance_to_shape(cell.centre) - grid.cell_radius());
+            if (cell_skip >= chunk_end) continue;
           }
-          a.points.push_back(cache.points[i][q]);
-          a.point_first_chord.push_back(first_chord_after(skip));
+          for (std::uint32_t q = cell.begin; q < cell.end; ++q) {
+            double& skip = cache.point_skip[i][cache.cell_offset[i][ci] + (q - cell.begin)];
+            if (skip >= chunk_end) continue;
+            const std::uint32_t point = grid.order()[q];
+            if (skip <= s) {
+              skip = skip_after(distance_to_shape(scene.feature_points[point]));
+              if (skip >= chunk_end) continue;
+            }
+            a.points.push_back(point);
+            a.point_first_chord.push_back(first_chord_after(skip));
+          }
         }
         if (!a.points.empty())
           for (const Transform3& pose : poses) a.inverse.push_back((pose * shape.shape->pose).inverse());
-        active.push_back(std::move(a));
       }
+      const std::span<const Active_shape> active(scratch.active.data(), used);
       // chord by chord: the first chord with a hit holds the earliest contact
       for (int k = 0; k < chords && nodes[k] < best; ++k) {
         const double step = nodes[k + 1] - nodes[k];
@@ -517,6 +688,28 @@ class Closing {
               const Vector3 normal = surface_normal(shape.shape->geometry, here + *lambda * along);
               found = std::min(found, nodes[k] + (*lambda - stop_margin(tolerance, normal, along)) * step);
             }
+          }
+        }
+        // a translating box: its edges against the scene's sharp edges, exactly (the samples and the
+        // feature points along edges leave an edge-edge contact up to a spacing times a slope)
+        if (motion.angular == 0.0) {
+          const Vector3 t = poses[k + 1].translation() - poses[k].translation();
+          for (const Active_shape& a : active) {
+            if (a.shape->edges.empty()) continue;
+            const Vector3 c = poses[k] * a.shape->centre;
+            const Vector3 reach = Vector3::Constant(a.shape->radius + margin);
+            const Box_3 swept{c.cwiseMin(c + t) - reach, c.cwiseMax(c + t) + reach};
+            scene.edge_grid.for_each_in_box(swept, scene.feature_edges, [&](std::uint32_t e) {
+              const Feature_edge& edge = scene.feature_edges[e];
+              for (const auto& [e0, e1] : a.shape->edges) {
+                const Vector3 b0 = poses[k] * e0, b1 = poses[k] * e1;
+                ++m_counters.rays;
+                if (const std::optional<double> lambda = edge_edge_translation(b0, b1, t, edge.a, edge.b)) {
+                  const Vector3 normal = (b1 - b0).cross(edge.b - edge.a);
+                  found = std::min(found, nodes[k] + (*lambda - stop_margin(tolerance, normal, t)) * step);
+                }
+              }
+            });
           }
         }
         if (!rays.empty()) {
@@ -611,7 +804,7 @@ class Closing {
     if (!(ds > 0.0)) return ds;
     double shortest = ds;
     for (std::size_t l = 0; l < m_hand.links.size(); ++l) {
-      if (!m_motions[l].moving || m_hand.links[l].shapes.empty()) continue;
+      if (!m_verify[l] || !m_motions[l].moving || m_hand.links[l].shapes.empty()) continue;
       const int link = static_cast<int>(l);
       if (link_penetration(link, link_frame_at(m_hand, m_state, m_rates, link, ds)) >= 0.0) continue;
       const double floor = std::min(0.0, link_penetration(link, link_frame_at(m_hand, m_state, m_rates, link, 0.0)));
@@ -627,7 +820,7 @@ class Closing {
   const Prepared_hand& m_hand;
   const Closing_options& m_options;
   Query_counters& m_counters;
-  bool m_verify = false;
+  std::vector<bool> m_verify;  // per link, or empty
   Hand_state m_state;
   std::vector<bool> m_joint_moving;
   std::vector<bool> m_dof_active;
@@ -636,6 +829,7 @@ class Closing {
   Hand_rates m_previous_rates;
   std::vector<Link_motion> m_motions;
   std::vector<Link_search> m_searches;
+  std::vector<double> m_pair_safe;  // per self pair: no contact before this (relative to the state)
 };
 
 // ---- validation ------------------------------------------------------------------------------
@@ -720,10 +914,17 @@ Closed_state close_fingers(const Prepared_hand& hand, const Hand_state& start, Q
   // the fast path: motion by the options' method only, then one validation; a link that slipped
   // past a contact between samples (an edge-edge contact) sends the closing down the slow path
   const Closing_options& options = hand.options;
-  Closed_state closed{Closing(hand, start, counters, false).run(), {}};
+  Closed_state closed{Closing(hand, start, counters).run(), {}};
   closed.report = hand.report(link_frames(hand, closed.state), options.contact_tolerance, options.penetration_tolerance, counters);
   if (!closed.report.any_offending) return closed;
-  closed.state = validate(hand, start, Closing(hand, start, counters, true).run(), counters);
+  // the slow path checks the offending links and every link their chains move
+  std::vector<bool> verify = closed.report.offending;
+  for (std::size_t l = 0; l < hand.links.size(); ++l)
+    for (std::size_t m = 0; m < hand.links.size(); ++m)
+      if (closed.report.offending[m] && !hand.links[m].chain.empty() && !hand.links[l].chain.empty() &&
+          hand.links[l].chain.front() == hand.links[m].chain.front())
+        verify[l] = true;
+  closed.state = validate(hand, start, Closing(hand, start, counters, verify).run(), counters);
   closed.report = hand.report(link_frames(hand, closed.state), options.contact_tolerance, options.penetration_tolerance, counters);
   return closed;
 }
