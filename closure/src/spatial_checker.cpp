@@ -138,7 +138,7 @@ Verdict Spatial_checker::fc2(const Grasp_3& grasp) {
       Quality fc1_quality;
       detail::Decision fc1 = impl.decider.fc1_decision(layout, grasp, 0, fc1_quality);
       fc1.note = "the contacts lie on one line: decided by FC_Test_1 (torsion of soft contacts)";
-      if (fc1.closure == Closure::force_closure) verdict.quality.q2 = sum / n;
+      if (fc1.closure == Closure::force_closure && std::isfinite(sum)) verdict.quality.q2 = sum / n;
       impl.finish(verdict, std::move(fc1), layout, grasp);
       return verdict;
     }
@@ -146,7 +146,7 @@ Verdict Spatial_checker::fc2(const Grasp_3& grasp) {
   if (fc) {
     decision.closure = Closure::force_closure;
     decision.spanning_all = !spanning_known;
-    verdict.quality.q2 = sum / n;
+    if (std::isfinite(sum)) verdict.quality.q2 = sum / n;
   } else if (!classified) {
     impl.decider.classify_not_fc(decision, layout, grasp);
   }

@@ -17,6 +17,7 @@
 
 #include <Eigen/Core>
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,7 +39,9 @@ struct Span_at {
   /// the answer is exact (certified mode) or the floating-point one (float mode); false when
   /// a floating-point infeasible LP still awaits its proof (`prove_not_spanning`)
   bool settled = true;
-  double objective = 0.0;                 ///< optimum of the LP with b = -zhat_k (the quality term)
+  /// optimum of the LP with b = -zhat_k (the quality term); NaN when no floating-point LP
+  /// solved it (CGAL's exact LP decided feasibility only)
+  double objective = std::numeric_limits<double>::quiet_NaN();
   bool support_known = true;              ///< false when the exact LP decided (no basis)
   std::vector<int> support;               ///< columns of a non-negative null torque combination
   std::optional<Eigen::VectorXd> farkas;  ///< when not: a separator about c_k, grasp units
@@ -50,7 +53,7 @@ struct Span_at {
   void reset() {
     spans = false;
     settled = true;
-    objective = 0.0;
+    objective = std::numeric_limits<double>::quiet_NaN();
     support_known = true;
     support.clear();
     farkas.reset();

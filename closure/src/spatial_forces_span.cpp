@@ -8,6 +8,7 @@
 #include <poinsot/geometry/friction_cone.h>
 
 #include <cmath>
+#include <limits>
 #include <utility>
 
 namespace poinsot::detail {
@@ -44,7 +45,7 @@ bool Spatial_decider::forces_reach(const Spatial_layout& layout, int k, const Ve
   if (shift != 0.0) m_contact_lp.b -= shift * m_edge_sum;
   const Lp_answer& answer = m_lp.solve(m_contact_lp);
   const double objective = answer.objective + shift * static_cast<double>(layout.pyramid_edges);
-  if (first) span.objective = objective;
+  if (first) span.objective = answer.solved ? objective : std::numeric_limits<double>::quiet_NaN();
   std::vector<int>& support = m_support;
   support.clear();
   if (!answer.solved) {
