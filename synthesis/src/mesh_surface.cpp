@@ -82,7 +82,7 @@ std::optional<Vector3> ring_sphere_normal(const Vector3& v, const std::vector<Ve
   const double radius = centre.norm();
   if (!(radius > 0.0) || !std::isfinite(radius) || radius > 1e6 * scale) return std::nullopt;
   for (const Vector3& p : ring)
-    if (std::abs((p - v - centre).norm() - radius) > 1e-9 * radius) return std::nullopt;
+    if (std::abs((p - v - centre).norm() - radius) > 1e-6 * radius) return std::nullopt;
   return Vector3(-centre / radius);  // from the centre to v
 }
 
@@ -174,9 +174,18 @@ Surface_location Mesh_surface::step(const Surface_location& from, double length,
   if (normal.isZero()) normal = from.normal;
   const std::array<Vector3, 2> frame = tangent_frame(normal);
   const double angle = 2.0 * std::numbers::pi * random.uniform();
-  const Vector3 target = from.point + length * (std::cos(angle) * frame[0] + std::sin(angle) * frame[1]);
+  const Vector3 direction = std::cos(angle) * frame[0] + std::sin(angle) * frame[1];
+  const Vector3 target = from.point + length * direction;
   // the start point is `length` away, so the nearest surface point is within that radius
-  return closest(target, length * (1.0 + 1e-9) + 1e-12 * m_diagonal, from);
+  const Surface_location reached = closest(target, length * (1.0 + 1e-9) + 1e-12 * m_diagonal, from);
+  // Past a convex edge the target's nearest point is the edge itself: the rest of the step
+  // turns around the edge (half along the step, half inward), so that it reaches the next
+  // face instead of sticking to the edge.
+  const double rest = (target - reached.point).norm();
+  const bool on_edge = reached.where.u <= 0.0 || reached.where.v <= 0.0 || reached.where.u + reached.where.v >= 1.0;
+  if (!on_edge || !(rest > 1e-9 * length)) return reached;
+  const Vector3 turned = (direction + normal).normalized();
+  return closest(reached.point + rest * turned, rest * (1.0 + 1e-9) + 1e-12 * m_diagonal, reached);
 }
 
 }  // namespace poinsot

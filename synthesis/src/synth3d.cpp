@@ -15,6 +15,8 @@
 #include <mutex>
 #include <numbers>
 #include <sstream>
+#include <tuple>
+#include <unordered_map>
 
 namespace poinsot {
 
@@ -68,7 +70,10 @@ using Clock = std::chrono::steady_clock;
 std::string format_vector(const Vector3& v) {
   std::ostringstream text;
   text.precision(6);
-  text << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
+  // components below 1e-9 of the largest are rounding: printed as 0
+  const double largest = v.cwiseAbs().maxCoeff();
+  auto clean = [&](double c) { return std::abs(c) <= 1e-9 * largest ? 0.0 : c; };
+  text << "(" << clean(v.x()) << ", " << clean(v.y()) << ", " << clean(v.z()) << ")";
   return text.str();
 }
 
@@ -166,6 +171,88 @@ std::pair<double, std::uint32_t> best_locators(const std::vector<Vector6>& rows,
   return best;
 }
 
+/// The sharp edges of a mesh in a uniform grid of cells of the margin's size: each edge is
+/// listed in every cell its box, grown by the margin, meets, so a point's own cell lists every
+/// sharp edge within the margin.
+class Sharp_edges {
+ public:
+  Sharp_edges(const Triangle_mesh& mesh, double angle, double margin) : m_margin(margin) {
+    struct Edge_use {
+      std::uint32_t a, b, triangle;
+    };
+    std::vector<Edge_use> uses;
+    uses.reserve(3 * mesh.size());
+    for (std::uint32_t t = 0; t < mesh.size(); ++t)
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = mesh.triangles[t][k], b = mesh.triangles[t][(k + 1) % 3];
+        uses.push_back({std::min(a, b), std::max(a, b), t});
+      }
+    std::sort(uses.begin(), uses.end(),
+              [](const Edge_use& x, const Edge_use& y) { return std::tie(x.a, x.b, x.triangle) < std::tie(y.a, y.b, y.triangle); });
+    const double cosine = std::cos(angle);
+    for (std::size_t i = 0; i < uses.size();) {
+      std::size_t j = i;
+      while (j < uses.size() && uses[j].a == uses[i].a && uses[j].b == uses[i].b) ++j;
+      bool sharp = j - i != 2;
+      if (!sharp) {
+        const Vector3 n1 = triangle_normal(mesh, uses[i].triangle), n2 = triangle_normal(mesh, uses[i + 1].triangle);
+        const double lengths = n1.norm() * n2.norm();
+        sharp = !(lengths > 0.0) || n1.dot(n2) < cosine * lengths;
+      }
+      if (sharp) m_segments.push_back({mesh.vertices[uses[i].a], mesh.vertices[uses[i].b]});
+      i = j;
+    }
+    if (m_segments.empty() || !(margin > 0.0)) return;
+    // cells of at least twice the margin: a point within the margin of an edge is then within
+    // 0.56 cells of one of the samples spaced half a cell along it, so in a neighbouring cell
+    m_cell = std::max(2.0 * margin, bounding_box(mesh).diagonal() / 1000.0);
+    for (std::uint32_t e = 0; e < m_segments.size(); ++e) {
+      const auto& [p, q] = m_segments[e];
+      const int samples = 1 + static_cast<int>(std::ceil((q - p).norm() / (0.5 * m_cell)));
+      for (int k = 0; k <= samples; ++k) {
+        const Vector3 at = p + (static_cast<double>(k) / samples) * (q - p);
+        const Eigen::Array3d cell = (at.array() / m_cell).floor();
+        for (int dx = -1; dx <= 1; ++dx)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dz = -1; dz <= 1; ++dz) {
+              std::vector<std::uint32_t>& listed = m_cells[key(cell.x() + dx, cell.y() + dy, cell.z() + dz)];
+              if (listed.empty() || listed.back() != e) listed.push_back(e);
+            }
+      }
+    }
+  }
+
+  bool empty() const { return m_segments.empty(); }
+  std::size_t size() const { return m_segments.size(); }
+
+  /// returns whether `point` is closer than the margin to a sharp edge.
+  bool near(const Vector3& point) const {
+    if (m_cells.empty()) return false;
+    const Eigen::Array3d cell = (point.array() / m_cell).floor();
+    const auto found = m_cells.find(key(cell.x(), cell.y(), cell.z()));
+    if (found == m_cells.end()) return false;
+    for (std::uint32_t e : found->second) {
+      const auto& [p, q] = m_segments[e];
+      const Vector3 d = q - p;
+      const double length2 = d.squaredNorm();
+      const double s = length2 > 0.0 ? std::clamp((point - p).dot(d) / length2, 0.0, 1.0) : 0.0;
+      if ((point - (p + s * d)).squaredNorm() < m_margin * m_margin) return true;
+    }
+    return false;
+  }
+
+ private:
+  static std::uint64_t key(double x, double y, double z) {
+    auto part = [](double c) { return static_cast<std::uint64_t>(static_cast<std::int64_t>(c) & 0x1FFFFF); };
+    return part(x) | part(y) << 21 | part(z) << 42;
+  }
+
+  double m_margin;
+  double m_cell = 1.0;
+  std::vector<std::pair<Vector3, Vector3>> m_segments;
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> m_cells;
+};
+
 /// What every chain shares (read only once built).
 struct Prepared {
   const Mesh_surface* surface = nullptr;
@@ -181,6 +268,7 @@ struct Prepared {
   std::vector<std::uint32_t> candidate_triangles;
   std::optional<Area_sampler> region_sampler;
   std::unique_ptr<Ray_scene> reach_scene;
+  std::optional<Sharp_edges> sharp_edges;
   Vector3 support_normal = Vector3::UnitZ();
   Clock::time_point start;
 
@@ -198,6 +286,7 @@ struct Prepared {
           return (location.point.array() >= box.min.array()).all() && (location.point.array() <= box.max.array()).all();
         }))
       return false;
+    if (sharp_edges && sharp_edges->near(location.point)) return false;
     if (c.support && (location.point - c.support->point).dot(support_normal) < c.min_support_distance) return false;
     if (reach_scene) {
       Ray ray;
@@ -430,6 +519,9 @@ void validate(const Spatial_synthesis_options& options, const Mesh_surface& surf
       throw Error("synth3d: allowed triangle " + std::to_string(t) + " is not in the mesh (" +
                   std::to_string(surface.mesh().size()) + " triangles)");
   if (!(std::isfinite(c.min_spacing) && c.min_spacing >= 0.0)) throw Error("synth3d: minimum spacing must be finite and >= 0");
+  if (!std::isfinite(c.edge_margin)) throw Error("synth3d: the edge margin must be finite");
+  if (!(c.sharp_angle >= 0.0 && c.sharp_angle <= std::numbers::pi))
+    throw Error("synth3d: the sharp-edge angle must be in [0, 180] degrees");
   if (!(std::isfinite(c.reach) && c.reach >= 0.0)) throw Error("synth3d: reach must be finite and >= 0");
   if (c.support) {
     if (!c.support->normal.allFinite() || !(c.support->normal.norm() > 0.0) || !c.support->point.allFinite())
@@ -496,6 +588,8 @@ std::unique_ptr<Prepared> prepare(const Mesh_surface& surface, const Vector3& or
       throw Error("synth3d: no triangle of the mesh lies in the allowed regions");
     prepared->region_sampler.emplace(mesh, prepared->candidate_triangles);
   }
+  const double margin = c.edge_margin < 0.0 ? 0.01 * surface.diagonal() : c.edge_margin;
+  if (margin > 0.0) prepared->sharp_edges.emplace(mesh, c.sharp_angle, margin);
   if (c.reach > 0.0) {
     prepared->reach_scene = std::make_unique<Ray_scene>(Ray_backend::embree);
     prepared->reach_scene->add_mesh(mesh);

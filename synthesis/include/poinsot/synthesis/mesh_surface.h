@@ -8,7 +8,8 @@
 /// inward interpolation of vertex normals (on request).
 ///
 /// Vertex normals (interpolated mode): where a vertex and its edge neighbours lie on one
-/// sphere (to 1e-9 of its radius; a least-squares fit of the 1-ring), the vertex normal is
+/// sphere (to 1e-6 of its radius, the precision of files stored in float; a least-squares fit of
+/// the 1-ring), the vertex normal is
 /// that sphere's radial direction, so a tessellated sphere's interpolated normals all pass
 /// through its centre exactly as the smooth sphere's do; elsewhere it is the area-weighted
 /// mean of the incident triangles' normals. Floating point throughout.

@@ -101,6 +101,11 @@ struct Surface_constraints {
   std::vector<Normal_cone> normal_cones;
   std::vector<Box_3> boxes;
   std::vector<std::uint32_t> triangles;  ///< triangle indices of the mesh given to the surface
+  /// no contact closer than this to a sharp edge (dihedral angle above `sharp_angle`, or an
+  /// open or non-manifold edge), where the contact normal is ill defined (SPEC 4 excludes
+  /// polygon corners likewise); negative: 1 % of the bounding-box diagonal; 0: allowed
+  double edge_margin = -1.0;
+  double sharp_angle = 0.5235987755982988;  ///< radians (30 degrees)
   double min_spacing = 0.0;              ///< least distance between two contacts (model units, >= 0)
   /// reachability: the segment from each contact along its outward normal, of this length, is
   /// free of the part and of `obstacles` (Embree occlusion; 0: not checked)

@@ -1,0 +1,424 @@
+/// `poinsot synth3d MESH`: spatial grasp and fixture synthesis over a mesh surface by simulated
+/// annealing (SPEC 10, 11; synthesis/synth3d.h). One JSON document on stdout whose every
+/// layout carries a `problem` that `poinsot check3d` accepts unchanged; a progress line on
+/// stderr when it is a terminal; the mesh with every layout's contacts in `--out` (glTF or
+/// PLY). Exit 0 with layouts, 3 when none is returned (the JSON says why, and whether it is a
+/// proof), 2 for bad input.
+
+#include "command_registry.h"
+#include "options.h"
+#include "progress.h"
+
+#include <poinsot/closure/spatial.h>
+#include <poinsot/closure/verdict.h>
+#include <poinsot/geometry/error.h>
+#include <poinsot/io/atomic_file.h>
+#include <poinsot/io/mesh_io.h>
+#include <poinsot/synthesis/mesh_surface.h>
+#include <poinsot/synthesis/synth3d.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <numbers>
+#include <sstream>
+
+namespace poinsot::apps {
+namespace {
+
+struct Synth3d_arguments {
+  std::string mesh;
+  int contacts = 0;
+  double mu = 0.5;
+  std::optional<double> soft;
+  bool fixture = false;
+  std::optional<int> clamps;
+  std::string objective;
+  std::string normals = "flat";
+  std::vector<std::string> regions;
+  double min_spacing = 0.0;
+  double reach = 0.0;
+  std::vector<std::string> obstacles;
+  std::vector<double> support_normal;
+  std::optional<double> support_distance;
+  int top = 1;
+  double distinct = 0.0;
+  std::uint64_t seed = 1;
+  int threads = 0;
+  int chains = 4;
+  int edges = 12;
+  int steps = 150;
+  int moves = 0;
+  double cooling = 0.95;
+  int stagnation = Annealing_schedule{}.stagnation_steps;
+  long long max_evaluations = 0;
+  double scale = 1.0;
+  bool no_self_check = false;
+  std::string out;
+};
+
+double parse_number(const std::string& text, const std::string& what) {
+  std::size_t used = 0;
+  double value = 0.0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(value)) throw Error(what + ": '" + text + "' is not a finite number");
+  return value;
+}
+
+std::vector<double> parse_numbers(const std::string& text, const std::string& what) {
+  std::vector<double> numbers;
+  std::stringstream stream(text);
+  for (std::string item; std::getline(stream, item, ',');) numbers.push_back(parse_number(item, what));
+  return numbers;
+}
+
+/// adds one `--region` to the constraints: cone:X,Y,Z,DEG | box:X0,Y0,Z0,X1,Y1,Z1 | faces:A[-B],...
+void add_region(const std::string& text, const Loaded_mesh& loaded, Surface_constraints& constraints,
+                std::vector<std::pair<long long, long long>>& face_ranges) {
+  const auto colon = text.find(':');
+  const std::string kind = colon == std::string::npos ? text : text.substr(0, colon);
+  const std::string body = colon == std::string::npos ? std::string() : text.substr(colon + 1);
+  const std::string what = "--region " + text;
+  if (kind == "cone") {
+    const std::vector<double> v = parse_numbers(body, what);
+    if (v.size() != 4) throw Error(what + ": a cone is cone:X,Y,Z,DEGREES (outward normal within DEGREES of X,Y,Z)");
+    if (!(v[3] >= 0.0 && v[3] <= 180.0)) throw Error(what + ": the half-angle must be in [0, 180] degrees");
+    const Vector3 direction(v[0], v[1], v[2]);
+    if (!(direction.norm() > 0.0)) throw Error(what + ": the cone direction is zero");
+    constraints.normal_cones.push_back({direction, v[3] * std::numbers::pi / 180.0});
+  } else if (kind == "box") {
+    const std::vector<double> v = parse_numbers(body, what);
+    if (v.size() != 6) throw Error(what + ": a box is box:XMIN,YMIN,ZMIN,XMAX,YMAX,ZMAX");
+    Box_3 box{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}};
+    if (!(box.min.array() <= box.max.array()).all()) throw Error(what + ": a minimum corner exceeds the maximum");
+    constraints.boxes.push_back(box);
+  } else if (kind == "faces") {
+    std::stringstream stream(body);
+    for (std::string item; std::getline(stream, item, ',');) {
+      const auto dash = item.find('-', 1);
+      const double first = parse_number(dash == std::string::npos ? item : item.substr(0, dash), what);
+      const double last = dash == std::string::npos ? first : parse_number(item.substr(dash + 1), what);
+      if (first != std::floor(first) || last != std::floor(last) || first < 0 || last < first)
+        throw Error(what + ": '" + item + "' is not a face number or a range A-B of the file's faces");
+      face_ranges.emplace_back(static_cast<long long>(first), static_cast<long long>(last));
+    }
+    if (face_ranges.empty()) throw Error(what + ": no face given");
+  } else {
+    throw Error(what + ": the kind must be cone, box or faces");
+  }
+  (void)loaded;
+}
+
+nlohmann::json vector_json(const Vector3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+
+nlohmann::json number_or_null(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }
+
+/// the problem: exactly what `poinsot check3d` reads (io/grasp_json.h)
+nlohmann::json problem_json(const Spatial_layout& layout, int cone_edges, std::size_t rank) {
+  nlohmann::json contacts = nlohmann::json::array();
+  for (const Contact_3& c : layout.grasp.contacts) {
+    nlohmann::json contact = {{"point", vector_json(c.point)}, {"normal", vector_json(c.normal)}, {"mu", c.mu},
+                              {"model", std::string(contact_model_name(c.model))}};
+    if (c.model == Contact_model::soft) contact["torsion"] = c.torsion;
+    contacts.push_back(contact);
+  }
+  return {{"dimension", 3},
+          {"name", "synth3d layout " + std::to_string(rank)},
+          {"cone_edges", cone_edges},
+          {"origin", vector_json(layout.grasp.origin)},
+          {"r_max", layout.grasp.r_max},
+          {"contacts", contacts}};
+}
+
+nlohmann::json layout_json(const Spatial_layout& layout, const Loaded_mesh& loaded, int cone_edges, std::size_t rank) {
+  nlohmann::json quality = nlohmann::json::object();
+  auto put = [&](const char* key, const std::optional<double>& value) {
+    if (value && std::isfinite(*value)) quality[key] = *value;
+  };
+  put("q1", layout.fc1.quality.q1);
+  put("q2", layout.fc2.quality.q2);
+  put("r_ball_l1", layout.hull.quality.r_ball_l1);
+  put("volume", layout.hull.quality.volume);
+  nlohmann::json methods = nlohmann::json::object();
+  bool agree = true;
+  for (const Verdict* v : {&layout.fc1, &layout.fc2, &layout.ray_shooting, &layout.hull}) {
+    nlohmann::json entry = {{"closure", std::string(closure_name(v->closure))}, {"exact", v->exact}};
+    if (!v->note.empty()) entry["note"] = v->note;
+    methods[std::string(method_name(v->method))] = entry;
+    agree = agree && v->closure == layout.fc1.closure;
+  }
+  nlohmann::json contacts = nlohmann::json::array();
+  for (std::size_t i = 0; i < layout.contacts.size(); ++i) {
+    const Layout_contact& c = layout.contacts[i];
+    const std::uint32_t t = c.location.where.triangle;
+    nlohmann::json face = t < loaded.source_triangle.size() && loaded.source_triangle[t] != UINT32_MAX
+                              ? nlohmann::json(loaded.source_triangle[t])
+                              : nlohmann::json();
+    contacts.push_back({{"point", vector_json(c.location.point)},
+                        {"normal", vector_json(c.location.normal)},
+                        {"triangle", face},
+                        {"mesh_triangle", t},
+                        {"barycentric", {1.0 - c.location.where.u - c.location.where.v, c.location.where.u, c.location.where.v}},
+                        {"role", std::string(contact_role_name(c.role))}});
+  }
+  nlohmann::json out = {{"rank", rank},
+                        {"objective", number_or_null(layout.objective)},
+                        {"closure", std::string(closure_name(layout.fc1.closure))},
+                        {"exact", layout.fc1.exact},
+                        {"quality", quality},
+                        {"methods", methods},
+                        {"methods_agree", agree},
+                        {"contacts", contacts},
+                        {"problem", problem_json(layout, cone_edges, rank)},
+                        {"chain", layout.chain},
+                        {"evaluation", layout.evaluation}};
+  if (layout.locating)
+    out["locating"] = {{"det_gtg", layout.locating->det_gtg},
+                       {"rank", layout.locating->rank},
+                       {"condition", number_or_null(layout.locating->condition)}};
+  return out;
+}
+
+/// draws the part and every layout's contacts (palette colour k for layout k; a fixture's
+/// clamps a darker shade).
+void draw(const std::string& path, const Loaded_mesh& loaded, const Spatial_synthesis_result& result) {
+  std::vector<Scene_part> parts;
+  parts.push_back({"part", {0.7, 0.7, 0.72}, loaded.mesh});
+  for (std::size_t k = 0; k < result.layouts.size(); ++k) {
+    const Spatial_layout& layout = result.layouts[k];
+    std::vector<Contact_3> holders, clamps;
+    for (std::size_t i = 0; i < layout.contacts.size(); ++i)
+      (layout.contacts[i].role == Contact_role::clamp ? clamps : holders).push_back(layout.grasp.contacts[i]);
+    const Colour colour = palette_colour(k);
+    const std::string name = "layout " + std::to_string(k + 1);
+    if (!holders.empty())
+      parts.push_back({name + (clamps.empty() ? "" : " locators"), colour,
+                       contact_markers(holders, loaded.mesh, Marker_options{}, name)});
+    if (!clamps.empty())
+      parts.push_back({name + " clamps", {0.5 * colour[0], 0.5 * colour[1], 0.5 * colour[2]},
+                       contact_markers(clamps, loaded.mesh, Marker_options{}, name)});
+  }
+  write_scene(path, parts);
+}
+
+int run_synth3d(const Synth3d_arguments& args) {
+  if (!args.out.empty()) check_scene_path(args.out);
+  if (!(std::isfinite(args.mu) && args.mu >= 0.0)) throw Error("--mu must be finite and >= 0");
+  if (args.soft && !(std::isfinite(*args.soft) && *args.soft > 0.0)) throw Error("--soft: the torsion GAMMA must be > 0");
+  if (args.soft && args.fixture) throw Error("--soft and --fixture exclude each other (fixture contacts are frictionless)");
+  if (args.clamps && !args.fixture) throw Error("--clamps needs --fixture");
+  if (!(std::isfinite(args.min_spacing) && args.min_spacing >= 0.0)) throw Error("--min-spacing must be finite and >= 0");
+  if (!(std::isfinite(args.reach) && args.reach >= 0.0)) throw Error("--reach must be finite and >= 0");
+  if (!args.obstacles.empty() && args.reach <= 0.0) throw Error("--obstacle needs --reach L (the obstacles block the reach rays)");
+  if (!(std::isfinite(args.distinct) && args.distinct >= 0.0)) throw Error("--distinct must be finite and >= 0");
+  if (!(args.cooling > 0.0 && args.cooling < 1.0)) throw Error("--cooling must be in (0, 1)");
+  if (!(std::isfinite(args.scale) && args.scale > 0.0)) throw Error("--scale must be finite and > 0");
+
+  Spatial_synthesis_options options;
+  options.fixture = args.fixture;
+  options.contacts = args.contacts > 0 ? args.contacts : (args.fixture ? 7 : 4);
+  options.mu = args.fixture ? 0.0 : args.mu;
+  if (args.soft) {
+    options.model = Contact_model::soft;
+    options.torsion = *args.soft;
+  }
+  options.clamps = args.clamps.value_or(args.fixture && options.contacts >= 7 ? 1 : 0);
+  options.objective = parse_spatial_objective(args.objective.empty() ? (args.fixture ? "dopt" : "q1") : args.objective);
+  if (options.objective == Spatial_objective::d_optimal && !args.fixture)
+    throw Error("--objective dopt (D-optimal locating matrix) needs --fixture");
+  const Surface_normals normals = args.normals == "flat" ? Surface_normals::flat
+                                  : args.normals == "interpolated"
+                                      ? Surface_normals::interpolated
+                                      : throw Error("--normals: '" + args.normals + "' is not flat or interpolated");
+  options.cone.edges = args.edges;
+  options.top = args.top;
+  options.distinct_distance = args.distinct;
+  options.seed = args.seed;
+  options.threads = args.threads;
+  options.chains = args.chains;
+  options.schedule.temperature_steps = args.steps;
+  options.schedule.moves_per_step = args.moves;
+  options.schedule.cooling = args.cooling;
+  options.schedule.stagnation_steps = args.stagnation;
+  options.schedule.max_evaluations = args.max_evaluations;
+  options.constraints.min_spacing = args.min_spacing;
+  options.constraints.reach = args.reach;
+
+  Mesh_load_options load_options;
+  load_options.scale = args.scale;
+  load_options.check_self_intersections = !args.no_self_check;
+  const Loaded_mesh loaded = load_mesh(args.mesh, load_options);
+  for (const std::string& obstacle : args.obstacles)
+    options.constraints.obstacles.push_back(load_mesh(obstacle, load_options).mesh);
+  std::vector<std::pair<long long, long long>> face_ranges;
+  for (const std::string& region : args.regions) add_region(region, loaded, options.constraints, face_ranges);
+  if (!face_ranges.empty()) {
+    for (std::uint32_t t = 0; t < loaded.mesh.size(); ++t) {
+      const long long face = t < loaded.source_triangle.size() ? loaded.source_triangle[t] : t;
+      if (std::any_of(face_ranges.begin(), face_ranges.end(),
+                      [&](const auto& range) { return face >= range.first && face <= range.second; }))
+        options.constraints.triangles.push_back(t);
+    }
+    if (options.constraints.triangles.empty()) throw Error("--region faces: no face of the mesh file has those numbers");
+  }
+  if (args.support_distance) {
+    Vector3 normal = Vector3::UnitZ();
+    if (!args.support_normal.empty()) {
+      normal = {args.support_normal[0], args.support_normal[1], args.support_normal[2]};
+      if (!(normal.norm() > 0.0) || !normal.allFinite()) throw Error("--support-normal must be non-zero and finite");
+    }
+    normal.normalize();
+    // the support plane touches the mesh at its lowest point along the normal
+    Support_plane plane;
+    plane.normal = normal;
+    plane.point = loaded.mesh.vertices.front();
+    for (const Vector3& p : loaded.mesh.vertices)
+      if (p.dot(normal) < plane.point.dot(normal)) plane.point = p;
+    options.constraints.support = plane;
+    options.constraints.min_support_distance = *args.support_distance;
+  } else if (!args.support_normal.empty()) {
+    throw Error("--support-normal needs --support-distance D");
+  }
+
+  const Mesh_surface surface(loaded.mesh, normals);
+  Progress progress("synth3d", static_cast<long long>(options.chains) * options.schedule.temperature_steps);
+  options.progress = [&](long long done, long long) { progress.update(done); };
+  const Spatial_synthesis_result result = synthesise_spatial(surface, loaded.origin, loaded.r_max, options);
+  progress.finish();
+
+  nlohmann::json output = {
+      {"mesh", {{"source", args.mesh},
+                {"triangles", loaded.mesh.size()},
+                {"closed", loaded.report.closed},
+                {"volume", loaded.volume},
+                {"area", surface.area()},
+                {"origin", vector_json(loaded.origin)},
+                {"r_max", loaded.r_max},
+                {"normals", std::string(surface_normals_name(normals))}}},
+      {"contacts", options.contacts},
+      {"mu", options.mu},
+      {"model", std::string(contact_model_name(options.model))},
+      {"fixture", options.fixture},
+      {"objective", std::string(objective_name(options.objective))},
+      {"q1_contact_order", "canonical (point, then normal, lexicographically)"},
+      {"cone_edges", options.cone.edges},
+      {"feasible", result.feasible},
+  };
+  if (options.model == Contact_model::soft) output["torsion"] = options.torsion;
+  if (options.fixture) {
+    output["locators"] = options.contacts - options.clamps;
+    output["clamps"] = options.clamps;
+  }
+  if (!result.feasible) {
+    output["reason"] = result.reason;
+    output["proven_impossible"] = result.proven_impossible;
+  }
+  if (result.surface_conditioning) output["surface_conditioning"] = *result.surface_conditioning;
+  nlohmann::json layouts = nlohmann::json::array();
+  for (std::size_t k = 0; k < result.layouts.size(); ++k)
+    layouts.push_back(layout_json(result.layouts[k], loaded, options.cone.edges, k + 1));
+  output["layouts"] = layouts;
+  output["distinct_distance"] = result.distinct_distance;
+  nlohmann::json chains = nlohmann::json::array();
+  for (const Chain_summary& chain : result.chains)
+    chains.push_back({{"evaluations", chain.evaluations},
+                      {"first_closure_evaluation",
+                       chain.first_closure_evaluation >= 0 ? nlohmann::json(chain.first_closure_evaluation) : nlohmann::json()},
+                      {"initial_temperature", chain.initial_temperature},
+                      {"temperature_steps", chain.temperature_steps},
+                      {"stop_reason", chain.stop_reason}});
+  output["search"] = {{"method", "simulated_annealing"},
+                      {"seed", options.seed},
+                      {"chains", options.chains},
+                      {"evaluations", result.evaluations},
+                      {"first_closure_evaluation", result.first_closure_evaluation >= 0
+                                                       ? nlohmann::json(result.first_closure_evaluation)
+                                                       : nlohmann::json()},
+                      {"first_closure_seconds", number_or_null(result.first_closure_seconds)},
+                      {"seconds", result.seconds},
+                      {"per_chain", chains}};
+  nlohmann::json warnings = nlohmann::json::array();
+  for (const std::string& warning : loaded.report.warnings) warnings.push_back(warning);
+  for (const std::string& warning : result.warnings) warnings.push_back(warning);
+  output["warnings"] = warnings;
+  if (!args.out.empty()) draw(args.out, loaded, result);
+  std::cout << output.dump(2) << "\n";
+  if (!result.feasible) std::cerr << "poinsot: no layout: " << result.reason << "\n";
+  return result.feasible ? 0 : 3;
+}
+
+const Command_registration registration{
+    "", "synth3d",
+    "synthesise spatial grasp or fixture layouts on a mesh surface by simulated annealing (exit 0: layouts found, 3: "
+    "none, with the reason in the JSON, 2: bad input)",
+    [](CLI::App& command) {
+      auto args = std::make_shared<Synth3d_arguments>();
+      command.add_option("mesh", args->mesh, "mesh file (OBJ, STL, PLY, OFF, glTF/GLB, ...)")->required();
+      command.add_option("--contacts,-n", args->contacts, "number of contacts, 1 to 16 (default 4, or 7 with --fixture)")
+          ->check(integer_range<long long>(1, 16));
+      command.add_option("--mu", args->mu, "Coulomb friction of every contact (default 0.5)");
+      command.add_option("--soft", args->soft, "soft-finger contacts with torsional friction GAMMA (a length, model units)");
+      command.add_flag("--fixture", args->fixture, "fixture mode: frictionless locators and clamps (mu = 0), 7 by default");
+      command.add_option("--clamps", args->clamps, "fixture mode: how many contacts are clamps, 0 to 10 (default 1)")
+          ->check(integer_range<long long>(0, 10));
+      command.add_option("--objective", args->objective,
+                         "q1 (default: FC_Test_1 Q1, contacts in canonical order), q2 (FC_Test_2, order-free), rball "
+                         "(Ferrari-Canny L1), dopt (fixtures, the default there: D-optimal locating matrix)")
+          ->check(CLI::IsMember({"q1", "q2", "rball", "dopt"}));
+      command.add_option("--normals", args->normals, "contact normals: flat (triangle normals, default) or interpolated")
+          ->check(CLI::IsMember({"flat", "interpolated"}));
+      command.add_option("--region", args->regions,
+                         "allowed region (repeatable; a union within a kind, an intersection across kinds): "
+                         "cone:X,Y,Z,DEG (outward normal within DEG of X,Y,Z), box:X0,Y0,Z0,X1,Y1,Z1, "
+                         "faces:A-B,C,... (the file's face numbers)");
+      command.add_option("--min-spacing", args->min_spacing, "least distance between two contacts");
+      command.add_option("--reach", args->reach,
+                         "every contact reachable: the segment of this length along its outward normal misses the part "
+                         "and the obstacles");
+      command.add_option("--obstacle", args->obstacles, "obstacle mesh the reach segments must miss (repeatable)");
+      command.add_option("--support-distance", args->support_distance,
+                         "every contact at least this far above the support plane (the plane under the mesh)");
+      command.add_option("--support-normal", args->support_normal, "support plane normal X Y Z (default 0 0 1)")
+          ->expected(3);
+      command.add_option("--top", args->top, "distinct layouts returned, 1 to 1000 (default 1)")
+          ->check(integer_range<long long>(1, 1000));
+      command.add_option("--distinct", args->distinct,
+                         "least Hausdorff distance between returned layouts' contact sets (default 5% of the box diagonal)");
+      add_seed_option(command, args->seed, "random seed, 0 to 2^64-1 (same seed, same layouts on any thread count)");
+      add_threads_option(command, args->threads);
+      command.add_option("--chains", args->chains, "independent annealing chains, 1 to 256 (default 4; fixed whatever --threads)")
+          ->check(integer_range<long long>(1, 256));
+      command.add_option("--edges", args->edges, "friction pyramid edges m, 3 to 1024 (default 12)")
+          ->check(integer_range<long long>(3, 1024));
+      command.add_option("--steps", args->steps, "temperature steps, 1 to 1e6 (default 150)")
+          ->check(integer_range<long long>(1, 1000000));
+      command.add_option("--moves", args->moves, "moves per temperature step over all chains, 1 to 1e9 (default 100 n)")
+          ->check(integer_range<long long>(1, 1000000000));
+      command.add_option("--cooling", args->cooling, "cooling factor in (0, 1) (default 0.95)");
+      command.add_option("--stagnation", args->stagnation,
+                         "stop a chain after this many steps without a 0.01% gain, 0 to 1e6 (default 30; 0: full schedule)")
+          ->check(integer_range<long long>(0, 1000000));
+      command.add_option("--max-evaluations", args->max_evaluations,
+                         "stop after this many evaluations over all chains, 0 to 1e12 (0: no limit)")
+          ->check(integer_range<long long>(0, 1000000000000LL));
+      command.add_option("--scale", args->scale, "multiply coordinates (unit change)");
+      command.add_flag("--no-self-intersection-check", args->no_self_check, "skip the self-intersection test");
+      command.add_option("--out", args->out, "write the mesh with every layout's contacts (.glb, .gltf or .ply)")
+          ->check(non_empty_path());
+      command.footer(
+          "Each layout's \"problem\" is a spatial grasp problem that poinsot check3d accepts unchanged (contacts in "
+          "the canonical order that Q1 is computed in). Contact \"triangle\" numbers are the file's own faces; "
+          "\"barycentric\" are the weights of the corners of the loaded triangle \"mesh_triangle\". A fixture whose "
+          "surface leaves a motion free for every frictionless contact (a sphere, a surface of revolution) is "
+          "answered with exit 3 and the motion, before any search.");
+      return [args] { return run_synth3d(*args); };
+    }};
+
+}  // namespace
+}  // namespace poinsot::apps
