@@ -63,7 +63,7 @@ double hausdorff_distance(const std::vector<Vector3>& a, const std::vector<Vecto
 namespace {
 
 constexpr double non_closure_penalty = 5.0;
-constexpr int ball_direction_count = 512;
+constexpr int ball_direction_count = 256;
 
 using Clock = std::chrono::steady_clock;
 
@@ -120,7 +120,31 @@ const Eigen::Matrix<double, 6, Eigen::Dynamic>& ball_directions() {
 /// an upper bound of the L1 r_ball: the least support value over the fixed directions.
 double estimated_r_ball(const Wrenches_3& wrenches) {
   const Eigen::MatrixXd support = wrenches.transpose() * ball_directions();
-  return std::max(0.0, support.colwise().maxCoeff().minCoeff());
+  const Eigen::RowVectorXd heights = support.colwise().maxCoeff();
+  double best = heights.minCoeff();
+  // refine from the six lowest directions: projected subgradient steps on the sphere
+  // (geometric step decay) towards the nearest facet's normal; every value seen is the
+  // support value of a unit direction, so the estimate stays an upper bound as it tightens
+  constexpr int start_count = 6;
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(heights.size()));
+  for (Eigen::Index k = 0; k < heights.size(); ++k) order[static_cast<std::size_t>(k)] = k;
+  std::partial_sort(order.begin(), order.begin() + start_count, order.end(),
+                    [&](Eigen::Index a, Eigen::Index b) { return heights[a] < heights[b]; });
+  for (int s = 0; s < start_count; ++s) {
+    Vector6 u = ball_directions().col(order[static_cast<std::size_t>(s)]);
+    double step = 0.4;
+    for (int iteration = 0; iteration < 50; ++iteration, step *= 0.9) {
+      Eigen::Index j = 0;
+      const double h = (wrenches.transpose() * u).maxCoeff(&j);
+      best = std::min(best, h);
+      const Vector6 w = wrenches.col(j);
+      const Vector6 tangent = w - w.dot(u) * u;
+      const double length = tangent.norm();
+      if (length <= 1e-12 * w.norm()) break;  // u is the facet's normal direction
+      u = (u - step * tangent / length).normalized();
+    }
+  }
+  return std::max(0.0, best);
 }
 
 /// The locating row of a frictionless contact (SPEC 11), torque over r_max.
@@ -316,6 +340,13 @@ struct Prepared {
 
 using Layout_state = std::vector<Surface_location>;
 
+/// layouts each chain keeps: `top`, or for r_ball (estimated during the search, ranked by
+/// Qhull at the end) max(4 top, 16), so that the estimate's errors do not decide alone
+std::size_t archive_capacity(const Spatial_synthesis_options& options) {
+  const auto top = static_cast<std::size_t>(options.top);
+  return options.objective == Spatial_objective::r_ball ? std::max<std::size_t>(4 * top, 16) : top;
+}
+
 struct Archived {
   Layout_state contacts;
   std::vector<Vector3> points;
@@ -358,8 +389,7 @@ class Chain_problem {
         }()) {
     m_grasp.origin = prepared.origin;
     m_grasp.r_max = prepared.r_max;
-    m_capacity = static_cast<std::size_t>(prepared.options.top) *
-                 (prepared.options.objective == Spatial_objective::r_ball ? 3 : 1);
+    m_capacity = archive_capacity(prepared.options);
   }
 
   int dimension() const { return m_n; }
@@ -795,8 +825,7 @@ Spatial_layout finish_layout(const Prepared& prepared, const Archived& archived,
 /// merges the chains' archives (chain order), re-checks, ranks and keeps the best `top`.
 void finish(const Prepared& prepared, std::vector<std::vector<Archived>>& archives, Spatial_synthesis_result& result) {
   std::vector<Archived> merged;
-  const std::size_t capacity = static_cast<std::size_t>(prepared.options.top) *
-                               (prepared.options.objective == Spatial_objective::r_ball ? 3 : 1);
+  const std::size_t capacity = archive_capacity(prepared.options);
   for (std::vector<Archived>& archive : archives)
     for (Archived& archived : archive) offer(merged, capacity, prepared.distinct, std::move(archived));
   Spatial_options spatial;
