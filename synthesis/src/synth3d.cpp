@@ -67,11 +67,12 @@ constexpr int ball_direction_count = 256;
 
 using Clock = std::chrono::steady_clock;
 
-std::string format_vector(const Vector3& v) {
+/// returns "(x, y, z)"; components below 1e-9 of `scale` (default: the largest component)
+/// are rounding and printed as 0.
+std::string format_vector(const Vector3& v, double scale = 0.0) {
   std::ostringstream text;
   text.precision(6);
-  // components below 1e-9 of the largest are rounding: printed as 0
-  const double largest = v.cwiseAbs().maxCoeff();
+  const double largest = std::max(scale, v.cwiseAbs().maxCoeff());
   auto clean = [&](double c) { return std::abs(c) <= 1e-9 * largest ? 0.0 : c; };
   text << "(" << clean(v.x()) << ", " << clean(v.y()) << ", " << clean(v.z()) << ")";
   return text.str();
@@ -652,7 +653,7 @@ std::string describe_free_motion(const std::vector<Vector6>& null_vectors, const
     const Eigen::Vector3d offset = a.colPivHouseholderQr().solve(b);
     const double residual = (a * offset - b).norm();
     if (residual <= 1e-6 * std::max(1.0, b.norm()) && a.norm() > 0.0) {
-      text << "every possible contact normal passes through the point " << format_vector(origin + offset)
+      text << "every possible contact normal passes through the point " << format_vector(origin + offset, r_max)
            << ", so no frictionless contact resists a rotation about it";
       return text.str();
     }
@@ -663,8 +664,8 @@ std::string describe_free_motion(const std::vector<Vector6>& null_vectors, const
     const double w2 = wk.squaredNorm();
     const Vector3 point = origin + wk.cross(vk) / w2;
     const double pitch = wk.dot(vk) / w2;
-    text << "no frictionless contact resists a " << (std::abs(pitch) * w.front().norm() < 1e-9 * vk.norm() + 1e-12 ? "rotation" : "screw motion")
-         << " about the axis through " << format_vector(point) << " along " << format_vector(wk.normalized());
+    text << "no frictionless contact resists a " << (std::abs(pitch) <= 1e-9 * r_max ? "rotation" : "screw motion")
+         << " about the axis through " << format_vector(point, r_max) << " along " << format_vector(wk.normalized());
     if (std::abs(pitch) > 1e-9 * r_max) text << " (pitch " << pitch << ")";
     text << ": every contact normal meets that axis";
   } else {
