@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <sstream>
@@ -60,8 +61,12 @@ Bench_object make_object(const std::string& name, const std::string& models) {
     return {"duck (" + std::to_string(mesh.size()) + " triangles)", scaled_to(std::move(mesh), 160.0)};
   }
   if (name == "wuson-1m") {
-    Triangle_mesh mesh = subdivide_uniform(load_mesh(models + "/STL/Wuson.stl", options).mesh, 7);
-    return {"Wuson x49 (" + std::to_string(mesh.size()) + " triangles)", scaled_to(std::move(mesh), 160.0)};
+    const Triangle_mesh model = load_mesh(models + "/STL/Wuson.stl", options).mesh;
+    // every triangle cut into factor^2: at least a million triangles
+    const int factor = static_cast<int>(std::ceil(std::sqrt(1e6 / static_cast<double>(model.size()))));
+    Triangle_mesh mesh = subdivide_uniform(model, factor);
+    return {"Wuson x" + std::to_string(factor * factor) + " (" + std::to_string(mesh.size()) + " triangles)",
+            scaled_to(std::move(mesh), 160.0)};
   }
   throw Error("--objects: unknown object '" + name + "' (ellipsoid, cube, duck, wuson-1m)");
 }

@@ -39,6 +39,8 @@ struct Synth3d_arguments {
   std::string normals = "flat";
   std::vector<std::string> regions;
   double min_spacing = 0.0;
+  std::optional<double> edge_margin;
+  double sharp_angle = 30.0;
   double reach = 0.0;
   std::vector<std::string> obstacles;
   std::vector<double> support_normal;
@@ -248,6 +250,12 @@ int run_synth3d(const Synth3d_arguments& args) {
   options.schedule.stagnation_steps = args.stagnation;
   options.schedule.max_evaluations = args.max_evaluations;
   options.constraints.min_spacing = args.min_spacing;
+  if (args.edge_margin) {
+    if (!(std::isfinite(*args.edge_margin) && *args.edge_margin >= 0.0)) throw Error("--edge-margin must be finite and >= 0");
+    options.constraints.edge_margin = *args.edge_margin;
+  }
+  if (!(args.sharp_angle >= 0.0 && args.sharp_angle <= 180.0)) throw Error("--sharp-angle must be in [0, 180] degrees");
+  options.constraints.sharp_angle = args.sharp_angle * std::numbers::pi / 180.0;
   options.constraints.reach = args.reach;
 
   Mesh_load_options load_options;
@@ -378,6 +386,10 @@ const Command_registration registration{
                          "cone:X,Y,Z,DEG (outward normal within DEG of X,Y,Z), box:X0,Y0,Z0,X1,Y1,Z1, "
                          "faces:A-B,C,... (the file's face numbers)");
       command.add_option("--min-spacing", args->min_spacing, "least distance between two contacts");
+      command.add_option("--edge-margin", args->edge_margin,
+                         "least distance from a contact to a sharp edge (default 1% of the box diagonal; 0 allows edges)");
+      command.add_option("--sharp-angle", args->sharp_angle,
+                         "dihedral angle in degrees above which an edge is sharp (default 30)");
       command.add_option("--reach", args->reach,
                          "every contact reachable: the segment of this length along its outward normal misses the part "
                          "and the obstacles");

@@ -120,6 +120,44 @@ std::vector<Vector3> compute_vertex_normals(const Triangle_mesh& mesh) {
   return normals;
 }
 
+namespace {
+
+std::vector<Surface_crease> find_creases(const Triangle_mesh& mesh) {
+  struct Edge_use {
+    std::uint32_t a, b, triangle;
+  };
+  std::vector<Edge_use> uses;
+  uses.reserve(3 * mesh.size());
+  for (std::uint32_t t = 0; t < mesh.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = mesh.triangles[t][k], b = mesh.triangles[t][(k + 1) % 3];
+      uses.push_back({std::min(a, b), std::max(a, b), t});
+    }
+  std::sort(uses.begin(), uses.end(), [](const Edge_use& x, const Edge_use& y) {
+    return x.a != y.a ? x.a < y.a : x.b != y.b ? x.b < y.b : x.triangle < y.triangle;
+  });
+  const double one_degree = std::cos(std::numbers::pi / 180.0);
+  std::vector<Surface_crease> creases;
+  for (std::size_t i = 0; i < uses.size();) {
+    std::size_t j = i;
+    while (j < uses.size() && uses[j].a == uses[i].a && uses[j].b == uses[i].b) ++j;
+    double angle = std::numbers::pi;
+    if (j - i == 2) {
+      const Vector3 n1 = triangle_normal(mesh, uses[i].triangle), n2 = triangle_normal(mesh, uses[i + 1].triangle);
+      const double lengths = n1.norm() * n2.norm();
+      if (lengths > 0.0) {
+        const double cosine = std::clamp(n1.dot(n2) / lengths, -1.0, 1.0);
+        angle = cosine >= one_degree ? 0.0 : std::acos(cosine);
+      }
+    }
+    if (angle > 0.0) creases.push_back({mesh.vertices[uses[i].a], mesh.vertices[uses[i].b], angle});
+    i = j;
+  }
+  return creases;
+}
+
+}  // namespace
+
 Mesh_surface::Mesh_surface(const Triangle_mesh& mesh, Surface_normals normals)
     : m_mesh(&mesh), m_normals(normals), m_sampler(mesh) {
   m_diagonal = std::max(bounding_box(mesh).diagonal(), 1e-300);
@@ -127,6 +165,7 @@ Mesh_surface::Mesh_surface(const Triangle_mesh& mesh, Surface_normals normals)
   m_scene->add_mesh(mesh);
   m_scene->commit();
   if (normals == Surface_normals::interpolated) m_vertex_normals = compute_vertex_normals(mesh);
+  m_creases = find_creases(mesh);
 }
 
 Mesh_surface::~Mesh_surface() = default;

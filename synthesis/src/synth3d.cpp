@@ -196,41 +196,18 @@ std::pair<double, std::uint32_t> best_locators(const std::vector<Vector6>& rows,
   return best;
 }
 
-/// The sharp edges of a mesh in a uniform grid of cells of the margin's size: each edge is
-/// listed in every cell its box, grown by the margin, meets, so a point's own cell lists every
-/// sharp edge within the margin.
+/// The sharp edges of a surface (creases bending by more than the angle) in a uniform grid of
+/// cells at least twice the margin: each edge is listed in the 27 cells around samples spaced
+/// half a cell along it, so a point's own cell lists every sharp edge within the margin.
 class Sharp_edges {
  public:
-  Sharp_edges(const Triangle_mesh& mesh, double angle, double margin) : m_margin(margin) {
-    struct Edge_use {
-      std::uint32_t a, b, triangle;
-    };
-    std::vector<Edge_use> uses;
-    uses.reserve(3 * mesh.size());
-    for (std::uint32_t t = 0; t < mesh.size(); ++t)
-      for (int k = 0; k < 3; ++k) {
-        const std::uint32_t a = mesh.triangles[t][k], b = mesh.triangles[t][(k + 1) % 3];
-        uses.push_back({std::min(a, b), std::max(a, b), t});
-      }
-    std::sort(uses.begin(), uses.end(),
-              [](const Edge_use& x, const Edge_use& y) { return std::tie(x.a, x.b, x.triangle) < std::tie(y.a, y.b, y.triangle); });
-    const double cosine = std::cos(angle);
-    for (std::size_t i = 0; i < uses.size();) {
-      std::size_t j = i;
-      while (j < uses.size() && uses[j].a == uses[i].a && uses[j].b == uses[i].b) ++j;
-      bool sharp = j - i != 2;
-      if (!sharp) {
-        const Vector3 n1 = triangle_normal(mesh, uses[i].triangle), n2 = triangle_normal(mesh, uses[i + 1].triangle);
-        const double lengths = n1.norm() * n2.norm();
-        sharp = !(lengths > 0.0) || n1.dot(n2) < cosine * lengths;
-      }
-      if (sharp) m_segments.push_back({mesh.vertices[uses[i].a], mesh.vertices[uses[i].b]});
-      i = j;
-    }
+  Sharp_edges(const Mesh_surface& surface, double angle, double margin) : m_margin(margin) {
+    for (const Surface_crease& crease : surface.creases())
+      if (crease.angle > angle) m_segments.push_back({crease.from, crease.to});
     if (m_segments.empty() || !(margin > 0.0)) return;
     // cells of at least twice the margin: a point within the margin of an edge is then within
     // 0.56 cells of one of the samples spaced half a cell along it, so in a neighbouring cell
-    m_cell = std::max(2.0 * margin, bounding_box(mesh).diagonal() / 1000.0);
+    m_cell = std::max(2.0 * margin, surface.diagonal() / 1000.0);
     for (std::uint32_t e = 0; e < m_segments.size(); ++e) {
       const auto& [p, q] = m_segments[e];
       const int samples = 1 + static_cast<int>(std::ceil((q - p).norm() / (0.5 * m_cell)));
@@ -620,7 +597,7 @@ std::unique_ptr<Prepared> prepare(const Mesh_surface& surface, const Vector3& or
     prepared->region_sampler.emplace(mesh, prepared->candidate_triangles);
   }
   const double margin = c.edge_margin < 0.0 ? 0.01 * surface.diagonal() : c.edge_margin;
-  if (margin > 0.0) prepared->sharp_edges.emplace(mesh, c.sharp_angle, margin);
+  if (margin > 0.0) prepared->sharp_edges.emplace(surface, c.sharp_angle, margin);
   if (c.reach > 0.0) {
     prepared->reach_scene = std::make_unique<Ray_scene>(Ray_backend::embree);
     prepared->reach_scene->add_mesh(mesh);

@@ -38,6 +38,14 @@ enum class Surface_normals {
 /// returns "flat" or "interpolated".
 [[nodiscard]] std::string_view surface_normals_name(Surface_normals normals);
 
+/// An edge of the mesh where the surface bends: its end points and the angle between its two
+/// triangles' normals (pi for an open or non-manifold edge).
+struct Surface_crease {
+  Vector3 from = Vector3::Zero();
+  Vector3 to = Vector3::Zero();
+  double angle = 0.0;  ///< radians
+};
+
 /// A point of the surface with its contact normal.
 struct Surface_location {
   Surface_point where;                   ///< triangle and barycentric `(u, v)` of corners 1 and 2
@@ -99,6 +107,9 @@ class Mesh_surface {
   [[nodiscard]] const std::vector<Vector3>& vertex_normals() const { return m_vertex_normals; }
   /// returns the unit inward normal of triangle `triangle` (zero for a zero-area triangle).
   [[nodiscard]] Vector3 triangle_inward_normal(std::uint32_t triangle) const;
+  /// returns the edges bending by more than 1 degree, and every open or non-manifold edge
+  /// (found once, when the surface is built: a sort of the 3 n edge uses).
+  [[nodiscard]] const std::vector<Surface_crease>& creases() const { return m_creases; }
   /// returns the scene holding the mesh (geometry 0), for ray queries against the part.
   [[nodiscard]] const Ray_scene& scene() const { return *m_scene; }
 
@@ -108,6 +119,7 @@ class Mesh_surface {
   Area_sampler m_sampler;
   double m_diagonal = 1.0;
   std::vector<Vector3> m_vertex_normals;
+  std::vector<Surface_crease> m_creases;
   std::unique_ptr<Ray_scene> m_scene;
 };
 

@@ -18,14 +18,19 @@
 ///     of the primitive wrenches (Frank-Wolfe, 40 iterations), which guides the search toward
 ///     equilibrium.
 /// The verdict of every evaluated layout is the exact FC_Test_1 (SPEC 9). `r_ball` during the
-/// search is the support function's minimum over 512 fixed directions of R^6 (an upper bound
-/// of the true L1 `r_ball`, about 20 us per layout instead of Qhull's 20 ms); the returned
-/// layouts carry Qhull's value and are ranked by it.
+/// search is an upper bound of the L1 `r_ball`: the support function's minimum over 256 fixed
+/// directions of R^6, refined by 50 projected subgradient steps on the sphere from the six
+/// lowest (about 60 us per layout instead of Qhull's 20 ms). Every chain keeps max(4 top, 16)
+/// layouts for this objective, and the returned ones carry Qhull's value and are ranked by it.
+/// A long search exploits the bound's errors: on a sphere the best layout is 2 to 7 % below
+/// the regular tetrahedron's Qhull `r_ball`.
 ///
 /// Moves: one contact per move: with probability 0.1 a fresh area-uniform point of its
 /// allowed region, otherwise a tangent step of length `|N(0,1)| max(1e-3, 0.15 sqrt(T/T0))`
 /// times the bounding-box diagonal, back to the surface by the closest-point query; a move
-/// that violates a constraint is redrawn (50 times, then the state stays).
+/// that violates a constraint is redrawn (50 times, then the state stays). Past a convex edge
+/// the step turns around it (`Mesh_surface::step`). Contacts keep `edge_margin` away from
+/// sharp edges (default 1 % of the box diagonal), where the normal is ill defined.
 ///
 /// Budget (the semantics of `synth2d`): the thesis schedule (150 temperature steps, `100 n`
 /// moves per step, cooling 0.95, `T0` by eq. A.3, stagnation stop after 30 steps without a
@@ -49,8 +54,9 @@
 /// over every point of the allowed triangles, exact in the barycentric coordinates: three
 /// rows per triangle with flat normals, six with interpolated ones) is below 6 -- a sphere
 /// (every normal through the centre: rank 3), a surface of revolution with normals meeting
-/// the axis (rank 5). The rank is decided on the singular values in floating point (below
-/// 1e-9 of the largest is zero).
+/// the axis (rank 4 or 5). The rank is decided in floating point on the Gram matrix of the
+/// rows, each scaled to unit length: an eigenvalue below 1e-10 of the largest is zero (a
+/// singular value below 1e-5 of the largest), which leaves room for meshes stored in float.
 
 #include <poinsot/closure/spatial.h>
 #include <poinsot/closure/verdict.h>
