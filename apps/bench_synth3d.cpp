@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <cstdio>
 #include <memory>
 #include <sstream>
@@ -88,8 +89,8 @@ int run_bench(const Bench_arguments& args) {
               "0.95, stagnation stop) vs random search with the same number of evaluations; median of %d seed(s); %d "
               "threads\n\n",
               args.seeds, args.threads);
-  std::printf("| object | mode | n | SA s | evaluations | evals/s | first FC eval | first FC ms | SA best | RS best | "
-              "measure |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| object | mode | n | SA wall s | SA CPU s | evaluations | evals/s | first FC eval | first FC ms | SA best | RS best | "
+              "measure |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& name : names) {
     const auto load_start = std::chrono::steady_clock::now();
     const Bench_object object = make_object(name, args.models);
@@ -99,7 +100,7 @@ int run_bench(const Bench_arguments& args) {
     const Mesh_surface surface(object.mesh);
     const double prepare_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
     for (const bool fixture : {false, true}) {
-      std::vector<double> seconds, evaluations, rate, first, first_ms, sa_best, rs_best;
+      std::vector<double> seconds, cpu, evaluations, rate, first, first_ms, sa_best, rs_best;
       Spatial_synthesis_options options;
       options.fixture = fixture;
       options.contacts = fixture ? 7 : 4;
@@ -108,7 +109,9 @@ int run_bench(const Bench_arguments& args) {
       options.threads = args.threads;
       for (int seed = 1; seed <= args.seeds; ++seed) {
         options.seed = static_cast<std::uint64_t>(seed);
+        const std::clock_t cpu_start = std::clock();
         const Spatial_synthesis_result annealed = synthesise_spatial(surface, origin, r_max, options);
+        cpu.push_back(static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC);
         const Spatial_synthesis_result random =
             random_search_spatial(surface, origin, r_max, options, std::max(1LL, annealed.evaluations));
         seconds.push_back(annealed.seconds);
@@ -120,16 +123,19 @@ int run_bench(const Bench_arguments& args) {
         rs_best.push_back(random.feasible ? random.layouts.front().objective : NAN);
         if (annealed.proven_impossible) std::printf("(impossible: %s)\n", annealed.reason.c_str());
       }
-      std::printf("| %s | %s | %d | %.3f | %.0f | %.3g | %s | %.1f | %.4g | %.4g | %s |\n", object.name.c_str(),
-                  fixture ? "fixture" : "grasp mu 0.5", options.contacts, median(seconds), median(evaluations),
+      std::printf("| %s | %s | %d | %.3f | %.3f | %.0f | %.3g | %s | %.1f | %.4g | %.4g | %s |\n", object.name.c_str(),
+                  fixture ? "fixture" : "grasp mu 0.5", options.contacts, median(seconds), median(cpu), median(evaluations),
                   median(rate), count_text(median(first)).c_str(), median(first_ms), median(sa_best), median(rs_best),
                   fixture ? "det(G^T G), larger better" : "Q1, smaller better");
       std::fflush(stdout);
     }
-    std::printf("| %s | (mesh preparation: %.2f s) | | | | | | | | | |\n", object.name.c_str(), prepare_seconds);
+    std::printf("| %s | (mesh preparation: %.2f s) | | | | | | | | | | |\n", object.name.c_str(), prepare_seconds);
   }
-  std::printf("\nSA time includes re-checking every returned layout with FC_Test_1, FC_Test_2, ray shooting and "
-              "Qhull. first FC eval: evaluations of the fastest chain until its first closure layout.\n");
+  std::printf("\nSA time includes the search's set-up (sharp-edge grid; fixtures: the surface's locating rank) and "
+              "re-checking every returned layout with FC_Test_1, FC_Test_2, ray shooting and Qhull; CPU is the process's "
+              "over all threads. evals/s: per wall second. first FC eval: evaluations of the fastest chain until its "
+              "first closure layout; first FC ms: wall time from the call to it. Mesh preparation (once per mesh, not "
+              "in SA time): mass properties, Embree scene, creases.\n");
   return 0;
 }
 
