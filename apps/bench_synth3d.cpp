@@ -18,8 +18,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <cstdio>
+#include <ctime>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -85,12 +85,15 @@ int run_bench(const Bench_arguments& args) {
   std::stringstream list(args.objects);
   for (std::string item; std::getline(list, item, ',');)
     if (!item.empty()) names.push_back(item);
-  std::printf("poinsot bench synth3d: annealing (thesis schedule: 150 steps x 100 n moves shared by 4 chains, cooling "
-              "0.95, stagnation stop) vs random search with the same number of evaluations; median of %d seed(s); %d "
-              "threads\n\n",
-              args.seeds, args.threads);
-  std::printf("| object | mode | n | SA wall s | SA CPU s | evaluations | evals/s | first FC eval | first FC ms | SA best | RS best | "
-              "measure |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "poinsot bench synth3d: annealing (thesis schedule: 150 steps x 100 n moves shared by 4 chains, cooling "
+      "0.95, stagnation stop) vs random search with the same number of evaluations; median of %d seed(s); %d "
+      "threads\n\n",
+      args.seeds, args.threads);
+  std::printf(
+      "| object | mode | n | SA wall s | SA CPU s | evaluations | evals/s | first FC eval | first FC ms | SA best | RS "
+      "best | "
+      "measure |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& name : names) {
     const auto load_start = std::chrono::steady_clock::now();
     const Bench_object object = make_object(name, args.models);
@@ -124,18 +127,19 @@ int run_bench(const Bench_arguments& args) {
         if (annealed.proven_impossible) std::printf("(impossible: %s)\n", annealed.reason.c_str());
       }
       std::printf("| %s | %s | %d | %.3f | %.3f | %.0f | %.3g | %s | %.1f | %.4g | %.4g | %s |\n", object.name.c_str(),
-                  fixture ? "fixture" : "grasp mu 0.5", options.contacts, median(seconds), median(cpu), median(evaluations),
-                  median(rate), count_text(median(first)).c_str(), median(first_ms), median(sa_best), median(rs_best),
-                  fixture ? "det(G^T G), larger better" : "Q1, smaller better");
+                  fixture ? "fixture" : "grasp mu 0.5", options.contacts, median(seconds), median(cpu),
+                  median(evaluations), median(rate), count_text(median(first)).c_str(), median(first_ms),
+                  median(sa_best), median(rs_best), fixture ? "det(G^T G), larger better" : "Q1, smaller better");
       std::fflush(stdout);
     }
     std::printf("| %s | (mesh preparation: %.2f s) | | | | | | | | | | |\n", object.name.c_str(), prepare_seconds);
   }
-  std::printf("\nSA time includes the search's set-up (sharp-edge grid; fixtures: the surface's locating rank) and "
-              "re-checking every returned layout with FC_Test_1, FC_Test_2, ray shooting and Qhull; CPU is the process's "
-              "over all threads. evals/s: per wall second. first FC eval: evaluations of the fastest chain until its "
-              "first closure layout; first FC ms: wall time from the call to it. Mesh preparation (once per mesh, not "
-              "in SA time): mass properties, Embree scene, creases.\n");
+  std::printf(
+      "\nSA time includes the search's set-up (sharp-edge grid; fixtures: the surface's locating rank) and "
+      "re-checking every returned layout with FC_Test_1, FC_Test_2, ray shooting and Qhull; CPU is the process's "
+      "over all threads. evals/s: per wall second. first FC eval: evaluations of the fastest chain until its "
+      "first closure layout; first FC ms: wall time from the call to it. Mesh preparation (once per mesh, not "
+      "in SA time): mass properties, Embree scene, creases.\n");
   return 0;
 }
 

@@ -69,7 +69,8 @@ double parse_number(const std::string& text, const std::string& what) {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used == 0 || used != text.size() || !std::isfinite(value)) throw Error(what + ": '" + text + "' is not a finite number");
+  if (used == 0 || used != text.size() || !std::isfinite(value))
+    throw Error(what + ": '" + text + "' is not a finite number");
   return value;
 }
 
@@ -125,7 +126,9 @@ nlohmann::json number_or_null(double value) { return std::isfinite(value) ? nloh
 nlohmann::json problem_json(const Spatial_layout& layout, int cone_edges, std::size_t rank) {
   nlohmann::json contacts = nlohmann::json::array();
   for (const Contact_3& c : layout.grasp.contacts) {
-    nlohmann::json contact = {{"point", vector_json(c.point)}, {"normal", vector_json(c.normal)}, {"mu", c.mu},
+    nlohmann::json contact = {{"point", vector_json(c.point)},
+                              {"normal", vector_json(c.normal)},
+                              {"mu", c.mu},
                               {"model", std::string(contact_model_name(c.model))}};
     if (c.model == Contact_model::soft) contact["torsion"] = c.torsion;
     contacts.push_back(contact);
@@ -162,12 +165,13 @@ nlohmann::json layout_json(const Spatial_layout& layout, const Loaded_mesh& load
     nlohmann::json face = t < loaded.source_triangle.size() && loaded.source_triangle[t] != UINT32_MAX
                               ? nlohmann::json(loaded.source_triangle[t])
                               : nlohmann::json();
-    contacts.push_back({{"point", vector_json(c.location.point)},
-                        {"normal", vector_json(c.location.normal)},
-                        {"triangle", face},
-                        {"mesh_triangle", t},
-                        {"barycentric", {1.0 - c.location.where.u - c.location.where.v, c.location.where.u, c.location.where.v}},
-                        {"role", std::string(contact_role_name(c.role))}});
+    contacts.push_back(
+        {{"point", vector_json(c.location.point)},
+         {"normal", vector_json(c.location.normal)},
+         {"triangle", face},
+         {"mesh_triangle", t},
+         {"barycentric", {1.0 - c.location.where.u - c.location.where.v, c.location.where.u, c.location.where.v}},
+         {"role", std::string(contact_role_name(c.role))}});
   }
   nlohmann::json out = {{"rank", rank},
                         {"objective", number_or_null(layout.objective)},
@@ -203,7 +207,8 @@ void draw(const std::string& path, const Loaded_mesh& loaded, const Spatial_synt
       parts.push_back({name + (clamps.empty() ? "" : " locators"), colour,
                        contact_markers(holders, loaded.mesh, Marker_options{}, name)});
     if (!clamps.empty())
-      parts.push_back({name + " clamps", {0.5 * colour[0], 0.5 * colour[1], 0.5 * colour[2]},
+      parts.push_back({name + " clamps",
+                       {0.5 * colour[0], 0.5 * colour[1], 0.5 * colour[2]},
                        contact_markers(clamps, loaded.mesh, Marker_options{}, name)});
   }
   write_scene(path, parts);
@@ -212,12 +217,16 @@ void draw(const std::string& path, const Loaded_mesh& loaded, const Spatial_synt
 int run_synth3d(const Synth3d_arguments& args) {
   if (!args.out.empty()) check_scene_path(args.out);
   if (!(std::isfinite(args.mu) && args.mu >= 0.0)) throw Error("--mu must be finite and >= 0");
-  if (args.soft && !(std::isfinite(*args.soft) && *args.soft > 0.0)) throw Error("--soft: the torsion GAMMA must be > 0");
-  if (args.soft && args.fixture) throw Error("--soft and --fixture exclude each other (fixture contacts are frictionless)");
+  if (args.soft && !(std::isfinite(*args.soft) && *args.soft > 0.0))
+    throw Error("--soft: the torsion GAMMA must be > 0");
+  if (args.soft && args.fixture)
+    throw Error("--soft and --fixture exclude each other (fixture contacts are frictionless)");
   if (args.clamps && !args.fixture) throw Error("--clamps needs --fixture");
-  if (!(std::isfinite(args.min_spacing) && args.min_spacing >= 0.0)) throw Error("--min-spacing must be finite and >= 0");
+  if (!(std::isfinite(args.min_spacing) && args.min_spacing >= 0.0))
+    throw Error("--min-spacing must be finite and >= 0");
   if (!(std::isfinite(args.reach) && args.reach >= 0.0)) throw Error("--reach must be finite and >= 0");
-  if (!args.obstacles.empty() && args.reach <= 0.0) throw Error("--obstacle needs --reach L (the obstacles block the reach rays)");
+  if (!args.obstacles.empty() && args.reach <= 0.0)
+    throw Error("--obstacle needs --reach L (the obstacles block the reach rays)");
   if (!(std::isfinite(args.distinct) && args.distinct >= 0.0)) throw Error("--distinct must be finite and >= 0");
   if (!(args.cooling > 0.0 && args.cooling < 1.0)) throw Error("--cooling must be in (0, 1)");
   if (!(std::isfinite(args.scale) && args.scale > 0.0)) throw Error("--scale must be finite and > 0");
@@ -251,7 +260,8 @@ int run_synth3d(const Synth3d_arguments& args) {
   options.schedule.max_evaluations = args.max_evaluations;
   options.constraints.min_spacing = args.min_spacing;
   if (args.edge_margin) {
-    if (!(std::isfinite(*args.edge_margin) && *args.edge_margin >= 0.0)) throw Error("--edge-margin must be finite and >= 0");
+    if (!(std::isfinite(*args.edge_margin) && *args.edge_margin >= 0.0))
+      throw Error("--edge-margin must be finite and >= 0");
     options.constraints.edge_margin = *args.edge_margin;
   }
   if (!(args.sharp_angle >= 0.0 && args.sharp_angle <= 180.0)) throw Error("--sharp-angle must be in [0, 180] degrees");
@@ -273,7 +283,8 @@ int run_synth3d(const Synth3d_arguments& args) {
                       [&](const auto& range) { return face >= range.first && face <= range.second; }))
         options.constraints.triangles.push_back(t);
     }
-    if (options.constraints.triangles.empty()) throw Error("--region faces: no face of the mesh file has those numbers");
+    if (options.constraints.triangles.empty())
+      throw Error("--region faces: no face of the mesh file has those numbers");
   }
   if (args.support_distance) {
     Vector3 normal = Vector3::UnitZ();
@@ -301,14 +312,15 @@ int run_synth3d(const Synth3d_arguments& args) {
   progress.finish();
 
   nlohmann::json output = {
-      {"mesh", {{"source", args.mesh},
-                {"triangles", loaded.mesh.size()},
-                {"closed", loaded.report.closed},
-                {"volume", loaded.volume},
-                {"area", surface.area()},
-                {"origin", vector_json(loaded.origin)},
-                {"r_max", loaded.r_max},
-                {"normals", std::string(surface_normals_name(normals))}}},
+      {"mesh",
+       {{"source", args.mesh},
+        {"triangles", loaded.mesh.size()},
+        {"closed", loaded.report.closed},
+        {"volume", loaded.volume},
+        {"area", surface.area()},
+        {"origin", vector_json(loaded.origin)},
+        {"r_max", loaded.r_max},
+        {"normals", std::string(surface_normals_name(normals))}}},
       {"contacts", options.contacts},
       {"mu", options.mu},
       {"model", std::string(contact_model_name(options.model))},
@@ -335,22 +347,23 @@ int run_synth3d(const Synth3d_arguments& args) {
   output["distinct_distance"] = result.distinct_distance;
   nlohmann::json chains = nlohmann::json::array();
   for (const Chain_summary& chain : result.chains)
-    chains.push_back({{"evaluations", chain.evaluations},
-                      {"first_closure_evaluation",
-                       chain.first_closure_evaluation >= 0 ? nlohmann::json(chain.first_closure_evaluation) : nlohmann::json()},
-                      {"initial_temperature", chain.initial_temperature},
-                      {"temperature_steps", chain.temperature_steps},
-                      {"stop_reason", chain.stop_reason}});
-  output["search"] = {{"method", "simulated_annealing"},
-                      {"seed", options.seed},
-                      {"chains", options.chains},
-                      {"evaluations", result.evaluations},
-                      {"first_closure_evaluation", result.first_closure_evaluation >= 0
-                                                       ? nlohmann::json(result.first_closure_evaluation)
-                                                       : nlohmann::json()},
-                      {"first_closure_seconds", number_or_null(result.first_closure_seconds)},
-                      {"seconds", result.seconds},
-                      {"per_chain", chains}};
+    chains.push_back(
+        {{"evaluations", chain.evaluations},
+         {"first_closure_evaluation",
+          chain.first_closure_evaluation >= 0 ? nlohmann::json(chain.first_closure_evaluation) : nlohmann::json()},
+         {"initial_temperature", chain.initial_temperature},
+         {"temperature_steps", chain.temperature_steps},
+         {"stop_reason", chain.stop_reason}});
+  output["search"] = {
+      {"method", "simulated_annealing"},
+      {"seed", options.seed},
+      {"chains", options.chains},
+      {"evaluations", result.evaluations},
+      {"first_closure_evaluation",
+       result.first_closure_evaluation >= 0 ? nlohmann::json(result.first_closure_evaluation) : nlohmann::json()},
+      {"first_closure_seconds", number_or_null(result.first_closure_seconds)},
+      {"seconds", result.seconds},
+      {"per_chain", chains}};
   nlohmann::json warnings = nlohmann::json::array();
   for (const std::string& warning : loaded.report.warnings) warnings.push_back(warning);
   for (const std::string& warning : result.warnings) warnings.push_back(warning);
@@ -368,26 +381,32 @@ const Command_registration registration{
     [](CLI::App& command) {
       auto args = std::make_shared<Synth3d_arguments>();
       command.add_option("mesh", args->mesh, "mesh file (OBJ, STL, PLY, OFF, glTF/GLB, ...)")->required();
-      command.add_option("--contacts,-n", args->contacts, "number of contacts, 1 to 16 (default 4, or 7 with --fixture)")
+      command
+          .add_option("--contacts,-n", args->contacts, "number of contacts, 1 to 16 (default 4, or 7 with --fixture)")
           ->check(integer_range<long long>(1, 16));
       command.add_option("--mu", args->mu, "Coulomb friction of every contact (default 0.5)");
-      command.add_option("--soft", args->soft, "soft-finger contacts with torsional friction GAMMA (a length, model units)");
-      command.add_flag("--fixture", args->fixture, "fixture mode: frictionless locators and clamps (mu = 0), 7 by default");
+      command.add_option("--soft", args->soft,
+                         "soft-finger contacts with torsional friction GAMMA (a length, model units)");
+      command.add_flag("--fixture", args->fixture,
+                       "fixture mode: frictionless locators and clamps (mu = 0), 7 by default");
       command.add_option("--clamps", args->clamps, "fixture mode: how many contacts are clamps, 0 to 10 (default 1)")
           ->check(integer_range<long long>(0, 10));
-      command.add_option("--objective", args->objective,
-                         "q1 (default: FC_Test_1 Q1, contacts in canonical order), q2 (FC_Test_2, order-free), rball "
-                         "(Ferrari-Canny L1), dopt (fixtures, the default there: D-optimal locating matrix)")
+      command
+          .add_option("--objective", args->objective,
+                      "q1 (default: FC_Test_1 Q1, contacts in canonical order), q2 (FC_Test_2, order-free), rball "
+                      "(Ferrari-Canny L1), dopt (fixtures, the default there: D-optimal locating matrix)")
           ->check(CLI::IsMember({"q1", "q2", "rball", "dopt"}));
-      command.add_option("--normals", args->normals, "contact normals: flat (triangle normals, default) or interpolated")
+      command
+          .add_option("--normals", args->normals, "contact normals: flat (triangle normals, default) or interpolated")
           ->check(CLI::IsMember({"flat", "interpolated"}));
       command.add_option("--region", args->regions,
                          "allowed region (repeatable; a union within a kind, an intersection across kinds): "
                          "cone:X,Y,Z,DEG (outward normal within DEG of X,Y,Z), box:X0,Y0,Z0,X1,Y1,Z1, "
                          "faces:A-B,C,... (the file's face numbers)");
       command.add_option("--min-spacing", args->min_spacing, "least distance between two contacts");
-      command.add_option("--edge-margin", args->edge_margin,
-                         "least distance from a contact to a sharp edge (default 1% of the box diagonal; 0 allows edges)");
+      command.add_option(
+          "--edge-margin", args->edge_margin,
+          "least distance from a contact to a sharp edge (default 1% of the box diagonal; 0 allows edges)");
       command.add_option("--sharp-angle", args->sharp_angle,
                          "dihedral angle in degrees above which an edge is sharp (default 30)");
       command.add_option("--reach", args->reach,
@@ -400,24 +419,31 @@ const Command_registration registration{
           ->expected(3);
       command.add_option("--top", args->top, "distinct layouts returned, 1 to 1000 (default 1)")
           ->check(integer_range<long long>(1, 1000));
-      command.add_option("--distinct", args->distinct,
-                         "least Hausdorff distance between returned layouts' contact sets (default 5% of the box diagonal)");
+      command.add_option(
+          "--distinct", args->distinct,
+          "least Hausdorff distance between returned layouts' contact sets (default 5% of the box diagonal)");
       add_seed_option(command, args->seed, "random seed, 0 to 2^64-1 (same seed, same layouts on any thread count)");
       add_threads_option(command, args->threads);
-      command.add_option("--chains", args->chains, "independent annealing chains, 1 to 256 (default 4; fixed whatever --threads)")
+      command
+          .add_option("--chains", args->chains,
+                      "independent annealing chains, 1 to 256 (default 4; fixed whatever --threads)")
           ->check(integer_range<long long>(1, 256));
       command.add_option("--edges", args->edges, "friction pyramid edges m, 3 to 1024 (default 12)")
           ->check(integer_range<long long>(3, 1024));
       command.add_option("--steps", args->steps, "temperature steps, 1 to 1e6 (default 150)")
           ->check(integer_range<long long>(1, 1000000));
-      command.add_option("--moves", args->moves, "moves per temperature step over all chains, 1 to 1e9 (default 100 n)")
+      command
+          .add_option("--moves", args->moves, "moves per temperature step over all chains, 1 to 1e9 (default 100 n)")
           ->check(integer_range<long long>(1, 1000000000));
       command.add_option("--cooling", args->cooling, "cooling factor in (0, 1) (default 0.95)");
-      command.add_option("--stagnation", args->stagnation,
-                         "stop a chain after this many steps without a 0.01% gain, 0 to 1e6 (default 30; 0: full schedule)")
+      command
+          .add_option(
+              "--stagnation", args->stagnation,
+              "stop a chain after this many steps without a 0.01% gain, 0 to 1e6 (default 30; 0: full schedule)")
           ->check(integer_range<long long>(0, 1000000));
-      command.add_option("--max-evaluations", args->max_evaluations,
-                         "stop after this many evaluations over all chains, 0 to 1e12 (0: no limit)")
+      command
+          .add_option("--max-evaluations", args->max_evaluations,
+                      "stop after this many evaluations over all chains, 0 to 1e12 (0: no limit)")
           ->check(integer_range<long long>(0, 1000000000000LL));
       command.add_option("--scale", args->scale, "multiply coordinates (unit change)");
       command.add_flag("--no-self-intersection-check", args->no_self_check, "skip the self-intersection test");

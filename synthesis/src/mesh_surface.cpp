@@ -201,7 +201,8 @@ Surface_location Mesh_surface::at(const Surface_point& where) const {
 
 Surface_location Mesh_surface::sample(Random& random) const { return at(m_sampler.sample(random)); }
 
-Surface_location Mesh_surface::closest(const Vector3& point, double max_distance, const Surface_location& fallback) const {
+Surface_location Mesh_surface::closest(const Vector3& point, double max_distance,
+                                       const Surface_location& fallback) const {
   const std::optional<Closest_point> found = m_scene->closest_point(point, max_distance);
   if (!found) return fallback;
   const auto [a, b, c] = m_mesh->corners(found->triangle);

@@ -22,10 +22,14 @@ namespace poinsot {
 
 std::string_view objective_name(Spatial_objective objective) {
   switch (objective) {
-    case Spatial_objective::q1: return "q1";
-    case Spatial_objective::q2: return "q2";
-    case Spatial_objective::r_ball: return "rball";
-    case Spatial_objective::d_optimal: return "dopt";
+    case Spatial_objective::q1:
+      return "q1";
+    case Spatial_objective::q2:
+      return "q2";
+    case Spatial_objective::r_ball:
+      return "rball";
+    case Spatial_objective::d_optimal:
+      return "dopt";
   }
   return "q1";
 }
@@ -40,9 +44,12 @@ Spatial_objective parse_spatial_objective(std::string_view name) {
 
 std::string_view contact_role_name(Contact_role role) {
   switch (role) {
-    case Contact_role::finger: return "finger";
-    case Contact_role::locator: return "locator";
-    case Contact_role::clamp: return "clamp";
+    case Contact_role::finger:
+      return "finger";
+    case Contact_role::locator:
+      return "locator";
+    case Contact_role::clamp:
+      return "clamp";
   }
   return "finger";
 }
@@ -266,7 +273,7 @@ struct Prepared {
   double distinct = 0.0;
   std::vector<Vector3> cone_directions;  ///< unit
   std::vector<double> cone_cosines;
-  std::vector<char> triangle_allowed;    ///< empty: every triangle
+  std::vector<char> triangle_allowed;  ///< empty: every triangle
   std::vector<std::uint32_t> candidate_triangles;
   std::optional<Area_sampler> region_sampler;
   std::unique_ptr<Ray_scene> reach_scene;
@@ -395,9 +402,9 @@ class Chain_problem {
     const int k = static_cast<int>(random.index(static_cast<std::uint64_t>(m_n)));
     const double sigma = std::max(1e-3, 0.15 * std::sqrt(ratio)) * m_prepared.surface->diagonal();
     for (int attempt = 0; attempt < 50; ++attempt) {
-      const Surface_location candidate = random.uniform() < 0.1
-                                             ? m_prepared.sample(random)
-                                             : m_prepared.surface->step(state[k], sigma * std::abs(random.normal()), random);
+      const Surface_location candidate =
+          random.uniform() < 0.1 ? m_prepared.sample(random)
+                                 : m_prepared.surface->step(state[k], sigma * std::abs(random.normal()), random);
       if (!m_prepared.allowed(candidate)) continue;
       next[k] = candidate;
       if (spacing_ok(next, k, m_n)) return next;
@@ -526,7 +533,8 @@ void validate(const Spatial_synthesis_options& options, const Mesh_surface& surf
     if (t >= surface.mesh().size())
       throw Error("synth3d: allowed triangle " + std::to_string(t) + " is not in the mesh (" +
                   std::to_string(surface.mesh().size()) + " triangles)");
-  if (!(std::isfinite(c.min_spacing) && c.min_spacing >= 0.0)) throw Error("synth3d: minimum spacing must be finite and >= 0");
+  if (!(std::isfinite(c.min_spacing) && c.min_spacing >= 0.0))
+    throw Error("synth3d: minimum spacing must be finite and >= 0");
   if (!std::isfinite(c.edge_margin)) throw Error("synth3d: the edge margin must be finite");
   if (!(c.sharp_angle >= 0.0 && c.sharp_angle <= std::numbers::pi))
     throw Error("synth3d: the sharp-edge angle must be in [0, 180] degrees");
@@ -699,8 +707,10 @@ Surface_locating_rank surface_locating_rank(const Mesh_surface& surface, const V
   for (int i = 5; i >= 0; --i) {
     const double value = std::max(eigen.eigenvalues()[i], 0.0);
     result.singular_values.push_back(std::sqrt(value));
-    if (value > 1e-10 * largest && largest > 0.0) ++result.rank;
-    else null_vectors.push_back(eigen.eigenvectors().col(i));
+    if (value > 1e-10 * largest && largest > 0.0)
+      ++result.rank;
+    else
+      null_vectors.push_back(eigen.eigenvectors().col(i));
   }
   if (result.rank < 6 && !null_vectors.empty()) result.free_motion = describe_free_motion(null_vectors, origin, r_max);
   return result;
@@ -718,7 +728,8 @@ std::string impossibility(const Prepared& prepared, Spatial_synthesis_result& re
   const bool frictionless = prepared.mu == 0.0 && options.model == Contact_model::hard;
   if (frictionless && n < 7) {
     reason << "form closure of a rigid part in 3D needs at least 7 frictionless contacts; " << n
-           << " cannot close it (their " << n << " contact wrenches cannot positively span the 6-dimensional wrench space)";
+           << " cannot close it (their " << n
+           << " contact wrenches cannot positively span the 6-dimensional wrench space)";
     return reason.str();
   }
   if (wrenches < 7) {
@@ -733,12 +744,13 @@ std::string impossibility(const Prepared& prepared, Spatial_synthesis_result& re
   if (frictionless) {
     const Surface_locating_rank rank =
         surface_locating_rank(*prepared.surface, prepared.origin, prepared.r_max, prepared.candidate_triangles);
-    result.surface_conditioning = rank.singular_values.front() > 0.0 ? rank.singular_values.back() / rank.singular_values.front() : 0.0;
+    result.surface_conditioning =
+        rank.singular_values.front() > 0.0 ? rank.singular_values.back() / rank.singular_values.front() : 0.0;
     if (rank.rank < 6) {
       reason << "form closure is impossible on this surface: the locating matrix of every set of frictionless contacts "
              << (prepared.candidate_triangles.empty() ? "on it" : "in the allowed regions") << " has rank at most "
-             << rank.rank << " < 6 (" << surface_normals_name(prepared.surface->normals()) << " normals): "
-             << rank.free_motion << " (add friction, or fixture another face or shape)";
+             << rank.rank << " < 6 (" << surface_normals_name(prepared.surface->normals())
+             << " normals): " << rank.free_motion << " (add friction, or fixture another face or shape)";
       return reason.str();
     }
     if (*result.surface_conditioning < 1e-2) {
@@ -792,10 +804,18 @@ Spatial_layout finish_layout(const Prepared& prepared, const Archived& archived,
     layout.locating = summary;
   }
   switch (options.objective) {
-    case Spatial_objective::q1: layout.objective = layout.fc1.quality.q1.value_or(NAN); break;
-    case Spatial_objective::q2: layout.objective = layout.fc2.quality.q2.value_or(NAN); break;
-    case Spatial_objective::r_ball: layout.objective = layout.hull.quality.r_ball_l1.value_or(0.0); break;
-    case Spatial_objective::d_optimal: layout.objective = layout.locating ? layout.locating->det_gtg : 0.0; break;
+    case Spatial_objective::q1:
+      layout.objective = layout.fc1.quality.q1.value_or(NAN);
+      break;
+    case Spatial_objective::q2:
+      layout.objective = layout.fc2.quality.q2.value_or(NAN);
+      break;
+    case Spatial_objective::r_ball:
+      layout.objective = layout.hull.quality.r_ball_l1.value_or(0.0);
+      break;
+    case Spatial_objective::d_optimal:
+      layout.objective = layout.locating ? layout.locating->det_gtg : 0.0;
+      break;
   }
   return layout;
 }
@@ -904,7 +924,8 @@ Spatial_synthesis_result run(const Mesh_surface& surface, const Vector3& origin,
     if (summary.first_closure_evaluation >= 0 &&
         (result.first_closure_evaluation < 0 || summary.first_closure_evaluation < result.first_closure_evaluation))
       result.first_closure_evaluation = summary.first_closure_evaluation;
-    if (first_seconds[c] >= 0.0 && (result.first_closure_seconds < 0.0 || first_seconds[c] < result.first_closure_seconds))
+    if (first_seconds[c] >= 0.0 &&
+        (result.first_closure_seconds < 0.0 || first_seconds[c] < result.first_closure_seconds))
       result.first_closure_seconds = first_seconds[c];
   }
   result.chains = std::move(summaries);

@@ -28,7 +28,8 @@ void expect_on_surface(const Mesh_surface& surface, const Surface_location& loca
   EXPECT_GE(location.where.v, 0.0);
   EXPECT_LE(location.where.u + location.where.v, 1.0 + 1e-15);
   const auto [a, b, c] = mesh.corners(location.where.triangle);
-  const Vector3 expected = (1.0 - location.where.u - location.where.v) * a + location.where.u * b + location.where.v * c;
+  const Vector3 expected =
+      (1.0 - location.where.u - location.where.v) * a + location.where.u * b + location.where.v * c;
   EXPECT_LT((expected - location.point).norm(), 1e-14 * surface.diagonal());
   EXPECT_LT(distance_to_triangle_plane(mesh, location), 1e-14 * surface.diagonal());
   EXPECT_NEAR(location.normal.norm(), 1.0, 1e-14);

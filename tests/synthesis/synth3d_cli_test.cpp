@@ -88,7 +88,8 @@ TEST_F(Synth3dCli, GraspLayoutsCarryTheirQualities) {
     const std::string problem = file("grasp.json", layout["problem"].dump());
     const testing::Cli_run check = run("check3d '" + problem + "' --method fc2");
     ASSERT_EQ(check.status, 0) << check.err;
-    EXPECT_NEAR(nlohmann::json::parse(check.out)["quality"]["q2"].get<double>(), layout["quality"]["q2"].get<double>(), 1e-12);
+    EXPECT_NEAR(nlohmann::json::parse(check.out)["quality"]["q2"].get<double>(), layout["quality"]["q2"].get<double>(),
+                1e-12);
   }
 }
 
@@ -122,9 +123,9 @@ TEST_F(Synth3dCli, SameSeedSameLayoutsOnOneAndTwoThreads) {
 }
 
 TEST_F(Synth3dCli, RegionsAndSpacingOnTheCommandLine) {
-  const testing::Cli_run r = run("synth3d '" + cube() +
-                                 "' --contacts 4 --region box:0.4,-1,-1,2,2,2 --min-spacing 0.5 --support-distance 0.1 --top 3" +
-                                 quick);
+  const testing::Cli_run r =
+      run("synth3d '" + cube() +
+          "' --contacts 4 --region box:0.4,-1,-1,2,2,2 --min-spacing 0.5 --support-distance 0.1 --top 3" + quick);
   ASSERT_EQ(r.status, 0) << r.err;
   for (const nlohmann::json& layout : nlohmann::json::parse(r.out)["layouts"])
     for (const nlohmann::json& contact : layout["contacts"]) {
@@ -148,18 +149,26 @@ TEST_F(Synth3dCli, RegionsAndSpacingOnTheCommandLine) {
 
 TEST_F(Synth3dCli, BadOptionsExitTwoWithOneLine) {
   const std::string mesh = cube();
-  for (const std::string& arguments :
-       {std::string("synth3d '") + mesh + "' --contacts 0", std::string("synth3d '") + mesh + "' --contacts 17",
-        std::string("synth3d '") + mesh + "' --mu -1", std::string("synth3d '") + mesh + "' --soft 0",
-        std::string("synth3d '") + mesh + "' --objective dopt", std::string("synth3d '") + mesh + "' --objective best",
-        std::string("synth3d '") + mesh + "' --region sphere:1,2", std::string("synth3d '") + mesh + "' --region cone:0,0,1",
-        std::string("synth3d '") + mesh + "' --region box:1,1,1,0,0,0", std::string("synth3d '") + mesh + "' --region faces:99",
-        std::string("synth3d '") + mesh + "' --min-spacing -1", std::string("synth3d '") + mesh + "' --seed -1",
-        std::string("synth3d '") + mesh + "' --threads 300", std::string("synth3d '") + mesh + "' --fixture --soft 0.1",
-        std::string("synth3d '") + mesh + "' --fixture --clamps 3", std::string("synth3d '") + mesh + "' --out ''",
-        std::string("synth3d '") + mesh + "' --out '" + (m_dir / "x.stl").string() + "'",
-        std::string("synth3d '") + mesh + "' --min-spacing 5", std::string("synth3d '") + (m_dir / "none.obj").string() + "'",
-        std::string("synth3d")}) {
+  for (const std::string& arguments : {std::string("synth3d '") + mesh + "' --contacts 0",
+                                       std::string("synth3d '") + mesh + "' --contacts 17",
+                                       std::string("synth3d '") + mesh + "' --mu -1",
+                                       std::string("synth3d '") + mesh + "' --soft 0",
+                                       std::string("synth3d '") + mesh + "' --objective dopt",
+                                       std::string("synth3d '") + mesh + "' --objective best",
+                                       std::string("synth3d '") + mesh + "' --region sphere:1,2",
+                                       std::string("synth3d '") + mesh + "' --region cone:0,0,1",
+                                       std::string("synth3d '") + mesh + "' --region box:1,1,1,0,0,0",
+                                       std::string("synth3d '") + mesh + "' --region faces:99",
+                                       std::string("synth3d '") + mesh + "' --min-spacing -1",
+                                       std::string("synth3d '") + mesh + "' --seed -1",
+                                       std::string("synth3d '") + mesh + "' --threads 300",
+                                       std::string("synth3d '") + mesh + "' --fixture --soft 0.1",
+                                       std::string("synth3d '") + mesh + "' --fixture --clamps 3",
+                                       std::string("synth3d '") + mesh + "' --out ''",
+                                       std::string("synth3d '") + mesh + "' --out '" + (m_dir / "x.stl").string() + "'",
+                                       std::string("synth3d '") + mesh + "' --min-spacing 5",
+                                       std::string("synth3d '") + (m_dir / "none.obj").string() + "'",
+                                       std::string("synth3d")}) {
     const testing::Cli_run r = run(arguments);
     EXPECT_EQ(r.status, 2) << arguments << "\n" << r.err;
     EXPECT_TRUE(r.out.empty()) << arguments;

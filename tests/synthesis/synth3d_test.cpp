@@ -103,7 +103,8 @@ TEST(Synth3d, CubeFixtureOfSevenFrictionlessContactsIsFormClosure) {
     // away from the cube's edges (the default margin: 1 % of the diagonal)
     for (const Contact_3& c : layout.grasp.contacts) {
       int on_boundary = 0;
-      for (int k = 0; k < 3; ++k) on_boundary += c.point[k] < 0.01 * std::sqrt(3.0) || c.point[k] > 1 - 0.01 * std::sqrt(3.0);
+      for (int k = 0; k < 3; ++k)
+        on_boundary += c.point[k] < 0.01 * std::sqrt(3.0) || c.point[k] > 1 - 0.01 * std::sqrt(3.0);
       EXPECT_EQ(on_boundary, 1) << c.point.transpose();
     }
   }
@@ -344,7 +345,8 @@ std::pair<double, double> median_q1(const Part& object, const Mesh_surface& surf
     options.schedule.moves_per_step = 100;
     options.schedule.stagnation_steps = 0;
     const Spatial_synthesis_result a = synthesise_spatial(surface, object.origin, object.r_max, options);
-    const Spatial_synthesis_result r = random_search_spatial(surface, object.origin, object.r_max, options, a.evaluations);
+    const Spatial_synthesis_result r =
+        random_search_spatial(surface, object.origin, object.r_max, options, a.evaluations);
     annealed.push_back(a.feasible ? a.layouts.front().objective : 1e9);
     random.push_back(r.feasible ? r.layouts.front().objective : 1e9);
   }
@@ -368,8 +370,8 @@ TEST(Synth3d, AnnealingBeatsRandomSearchAtEqualEvaluations) {
   const Part duck{loaded.mesh, loaded.origin, loaded.r_max};
   const Mesh_surface duck_surface(duck.mesh);
   const auto [duck_annealed, duck_random] = median_q1(duck, duck_surface, 5);
-  std::printf("duck, 4 contacts, mu 0.3, 3 000 evaluations: median best Q1 annealing %.4f, random %.4f\n", duck_annealed,
-              duck_random);
+  std::printf("duck, 4 contacts, mu 0.3, 3 000 evaluations: median best Q1 annealing %.4f, random %.4f\n",
+              duck_annealed, duck_random);
   EXPECT_LT(duck_annealed, duck_random);
 }
 
@@ -385,7 +387,7 @@ TEST(Synth3d, BadOptionsThrowProjectErrors) {
   fails([](Spatial_synthesis_options& o) { o.contacts = 17; });
   fails([](Spatial_synthesis_options& o) { o.mu = -0.1; });
   fails([](Spatial_synthesis_options& o) { o.mu = NAN; });
-  fails([](Spatial_synthesis_options& o) { o.model = Contact_model::soft; });  // no torsion
+  fails([](Spatial_synthesis_options& o) { o.model = Contact_model::soft; });               // no torsion
   fails([](Spatial_synthesis_options& o) { o.objective = Spatial_objective::d_optimal; });  // not a fixture
   fails([](Spatial_synthesis_options& o) { o.fixture = true, o.contacts = 7, o.clamps = 2; });
   fails([](Spatial_synthesis_options& o) { o.top = 0; });

@@ -48,9 +48,9 @@ struct Surface_crease {
 
 /// A point of the surface with its contact normal.
 struct Surface_location {
-  Surface_point where;                   ///< triangle and barycentric `(u, v)` of corners 1 and 2
-  Vector3 point = Vector3::Zero();       ///< `(1 - u - v) a + u b + v c`
-  Vector3 normal = Vector3::UnitZ();     ///< unit inward normal (SPEC 1: the pushing direction)
+  Surface_point where;                ///< triangle and barycentric `(u, v)` of corners 1 and 2
+  Vector3 point = Vector3::Zero();    ///< `(1 - u - v) a + u b + v c`
+  Vector3 normal = Vector3::UnitZ();  ///< unit inward normal (SPEC 1: the pushing direction)
 };
 
 /// Area-uniform samples over a subset of a mesh's triangles (all of them by default).
@@ -96,7 +96,8 @@ class Mesh_surface {
   [[nodiscard]] Surface_location sample(Random& random) const;
   /// returns the surface point closest to `point` among those within `max_distance` (finite:
   /// the query's cost grows with it), or the point `fallback` when there is none.
-  [[nodiscard]] Surface_location closest(const Vector3& point, double max_distance, const Surface_location& fallback) const;
+  [[nodiscard]] Surface_location closest(const Vector3& point, double max_distance,
+                                         const Surface_location& fallback) const;
   /// returns the point reached from `from` by a step of `length` (model units) in a uniformly
   /// random direction of its triangle's plane, returned to the surface by the closest-point
   /// query (edges are crossed freely; on a convex part the step wraps around it).
@@ -129,7 +130,7 @@ class Mesh_surface {
 
 /// returns barycentric `(u, v)` of the point of triangle `(a, b, c)` nearest to `p`'s
 /// projection on its plane, clamped into the triangle. Floating point.
-[[nodiscard]] Surface_point barycentric_in_triangle(const Vector3& p, const Vector3& a, const Vector3& b, const Vector3& c,
-                                                    std::uint32_t triangle);
+[[nodiscard]] Surface_point barycentric_in_triangle(const Vector3& p, const Vector3& a, const Vector3& b,
+                                                    const Vector3& c, std::uint32_t triangle);
 
 }  // namespace poinsot

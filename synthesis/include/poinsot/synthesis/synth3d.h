@@ -112,7 +112,7 @@ struct Surface_constraints {
   /// polygon corners likewise); negative: 1 % of the bounding-box diagonal; 0: allowed
   double edge_margin = -1.0;
   double sharp_angle = 0.5235987755982988;  ///< radians (30 degrees)
-  double min_spacing = 0.0;              ///< least distance between two contacts (model units, >= 0)
+  double min_spacing = 0.0;                 ///< least distance between two contacts (model units, >= 0)
   /// reachability: the segment from each contact along its outward normal, of this length, is
   /// free of the part and of `obstacles` (Embree occlusion; 0: not checked)
   double reach = 0.0;
@@ -124,21 +124,21 @@ struct Surface_constraints {
 
 /// The synthesis request.
 struct Spatial_synthesis_options {
-  int contacts = 4;                          ///< number of contacts `n`
-  double mu = 0.5;                           ///< friction of every contact (0 in fixture mode)
-  Contact_model model = Contact_model::hard; ///< soft: torsional friction `torsion` (SPEC 9)
-  double torsion = 0.0;                      ///< `gamma` of soft contacts, a length > 0
-  bool fixture = false;                      ///< frictionless locators and clamps (SPEC 11); forces mu = 0
-  int clamps = 1;                            ///< fixture mode: contacts that are clamps (0 to n - 6)
+  int contacts = 4;                           ///< number of contacts `n`
+  double mu = 0.5;                            ///< friction of every contact (0 in fixture mode)
+  Contact_model model = Contact_model::hard;  ///< soft: torsional friction `torsion` (SPEC 9)
+  double torsion = 0.0;                       ///< `gamma` of soft contacts, a length > 0
+  bool fixture = false;                       ///< frictionless locators and clamps (SPEC 11); forces mu = 0
+  int clamps = 1;                             ///< fixture mode: contacts that are clamps (0 to n - 6)
   Spatial_objective objective = Spatial_objective::q1;
-  Cone_options_3 cone;                       ///< friction pyramid (m = 12)
+  Cone_options_3 cone;  ///< friction pyramid (m = 12)
   Surface_constraints constraints;
-  int top = 1;                               ///< distinct layouts returned (>= 1)
-  double distinct_distance = 0.0;            ///< least Hausdorff distance between returned layouts; 0: 5 % of the box diagonal
+  int top = 1;                     ///< distinct layouts returned (>= 1)
+  double distinct_distance = 0.0;  ///< least Hausdorff distance between returned layouts; 0: 5 % of the box diagonal
   std::uint64_t seed = 1;
-  int chains = 4;                            ///< independent annealing chains (>= 1), fixed whatever the threads
-  int threads = 0;                           ///< worker threads; 0: all cores
-  Annealing_schedule schedule;               ///< the thesis's by default (moves and evaluations shared by the chains)
+  int chains = 4;               ///< independent annealing chains (>= 1), fixed whatever the threads
+  int threads = 0;              ///< worker threads; 0: all cores
+  Annealing_schedule schedule;  ///< the thesis's by default (moves and evaluations shared by the chains)
   /// called with (temperature steps done over all chains, steps planned); serialised (never
   /// called by two threads at once)
   std::function<void(long long, long long)> progress;
@@ -159,13 +159,13 @@ struct Locating_summary {
 
 /// One returned layout, re-checked by every spatial method.
 struct Spatial_layout {
-  std::vector<Layout_contact> contacts;  ///< in the grasp's (canonical) order
-  Grasp_3 grasp;                         ///< the problem: contacts in canonical order, origin, r_max
-  double objective = 0.0;                ///< the objective's value (Q1, Q2, Qhull r_ball_l1 or det(G^T G))
-  Verdict fc1, fc2, ray_shooting, hull;  ///< every spatial method (hull: Qhull L1 r_ball and volume)
+  std::vector<Layout_contact> contacts;      ///< in the grasp's (canonical) order
+  Grasp_3 grasp;                             ///< the problem: contacts in canonical order, origin, r_max
+  double objective = 0.0;                    ///< the objective's value (Q1, Q2, Qhull r_ball_l1 or det(G^T G))
+  Verdict fc1, fc2, ray_shooting, hull;      ///< every spatial method (hull: Qhull L1 r_ball and volume)
   std::optional<Locating_summary> locating;  ///< fixture mode
-  int chain = 0;                         ///< the chain that found it
-  long long evaluation = 0;              ///< its evaluation within that chain (1-based)
+  int chain = 0;                             ///< the chain that found it
+  long long evaluation = 0;                  ///< its evaluation within that chain (1-based)
 };
 
 /// What one chain did.
@@ -174,7 +174,7 @@ struct Chain_summary {
   long long first_closure_evaluation = -1;  ///< -1: never
   double initial_temperature = 0.0;
   int temperature_steps = 0;
-  std::string stop_reason;                  ///< "schedule", "stagnation", "evaluations" (random search: "evaluations")
+  std::string stop_reason;  ///< "schedule", "stagnation", "evaluations" (random search: "evaluations")
 };
 
 /// The answer.
@@ -184,14 +184,14 @@ struct Spatial_synthesis_result {
   bool feasible = false;
   std::string reason;
   bool proven_impossible = false;
-  std::vector<Spatial_layout> layouts;       ///< best first, pairwise distinct, all force closure
-  long long evaluations = 0;                 ///< over all chains
+  std::vector<Spatial_layout> layouts;  ///< best first, pairwise distinct, all force closure
+  long long evaluations = 0;            ///< over all chains
   /// evaluations of the fastest chain up to its first force-closure layout (1-based), -1 never
   long long first_closure_evaluation = -1;
-  double first_closure_seconds = -1.0;       ///< wall time to the first closure layout of any chain, -1 never
-  double seconds = 0.0;                      ///< wall time of the search and the final checks
+  double first_closure_seconds = -1.0;  ///< wall time to the first closure layout of any chain, -1 never
+  double seconds = 0.0;                 ///< wall time of the search and the final checks
   std::vector<Chain_summary> chains;
-  double distinct_distance = 0.0;            ///< the distance used
+  double distinct_distance = 0.0;  ///< the distance used
   /// fixture mode: smallest over largest singular value of the surface's locating matrix (0:
   /// rank deficient, small: the part nearly moves freely)
   std::optional<double> surface_conditioning;
@@ -208,7 +208,8 @@ struct Surface_locating_rank {
 
 /// returns the rank of the locating rows `[n, (p - o) x n / r_max]` over every point of
 /// `triangles` (empty: all) of `surface` with its normal model (see the file comment).
-[[nodiscard]] Surface_locating_rank surface_locating_rank(const Mesh_surface& surface, const Vector3& origin, double r_max,
+[[nodiscard]] Surface_locating_rank surface_locating_rank(const Mesh_surface& surface, const Vector3& origin,
+                                                          double r_max,
                                                           const std::vector<std::uint32_t>& triangles = {});
 
 /// returns the Hausdorff distance between two contact sets (the layout distance).
@@ -220,8 +221,8 @@ struct Surface_locating_rank {
 /// options (fewer than 1 or more than 16 contacts, negative or non-finite friction, a soft
 /// contact without torsion, clamps out of range, dopt outside fixture mode, bad regions or
 /// spacing, an empty schedule) and when the constraints leave no room for a layout.
-[[nodiscard]] Spatial_synthesis_result synthesise_spatial(const Mesh_surface& surface, const Vector3& origin, double r_max,
-                                                          const Spatial_synthesis_options& options);
+[[nodiscard]] Spatial_synthesis_result synthesise_spatial(const Mesh_surface& surface, const Vector3& origin,
+                                                          double r_max, const Spatial_synthesis_options& options);
 
 /// the baseline: `evaluations` independent random layouts satisfying the constraints (shared
 /// by the chains like the annealing budget), with the same energy, top-k rule and result.
