@@ -1,9 +1,11 @@
 /// `poinsot check2d FILE`: planar force closure of grasp problems (issue 2, SPEC 2). Reads one
 /// JSON problem or JSON Lines (io/grasp_json.h), decides each with the chosen method, prints
 /// one JSON line per problem on stdout in input order (io/verdict_json.h), and optionally
-/// draws the geometric test's picture (io/grasp_svg.h). Every input is parsed before anything
-/// is computed, and everything is computed before anything is written: bad input (exit 2)
-/// leaves no output at all.
+/// draws the geometric test's picture (io/grasp_svg.h). Problems are read, decided and their
+/// lines written into one buffer one at a time (a file of millions of grasps is not held as
+/// problems), and the buffer is printed at the end: bad input (exit 2) leaves no output at
+/// all, unless `--skip-bad` reports each bad problem in its place. `--brief` prints the short
+/// labelling line.
 
 #include "command_registry.h"
 #include "problem_context.h"
@@ -18,6 +20,7 @@
 #include <poinsot/io/verdict_json.h>
 
 #include <cmath>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -31,30 +34,27 @@ struct Check2d_arguments {
   std::string lp_rule = "3.2";
   std::string svg;
   bool exact = false;
+  bool brief = false;
+  bool skip_bad = false;
   double w1 = 1.0, w2 = 1.0;
 };
 
-/// returns the SVG path of problem `problem` of `count`: OUT itself for one problem,
+/// returns the SVG path of the problem at input line `line` of `count`: OUT itself for one problem,
 /// OUT-<line>.svg (the stem, a dash, the input line number, the extension) for several.
-std::string svg_path(const std::string& base, const Grasp_problem& problem, std::size_t count) {
+std::string svg_path(const std::string& base, std::size_t line, std::size_t count) {
   if (count == 1) return base;
   const std::filesystem::path path(base);
   std::filesystem::path numbered = path;
-  numbered.replace_filename(path.stem().string() + "-" + std::to_string(problem.line) +
+  numbered.replace_filename(path.stem().string() + "-" + std::to_string(line) +
                             (path.has_extension() ? path.extension().string() : std::string(".svg")));
   return numbered.string();
 }
 
 int run_check2d(const Check2d_arguments& arguments) {
   if (!std::isfinite(arguments.w1) || !std::isfinite(arguments.w2)) throw Error("--w1 and --w2 must be finite");
-  // 1. Parse everything (throws Error on the first bad problem: nothing has been written).
-  const std::vector<Grasp_problem> problems = read_grasp_problems(arguments.file);
-  for (const Grasp_problem& problem : problems)
-    if (problem.dimension() != 2)
-      throw Error(arguments.file + ": line " + std::to_string(problem.line) +
-                  ": a dimension 3 problem (use poinsot check3d)");
-  if (!arguments.svg.empty())
-    for (const Grasp_problem& problem : problems) check_output_path(svg_path(arguments.svg, problem, problems.size()));
+  const std::string source = source_name(arguments.file);
+  // The input as a whole (unreadable, empty, not JSON): an error before anything else.
+  Grasp_problem_reader reader = Grasp_problem_reader::open(arguments.file);
 
   Geometric_options geometric_options;
   geometric_options.w1 = arguments.w1;
@@ -70,34 +70,20 @@ int run_check2d(const Check2d_arguments& arguments) {
   Ray_shooting_options ray_options;
   ray_options.exact = arguments.exact;
 
-  // 2. Compute every verdict, JSON line and picture (one checker per method: GLPK workspaces
-  // are kept between problems).
+  // One checker per method: GLPK workspaces are kept between problems.
   Geometric_checker checker(geometric_options);
   Planar_lp_checker lp_checker(lp_options), lp_3_2_checker(lp_3_2_options), lp_3_3_checker(lp_3_3_options);
   Planar_ray_shooting_checker ray_checker(ray_options);
-  std::string output;
-  std::vector<std::pair<std::string, std::string>> pictures;
-  std::size_t current_line = 0;
-  try {
-  for (const Grasp_problem& problem : problems) {
-    current_line = problem.line;
+  const bool every_method = arguments.method == "all";
+  const bool needs_geometric = arguments.method == "geometric" || every_method || !arguments.svg.empty();
+  Geometric_result geometric;
+  Verdict other;  // the verdict of another method
+
+  // appends the line of one problem to `output`.
+  auto decide = [&](const Grasp_problem& problem, std::string& output) {
     const Grasp_2& grasp = problem.planar().grasp;
-    Verdict_json_context context;
-    context.line = problem.line;
-    context.name = problem.name;
-    const bool needs_geometric = arguments.method == "geometric" || arguments.method == "all" || !arguments.svg.empty();
-    Geometric_result geometric;
     if (needs_geometric) geometric = checker.check(grasp);
-    if (arguments.method == "geometric" || arguments.method == "all") context.forces = &geometric.forces;
-    if (arguments.method == "geometric") {
-      output += verdict_json(geometric.verdict, grasp, context);
-    } else if (arguments.method == "lp") {
-      output += verdict_json(lp_checker.check(grasp), grasp, context);
-    } else if (arguments.method == "rayshoot") {
-      output += verdict_json(ray_checker.check(grasp), grasp, context);
-    } else if (arguments.method == "hull") {
-      output += verdict_json(check_hull(grasp), grasp, context);
-    } else {
+    if (every_method) {
       const std::vector<Named_verdict> verdicts = {
           {"geometric", geometric.verdict},
           {"lp", lp_3_2_checker.check(grasp)},
@@ -105,28 +91,104 @@ int run_check2d(const Check2d_arguments& arguments) {
           {"rayshoot", ray_checker.check(grasp)},
           {"hull", check_hull(grasp)},
       };
-      output += verdicts_json(verdicts, grasp, context);
+      if (arguments.brief) {
+        append_brief_json(output, verdicts, problem.line);
+      } else {
+        Verdict_json_context context;
+        context.line = problem.line;
+        context.name = problem.name;
+        context.forces = &geometric.forces;
+        append_verdicts_json(output, verdicts, grasp, context);
+      }
+    } else {
+      const Verdict* verdict = &geometric.verdict;
+      if (arguments.method == "lp") verdict = &(other = lp_checker.check(grasp));
+      else if (arguments.method == "rayshoot") verdict = &(other = ray_checker.check(grasp));
+      else if (arguments.method == "hull") verdict = &(other = check_hull(grasp));
+      if (arguments.brief) {
+        append_brief_json(output, *verdict, problem.line);
+      } else {
+        Verdict_json_context context;
+        context.line = problem.line;
+        context.name = problem.name;
+        if (arguments.method == "geometric") context.forces = &geometric.forces;
+        append_verdict_json(output, *verdict, grasp, context);
+      }
     }
     output += '\n';
+  };
+
+  // Read, decide and write into one buffer, problem by problem. Without --skip-bad the first
+  // bad problem rejects the file and nothing is printed; which error is reported is as if the
+  // whole file were read first: a malformed or invalid problem anywhere, else the first
+  // dimension 3 problem, else an unwritable picture, else the first problem that could not be
+  // decided.
+  std::string output;
+  output.reserve(reader.input_size() / (arguments.brief ? 2 : 1) * (every_method ? 4 : 2));
+  Skipped_problems skipped;
+  std::string dimension_error;
+  std::exception_ptr decide_error;
+  std::vector<std::pair<std::size_t, std::string>> pictures;  // (input line, SVG text)
+  std::size_t problems = 0;
+  Grasp_problem problem;
+  for (;;) {
+    try {
+      if (!reader.next(problem)) break;
+    } catch (const Error& error) {
+      if (!arguments.skip_bad) throw;
+      ++problems;
+      skipped.add(output, reader.line(), error.what());
+      continue;
+    }
+    ++problems;
+    if (problem.dimension() != 2) {
+      const std::string message = source + ": line " + std::to_string(problem.line) + ": a dimension 3 problem (use poinsot check3d)";
+      if (arguments.skip_bad) skipped.add(output, problem.line, message);
+      else if (dimension_error.empty()) dimension_error = message;
+      continue;
+    }
+    if (!dimension_error.empty() || decide_error) continue;  // only the reading goes on
+    const std::size_t size = output.size();
+    try {
+      try {
+        decide(problem, output);
+      } catch (const Error&) {
+        rethrow_at(source, problem.line);
+      }
+    } catch (const Solver_failure&) {
+      output.resize(size);
+      if (arguments.skip_bad) throw;  // not bad input: it still stops the file (exit 1)
+      decide_error = std::current_exception();
+      continue;
+    } catch (const Error& error) {
+      output.resize(size);
+      if (arguments.skip_bad) skipped.add(output, problem.line, error.what());
+      else decide_error = std::current_exception();
+      continue;
+    }
     if (!arguments.svg.empty()) {
       Grasp_svg_options svg_options;
-      const std::string source = arguments.file == "-" ? std::string("<stdin>")
-                                                       : std::filesystem::path(arguments.file).filename().string();
-      svg_options.title = source + " line " + std::to_string(problem.line) +
+      const std::string title = arguments.file == "-" ? std::string("<stdin>")
+                                                      : std::filesystem::path(arguments.file).filename().string();
+      svg_options.title = title + " line " + std::to_string(problem.line) +
                           (problem.name.empty() ? std::string() : ": " + problem.name);
-      pictures.emplace_back(svg_path(arguments.svg, problem, problems.size()),
-                            grasp_svg(grasp, problem.planar().polygon ? &*problem.planar().polygon : nullptr, geometric, svg_options));
+      const Planar_problem& planar = problem.planar();
+      pictures.emplace_back(problem.line,
+                            grasp_svg(planar.grasp, planar.polygon ? &*planar.polygon : nullptr, geometric, svg_options));
     }
   }
-
-  } catch (const Error&) {
-    rethrow_at(arguments.file == "-" ? std::string("<stdin>") : arguments.file, current_line);
+  if (!dimension_error.empty()) throw Error(dimension_error);
+  std::vector<std::pair<std::string, std::string>> files;
+  for (auto& [line, picture] : pictures) {
+    files.emplace_back(svg_path(arguments.svg, line, problems), std::move(picture));
+    check_output_path(files.back().first);
   }
+  if (decide_error) std::rethrow_exception(decide_error);
 
-  // 3. Write: the pictures all or none, then the JSON lines.
-  write_files_atomically(pictures);
-  std::cout << output << std::flush;
-  return 0;
+  // Write: the pictures all or none, then the JSON lines.
+  write_files_atomically(files);
+  write_output(output);
+  return skipped.status(source, problems);
 }
 
 const Command_registration registration(
@@ -147,13 +209,22 @@ const Command_registration registration(
                          "one file per problem, OUT-<line>.svg with <line> the problem's input line")
           ->check(non_empty_path());
       command.add_flag("--exact", arguments->exact, "lp and rayshoot: re-solve with GLPK's exact rational simplex");
+      command.add_flag("--brief", arguments->brief,
+                       "one short line per problem, for labelling many grasps: line, closure and quality only "
+                       "(no name, no certificate; with --method all also agree)");
+      command.add_flag("--skip-bad", arguments->skip_bad,
+                       "JSON Lines: report a bad problem as {\"line\": N, \"error\": \"...\"} in its place and go on "
+                       "(exit status 2 after all lines when any was bad)");
       command.add_option("--w1", arguments->w1, "weight of the polygon area in Q_G (default 1)");
       command.add_option("--w2", arguments->w2, "weight of the squared centroid distance in Q_G (default 1)");
       command.footer(
           "Output: one JSON line per problem, in input order: force_closure, marginal, closure, method, exact, "
           "quality (measured fields only), certificate (forces through o for FC; the unresisted push otherwise). "
           "Exit status 0 when every problem was decided (FC or not), 2 for bad input or usage, with one line on "
-          "stderr naming the problem and its line; nothing is printed or written then.");
+          "stderr naming the problem and its line; nothing is printed or written then: one bad line stops the "
+          "whole file. With --skip-bad each bad problem is an error line in the output instead, the others are "
+          "decided, and the exit status is 2 (after writing every line) when any was bad; an input that is bad "
+          "as a whole (unreadable, empty, a NUL byte, not JSON) and a solver failure (exit 1) still stop it.");
       return [arguments] { return run_check2d(*arguments); };
     });
 

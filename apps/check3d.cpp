@@ -1,8 +1,10 @@
 /// `poinsot check3d FILE`: spatial force closure of grasp problems (issue 4, SPEC 3). Reads
 /// one JSON problem or JSON Lines with `"dimension": 3` (io/grasp_json.h), decides each with
 /// the chosen method (closure/spatial.h), and prints one JSON line per problem on stdout in
-/// input order (io/verdict_json.h). Every input is parsed and every verdict computed before
-/// anything is printed: bad input (exit 2) leaves no output at all.
+/// input order (io/verdict_json.h). Problems are read, decided and their lines written into
+/// one buffer one at a time, printed at the end: bad input (exit 2) leaves no output at all,
+/// unless `--skip-bad` reports each bad problem in its place. `--brief` prints the short
+/// labelling line.
 
 #include "command_registry.h"
 #include "problem_context.h"
@@ -13,6 +15,7 @@
 #include <poinsot/io/grasp_json.h>
 #include <poinsot/io/verdict_json.h>
 
+#include <exception>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -26,58 +29,101 @@ struct Check3d_arguments {
   std::string method = "fc1";
   std::optional<int> edges;
   bool floating_point = false;
+  bool brief = false;
+  bool skip_bad = false;
 };
-
-std::string source_name(const std::string& file) { return file == "-" ? std::string("<stdin>") : file; }
 
 int run_check3d(const Check3d_arguments& arguments) {
   if (arguments.edges && *arguments.edges < 3)
     throw Error("--edges: a friction pyramid needs at least 3 edges, got " + std::to_string(*arguments.edges));
-  // 1. Parse everything (throws Error on the first bad problem: nothing has been printed).
-  const std::vector<Grasp_problem> problems = read_grasp_problems(arguments.file);
-  for (const Grasp_problem& problem : problems)
-    if (problem.dimension() != 3)
-      throw Error(arguments.file + ": line " + std::to_string(problem.line) +
-                  ": a dimension 2 problem (use poinsot check2d)");
+  const std::string source = source_name(arguments.file);
+  // The input as a whole (unreadable, empty, not JSON): an error before anything else.
+  Grasp_problem_reader reader = Grasp_problem_reader::open(arguments.file);
 
   // `all` is every method; CLI11 has checked the name.
   const bool every_method = arguments.method == "all";
   const Method method = every_method ? Method::fc1 : method_from_name(arguments.method).value_or(Method::fc1);
 
-  // 2. Compute every verdict and its JSON line, with one checker (its LP workspaces) per
-  // pyramid: a file of many grasps does not pay a solver set-up per grasp.
-  std::string output;
+  // One checker (its LP workspaces) per pyramid: a file of many grasps does not pay a solver
+  // set-up per grasp.
   std::map<std::pair<int, double>, Spatial_checker> checkers;
-  for (const Grasp_problem& problem : problems) {
+  std::vector<Named_verdict> verdicts;
+  auto decide = [&](const Grasp_problem& problem, std::string& output) {
     Spatial_options options;
     options.certified = !arguments.floating_point;
     // --edges overrides the file's cone_edges, which overrides the default m = 12.
     options.cone = problem.spatial().cone;
     if (arguments.edges) options.cone.edges = *arguments.edges;
-    Spatial_checker& checker =
-        checkers.try_emplace({options.cone.edges, options.cone.phase}, options).first->second;
+    Spatial_checker& checker = checkers.try_emplace({options.cone.edges, options.cone.phase}, options).first->second;
     const Grasp_3& grasp = problem.spatial().grasp;
     Verdict_json_context context;
-    context.line = problem.line;
-    context.name = problem.name;
-    try {
-      if (!every_method) {
-        output += verdict_json(checker.check(grasp, method), grasp, context);
-      } else {
-        std::vector<Named_verdict> verdicts;
-        for (Method each : {Method::fc1, Method::fc2, Method::rayshoot, Method::hull})
-          verdicts.push_back({std::string(method_name(each)), checker.check(grasp, each)});
-        output += verdicts_json(verdicts, grasp, context);
-      }
-    } catch (const Error&) {
-      rethrow_at(source_name(arguments.file), problem.line);
+    if (!arguments.brief) {
+      context.line = problem.line;
+      context.name = problem.name;
+    }
+    if (!every_method) {
+      const Verdict verdict = checker.check(grasp, method);
+      if (arguments.brief) append_brief_json(output, verdict, problem.line);
+      else append_verdict_json(output, verdict, grasp, context);
+    } else {
+      verdicts.clear();
+      for (Method each : {Method::fc1, Method::fc2, Method::rayshoot, Method::hull})
+        verdicts.push_back({std::string(method_name(each)), checker.check(grasp, each)});
+      if (arguments.brief) append_brief_json(output, verdicts, problem.line);
+      else append_verdicts_json(output, verdicts, grasp, context);
     }
     output += '\n';
-  }
+  };
 
-  // 3. Print.
-  std::cout << output << std::flush;
-  return 0;
+  // Read, decide and write into one buffer, problem by problem; printed at the end. Without
+  // --skip-bad the first bad problem rejects the file and nothing is printed; the error
+  // reported is as if the whole file were read first: a malformed or invalid problem
+  // anywhere, else the first dimension 2 problem, else the first that could not be decided.
+  std::string output;
+  output.reserve(reader.input_size() / (arguments.brief ? 2 : 1) * (every_method ? 4 : 2));
+  Skipped_problems skipped;
+  std::string dimension_error;
+  std::exception_ptr decide_error;
+  std::size_t problems = 0;
+  Grasp_problem problem;
+  for (;;) {
+    try {
+      if (!reader.next(problem)) break;
+    } catch (const Error& error) {
+      if (!arguments.skip_bad) throw;
+      ++problems;
+      skipped.add(output, reader.line(), error.what());
+      continue;
+    }
+    ++problems;
+    if (problem.dimension() != 3) {
+      const std::string message = source + ": line " + std::to_string(problem.line) + ": a dimension 2 problem (use poinsot check2d)";
+      if (arguments.skip_bad) skipped.add(output, problem.line, message);
+      else if (dimension_error.empty()) dimension_error = message;
+      continue;
+    }
+    if (!dimension_error.empty() || decide_error) continue;  // only the reading goes on
+    const std::size_t size = output.size();
+    try {
+      try {
+        decide(problem, output);
+      } catch (const Error&) {
+        rethrow_at(source, problem.line);
+      }
+    } catch (const Solver_failure&) {
+      output.resize(size);
+      if (arguments.skip_bad) throw;  // not bad input: it still stops the file (exit 1)
+      decide_error = std::current_exception();
+    } catch (const Error& error) {
+      output.resize(size);
+      if (arguments.skip_bad) skipped.add(output, problem.line, error.what());
+      else decide_error = std::current_exception();
+    }
+  }
+  if (!dimension_error.empty()) throw Error(dimension_error);
+  if (decide_error) std::rethrow_exception(decide_error);
+  write_output(output);
+  return skipped.status(source, problems);
 }
 
 const Command_registration registration(
@@ -98,13 +144,23 @@ const Command_registration registration(
       command.add_flag("--float", arguments->floating_point,
                        "floating-point verdicts with a tolerance (the thesis's tests as stated) instead of the "
                        "default exact ones; for comparison");
+      command.add_flag("--brief", arguments->brief,
+                       "one short line per problem, for labelling many grasps: line, closure and quality only "
+                       "(no name, no certificate; with --method all also agree)");
+      command.add_flag("--skip-bad", arguments->skip_bad,
+                       "JSON Lines: report a bad problem as {\"line\": N, \"error\": \"...\"} in its place and go on "
+                       "(exit status 2 after all lines when any was bad)");
       command.footer(
           "Verdicts are exact by default: each LP's floating-point basis is certified in exact arithmetic, "
           "with CGAL's exact LP solver as the fallback. "
           "Output: one JSON line per problem, in input order: force_closure, marginal, closure, method, exact, "
           "tolerance, quality (measured fields only), certificate (spanning wrenches for FC; the unresisted "
           "wrench otherwise). Exit status 0 when every problem was decided (FC or not), 2 for bad input or "
-          "usage, with one line on stderr naming the problem and its line; nothing is printed then.");
+          "usage, with one line on stderr naming the problem and its line; nothing is printed then: one bad line "
+          "stops the whole file. With --skip-bad each bad problem is an error line in the output instead, the "
+          "others are decided, and the exit status is 2 (after writing every line) when any was bad; an input "
+          "that is bad as a whole (unreadable, empty, a NUL byte, not JSON) and a solver failure (exit 1) still "
+          "stop it.");
       return [arguments] { return run_check3d(*arguments); };
     });
 

@@ -1,10 +1,16 @@
 #pragma once
 /// \file problem_context.h
-/// Errors raised while deciding one problem of an input file name the file and the line, like
-/// the parser's ("grasps.jsonl: line 3: lp: r_max must be finite and positive").
+/// What check2d and check3d share around deciding the problems of one input file: errors
+/// raised while deciding a problem name the file and the line, like the parser's
+/// ("grasps.jsonl: line 3: lp: r_max must be finite and positive"); with `--skip-bad` a bad
+/// problem becomes a JSON error line in the output instead of stopping the file; the output is
+/// written in one go at the end (nothing at all when the file is rejected).
 
 #include <poinsot/geometry/error.h>
+#include <poinsot/io/json_text.h>
 
+#include <cstdio>
+#include <iostream>
 #include <string>
 
 namespace poinsot::apps {
@@ -20,6 +26,43 @@ namespace poinsot::apps {
   } catch (const Error& error) {
     throw Error(prefix + error.what());
   }
+}
+
+/// returns the name of an input in messages: "<stdin>" for "-".
+inline std::string source_name(const std::string& file) { return file == "-" ? std::string("<stdin>") : file; }
+
+/// The bad problems of a file read with `--skip-bad`: each is reported in the output, in input
+/// order, as {"line": N, "error": "the one-line message"}, and the file goes on.
+class Skipped_problems {
+ public:
+  /// appends the error line of the problem at input line `line` to `output`.
+  void add(std::string& output, std::size_t line, const std::string& message) {
+    output += "{\"line\":";
+    output += std::to_string(line);
+    output += ",\"error\":";
+    append_json_string(output, message);
+    output += "}\n";
+    ++m_count;
+  }
+  [[nodiscard]] std::size_t count() const { return m_count; }
+
+  /// returns the exit status after the output is written: 0 when no problem was bad, else 2
+  /// with one line on stderr saying how many were.
+  int status(const std::string& source, std::size_t problems) const {
+    if (m_count == 0) return 0;
+    std::cerr << "poinsot: error: " << source << ": " << m_count << " of " << problems
+              << " problems are bad (reported on stdout as \"error\" lines)\n";
+    return 2;
+  }
+
+ private:
+  std::size_t m_count = 0;
+};
+
+/// writes `output` to standard output in one piece (main checks that the write succeeded).
+inline void write_output(const std::string& output) {
+  std::cout.flush();
+  std::fwrite(output.data(), 1, output.size(), stdout);
 }
 
 }  // namespace poinsot::apps

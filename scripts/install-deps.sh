@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config ccache
   libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libboost-dev
   libglpk-dev libqhull-dev libtbb-dev libembree-dev libassimp-dev assimp-testmodels libfcl-dev
-  libdxflib-dev libtinyxml2-dev nlohmann-json3-dev libcli11-dev
+  libdxflib-dev libtinyxml2-dev nlohmann-json3-dev libsimdjson-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

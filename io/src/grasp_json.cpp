@@ -1,9 +1,11 @@
+#include "grasp_json_fast.h"
 #include "json_reading.h"
 
 #include <poinsot/geometry/error.h>
 #include <poinsot/io/grasp_json.h>
 
 #include <cmath>
+#include <cstring>
 #include <iostream>
 #include <iterator>
 #include <sstream>
@@ -201,56 +203,123 @@ const Spatial_problem& Grasp_problem::spatial() const {
   throw Error("line " + std::to_string(line) + ": a dimension 2 problem where a spatial one was expected");
 }
 
-std::vector<Grasp_problem> parse_grasp_problems(std::string_view text, const std::string& source) {
-  const std::string prefix = source + ": ";
-  if (is_blank(text)) throw Error(prefix + "no grasp problem (the input is empty)");
+struct Grasp_problem_reader::Impl {
+  std::string text;  ///< the input, followed by `padding` spaces (simdjson reads past a line's end)
+  std::size_t size = 0;  ///< the input's length without the padding
+  std::string source, prefix;
+  Json_parser parser = Json_parser::fast;
+  std::optional<Json> document;  ///< the single JSON object, when the input is one
+  std::size_t document_line = 0;
+  std::size_t position = 0;     ///< where the next JSON line starts
+  std::size_t next_number = 1;  ///< its 1-based line number
+  std::size_t line = 0;         ///< the line of the problem last read
+  fast_json::Fast_problem_parser fast;
+};
+
+namespace {
+constexpr std::size_t padding = 64;  // simdjson::SIMDJSON_PADDING
+}  // namespace
+
+Grasp_problem_reader::Grasp_problem_reader(std::string text, std::string source, Json_parser parser)
+    : m_impl(std::make_unique<Impl>()) {
+  Impl& impl = *m_impl;
+  impl.size = text.size();
+  impl.text = std::move(text);
+  impl.source = std::move(source);
+  impl.prefix = impl.source + ": ";
+  impl.parser = parser;
+  const std::string_view input(impl.text);
+  const std::string& prefix = impl.prefix;
+  if (is_blank(input)) throw Error(prefix + "no grasp problem (the input is empty)");
   // A NUL byte is never JSON; some parsers stop at it and silently drop the rest.
-  if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
-    const auto [line, column] = line_and_column(text, nul);
+  if (const std::size_t nul = input.find('\0'); nul != std::string_view::npos) {
+    const auto [line, column] = line_and_column(input, nul);
     throw Error(prefix + "NUL byte at byte " + std::to_string(nul + 1) + " (line " + std::to_string(line) + ", column " +
                 std::to_string(column) + ")");
   }
-  // One JSON object (possibly over many lines)?
+  // One JSON object (possibly over many lines)? For JSON Lines nlohmann stops at the second
+  // object, so this costs one line.
   try {
-    const Json document = Json::parse(text.begin(), text.end());
-    const std::size_t first = text.find_first_not_of(" \t\r\n\f\v");
-    return {read_problem(document, prefix, line_and_column(text, first).first)};
+    impl.document = Json::parse(input.begin(), input.end());
+    impl.document_line = line_and_column(input, input.find_first_not_of(" \t\r\n\f\v")).first;
   } catch (const Json::exception& whole_error) {
     // JSON Lines if the first non-blank line is a complete JSON value on its own.
-    std::vector<std::pair<std::size_t, std::string_view>> lines;
-    std::size_t start = 0, number = 1;
-    while (start <= text.size()) {
-      std::size_t end = text.find('\n', start);
-      if (end == std::string_view::npos) end = text.size();
-      const std::string_view line = text.substr(start, end - start);
-      if (!is_blank(line)) lines.emplace_back(number, line);
-      start = end + 1;
-      ++number;
-    }
-    if (lines.empty() || !Json::accept(lines.front().second.begin(), lines.front().second.end()))
-      throw Error(prefix + malformed(text, whole_error));
-    std::vector<Grasp_problem> problems;
-    for (const auto& [line_number, line] : lines) {
-      const std::string line_prefix = prefix + "line " + std::to_string(line_number) + ": ";
-      Json document;
-      try {
-        document = Json::parse(line.begin(), line.end());
-      } catch (const Json::exception& error) {
-        throw Error(line_prefix + malformed(line, error));
+    std::size_t start = 0;
+    while (start < input.size()) {
+      std::size_t end = input.find('\n', start);
+      if (end == std::string_view::npos) end = input.size();
+      const std::string_view first = input.substr(start, end - start);
+      if (!is_blank(first)) {
+        if (!Json::accept(first.begin(), first.end())) throw Error(prefix + malformed(input, whole_error));
+        break;
       }
-      problems.push_back(read_problem(document, line_prefix, line_number));
+      start = end + 1;
     }
-    return problems;
+    impl.text.append(padding, ' ');
   }
 }
 
-std::vector<Grasp_problem> read_grasp_problems(const std::string& path) {
-  if (path == "-") {
-    std::string text(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>{});
-    if (std::cin.bad()) throw Error("<stdin>: cannot read");
-    return parse_grasp_problems(text, "<stdin>");
+Grasp_problem_reader Grasp_problem_reader::open(const std::string& path, Json_parser parser) {
+  if (path == "-") return Grasp_problem_reader(read_standard_input(), "<stdin>", parser);
+  return Grasp_problem_reader(read_text_file(path, "a grasp problem file"), path, parser);
+}
+
+Grasp_problem_reader::~Grasp_problem_reader() = default;
+Grasp_problem_reader::Grasp_problem_reader(Grasp_problem_reader&&) noexcept = default;
+Grasp_problem_reader& Grasp_problem_reader::operator=(Grasp_problem_reader&&) noexcept = default;
+
+std::size_t Grasp_problem_reader::line() const { return m_impl->line; }
+std::size_t Grasp_problem_reader::input_size() const { return m_impl->size; }
+const std::string& Grasp_problem_reader::source() const { return m_impl->source; }
+
+bool Grasp_problem_reader::next(Grasp_problem& problem) {
+  Impl& impl = *m_impl;
+  if (impl.document) {
+    if (impl.document_line == 0) return false;
+    impl.line = impl.document_line;
+    impl.document_line = 0;
+    const Json document = std::move(*impl.document);
+    problem = read_problem(document, impl.prefix, impl.line);
+    return true;
   }
-  return parse_grasp_problems(read_text_file(path, "a grasp problem file"), path);
+  const char* const text = impl.text.data();
+  while (impl.position <= impl.size) {
+    const std::size_t start = impl.position;
+    const void* newline = std::memchr(text + start, '\n', impl.size - start);
+    const std::size_t end = newline ? static_cast<std::size_t>(static_cast<const char*>(newline) - text) : impl.size;
+    const std::string_view line(text + start, end - start);
+    const std::size_t number = impl.next_number++;
+    impl.position = end + 1;
+    if (is_blank(line)) continue;
+    impl.line = number;
+    if (impl.parser == Json_parser::fast &&
+        impl.fast.parse(line, impl.text.size() - end, number, problem))
+      return true;
+    const std::string line_prefix = impl.prefix + "line " + std::to_string(number) + ": ";
+    Json document;
+    try {
+      document = Json::parse(line.begin(), line.end());
+    } catch (const Json::exception& error) {
+      throw Error(line_prefix + malformed(line, error));
+    }
+    problem = read_problem(document, line_prefix, number);
+    return true;
+  }
+  return false;
+}
+
+std::vector<Grasp_problem> parse_grasp_problems(std::string_view text, const std::string& source, Json_parser parser) {
+  Grasp_problem_reader reader{std::string(text), source, parser};
+  std::vector<Grasp_problem> problems;
+  for (Grasp_problem problem; reader.next(problem);) problems.push_back(problem);
+  return problems;
+}
+
+std::vector<Grasp_problem> read_grasp_problems(const std::string& path) {
+  Grasp_problem_reader reader = Grasp_problem_reader::open(path);
+  std::vector<Grasp_problem> problems;
+  for (Grasp_problem problem; reader.next(problem);) problems.push_back(problem);
+  return problems;
 }
 
 }  // namespace poinsot

@@ -1,9 +1,13 @@
 #include "json_reading.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+
+#include <sys/stat.h>
 
 namespace poinsot::json_reading {
 
@@ -78,6 +82,32 @@ std::pair<std::size_t, std::size_t> line_and_column(std::string_view text, std::
 
 namespace {
 
+/// returns everything left in `file`: in one read of its size when it is a regular file, in
+/// growing blocks otherwise (a pipe, a terminal). Check `std::ferror` afterwards.
+std::string read_stream(std::FILE* file) {
+  std::string text;
+  std::size_t block = 65536;
+  struct stat status {};
+  if (::fstat(::fileno(file), &status) == 0 && S_ISREG(status.st_mode) && status.st_size > 0) {
+    const long position = std::ftell(file);
+    const auto size = static_cast<std::size_t>(status.st_size) - static_cast<std::size_t>(position > 0 ? position : 0);
+    // Room for the check of the end below and for a parser's padding: no copy afterwards.
+    text.reserve(size + block + 256);
+    text.resize(size);
+    text.resize(std::fread(text.data(), 1, size, file));
+    if (text.size() < size) return text;
+  }
+  for (;;) {  // the rest: a file that grew, or a stream of unknown length (in growing blocks)
+    const std::size_t used = text.size();
+    text.resize(used + block);
+    const std::size_t got = std::fread(text.data() + used, 1, block, file);
+    text.resize(used + got);
+    if (got < block) break;
+    block = std::max(block, used);
+  }
+  return text;
+}
+
 /// returns nlohmann's explanation without its "[json.exception...] parse error at ...:" head.
 std::string parse_reason(const Json::parse_error& error) {
   std::string message = error.what();
@@ -108,15 +138,29 @@ std::string malformed(std::string_view text, const Json::exception& exception) {
 std::string read_text_file(const std::string& path, const std::string& what) {
   std::error_code error;
   if (std::filesystem::is_directory(path, error)) throw Error(path + ": is a directory, not " + what);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open for reading");
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (!file) throw Error(path + ": cannot open for reading");
   std::string text;
   try {
-    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    text = read_stream(file);
   } catch (const std::exception&) {
+    std::fclose(file);
     throw Error(path + ": cannot read");
   }
-  if (in.bad()) throw Error(path + ": cannot read");
+  const bool failed = std::ferror(file) != 0;
+  std::fclose(file);
+  if (failed) throw Error(path + ": cannot read");
+  return text;
+}
+
+std::string read_standard_input() {
+  std::string text;
+  try {
+    text = read_stream(stdin);
+  } catch (const std::exception&) {
+    throw Error("<stdin>: cannot read");
+  }
+  if (std::ferror(stdin)) throw Error("<stdin>: cannot read");
   return text;
 }
 

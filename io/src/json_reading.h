@@ -98,4 +98,7 @@ std::string malformed(std::string_view text, const Json::exception& exception);
 /// directory message: "a grasp problem file").
 std::string read_text_file(const std::string& path, const std::string& what);
 
+/// returns all of standard input; throws `Error("<stdin>: cannot read")` when reading fails.
+std::string read_standard_input();
+
 }  // namespace poinsot::json_reading

@@ -3,28 +3,91 @@
 #include <poinsot/geometry/error.h>
 #include <poinsot/geometry/number_text.h>
 #include <poinsot/geometry/wrench_axis.h>
-
-#include <nlohmann/json.hpp>
+#include <poinsot/io/json_text.h>
 
 #include <cmath>
+#include <string_view>
+#include <charconv>
 #include <variant>
 
 namespace poinsot {
 namespace {
 
-using Json = nlohmann::ordered_json;
+/// Writes JSON straight into a string: objects, arrays and values with their commas, in the
+/// order they are called (the fields' fixed order), compact as nlohmann::json's `dump()`.
+class Writer {
+ public:
+  explicit Writer(std::string& out) : m_out(out) {}
 
-template <class Vector>
-Json array(const Vector& v) {
-  Json values = Json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) values.push_back(v[i] + 0.0);  // + 0.0 turns -0 into 0
-  return values;
-}
+  void begin_object() { open('{'); }
+  void end_object() { close('}'); }
+  void begin_array() { open('['); }
+  void end_array() { close(']'); }
+  /// writes `"name":`; the value follows.
+  void key(std::string_view name) {
+    separate();
+    append_json_string(m_out, name);
+    m_out += ':';
+    m_need_comma = false;
+  }
+  void value(double number) {
+    separate();
+    append_json_number(m_out, number);
+    m_need_comma = true;
+  }
+  void value(bool flag) {
+    separate();
+    m_out += flag ? "true" : "false";
+    m_need_comma = true;
+  }
+  void value(std::string_view text) {
+    separate();
+    append_json_string(m_out, text);
+    m_need_comma = true;
+  }
+  void value(const char* text) { value(std::string_view(text)); }
+  void integer(long long number) {
+    separate();
+    char buffer[24];
+    m_out.append(buffer, static_cast<std::size_t>(std::to_chars(buffer, buffer + sizeof buffer, number).ptr - buffer));
+    m_need_comma = true;
+  }
+  /// writes the coordinates of `v` as an array (-0 written as 0).
+  template <class Vector>
+  void vector(const Vector& v) {
+    begin_array();
+    for (Eigen::Index i = 0; i < v.size(); ++i) value(v[i] + 0.0);
+    end_array();
+  }
+  template <class Value>
+  void field(std::string_view name, const Value& v) {
+    key(name);
+    value(v);
+  }
 
-Json quality_json(const Quality& quality) {
-  Json result = Json::object();
+ private:
+  void separate() {
+    if (m_need_comma) m_out += ',';
+  }
+  void open(char bracket) {
+    separate();
+    m_out += bracket;
+    m_need_comma = false;
+  }
+  void close(char bracket) {
+    m_out += bracket;
+    m_need_comma = true;
+  }
+
+  std::string& m_out;
+  bool m_need_comma = false;
+};
+
+void write_quality(Writer& w, const Quality& quality) {
+  w.key("quality");
+  w.begin_object();
   auto add = [&](const char* key, const std::optional<double>& value) {
-    if (value && std::isfinite(*value)) result[key] = *value;
+    if (value && std::isfinite(*value)) w.field(key, *value);
   };
   add("q_g", quality.q_g);
   add("lp_mean", quality.lp_mean);
@@ -34,166 +97,274 @@ Json quality_json(const Quality& quality) {
   add("r_ball_l1", quality.r_ball_l1);
   add("r_ball_linf", quality.r_ball_linf);
   add("volume", quality.volume);
-  return result;
+  w.end_object();
 }
 
-Json no_certificate(const Verdict& verdict) {
-  return {{"kind", "none"}, {"text", std::string(method_name(verdict.method)) + " gives no certificate"}};
+void no_certificate(Writer& w, const Verdict& verdict) {
+  w.begin_object();
+  w.field("kind", "none");
+  w.key("text");
+  std::string text(method_name(verdict.method));
+  text += " gives no certificate";
+  w.value(std::string_view(text));
+  w.end_object();
 }
 
 template <class Wrench>
-Json spanning_wrenches(const std::vector<Wrench>& spanning) {
-  Json wrenches = Json::array();
-  for (const Wrench& wrench : spanning) wrenches.push_back(array(wrench));
-  return {{"kind", "spanning_wrenches"},
-          {"wrenches", wrenches},
-          {"text", std::to_string(spanning.size()) + " wrenches positively span the wrench space"}};
+void spanning_wrenches(Writer& w, const std::vector<Wrench>& spanning) {
+  w.begin_object();
+  w.field("kind", "spanning_wrenches");
+  w.key("wrenches");
+  w.begin_array();
+  for (const Wrench& wrench : spanning) w.vector(wrench);
+  w.end_array();
+  w.key("text");
+  w.value(std::string_view(std::to_string(spanning.size()) + " wrenches positively span the wrench space"));
+  w.end_object();
 }
 
-Json forces_through_origin(const std::vector<Vector2>& forces, const Grasp_2& grasp, const Verdict_json_context& context) {
-  Json listed = Json::array();
-  for (const Vector2& force : forces) listed.push_back(array(force));
-  Json result = {{"kind", "forces_through_origin"}, {"origin", array(grasp.origin)}, {"forces", listed}};
+void forces_through_origin(Writer& w, const std::vector<Vector2>& forces, const Grasp_2& grasp,
+                           const Verdict_json_context& context) {
+  w.begin_object();
+  w.field("kind", "forces_through_origin");
+  w.key("origin");
+  w.vector(grasp.origin);
+  w.key("forces");
+  w.begin_array();
+  for (const Vector2& force : forces) w.vector(force);
+  w.end_array();
   if (context.forces && context.forces->size() == forces.size()) {
-    Json sources = Json::array();
+    w.key("sources");
+    w.begin_array();
     for (const Force_through_origin& force : *context.forces) {
-      Json edges = Json::array({force.first_edge});
-      if (force.second_edge >= 0) edges.push_back(force.second_edge);
-      sources.push_back({{"edges", edges}, {"configuration", std::string(configuration_name(force.configuration))}});
+      w.begin_object();
+      w.key("edges");
+      w.begin_array();
+      w.integer(force.first_edge);
+      if (force.second_edge >= 0) w.integer(force.second_edge);
+      w.end_array();
+      w.field("configuration", configuration_name(force.configuration));
+      w.end_object();
     }
-    result["sources"] = sources;
+    w.end_array();
   }
-  result["text"] = std::to_string(forces.size()) + " forces through o = (" + short_number(grasp.origin.x()) + ", " +
-                   short_number(grasp.origin.y()) + ") positively span the plane";
-  return result;
+  w.key("text");
+  w.value(std::string_view(std::to_string(forces.size()) + " forces through o = (" + short_number(grasp.origin.x()) +
+                           ", " + short_number(grasp.origin.y()) + ") positively span the plane"));
+  w.end_object();
 }
 
-Json unresisted_planar(const Vector3& wrench, const Grasp_2& grasp) {
+void unresisted_planar(Writer& w, const Vector3& wrench, const Grasp_2& grasp) {
   const Planar_push push = planar_push(wrench, grasp.origin);
-  if (push.pure_torque)
-    return {{"kind", "unresisted_torque"},
-            {"wrench", array(wrench)},
-            {"torque", push.torque},
-            {"text", describe_unresisted(push)}};
-  return {{"kind", "unresisted_push"},
-          {"wrench", array(wrench)},
-          {"direction", array(push.direction)},
-          {"point", array(push.point)},
-          {"text", describe_unresisted(push)}};
+  w.begin_object();
+  w.field("kind", push.pure_torque ? "unresisted_torque" : "unresisted_push");
+  w.key("wrench");
+  w.vector(wrench);
+  if (push.pure_torque) {
+    w.field("torque", push.torque);
+  } else {
+    w.key("direction");
+    w.vector(push.direction);
+    w.key("point");
+    w.vector(push.point);
+  }
+  w.key("text");
+  w.value(std::string_view(describe_unresisted(push)));
+  w.end_object();
 }
 
-Json unresisted_spatial(const Vector6& wrench, const Grasp_3& grasp) {
+void unresisted_spatial(Writer& w, const Vector6& wrench, const Grasp_3& grasp) {
   const Spatial_screw screw = spatial_screw(wrench, grasp.origin);
-  if (screw.pure_torque)
-    return {{"kind", "unresisted_torque"},
-            {"wrench", array(wrench)},
-            {"torque", array(screw.torque)},
-            {"text", describe_unresisted(screw)}};
-  return {{"kind", "unresisted_wrench"},
-          {"wrench", array(wrench)},
-          {"direction", array(screw.direction)},
-          {"point", array(screw.point)},
-          {"pitch", screw.pitch},
-          {"text", describe_unresisted(screw)}};
+  w.begin_object();
+  w.field("kind", screw.pure_torque ? "unresisted_torque" : "unresisted_wrench");
+  w.key("wrench");
+  w.vector(wrench);
+  if (screw.pure_torque) {
+    w.key("torque");
+    w.vector(screw.torque);
+  } else {
+    w.key("direction");
+    w.vector(screw.direction);
+    w.key("point");
+    w.vector(screw.point);
+    w.field("pitch", screw.pitch);
+  }
+  w.key("text");
+  w.value(std::string_view(describe_unresisted(screw)));
+  w.end_object();
 }
 
-/// returns the certificate's FC list when the verdict is FC and the list is not empty, its
+/// writes the certificate's FC list when the verdict is FC and the list is not empty, its
 /// unresisted wrench when the verdict is not FC and there is one, "none" otherwise.
 template <class List, class Wrench, class List_json, class Wrench_json>
-Json listed_or_unresisted(const Verdict& verdict, const List& list, const std::optional<Wrench>& unresisted,
+void listed_or_unresisted(Writer& w, const Verdict& verdict, const List& list, const std::optional<Wrench>& unresisted,
                           List_json list_json, Wrench_json wrench_json) {
-  if (verdict.force_closure()) return list.empty() ? no_certificate(verdict) : list_json(list);
-  return unresisted ? wrench_json(*unresisted) : no_certificate(verdict);
-}
-
-Json planar_certificate(const Verdict& verdict, const Grasp_2& grasp, const Verdict_json_context& context) {
-  auto unresisted = [&](const Vector3& wrench) { return unresisted_planar(wrench, grasp); };
-  if (const auto* geometric = std::get_if<Planar_force_certificate>(&verdict.certificate)) {
-    auto forces = [&](const std::vector<Vector2>& list) { return forces_through_origin(list, grasp, context); };
-    return listed_or_unresisted(verdict, geometric->forces, geometric->unresisted_wrench, forces, unresisted);
+  if (verdict.force_closure()) {
+    if (list.empty()) no_certificate(w, verdict);
+    else list_json(list);
+  } else if (unresisted) {
+    wrench_json(*unresisted);
+  } else {
+    no_certificate(w, verdict);
   }
-  if (const auto* wrenches = std::get_if<Planar_wrench_certificate>(&verdict.certificate))
-    return listed_or_unresisted(verdict, wrenches->spanning, wrenches->unresisted_wrench,
-                                spanning_wrenches<Vector3>, unresisted);
-  return no_certificate(verdict);
 }
 
-Json spatial_certificate(const Verdict& verdict, const Grasp_3& grasp) {
+void planar_certificate(Writer& w, const Verdict& verdict, const Grasp_2& grasp, const Verdict_json_context& context) {
+  auto unresisted = [&](const Vector3& wrench) { unresisted_planar(w, wrench, grasp); };
+  if (const auto* geometric = std::get_if<Planar_force_certificate>(&verdict.certificate)) {
+    auto forces = [&](const std::vector<Vector2>& list) { forces_through_origin(w, list, grasp, context); };
+    listed_or_unresisted(w, verdict, geometric->forces, geometric->unresisted_wrench, forces, unresisted);
+  } else if (const auto* wrenches = std::get_if<Planar_wrench_certificate>(&verdict.certificate)) {
+    auto spanning = [&](const std::vector<Vector3>& list) { spanning_wrenches(w, list); };
+    listed_or_unresisted(w, verdict, wrenches->spanning, wrenches->unresisted_wrench, spanning, unresisted);
+  } else {
+    no_certificate(w, verdict);
+  }
+}
+
+void spatial_certificate(Writer& w, const Verdict& verdict, const Grasp_3& grasp, const Verdict_json_context&) {
   const auto* wrenches = std::get_if<Spatial_wrench_certificate>(&verdict.certificate);
-  if (!wrenches) return no_certificate(verdict);
-  auto unresisted = [&](const Vector6& wrench) { return unresisted_spatial(wrench, grasp); };
-  return listed_or_unresisted(verdict, wrenches->spanning, wrenches->unresisted_wrench, spanning_wrenches<Vector6>,
-                              unresisted);
+  if (!wrenches) {
+    no_certificate(w, verdict);
+    return;
+  }
+  auto unresisted = [&](const Vector6& wrench) { unresisted_spatial(w, wrench, grasp); };
+  auto spanning = [&](const std::vector<Vector6>& list) { spanning_wrenches(w, list); };
+  listed_or_unresisted(w, verdict, wrenches->spanning, wrenches->unresisted_wrench, spanning, unresisted);
 }
 
-/// the per-verdict fields, in their fixed order.
-Json verdict_fields(const Verdict& verdict, Json certificate) {
-  Json result = Json::object();
-  result["force_closure"] = verdict.force_closure();
-  result["marginal"] = verdict.marginal();
-  result["closure"] = std::string(closure_name(verdict.closure));
-  result["method"] = std::string(method_name(verdict.method));
-  result["exact"] = verdict.exact;
-  if (!verdict.exact) result["tolerance"] = verdict.tolerance;
-  result["quality"] = quality_json(verdict.quality);
-  result["certificate"] = std::move(certificate);
-  if (!verdict.note.empty()) result["note"] = verdict.note;
-  return result;
+/// writes the per-verdict fields, in their fixed order, inside an object already open.
+template <class Grasp, class Certificate>
+void verdict_fields(Writer& w, const Verdict& verdict, const Grasp& grasp, const Verdict_json_context& context,
+                    Certificate certificate) {
+  w.field("force_closure", verdict.force_closure());
+  w.field("marginal", verdict.marginal());
+  w.field("closure", closure_name(verdict.closure));
+  w.field("method", method_name(verdict.method));
+  w.field("exact", verdict.exact);
+  if (!verdict.exact) w.field("tolerance", verdict.tolerance);
+  write_quality(w, verdict.quality);
+  w.key("certificate");
+  certificate(w, verdict, grasp, context);
+  if (!verdict.note.empty()) w.field("note", std::string_view(verdict.note));
 }
 
-Json with_context(const Verdict_json_context& context, const Json& fields) {
-  Json result = Json::object();
-  if (!context.name.empty()) result["name"] = context.name;
-  if (context.line > 0) result["line"] = context.line;
-  for (auto it = fields.begin(); it != fields.end(); ++it) result[it.key()] = it.value();
-  return result;
+void context_fields(Writer& w, const Verdict_json_context& context) {
+  if (!context.name.empty()) w.field("name", std::string_view(context.name));
+  if (context.line > 0) {
+    w.key("line");
+    w.integer(static_cast<long long>(context.line));
+  }
 }
 
-std::string dump(const Json& json) {
-  // Non-finite numbers cannot appear (qualities are filtered, the rest are finite by
-  // construction); replace invalid UTF-8 in names rather than throw.
-  return json.dump(-1, ' ', false, Json::error_handler_t::replace);
+template <class Grasp, class Certificate>
+void one(std::string& out, const Verdict& verdict, const Grasp& grasp, const Verdict_json_context& context,
+         Certificate certificate) {
+  Writer w(out);
+  w.begin_object();
+  context_fields(w, context);
+  verdict_fields(w, verdict, grasp, context, certificate);
+  w.end_object();
 }
 
-template <class Grasp, class Certificate_of>
-std::string several(std::span<const Named_verdict> verdicts, const Grasp& grasp, const Verdict_json_context& context,
-                    Certificate_of certificate_of) {
+template <class Grasp, class Certificate>
+void several(std::string& out, std::span<const Named_verdict> verdicts, const Grasp& grasp,
+             const Verdict_json_context& context, Certificate certificate) {
   if (verdicts.empty()) throw Error("verdicts_json: no verdict");
-  Json methods = Json::object();
+  Writer w(out);
+  w.begin_object();
+  context_fields(w, context);
+  verdict_fields(w, verdicts.front().verdict, grasp, context, certificate);
+  w.key("methods");
+  w.begin_object();
   bool agree = true;
   for (const Named_verdict& entry : verdicts) {
     Verdict_json_context own = context;
     if (&entry != &verdicts.front()) own.forces = nullptr;
-    methods[entry.key] = verdict_fields(entry.verdict, certificate_of(entry.verdict, own));
+    w.key(entry.key);
+    w.begin_object();
+    verdict_fields(w, entry.verdict, grasp, own, certificate);
+    w.end_object();
     agree = agree && entry.verdict.force_closure() == verdicts.front().verdict.force_closure();
   }
-  Json result = with_context(context, verdict_fields(verdicts.front().verdict, certificate_of(verdicts.front().verdict, context)));
-  result["methods"] = std::move(methods);
-  result["agree"] = agree;
-  return dump(result);
+  w.end_object();
+  w.field("agree", agree);
+  w.end_object();
+}
+
+void brief(std::string& out, const Verdict& verdict, std::size_t line, const bool* agree) {
+  Writer w(out);
+  w.begin_object();
+  if (line > 0) {
+    w.key("line");
+    w.integer(static_cast<long long>(line));
+  }
+  w.field("closure", closure_name(verdict.closure));
+  write_quality(w, verdict.quality);
+  if (agree) w.field("agree", *agree);
+  w.end_object();
+}
+
+bool all_agree(std::span<const Named_verdict> verdicts) {
+  if (verdicts.empty()) throw Error("verdicts_json: no verdict");
+  for (const Named_verdict& entry : verdicts)
+    if (entry.verdict.force_closure() != verdicts.front().verdict.force_closure()) return false;
+  return true;
 }
 
 }  // namespace
 
+void append_verdict_json(std::string& out, const Verdict& verdict, const Grasp_2& grasp,
+                         const Verdict_json_context& context) {
+  one(out, verdict, grasp, context, planar_certificate);
+}
+
+void append_verdict_json(std::string& out, const Verdict& verdict, const Grasp_3& grasp,
+                         const Verdict_json_context& context) {
+  one(out, verdict, grasp, context, spatial_certificate);
+}
+
+void append_verdicts_json(std::string& out, std::span<const Named_verdict> verdicts, const Grasp_2& grasp,
+                          const Verdict_json_context& context) {
+  several(out, verdicts, grasp, context, planar_certificate);
+}
+
+void append_verdicts_json(std::string& out, std::span<const Named_verdict> verdicts, const Grasp_3& grasp,
+                          const Verdict_json_context& context) {
+  several(out, verdicts, grasp, context, spatial_certificate);
+}
+
+void append_brief_json(std::string& out, const Verdict& verdict, std::size_t line) { brief(out, verdict, line, nullptr); }
+
+void append_brief_json(std::string& out, std::span<const Named_verdict> verdicts, std::size_t line) {
+  const bool agree = all_agree(verdicts);
+  brief(out, verdicts.front().verdict, line, &agree);
+}
+
 std::string verdict_json(const Verdict& verdict, const Grasp_2& grasp, const Verdict_json_context& context) {
-  return dump(with_context(context, verdict_fields(verdict, planar_certificate(verdict, grasp, context))));
+  std::string out;
+  append_verdict_json(out, verdict, grasp, context);
+  return out;
 }
 
 std::string verdict_json(const Verdict& verdict, const Grasp_3& grasp, const Verdict_json_context& context) {
-  return dump(with_context(context, verdict_fields(verdict, spatial_certificate(verdict, grasp))));
+  std::string out;
+  append_verdict_json(out, verdict, grasp, context);
+  return out;
 }
 
 std::string verdicts_json(std::span<const Named_verdict> verdicts, const Grasp_2& grasp,
                           const Verdict_json_context& context) {
-  return several(verdicts, grasp, context, [&](const Verdict& verdict, const Verdict_json_context& own) {
-    return planar_certificate(verdict, grasp, own);
-  });
+  std::string out;
+  append_verdicts_json(out, verdicts, grasp, context);
+  return out;
 }
 
 std::string verdicts_json(std::span<const Named_verdict> verdicts, const Grasp_3& grasp,
                           const Verdict_json_context& context) {
-  return several(verdicts, grasp, context,
-                 [&](const Verdict& verdict, const Verdict_json_context&) { return spatial_certificate(verdict, grasp); });
+  std::string out;
+  append_verdicts_json(out, verdicts, grasp, context);
+  return out;
 }
 
 }  // namespace poinsot

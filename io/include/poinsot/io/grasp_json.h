@@ -35,6 +35,7 @@
 #include <poinsot/geometry/polygon.h>
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -71,10 +72,52 @@ struct Grasp_problem {
   [[nodiscard]] const Spatial_problem& spatial() const;
 };
 
+/// Which JSON parser reads JSON Lines problems.
+enum class Json_parser {
+  fast,       ///< simdjson On-Demand, with the reference parser for any line it does not accept
+  reference,  ///< nlohmann::json only (the reader of earlier versions; for comparisons)
+};
+
+/// Reads the problems of one input (one JSON object, or JSON Lines) one at a time, in input
+/// order, so that a file of millions of grasps is not held as problems all at once. A JSON
+/// Lines file is read at the speed of the core: simdjson reads each line, and only a line it
+/// does not accept (a bad problem, or an unusual but valid one) goes through nlohmann::json,
+/// which gives the verdict or the error message: the results and the messages are the same
+/// with either parser (`Json_parser::reference`).
+class Grasp_problem_reader {
+ public:
+  /// takes the whole input `text`; `source` names it in messages (a file name, "<stdin>").
+  /// Throws `Error` for what is wrong with the input as a whole (empty, a NUL byte, not JSON
+  /// and not JSON Lines), with the messages of `parse_grasp_problems`.
+  Grasp_problem_reader(std::string text, std::string source, Json_parser parser = Json_parser::fast);
+  /// reads the file at `path`, or standard input when `path` is "-" (source "<stdin>").
+  /// Throws `Error` when it cannot be read, and as the constructor above.
+  [[nodiscard]] static Grasp_problem_reader open(const std::string& path, Json_parser parser = Json_parser::fast);
+  ~Grasp_problem_reader();
+  Grasp_problem_reader(Grasp_problem_reader&&) noexcept;
+  Grasp_problem_reader& operator=(Grasp_problem_reader&&) noexcept;
+
+  /// reads the next problem into `problem` (reusing its storage) and returns true; false at
+  /// the end of the input. Throws `Error` for a bad problem, naming the source, the line and
+  /// the element; the next call then goes on with the problem after it.
+  bool next(Grasp_problem& problem);
+  /// returns the 1-based input line of the problem last read or rejected by `next`.
+  [[nodiscard]] std::size_t line() const;
+  /// returns the length of the input in bytes.
+  [[nodiscard]] std::size_t input_size() const;
+  /// returns the name of the input in messages.
+  [[nodiscard]] const std::string& source() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> m_impl;
+};
+
 /// parses `text` (one JSON object, or JSON Lines) into its problems in input order. `source`
 /// names the input in error messages (a file name, or "<stdin>"). Throws `Error` on the first
 /// bad problem (see the file comment) and when there is no problem at all.
-std::vector<Grasp_problem> parse_grasp_problems(std::string_view text, const std::string& source);
+std::vector<Grasp_problem> parse_grasp_problems(std::string_view text, const std::string& source,
+                                                Json_parser parser = Json_parser::fast);
 
 /// reads and parses the file at `path`, or standard input when `path` is "-". Throws `Error`
 /// when the file cannot be read, and as `parse_grasp_problems`.

@@ -32,6 +32,14 @@
 /// level, plus {"methods": {"geometric": {...}, "lp": {...}, ...}, "agree": bool}, where each
 /// entry has the per-verdict fields above (without name/line) and `agree` says whether every
 /// method gave the same `force_closure` answer.
+///
+/// The brief line (`--brief`, for labelling many grasps) is {"line": N, "closure": ...,
+/// "quality": {...}} with the same closure and quality as the full line, plus "agree" for
+/// several methods; no name, no certificate.
+///
+/// Numbers are the shortest text that reads back as the same double (io/json_text.h); the
+/// `append_` forms write into a caller's buffer, so that a file of many problems is written
+/// without an allocation per line.
 
 #include <poinsot/closure/planar_geometric.h>
 #include <poinsot/closure/verdict.h>
@@ -58,6 +66,30 @@ struct Named_verdict {
   std::string key;
   Verdict verdict;
 };
+
+/// appends the JSON line (no trailing newline) of a planar verdict for `grasp` to `out`.
+void append_verdict_json(std::string& out, const Verdict& verdict, const Grasp_2& grasp,
+                         const Verdict_json_context& context = {});
+
+/// appends the JSON line (no trailing newline) of a spatial verdict for `grasp` to `out`.
+void append_verdict_json(std::string& out, const Verdict& verdict, const Grasp_3& grasp,
+                         const Verdict_json_context& context = {});
+
+/// appends the line of several methods' verdicts on one planar problem (as `verdicts_json`).
+void append_verdicts_json(std::string& out, std::span<const Named_verdict> verdicts, const Grasp_2& grasp,
+                          const Verdict_json_context& context = {});
+
+/// appends the line of several methods' verdicts on one spatial problem.
+void append_verdicts_json(std::string& out, std::span<const Named_verdict> verdicts, const Grasp_3& grasp,
+                          const Verdict_json_context& context = {});
+
+/// appends the brief line of a verdict: {"line": N, "closure": ..., "quality": {...}}
+/// (`line` 0 leaves "line" out). Planar and spatial alike.
+void append_brief_json(std::string& out, const Verdict& verdict, std::size_t line);
+
+/// appends the brief line of several methods' verdicts: the first verdict's closure and
+/// quality, and "agree". \pre `verdicts` is not empty (throws `Error` otherwise).
+void append_brief_json(std::string& out, std::span<const Named_verdict> verdicts, std::size_t line);
 
 /// returns the JSON line (no trailing newline) of a planar verdict for `grasp`.
 std::string verdict_json(const Verdict& verdict, const Grasp_2& grasp, const Verdict_json_context& context = {});
