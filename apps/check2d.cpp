@@ -124,7 +124,7 @@ int run_check2d(const Check2d_arguments& arguments) {
   // dimension 3 problem, else an unwritable picture, else the first problem that could not be
   // decided.
   std::string output;
-  output.reserve(reader.input_size() / (arguments.brief ? 2 : 1) * (every_method ? 4 : 2));
+  reserve_output(output, reader.input_size() / (arguments.brief ? 2 : 1) * (every_method ? 4 : 2));
   Skipped_problems skipped;
   std::string dimension_error;
   std::exception_ptr decide_error;

@@ -80,7 +80,7 @@ int run_check3d(const Check3d_arguments& arguments) {
   // reported is as if the whole file were read first: a malformed or invalid problem
   // anywhere, else the first dimension 2 problem, else the first that could not be decided.
   std::string output;
-  output.reserve(reader.input_size() / (arguments.brief ? 2 : 1) * (every_method ? 4 : 2));
+  reserve_output(output, reader.input_size() / (arguments.brief ? 2 : 1) * (every_method ? 4 : 2));
   Skipped_problems skipped;
   std::string dimension_error;
   std::exception_ptr decide_error;

@@ -9,9 +9,12 @@
 #include <poinsot/geometry/error.h>
 #include <poinsot/io/json_text.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <iostream>
 #include <string>
+
+#include <sys/mman.h>
 
 namespace poinsot::apps {
 
@@ -58,6 +61,17 @@ class Skipped_problems {
  private:
   std::size_t m_count = 0;
 };
+
+/// reserves `bytes` in `output` (nothing is touched yet) and asks the kernel for huge pages
+/// there: an output of hundreds of megabytes otherwise takes a page fault every 4 KB, which
+/// costs more than writing the lines on a virtual machine.
+inline void reserve_output(std::string& output, std::size_t bytes) {
+  output.reserve(bytes);
+  constexpr std::uintptr_t huge = std::uintptr_t(2) << 20;
+  const auto begin = (reinterpret_cast<std::uintptr_t>(output.data()) + huge - 1) & ~(huge - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(output.data()) + output.capacity()) & ~(huge - 1);
+  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);  // a hint: failure is harmless
+}
 
 /// writes `output` to standard output in one piece (main checks that the write succeeded).
 inline void write_output(const std::string& output) {

@@ -6,9 +6,15 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <iterator>
 #include <sstream>
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace poinsot {
 
@@ -203,9 +209,63 @@ const Spatial_problem& Grasp_problem::spatial() const {
   throw Error("line " + std::to_string(line) + ": a dimension 2 problem where a spatial one was expected");
 }
 
+/// The input of a reader: a string, or a file mapped into memory (no copy, no page-by-page
+/// faults: a million-grasp file is several hundred megabytes).
+class Input_text {
+ public:
+  Input_text() = default;
+  /// takes `text` (before any `map`).
+  void assign(std::string text) {
+    m_text = std::move(text);
+    m_data = m_text.data();
+    m_size = m_text.size();
+  }
+  /// maps the regular file open as `descriptor` (from byte `offset`) of `size` bytes; false
+  /// when it cannot be mapped (the caller reads it instead).
+  bool map(int descriptor, std::size_t offset, std::size_t size) {
+    const std::size_t length = offset + size;
+    void* address = ::mmap(nullptr, length, PROT_READ, MAP_PRIVATE | MAP_POPULATE, descriptor, 0);
+    if (address == MAP_FAILED) return false;
+    m_map = address;
+    m_map_length = length;
+    m_data = static_cast<const char*>(address) + offset;
+    m_size = size;
+    return true;
+  }
+  ~Input_text() {
+    if (m_map) ::munmap(m_map, m_map_length);
+  }
+  Input_text(const Input_text&) = delete;
+  Input_text& operator=(const Input_text&) = delete;
+
+  [[nodiscard]] std::string_view view() const { return {m_data, m_size}; }
+  /// returns how many bytes may be read after byte `offset` (the string's padding, the rest
+  /// of the mapping's last page).
+  [[nodiscard]] std::size_t readable_after(std::size_t offset) const {
+    if (m_map) {
+      const auto page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+      const std::size_t mapped = (m_map_length + page - 1) / page * page;
+      return mapped - (static_cast<std::size_t>(m_data - static_cast<const char*>(m_map)) + offset);
+    }
+    return m_text.size() - offset;
+  }
+  /// adds `count` readable bytes after the end of a string input (none to a mapped file).
+  void pad(std::size_t count) {
+    if (m_map) return;
+    m_text.append(count, ' ');
+    m_data = m_text.data();
+  }
+
+ private:
+  std::string m_text;
+  void* m_map = nullptr;
+  std::size_t m_map_length = 0;
+  const char* m_data = nullptr;
+  std::size_t m_size = 0;
+};
+
 struct Grasp_problem_reader::Impl {
-  std::string text;  ///< the input, followed by `padding` spaces (simdjson reads past a line's end)
-  std::size_t size = 0;  ///< the input's length without the padding
+  Input_text input;
   std::string source, prefix;
   Json_parser parser = Json_parser::fast;
   std::optional<Json> document;  ///< the single JSON object, when the input is one
@@ -214,6 +274,9 @@ struct Grasp_problem_reader::Impl {
   std::size_t next_number = 1;  ///< its 1-based line number
   std::size_t line = 0;         ///< the line of the problem last read
   fast_json::Fast_problem_parser fast;
+
+  /// checks the input as a whole and finds its form (one object, or JSON Lines).
+  void start();
 };
 
 namespace {
@@ -222,45 +285,80 @@ constexpr std::size_t padding = 64;  // simdjson::SIMDJSON_PADDING
 
 Grasp_problem_reader::Grasp_problem_reader(std::string text, std::string source, Json_parser parser)
     : m_impl(std::make_unique<Impl>()) {
-  Impl& impl = *m_impl;
-  impl.size = text.size();
-  impl.text = std::move(text);
-  impl.source = std::move(source);
-  impl.prefix = impl.source + ": ";
-  impl.parser = parser;
-  const std::string_view input(impl.text);
-  const std::string& prefix = impl.prefix;
-  if (is_blank(input)) throw Error(prefix + "no grasp problem (the input is empty)");
+  m_impl->input.assign(std::move(text));
+  m_impl->source = std::move(source);
+  m_impl->parser = parser;
+  m_impl->start();
+}
+
+Grasp_problem_reader::Grasp_problem_reader(std::unique_ptr<Impl> impl) : m_impl(std::move(impl)) { m_impl->start(); }
+
+void Grasp_problem_reader::Impl::start() {
+  prefix = source + ": ";
+  const std::string_view text = input.view();
+  if (is_blank(text)) throw Error(prefix + "no grasp problem (the input is empty)");
   // A NUL byte is never JSON; some parsers stop at it and silently drop the rest.
-  if (const std::size_t nul = input.find('\0'); nul != std::string_view::npos) {
-    const auto [line, column] = line_and_column(input, nul);
-    throw Error(prefix + "NUL byte at byte " + std::to_string(nul + 1) + " (line " + std::to_string(line) + ", column " +
+  if (const void* nul = std::memchr(text.data(), '\0', text.size())) {
+    const auto at = static_cast<std::size_t>(static_cast<const char*>(nul) - text.data());
+    const auto [line, column] = line_and_column(text, at);
+    throw Error(prefix + "NUL byte at byte " + std::to_string(at + 1) + " (line " + std::to_string(line) + ", column " +
                 std::to_string(column) + ")");
   }
   // One JSON object (possibly over many lines)? For JSON Lines nlohmann stops at the second
   // object, so this costs one line.
   try {
-    impl.document = Json::parse(input.begin(), input.end());
-    impl.document_line = line_and_column(input, input.find_first_not_of(" \t\r\n\f\v")).first;
+    document = Json::parse(text.begin(), text.end());
+    document_line = line_and_column(text, text.find_first_not_of(" \t\r\n\f\v")).first;
   } catch (const Json::exception& whole_error) {
     // JSON Lines if the first non-blank line is a complete JSON value on its own.
     std::size_t start = 0;
-    while (start < input.size()) {
-      std::size_t end = input.find('\n', start);
-      if (end == std::string_view::npos) end = input.size();
-      const std::string_view first = input.substr(start, end - start);
+    while (start < text.size()) {
+      std::size_t end = text.find('\n', start);
+      if (end == std::string_view::npos) end = text.size();
+      const std::string_view first = text.substr(start, end - start);
       if (!is_blank(first)) {
-        if (!Json::accept(first.begin(), first.end())) throw Error(prefix + malformed(input, whole_error));
+        if (!Json::accept(first.begin(), first.end())) throw Error(prefix + malformed(text, whole_error));
         break;
       }
       start = end + 1;
     }
-    impl.text.append(padding, ' ');
+    input.pad(padding);
   }
 }
 
 Grasp_problem_reader Grasp_problem_reader::open(const std::string& path, Json_parser parser) {
-  if (path == "-") return Grasp_problem_reader(read_standard_input(), "<stdin>", parser);
+  if (path == "-") {
+    // Standard input redirected from a regular file is mapped like a named file.
+    struct stat status {};
+    const off_t offset = ::lseek(0, 0, SEEK_CUR);
+    if (::fstat(0, &status) == 0 && S_ISREG(status.st_mode) && offset >= 0 && status.st_size - offset > (1 << 20)) {
+      auto impl = std::make_unique<Impl>();
+      if (impl->input.map(0, static_cast<std::size_t>(offset), static_cast<std::size_t>(status.st_size - offset))) {
+        impl->source = "<stdin>";
+        impl->parser = parser;
+        return Grasp_problem_reader(std::move(impl));
+      }
+    }
+    return Grasp_problem_reader(read_standard_input(), "<stdin>", parser);
+  }
+  // A big regular file is mapped; anything else (small, a FIFO, unreadable) is read, with
+  // read_text_file's messages.
+  std::error_code error;
+  if (std::filesystem::is_regular_file(path, error) && std::filesystem::file_size(path, error) > (1 << 20)) {
+    const int descriptor = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (descriptor >= 0) {
+      struct stat status {};
+      auto impl = std::make_unique<Impl>();
+      const bool mapped = ::fstat(descriptor, &status) == 0 && S_ISREG(status.st_mode) && status.st_size > 0 &&
+                          impl->input.map(descriptor, 0, static_cast<std::size_t>(status.st_size));
+      ::close(descriptor);
+      if (mapped) {
+        impl->source = path;
+        impl->parser = parser;
+        return Grasp_problem_reader(std::move(impl));
+      }
+    }
+  }
   return Grasp_problem_reader(read_text_file(path, "a grasp problem file"), path, parser);
 }
 
@@ -269,7 +367,7 @@ Grasp_problem_reader::Grasp_problem_reader(Grasp_problem_reader&&) noexcept = de
 Grasp_problem_reader& Grasp_problem_reader::operator=(Grasp_problem_reader&&) noexcept = default;
 
 std::size_t Grasp_problem_reader::line() const { return m_impl->line; }
-std::size_t Grasp_problem_reader::input_size() const { return m_impl->size; }
+std::size_t Grasp_problem_reader::input_size() const { return m_impl->input.view().size(); }
 const std::string& Grasp_problem_reader::source() const { return m_impl->source; }
 
 bool Grasp_problem_reader::next(Grasp_problem& problem) {
@@ -282,18 +380,19 @@ bool Grasp_problem_reader::next(Grasp_problem& problem) {
     problem = read_problem(document, impl.prefix, impl.line);
     return true;
   }
-  const char* const text = impl.text.data();
-  while (impl.position <= impl.size) {
+  const char* const text = impl.input.view().data();
+  const std::size_t size = impl.input.view().size();
+  while (impl.position <= size) {
     const std::size_t start = impl.position;
-    const void* newline = std::memchr(text + start, '\n', impl.size - start);
-    const std::size_t end = newline ? static_cast<std::size_t>(static_cast<const char*>(newline) - text) : impl.size;
+    const void* newline = std::memchr(text + start, '\n', size - start);
+    const std::size_t end = newline ? static_cast<std::size_t>(static_cast<const char*>(newline) - text) : size;
     const std::string_view line(text + start, end - start);
     const std::size_t number = impl.next_number++;
     impl.position = end + 1;
     if (is_blank(line)) continue;
     impl.line = number;
     if (impl.parser == Json_parser::fast &&
-        impl.fast.parse(line, impl.text.size() - end, number, problem))
+        impl.fast.parse(line, impl.input.readable_after(end), number, problem))
       return true;
     const std::string line_prefix = impl.prefix + "line " + std::to_string(number) + ": ";
     Json document;

@@ -43,19 +43,13 @@ struct Raw_problem {
   std::size_t contact_count = 0;  ///< entries of `contacts` in use (the rest is kept storage)
 };
 
-/// reads a JSON number as nlohmann::json does: an integer token is an int64 or uint64
-/// converted to double (so "-0" is +0), any other token the nearest double; false for
-/// anything else, a non-finite value, or a number simdjson does not read (a big integer:
-/// the reference reader decides it).
+/// reads a finite JSON number to the nearest double, as nlohmann::json does (it converts an
+/// integer token from its int64 or uint64, which rounds the same); false for anything else, a
+/// non-finite value, and a negative zero (nlohmann reads the token "-0" as +0 and "-0.0" as
+/// -0: the reference reader decides those).
 bool read_number(ondemand::value value, double& result) {
-  ondemand::number number;
-  if (value.get_number().get(number)) return false;
-  switch (number.get_number_type()) {
-    case ondemand::number_type::signed_integer: result = static_cast<double>(number.get_int64()); break;
-    case ondemand::number_type::unsigned_integer: result = static_cast<double>(number.get_uint64()); break;
-    default: result = number.get_double(); break;
-  }
-  return std::isfinite(result);
+  if (value.get_double().get(result)) return false;
+  return std::isfinite(result) && !(result == 0.0 && std::signbit(result));
 }
 
 bool read_number(ondemand::value value, std::optional<double>& result) {

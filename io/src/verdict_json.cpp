@@ -23,11 +23,13 @@ class Writer {
   void end_object() { close('}'); }
   void begin_array() { open('['); }
   void end_array() { close(']'); }
-  /// writes `"name":`; the value follows.
+  /// writes `"name":`; the value follows. \pre `name` needs no escape (the fixed keys; a
+  /// method key of `--method all`).
   void key(std::string_view name) {
     separate();
-    append_json_string(m_out, name);
-    m_out += ':';
+    m_out += '"';
+    m_out += name;
+    m_out += "\":";
     m_need_comma = false;
   }
   void value(double number) {

@@ -110,6 +110,7 @@ class Grasp_problem_reader {
 
  private:
   struct Impl;
+  explicit Grasp_problem_reader(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> m_impl;
 };
 

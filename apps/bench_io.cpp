@@ -1,0 +1,412 @@
+/// `poinsot bench io`: how fast `check2d` and `check3d` label JSON Lines grasps (issue 11,
+/// Throughput). Writes `--grasps` seeded 4-contact grasps (planar: on an ellipse; spatial: on
+/// an ellipsoid) as JSON Lines to a scratch folder, then
+/// 1. whole processes side by side in one run (CPU time of the child, wall time, peak memory):
+///    `check2d` default, `check2d --brief`, `check2d --brief --method geometric` and
+///    `--method rayshoot`, `check3d --brief` (fc1), and with `--baseline BINARY` (an older
+///    `poinsot`) the same commands without `--brief` (which it does not have) for both;
+/// 2. in this process, the stages one after the other on the same files: parse (the reader,
+///    simdjson and nlohmann), decide (the checker alone: the in-core verdict time) and write
+///    (the default and the brief lines into one buffer), per grasp, CPU time of this thread.
+/// Prints Markdown tables with the targets of issue 11 and whether each is met.
+
+#include "command_registry.h"
+#include "cpu_time.h"
+#include "options.h"
+#include "problem_context.h"
+
+#include <poinsot/closure/planar_baselines.h>
+#include <poinsot/closure/planar_geometric.h>
+#include <poinsot/closure/spatial.h>
+#include <poinsot/geometry/error.h>
+#include <poinsot/io/grasp_json.h>
+#include <poinsot/io/json_text.h>
+#include <poinsot/io/verdict_json.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <numbers>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char** environ;
+
+namespace poinsot::apps {
+namespace {
+
+struct Bench_io_arguments {
+  std::size_t grasps = 1000000;
+  std::uint64_t seed = 1;
+  int runs = 1;
+  std::string baseline;
+  std::string keep;  ///< folder for the made files (kept); default a temporary one, removed
+};
+
+/// writes `count` planar grasps (4 contacts on the ellipse x = 2 cos t, y = sin t, inward
+/// normals, mu 0.3) as JSON Lines to `path`.
+void write_planar_grasps(const std::string& path, std::size_t count, std::uint64_t seed) {
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> angle(0.0, 2.0 * std::numbers::pi);
+  std::string text;
+  text.reserve(count * 200);
+  for (std::size_t i = 0; i < count; ++i) {
+    text += R"({"dimension":2,"mu":0.3,"contacts":[)";
+    for (int k = 0; k < 4; ++k) {
+      const double t = angle(random);
+      const double nx = -std::cos(t), ny = -2.0 * std::sin(t), length = std::hypot(nx, ny);
+      text += k ? R"(,{"point":[)" : R"({"point":[)";
+      append_json_number(text, 2.0 * std::cos(t));
+      text += ',';
+      append_json_number(text, std::sin(t));
+      text += R"(],"normal":[)";
+      append_json_number(text, nx / length);
+      text += ',';
+      append_json_number(text, ny / length);
+      text += "]}";
+    }
+    text += "]}\n";
+  }
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+/// writes `count` spatial grasps (4 contacts on the ellipsoid with semi-axes 2, 1.5, 1,
+/// inward normals, mu 0.5, the default 12-edge pyramid) as JSON Lines to `path`.
+void write_spatial_grasps(const std::string& path, std::size_t count, std::uint64_t seed) {
+  std::mt19937_64 random(seed + 1);
+  std::normal_distribution<double> gaussian;
+  const double a = 2.0, b = 1.5, c = 1.0;
+  std::string text;
+  text.reserve(count * 260);
+  for (std::size_t i = 0; i < count; ++i) {
+    text += R"({"dimension":3,"mu":0.5,"contacts":[)";
+    for (int k = 0; k < 4; ++k) {
+      Vector3 u(gaussian(random), gaussian(random), gaussian(random));
+      u.normalize();
+      const Vector3 point(a * u.x(), b * u.y(), c * u.z());
+      const Vector3 normal = -Vector3(point.x() / (a * a), point.y() / (b * b), point.z() / (c * c)).normalized();
+      text += k ? R"(,{"point":[)" : R"({"point":[)";
+      for (int j = 0; j < 3; ++j) {
+        if (j) text += ',';
+        append_json_number(text, point[j]);
+      }
+      text += R"(],"normal":[)";
+      for (int j = 0; j < 3; ++j) {
+        if (j) text += ',';
+        append_json_number(text, normal[j]);
+      }
+      text += "]}";
+    }
+    text += "]}\n";
+  }
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+/// A whole process: wall time, CPU time of the child and its peak memory.
+struct Process_timing {
+  double wall = INFINITY;
+  double cpu = INFINITY;
+  double max_rss_mb = 0.0;
+  int status = -1;
+};
+
+/// runs `arguments` (argv[0] is the program) with stdout and stderr to /dev/null.
+Process_timing run_process(const std::vector<std::string>& arguments) {
+  std::vector<char*> argv;
+  for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  Process_timing timing;
+  const auto start = std::chrono::steady_clock::now();
+  pid_t pid = 0;
+  const int spawned = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0) throw Error("bench io: cannot run " + arguments[0]);
+  int status = 0;
+  rusage usage{};
+  wait4(pid, &status, 0, &usage);
+  timing.wall = seconds_since(start);
+  timing.cpu = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+               1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+  timing.max_rss_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;
+  timing.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return timing;
+}
+
+/// runs the command `runs` times and keeps the fastest (CPU time); throws when it fails.
+Process_timing best_of(const std::vector<std::string>& arguments, int runs) {
+  Process_timing best;
+  for (int run = 0; run < runs; ++run) {
+    const Process_timing timing = run_process(arguments);
+    if (timing.status != 0) throw Error("bench io: " + arguments[1] + " exited with status " + std::to_string(timing.status));
+    if (timing.cpu < best.cpu) best = timing;
+  }
+  return best;
+}
+
+/// returns the path of the running executable.
+std::string own_executable() {
+  std::error_code error;
+  const std::filesystem::path path = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (error) throw Error("bench io: cannot find the poinsot executable (/proc/self/exe)");
+  return path.string();
+}
+
+/// CPU time of this thread around `work`, in seconds.
+template <class Work>
+double cpu_seconds(Work&& work) {
+  const double start = thread_cpu_seconds();
+  work();
+  return thread_cpu_seconds() - start;
+}
+
+std::string microseconds(double seconds, std::size_t grasps) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f", 1e6 * seconds / static_cast<double>(grasps));
+  return text;
+}
+
+std::string fixed(double value, int digits) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.*f", digits, value);
+  return text;
+}
+
+/// The in-process stages of one file and method.
+struct Stages {
+  double parse = 0.0, decide = 0.0, write_default = 0.0, write_brief = 0.0;
+  std::size_t force_closure = 0;
+};
+
+/// reads every problem of `path` (the reader of check2d and check3d), returning them; `seconds`
+/// is the time of a reading pass that keeps nothing, as the commands read.
+std::vector<Grasp_problem> read_all(const std::string& path, double& seconds) {
+  seconds = cpu_seconds([&] {
+    Grasp_problem_reader reader = Grasp_problem_reader::open(path);
+    for (Grasp_problem problem; reader.next(problem);) {
+    }
+  });
+  std::vector<Grasp_problem> problems;
+  Grasp_problem_reader reader = Grasp_problem_reader::open(path);
+  for (Grasp_problem problem; reader.next(problem);) problems.push_back(std::move(problem));
+  return problems;
+}
+
+Stages planar_stages(const std::vector<Grasp_problem>& problems, double parse, bool geometric) {
+  Stages stages;
+  stages.parse = parse;
+  std::vector<Geometric_result> results(geometric ? problems.size() : 0);
+  std::vector<Verdict> verdicts(geometric ? 0 : problems.size());
+  Geometric_checker checker;
+  Planar_ray_shooting_checker ray_checker;
+  stages.decide = cpu_seconds([&] {
+    for (std::size_t i = 0; i < problems.size(); ++i) {
+      if (geometric) results[i] = checker.check(problems[i].planar().grasp);
+      else verdicts[i] = ray_checker.check(problems[i].planar().grasp);
+    }
+  });
+  auto verdict = [&](std::size_t i) -> const Verdict& { return geometric ? results[i].verdict : verdicts[i]; };
+  for (std::size_t i = 0; i < problems.size(); ++i) stages.force_closure += verdict(i).force_closure();
+  std::string output;
+  reserve_output(output, problems.size() * 600);
+  stages.write_default = cpu_seconds([&] {
+    for (std::size_t i = 0; i < problems.size(); ++i) {
+      Verdict_json_context context;
+      context.line = problems[i].line;
+      if (geometric) context.forces = &results[i].forces;
+      append_verdict_json(output, verdict(i), problems[i].planar().grasp, context);
+      output += '\n';
+    }
+  });
+  output.clear();
+  stages.write_brief = cpu_seconds([&] {
+    for (std::size_t i = 0; i < problems.size(); ++i) {
+      append_brief_json(output, verdict(i), problems[i].line);
+      output += '\n';
+    }
+  });
+  return stages;
+}
+
+Stages spatial_stages(const std::vector<Grasp_problem>& problems, double parse) {
+  Stages stages;
+  stages.parse = parse;
+  std::vector<Verdict> verdicts(problems.size());
+  Spatial_checker checker;
+  stages.decide = cpu_seconds([&] {
+    for (std::size_t i = 0; i < problems.size(); ++i) verdicts[i] = checker.check(problems[i].spatial().grasp, Method::fc1);
+  });
+  for (const Verdict& verdict : verdicts) stages.force_closure += verdict.force_closure();
+  std::string output;
+  reserve_output(output, problems.size() * 800);
+  stages.write_default = cpu_seconds([&] {
+    for (std::size_t i = 0; i < problems.size(); ++i) {
+      Verdict_json_context context;
+      context.line = problems[i].line;
+      append_verdict_json(output, verdicts[i], problems[i].spatial().grasp, context);
+      output += '\n';
+    }
+  });
+  output.clear();
+  stages.write_brief = cpu_seconds([&] {
+    for (std::size_t i = 0; i < problems.size(); ++i) {
+      append_brief_json(output, verdicts[i], problems[i].line);
+      output += '\n';
+    }
+  });
+  return stages;
+}
+
+int run_bench_io(const Bench_io_arguments& arguments) {
+  namespace fs = std::filesystem;
+  const std::size_t n = arguments.grasps;
+  const fs::path folder = arguments.keep.empty()
+                              ? fs::temp_directory_path() / ("poinsot_bench_io_" + std::to_string(::getpid()))
+                              : fs::path(arguments.keep);
+  fs::create_directories(folder);
+  struct Cleanup {
+    fs::path folder;
+    bool remove;
+    ~Cleanup() {
+      std::error_code error;
+      if (remove) fs::remove_all(folder, error);
+    }
+  } cleanup{folder, arguments.keep.empty()};
+  const std::string planar = (folder / "planar.jsonl").string(), spatial = (folder / "spatial.jsonl").string();
+  // Made in a child process: Linux carries a parent's peak memory into the children it
+  // starts, which would hide the commands' own peak memory.
+  std::fflush(stdout);
+  const pid_t maker = fork();
+  if (maker < 0) throw Error("bench io: cannot start a process to make the grasps");
+  if (maker == 0) {
+    write_planar_grasps(planar, n, arguments.seed);
+    write_spatial_grasps(spatial, n, arguments.seed);
+    _exit(0);
+  }
+  int made = 0;
+  waitpid(maker, &made, 0);
+  if (!WIFEXITED(made) || WEXITSTATUS(made) != 0) throw Error("bench io: making the grasps failed");
+
+  std::printf("## bench io: %zu grasps of 4 contacts, seed %llu (planar file %.0f MB, spatial %.0f MB)\n\n", n,
+              static_cast<unsigned long long>(arguments.seed), static_cast<double>(fs::file_size(planar)) / 1e6,
+              static_cast<double>(fs::file_size(spatial)) / 1e6);
+
+  // 1. Whole processes, side by side.
+  const std::string self = own_executable();
+  struct Command_row {
+    std::string label;
+    std::vector<std::string> arguments;  ///< after the program
+    bool brief;
+    Process_timing ours, theirs;
+  };
+  std::vector<Command_row> rows = {
+      {"check2d (default)", {"check2d", planar}, false, {}, {}},
+      {"check2d --brief", {"check2d", "--brief", planar}, true, {}, {}},
+      {"check2d --brief --method geometric", {"check2d", "--brief", "--method", "geometric", planar}, true, {}, {}},
+      {"check2d --brief --method rayshoot", {"check2d", "--brief", "--method", "rayshoot", planar}, true, {}, {}},
+      {"check3d --brief (fc1)", {"check3d", "--brief", spatial}, true, {}, {}},
+  };
+  for (Command_row& row : rows) {
+    std::vector<std::string> ours = {self};
+    ours.insert(ours.end(), row.arguments.begin(), row.arguments.end());
+    row.ours = best_of(ours, arguments.runs);
+    if (!arguments.baseline.empty()) {
+      std::vector<std::string> theirs = {arguments.baseline};
+      for (const std::string& argument : row.arguments)
+        if (argument != "--brief") theirs.push_back(argument);
+      row.theirs = best_of(theirs, arguments.runs);
+    }
+  }
+  std::printf("### Whole processes (us per grasp; CPU time of the process, wall in brackets; best of %d)\n\n",
+              arguments.runs);
+  if (arguments.baseline.empty()) {
+    std::printf("| command | this build | peak MB |\n|---|---:|---:|\n");
+    for (const Command_row& row : rows)
+      std::printf("| %s | %s (%s) | %.0f |\n", row.label.c_str(), microseconds(row.ours.cpu, n).c_str(),
+                  microseconds(row.ours.wall, n).c_str(), row.ours.max_rss_mb);
+  } else {
+    std::printf("baseline: %s (no --brief there: it runs the same command with the full lines)\n\n",
+                arguments.baseline.c_str());
+    std::printf("| command | this build | peak MB | baseline | peak MB | baseline / this build (CPU) |\n");
+    std::printf("|---|---:|---:|---:|---:|---:|\n");
+    for (const Command_row& row : rows)
+      std::printf("| %s | %s (%s) | %.0f | %s (%s) | %.0f | %s |\n", row.label.c_str(),
+                  microseconds(row.ours.cpu, n).c_str(), microseconds(row.ours.wall, n).c_str(), row.ours.max_rss_mb,
+                  microseconds(row.theirs.cpu, n).c_str(), microseconds(row.theirs.wall, n).c_str(),
+                  row.theirs.max_rss_mb, fixed(row.theirs.cpu / row.ours.cpu, 2).c_str());
+  }
+
+  // 2. In-process stages (after the processes, for the same reason) (CPU time of this thread, us per grasp).
+  double planar_parse = 0.0, spatial_parse = 0.0;
+  Stages geometric, rayshoot, fc1;
+  {
+    const std::vector<Grasp_problem> problems = read_all(planar, planar_parse);
+    geometric = planar_stages(problems, planar_parse, true);
+    rayshoot = planar_stages(problems, planar_parse, false);
+  }
+  {
+    const std::vector<Grasp_problem> problems = read_all(spatial, spatial_parse);
+    fc1 = spatial_stages(problems, spatial_parse);
+  }
+  std::printf("\n### In-process stages (us per grasp, CPU time of one thread)\n\n");
+  std::printf("| problems, method | FC | parse | decide (in-core verdict) | write default | write brief |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|\n");
+  auto stage_row = [&](const char* name, const Stages& s) {
+    std::printf("| %s | %zu | %s | %s | %s | %s |\n", name, s.force_closure, microseconds(s.parse, n).c_str(),
+                microseconds(s.decide, n).c_str(), microseconds(s.write_default, n).c_str(),
+                microseconds(s.write_brief, n).c_str());
+  };
+  stage_row("planar, geometric", geometric);
+  stage_row("planar, rayshoot", rayshoot);
+  stage_row("spatial, fc1", fc1);
+
+  // 3. The targets of issue 11 (CPU times: the box is shared, wall time is noisy).
+  const double default_us = 1e6 * rows[0].ours.cpu / static_cast<double>(n);
+  const double brief_us = 1e6 * rows[1].ours.cpu / static_cast<double>(n);
+  const double spatial_ratio = rows[4].ours.cpu / fc1.decide;
+  const double method_ratio = rows[3].ours.cpu / rows[2].ours.cpu;
+  auto met = [](bool yes) { return yes ? "met" : "NOT met"; };
+  std::printf("\n### Targets (issue 11)\n\n| target | measured | |\n|---|---:|---|\n");
+  std::printf("| check2d default <= 4 us per grasp | %.3f us | %s |\n", default_us, met(default_us <= 4.0));
+  std::printf("| check2d --brief <= 1.5 us per grasp | %.3f us | %s |\n", brief_us, met(brief_us <= 1.5));
+  std::printf("| check3d --brief (fc1) <= 2x its in-core verdict time (%s us) | %.2fx | %s |\n",
+              microseconds(fc1.decide, n).c_str(), spatial_ratio, met(spatial_ratio <= 2.0));
+  std::printf("| check2d --brief: geometric >= 5x faster than rayshoot (whole processes) | %.2fx | %s |\n",
+              method_ratio, met(method_ratio >= 5.0));
+  return 0;
+}
+
+const Command_registration registration{
+    "bench", "io",
+    "check2d and check3d on JSON Lines grasps: parse, decide and write per grasp, whole processes (and an older "
+    "build), against the issue 11 targets",
+    [](CLI::App& command) {
+      auto args = std::make_shared<Bench_io_arguments>();
+      add_integer_option<std::size_t>(command, "--grasps", args->grasps, 1, 100000000,
+                                      "grasps per file (planar and spatial), 1 to 1e8");
+      add_seed_option(command, args->seed, "seed of the made grasps");
+      add_integer_option(command, "--runs", args->runs, 1, 100, "runs of each process (the fastest counts), 1 to 100");
+      command.add_option("--baseline", args->baseline, "an older poinsot binary to run the same commands with");
+      command.add_option("--keep", args->keep, "write the made files to this folder and keep them")->check(non_empty_path());
+      return [args] { return run_bench_io(*args); };
+    }};
+
+}  // namespace
+}  // namespace poinsot::apps
