@@ -273,6 +273,7 @@ struct Grasp_problem_reader::Impl {
   std::size_t position = 0;     ///< where the next JSON line starts
   std::size_t next_number = 1;  ///< its 1-based line number
   std::size_t line = 0;         ///< the line of the problem last read
+  std::size_t reference_lines = 0;
   fast_json::Fast_problem_parser fast;
 
   /// checks the input as a whole and finds its form (one object, or JSON Lines).
@@ -367,6 +368,7 @@ Grasp_problem_reader::Grasp_problem_reader(Grasp_problem_reader&&) noexcept = de
 Grasp_problem_reader& Grasp_problem_reader::operator=(Grasp_problem_reader&&) noexcept = default;
 
 std::size_t Grasp_problem_reader::line() const { return m_impl->line; }
+std::size_t Grasp_problem_reader::reference_lines() const { return m_impl->reference_lines; }
 std::size_t Grasp_problem_reader::input_size() const { return m_impl->input.view().size(); }
 const std::string& Grasp_problem_reader::source() const { return m_impl->source; }
 
@@ -394,6 +396,7 @@ bool Grasp_problem_reader::next(Grasp_problem& problem) {
     if (impl.parser == Json_parser::fast &&
         impl.fast.parse(line, impl.input.readable_after(end), number, problem))
       return true;
+    ++impl.reference_lines;
     const std::string line_prefix = impl.prefix + "line " + std::to_string(number) + ": ";
     Json document;
     try {

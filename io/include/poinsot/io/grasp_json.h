@@ -103,6 +103,9 @@ class Grasp_problem_reader {
   bool next(Grasp_problem& problem);
   /// returns the 1-based input line of the problem last read or rejected by `next`.
   [[nodiscard]] std::size_t line() const;
+  /// returns how many JSON lines so far were read by nlohmann::json rather than simdjson (bad
+  /// problems, unusual ones; every line with `Json_parser::reference`; 0 for one object).
+  [[nodiscard]] std::size_t reference_lines() const;
   /// returns the length of the input in bytes.
   [[nodiscard]] std::size_t input_size() const;
   /// returns the name of the input in messages.
