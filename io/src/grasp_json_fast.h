@@ -4,7 +4,7 @@
 /// grasp_json_fast.cpp). It accepts exactly the well-formed, valid problems and reads them to
 /// the same values as the reference reader (nlohmann::json and `read_problem` in
 /// grasp_json.cpp); for anything else (a bad problem, and also a valid one it does not handle:
-/// duplicate keys, a big integer) it says no, and the caller reads the line with the
+/// duplicate keys, a negative zero) it says no, and the caller reads the line with the
 /// reference reader, which gives the verdict or the one-line error message. So the messages
 /// stay the reference reader's, word for word.
 

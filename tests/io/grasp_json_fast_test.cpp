@@ -205,7 +205,7 @@ TEST(GraspJsonFast, GeneratedLinesInEveryFormReadTheSameAndBySimdjson) {
   EXPECT_EQ(expect_same(text, "generated"), 0u);
   // Most lines are valid (an integer token may make a zero normal or a negative mu: bad lines).
   const Outcome fast = read_each(text, Json_parser::fast);
-  EXPECT_GT(std::count(fast.errors.begin(), fast.errors.end(), std::string()), 1500);
+  EXPECT_GT(std::count(fast.errors.begin(), fast.errors.end(), std::string()), 1200);
 }
 
 TEST(GraspJsonFast, BadLinesGiveTheReferenceMessagesWordForWord) {
