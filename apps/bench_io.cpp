@@ -23,6 +23,7 @@
 #include <poinsot/io/json_text.h>
 #include <poinsot/io/verdict_json.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -331,7 +332,22 @@ int run_bench_io(const Bench_io_arguments& arguments) {
       std::vector<std::string> theirs = {arguments.baseline};
       for (const std::string& argument : row.arguments)
         if (argument != "--brief") theirs.push_back(argument);
-      row.theirs = best_of(theirs, arguments.runs);
+      // The baseline's command of an earlier row (the same without --brief) is not run again.
+      bool done = false;
+      for (const Command_row& earlier : rows) {
+        if (&earlier == &row) break;
+        std::vector<std::string> before = {arguments.baseline};
+        for (const std::string& argument : earlier.arguments)
+          if (argument != "--brief") before.push_back(argument);
+        if (before == theirs || (before.size() + 2 == theirs.size() && theirs[theirs.size() - 3] == "--method" &&
+                                 theirs[theirs.size() - 2] == "geometric" &&
+                                 std::equal(before.begin(), before.end() - 1, theirs.begin()))) {
+          row.theirs = earlier.theirs;
+          done = true;
+          break;
+        }
+      }
+      if (!done) row.theirs = best_of(theirs, arguments.runs);
     }
   }
   std::printf("### Whole processes (us per grasp; CPU time of the process, wall in brackets; best of %d)\n\n",
@@ -342,7 +358,8 @@ int run_bench_io(const Bench_io_arguments& arguments) {
       std::printf("| %s | %s (%s) | %.0f |\n", row.label.c_str(), microseconds(row.ours.cpu, n).c_str(),
                   microseconds(row.ours.wall, n).c_str(), row.ours.max_rss_mb);
   } else {
-    std::printf("baseline: %s (no --brief there: it runs the same command with the full lines)\n\n",
+    std::printf("baseline: %s (no --brief there: it runs the same command with the full lines, once for the rows "
+                "that are then the same command)\n\n",
                 arguments.baseline.c_str());
     std::printf("| command | this build | peak MB | baseline | peak MB | baseline / this build (CPU) |\n");
     std::printf("|---|---:|---:|---:|---:|---:|\n");
