@@ -5,9 +5,10 @@
 ///    `check2d` default, `check2d --brief`, `check2d --brief --method geometric` and
 ///    `--method rayshoot`, `check3d --brief` (fc1), and with `--baseline BINARY` (an older
 ///    `poinsot`) the same commands without `--brief` (which it does not have) for both;
-/// 2. in this process, the stages one after the other on the same files: parse (the reader,
-///    simdjson and nlohmann), decide (the checker alone: the in-core verdict time) and write
-///    (the default and the brief lines into one buffer), per grasp, CPU time of this thread.
+/// 2. in this process, the stages one after the other on the same files, in batches of 1 000
+///    problems: parse (the reader), decide (the checker alone, set up as for --brief: the
+///    in-core verdict time) and write (the default and the brief lines into one buffer), per
+///    grasp, CPU time of this thread.
 /// Prints Markdown tables with the targets of issue 11 and whether each is met.
 
 #include "command_registry.h"
@@ -156,7 +157,8 @@ Process_timing best_of(const std::vector<std::string>& arguments, int runs) {
   Process_timing best;
   for (int run = 0; run < runs; ++run) {
     const Process_timing timing = run_process(arguments);
-    if (timing.status != 0) throw Error("bench io: " + arguments[1] + " exited with status " + std::to_string(timing.status));
+    if (timing.status != 0)
+      throw Error("bench io: " + arguments[1] + " exited with status " + std::to_string(timing.status));
     if (timing.cpu < best.cpu) best = timing;
   }
   return best;
@@ -190,88 +192,77 @@ std::string fixed(double value, int digits) {
   return text;
 }
 
-/// The in-process stages of one file and method.
+/// The in-process stages of one file and method, in seconds for the whole file.
 struct Stages {
   double parse = 0.0, decide = 0.0, write_default = 0.0, write_brief = 0.0;
   std::size_t force_closure = 0;
 };
 
-/// reads every problem of `path` (the reader of check2d and check3d), returning them; `seconds`
-/// is the time of a reading pass that keeps nothing, as the commands read.
-std::vector<Grasp_problem> read_all(const std::string& path, double& seconds) {
-  seconds = cpu_seconds([&] {
-    Grasp_problem_reader reader = Grasp_problem_reader::open(path);
-    for (Grasp_problem problem; reader.next(problem);) {
-    }
-  });
-  std::vector<Grasp_problem> problems;
-  Grasp_problem_reader reader = Grasp_problem_reader::open(path);
-  for (Grasp_problem problem; reader.next(problem);) problems.push_back(std::move(problem));
-  return problems;
-}
-
-Stages planar_stages(const std::vector<Grasp_problem>& problems, double parse, bool geometric) {
+/// times the stages of `check2d` (`planar`) or `check3d` on the file at `path`, batch by batch
+/// (1 000 problems: parsed, then decided, then written in full and in brief), so that each
+/// stage works on problems in cache as the command's problem-by-problem loop does, and the
+/// clock is read twice per batch, not per problem. `method` is "geometric", "rayshoot" or
+/// "fc1"; the checkers are set up as the commands set them up (no certificate for --brief: the
+/// decide stage is timed both ways, the brief write takes the brief verdicts).
+Stages stages_of(const std::string& path, const std::string& method) {
+  constexpr std::size_t batch = 1000;
   Stages stages;
-  stages.parse = parse;
-  std::vector<Geometric_result> results(geometric ? problems.size() : 0);
-  std::vector<Verdict> verdicts(geometric ? 0 : problems.size());
-  Geometric_checker checker;
+  std::vector<Grasp_problem> problems(batch);
+  std::vector<Geometric_result> geometric(batch);
+  std::vector<Verdict> verdicts(batch);
+  auto geometric_options = [](bool certificate) {
+    Geometric_options options;
+    options.keep_polygon = false;  // as check2d without --svg
+    options.compute_certificate = certificate;
+    return options;
+  };
+  Geometric_checker checker(geometric_options(true)), brief_checker(geometric_options(false));
   Planar_ray_shooting_checker ray_checker;
-  stages.decide = cpu_seconds([&] {
-    for (std::size_t i = 0; i < problems.size(); ++i) {
-      if (geometric) results[i] = checker.check(problems[i].planar().grasp);
-      else verdicts[i] = ray_checker.check(problems[i].planar().grasp);
-    }
-  });
-  auto verdict = [&](std::size_t i) -> const Verdict& { return geometric ? results[i].verdict : verdicts[i]; };
-  for (std::size_t i = 0; i < problems.size(); ++i) stages.force_closure += verdict(i).force_closure();
+  Spatial_checker spatial_checker;
+  Spatial_options brief_options;
+  brief_options.certificate = false;
+  Spatial_checker spatial_brief_checker(brief_options);
   std::string output;
-  reserve_output(output, problems.size() * 600);
-  stages.write_default = cpu_seconds([&] {
-    for (std::size_t i = 0; i < problems.size(); ++i) {
-      Verdict_json_context context;
-      context.line = problems[i].line;
-      if (geometric) context.forces = &results[i].forces;
-      append_verdict_json(output, verdict(i), problems[i].planar().grasp, context);
-      output += '\n';
-    }
-  });
-  output.clear();
-  stages.write_brief = cpu_seconds([&] {
-    for (std::size_t i = 0; i < problems.size(); ++i) {
-      append_brief_json(output, verdict(i), problems[i].line);
-      output += '\n';
-    }
-  });
-  return stages;
-}
-
-Stages spatial_stages(const std::vector<Grasp_problem>& problems, double parse) {
-  Stages stages;
-  stages.parse = parse;
-  std::vector<Verdict> verdicts(problems.size());
-  Spatial_checker checker;
-  stages.decide = cpu_seconds([&] {
-    for (std::size_t i = 0; i < problems.size(); ++i) verdicts[i] = checker.check(problems[i].spatial().grasp, Method::fc1);
-  });
-  for (const Verdict& verdict : verdicts) stages.force_closure += verdict.force_closure();
-  std::string output;
-  reserve_output(output, problems.size() * 800);
-  stages.write_default = cpu_seconds([&] {
-    for (std::size_t i = 0; i < problems.size(); ++i) {
-      Verdict_json_context context;
-      context.line = problems[i].line;
-      append_verdict_json(output, verdicts[i], problems[i].spatial().grasp, context);
-      output += '\n';
-    }
-  });
-  output.clear();
-  stages.write_brief = cpu_seconds([&] {
-    for (std::size_t i = 0; i < problems.size(); ++i) {
-      append_brief_json(output, verdicts[i], problems[i].line);
-      output += '\n';
-    }
-  });
+  reserve_output(output, batch * 8000);
+  Grasp_problem_reader reader = Grasp_problem_reader::open(path);
+  for (bool more = true; more;) {
+    std::size_t count = 0;
+    stages.parse += cpu_seconds([&] {
+      while (count < batch && (more = reader.next(problems[count]))) ++count;
+    });
+    auto decide = [&](bool brief) {
+      return cpu_seconds([&] {
+        for (std::size_t i = 0; i < count; ++i) {
+          if (method == "geometric") geometric[i] = (brief ? brief_checker : checker).check(problems[i].planar().grasp);
+          else if (method == "rayshoot") verdicts[i] = ray_checker.check(problems[i].planar().grasp);
+          else verdicts[i] = (brief ? spatial_brief_checker : spatial_checker).check(problems[i].spatial().grasp, Method::fc1);
+        }
+      });
+    };
+    auto verdict = [&](std::size_t i) -> const Verdict& { return method == "geometric" ? geometric[i].verdict : verdicts[i]; };
+    decide(false);
+    output.clear();
+    stages.write_default += cpu_seconds([&] {
+      for (std::size_t i = 0; i < count; ++i) {
+        Verdict_json_context context;
+        context.line = problems[i].line;
+        context.name = problems[i].name;
+        if (method == "geometric") context.forces = &geometric[i].forces;
+        if (method == "fc1") append_verdict_json(output, verdict(i), problems[i].spatial().grasp, context);
+        else append_verdict_json(output, verdict(i), problems[i].planar().grasp, context);
+        output += '\n';
+      }
+    });
+    stages.decide += decide(true);
+    for (std::size_t i = 0; i < count; ++i) stages.force_closure += verdict(i).force_closure();
+    output.clear();
+    stages.write_brief += cpu_seconds([&] {
+      for (std::size_t i = 0; i < count; ++i) {
+        append_brief_json(output, verdict(i), problems[i].line);
+        output += '\n';
+      }
+    });
+  }
   return stages;
 }
 
@@ -358,9 +349,10 @@ int run_bench_io(const Bench_io_arguments& arguments) {
       std::printf("| %s | %s (%s) | %.0f |\n", row.label.c_str(), microseconds(row.ours.cpu, n).c_str(),
                   microseconds(row.ours.wall, n).c_str(), row.ours.max_rss_mb);
   } else {
-    std::printf("baseline: %s (no --brief there: it runs the same command with the full lines, once for the rows "
-                "that are then the same command)\n\n",
-                arguments.baseline.c_str());
+    std::printf(
+        "baseline: %s (no --brief there: it runs the same command with the full lines, once for the rows "
+        "that are then the same command)\n\n",
+        arguments.baseline.c_str());
     std::printf("| command | this build | peak MB | baseline | peak MB | baseline / this build (CPU) |\n");
     std::printf("|---|---:|---:|---:|---:|---:|\n");
     for (const Command_row& row : rows)
@@ -370,20 +362,11 @@ int run_bench_io(const Bench_io_arguments& arguments) {
                   row.theirs.max_rss_mb, fixed(row.theirs.cpu / row.ours.cpu, 2).c_str());
   }
 
-  // 2. In-process stages (after the processes, for the same reason) (CPU time of this thread, us per grasp).
-  double planar_parse = 0.0, spatial_parse = 0.0;
-  Stages geometric, rayshoot, fc1;
-  {
-    const std::vector<Grasp_problem> problems = read_all(planar, planar_parse);
-    geometric = planar_stages(problems, planar_parse, true);
-    rayshoot = planar_stages(problems, planar_parse, false);
-  }
-  {
-    const std::vector<Grasp_problem> problems = read_all(spatial, spatial_parse);
-    fc1 = spatial_stages(problems, spatial_parse);
-  }
-  std::printf("\n### In-process stages (us per grasp, CPU time of one thread)\n\n");
-  std::printf("| problems, method | FC | parse | decide (in-core verdict) | write default | write brief |\n");
+  // 2. In-process stages (after the processes, for the same reason).
+  const Stages geometric = stages_of(planar, "geometric"), rayshoot = stages_of(planar, "rayshoot"),
+               fc1 = stages_of(spatial, "fc1");
+  std::printf("\n### In-process stages (us per grasp, CPU time of one thread, batches of 1 000 problems)\n\n");
+  std::printf("| problems, method | FC | parse | decide (in-core verdict, as --brief) | write default | write brief |\n");
   std::printf("|---|---:|---:|---:|---:|---:|\n");
   auto stage_row = [&](const char* name, const Stages& s) {
     std::printf("| %s | %zu | %s | %s | %s | %s |\n", name, s.force_closure, microseconds(s.parse, n).c_str(),
@@ -421,7 +404,8 @@ const Command_registration registration{
       add_seed_option(command, args->seed, "seed of the made grasps");
       add_integer_option(command, "--runs", args->runs, 1, 100, "runs of each process (the fastest counts), 1 to 100");
       command.add_option("--baseline", args->baseline, "an older poinsot binary to run the same commands with");
-      command.add_option("--keep", args->keep, "write the made files to this folder and keep them")->check(non_empty_path());
+      command.add_option("--keep", args->keep, "write the made files to this folder and keep them")
+          ->check(non_empty_path());
       return [args] { return run_bench_io(*args); };
     }};
 

@@ -60,6 +60,9 @@ int run_check2d(const Check2d_arguments& arguments) {
   geometric_options.w1 = arguments.w1;
   geometric_options.w2 = arguments.w2;
   geometric_options.keep_polygon = !arguments.svg.empty();  // only the picture draws Q_G's polygon
+  // --brief prints no certificate: the checker need not find the deciding forces (the picture
+  // draws them).
+  geometric_options.compute_certificate = !arguments.brief || !arguments.svg.empty();
   Planar_lp_options lp_options;
   lp_options.rule = arguments.lp_rule == "3.3" ? Planar_lp_rule::proposition_3_3 : Planar_lp_rule::proposition_3_2;
   lp_options.exact = arguments.exact;

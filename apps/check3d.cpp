@@ -51,6 +51,7 @@ int run_check3d(const Check3d_arguments& arguments) {
   auto decide = [&](const Grasp_problem& problem, std::string& output) {
     Spatial_options options;
     options.certified = !arguments.floating_point;
+    options.certificate = !arguments.brief;  // --brief prints none (the closure is unaffected)
     // --edges overrides the file's cone_edges, which overrides the default m = 12.
     options.cone = problem.spatial().cone;
     if (arguments.edges) options.cone.edges = *arguments.edges;

@@ -70,7 +70,8 @@ inline void reserve_output(std::string& output, std::size_t bytes) {
   constexpr std::uintptr_t huge = std::uintptr_t(2) << 20;
   const auto begin = (reinterpret_cast<std::uintptr_t>(output.data()) + huge - 1) & ~(huge - 1);
   const auto end = (reinterpret_cast<std::uintptr_t>(output.data()) + output.capacity()) & ~(huge - 1);
-  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);  // a hint: failure is harmless
+  if (end > begin)
+    ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);  // a hint: failure is harmless
 }
 
 /// writes `output` to standard output in one piece (main checks that the write succeeded).

@@ -76,9 +76,12 @@ bool read_vector(ondemand::value value, Raw_vector& vector) {
 bool read_model(ondemand::value value, std::optional<Contact_model>& model) {
   std::string_view text;
   if (value.get_string().get(text)) return false;
-  if (text == "hard") model = Contact_model::hard;
-  else if (text == "soft") model = Contact_model::soft;
-  else return false;
+  if (text == "hard")
+    model = Contact_model::hard;
+  else if (text == "soft")
+    model = Contact_model::soft;
+  else
+    return false;
   return true;
 }
 
@@ -138,12 +141,17 @@ bool read_contact(ondemand::value value, Raw_contact& contact) {
     if (std::move(entry).get(field) || field.unescaped_key().get(key)) return false;
     unsigned bit = 0;
     bool ok = false;
-    if (key == "point") bit = 1, ok = read_vector(field.value(), contact.point);
-    else if (key == "normal") bit = 2, ok = read_vector(field.value(), contact.normal);
-    else if (key == "mu") bit = 4, ok = read_number(field.value(), contact.mu) && *contact.mu >= 0.0;
-    else if (key == "model") bit = 8, ok = read_model(field.value(), contact.model), contact.spatial_fields = true;
-    else if (key == "torsion") bit = 16, ok = read_number(field.value(), contact.torsion) && *contact.torsion > 0.0,
-                               contact.spatial_fields = true;
+    if (key == "point")
+      bit = 1, ok = read_vector(field.value(), contact.point);
+    else if (key == "normal")
+      bit = 2, ok = read_vector(field.value(), contact.normal);
+    else if (key == "mu")
+      bit = 4, ok = read_number(field.value(), contact.mu) && *contact.mu >= 0.0;
+    else if (key == "model")
+      bit = 8, ok = read_model(field.value(), contact.model), contact.spatial_fields = true;
+    else if (key == "torsion")
+      bit = 16, ok = read_number(field.value(), contact.torsion) && *contact.torsion > 0.0,
+      contact.spatial_fields = true;
     if (!ok || (seen & bit)) return false;  // a bad or unknown field, or a duplicate key
     seen |= bit;
   }
@@ -224,7 +232,8 @@ bool read_raw(ondemand::document& document, Raw_problem& raw, std::string& name)
     } else if (key == "cone_edges") {
       bit = 1u << 8;
       ok = read_number(value, raw.cone_edges);
-      ok = ok && *raw.cone_edges == std::floor(*raw.cone_edges) && std::abs(*raw.cone_edges) <= 1e9 && *raw.cone_edges >= 3;
+      ok = ok && *raw.cone_edges == std::floor(*raw.cone_edges) && std::abs(*raw.cone_edges) <= 1e9 &&
+           *raw.cone_edges >= 3;
     } else if (key == "cone_phase") {
       bit = 1u << 9;
       ok = read_number(value, raw.cone_phase);
@@ -268,9 +277,12 @@ bool make_contacts(const Raw_problem& raw, std::vector<Contact>& contacts) {
     if (!vector_of<dimension>(entry.point, contact.point) || !vector_of<dimension>(entry.normal, contact.normal))
       return false;
     if ((contact.normal.array() == 0.0).all()) return false;
-    if (entry.mu) contact.mu = *entry.mu;
-    else if (raw.mu) contact.mu = *raw.mu;
-    else return false;
+    if (entry.mu)
+      contact.mu = *entry.mu;
+    else if (raw.mu)
+      contact.mu = *raw.mu;
+    else
+      return false;
   }
   return true;
 }

@@ -64,8 +64,8 @@ TEST_F(CheckBriefSkipBadCli, SkipBadReportsEachBadLineInOrderAndGoesOn) {
   const std::string spatial =
       R"({"dimension": 3, "mu": 0.5, "contacts": [{"point": [1, 0, 0], "normal": [-1, 0, 0]}, {"point": [-1, 0, 0], "normal": [1, 0, 0]}]})";
   // lines: 1 good, 2 malformed, 3 good, 4 blank, 5 zero normal, 6 dimension 3, 7 good
-  const std::string input =
-      file("mixed.jsonl", good + "\n" + "{\"dimension\": 2, \"mu\": tru}\n" + good + "\n\n" + zero_normal + "\n" + spatial + "\n" + good + "\n");
+  const std::string input = file("mixed.jsonl", good + "\n" + "{\"dimension\": 2, \"mu\": tru}\n" + good + "\n\n" +
+                                                    zero_normal + "\n" + spatial + "\n" + good + "\n");
   const Cli_run stopped = run("check2d '" + input + "'");
   EXPECT_EQ(stopped.status, 2);
   EXPECT_TRUE(stopped.out.empty()) << stopped.out;  // one bad line stops the whole file
@@ -111,7 +111,8 @@ TEST_F(CheckBriefSkipBadCli, SkipBadInCheck3dAndWholeInputErrorsStillStop) {
       R"({"dimension": 2, "mu": 0.5, "contacts": [{"point": [0, 0], "normal": [0, 1]}, {"point": [0, 2], "normal": [0, -1]}]})";
   const std::string soft_without_torsion =
       R"({"dimension": 3, "mu": 0.5, "model": "soft", "contacts": [{"point": [1, 0, 0], "normal": [-1, 0, 0]}, {"point": [-1, 0, 0], "normal": [1, 0, 0]}]})";
-  const std::string input = file("mixed3.jsonl", good + "\n" + planar + "\n" + soft_without_torsion + "\n" + good + "\n");
+  const std::string input =
+      file("mixed3.jsonl", good + "\n" + planar + "\n" + soft_without_torsion + "\n" + good + "\n");
   const Cli_run result = run("check3d --skip-bad --brief '" + input + "'");
   EXPECT_EQ(result.status, 2);
   const auto lines = result.json_lines();
@@ -119,7 +120,8 @@ TEST_F(CheckBriefSkipBadCli, SkipBadInCheck3dAndWholeInputErrorsStillStop) {
   EXPECT_EQ(lines[0]["line"], 1);
   EXPECT_TRUE(lines[0].contains("closure"));
   EXPECT_EQ(lines[1]["error"], input + ": line 2: a dimension 2 problem (use poinsot check2d)");
-  EXPECT_THAT(lines[2]["error"].get<std::string>(), HasSubstr(": line 3: contacts[0]: a soft contact needs \"torsion\""));
+  EXPECT_THAT(lines[2]["error"].get<std::string>(),
+              HasSubstr(": line 3: contacts[0]: a soft contact needs \"torsion\""));
   EXPECT_EQ(lines[3]["line"], 4);
   const Cli_run stopped = run("check3d '" + input + "'");
   EXPECT_EQ(stopped.status, 2);
@@ -135,8 +137,9 @@ TEST_F(CheckBriefSkipBadCli, SkipBadInCheck3dAndWholeInputErrorsStillStop) {
 TEST_F(CheckBriefSkipBadCli, ManyLinesAreDecidedInOrderAsTheReferenceReaderWould) {
   // 3000 lines over the fast path (mapped above 1 MB): in order, the same as line by line.
   std::string text;
-  const std::string line = std::string(R"({"dimension": 2, "mu": 0.3, "comment": ")") + std::string(300, 'x') +
-                           R"(", "contacts": [{"point": [0, 0], "normal": [0, 1]}, {"point": [0, 2], "normal": [0, -1]}, {"point": [-1, 1], "normal": [1, 0]}]})";
+  const std::string line =
+      std::string(R"({"dimension": 2, "mu": 0.3, "comment": ")") + std::string(300, 'x') +
+      R"(", "contacts": [{"point": [0, 0], "normal": [0, 1]}, {"point": [0, 2], "normal": [0, -1]}, {"point": [-1, 1], "normal": [1, 0]}]})";
   for (int i = 0; i < 3000; ++i) text += line + "\n";
   const Cli_run result = run("check2d --brief '" + file("many.jsonl", text) + "'");
   ASSERT_EQ(result.status, 0) << result.err;

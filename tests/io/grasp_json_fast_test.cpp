@@ -118,8 +118,8 @@ std::size_t expect_same(const std::string& text, const std::string& what) {
       EXPECT_EQ(difference(fast.problems[i], reference.problems[i]), "") << what << ", entry " << i;
     }
   }
-  const auto bad = static_cast<std::size_t>(std::count_if(fast.errors.begin(), fast.errors.end(),
-                                                          [](const std::string& error) { return !error.empty(); }));
+  const auto bad = static_cast<std::size_t>(
+      std::count_if(fast.errors.begin(), fast.errors.end(), [](const std::string& error) { return !error.empty(); }));
   return fast.reference_lines - bad;
 }
 
@@ -148,7 +148,8 @@ TEST(GraspJsonFast, GeneratedLinesInEveryFormReadTheSameAndBySimdjson) {
         append_json_number(text, value);
         return text;
       }
-      case 1: return std::to_string(small(random));
+      case 1:
+        return std::to_string(small(random));
       case 2: {
         char text[40];
         std::snprintf(text, sizeof text, "%.6E", value);
@@ -167,12 +168,15 @@ TEST(GraspJsonFast, GeneratedLinesInEveryFormReadTheSameAndBySimdjson) {
     const int dimension = spatial ? 3 : 2;
     auto vector = [&](bool nonzero) {
       std::string v = "[";
-      for (int i = 0; i < dimension; ++i) v += (i ? ", " : "") + number(nonzero && i == 0 ? 1.0 + std::abs(uniform(random)) : uniform(random));
+      for (int i = 0; i < dimension; ++i)
+        v += (i ? ", " : "") + number(nonzero && i == 0 ? 1.0 + std::abs(uniform(random)) : uniform(random));
       return v + "]";
     };
     std::vector<std::string> fields = {R"("dimension": )" + std::string(spatial ? "3" : "2")};
-    if (coin(random)) fields.push_back(R"("mu": )" + number(std::abs(uniform(random))));
-    else fields.push_back(R"("mu": 0.25)");
+    if (coin(random))
+      fields.push_back(R"("mu": )" + number(std::abs(uniform(random))));
+    else
+      fields.push_back(R"("mu": 0.25)");
     if (coin(random)) fields.push_back(R"("name": "grasp \")" + std::to_string(line) + R"(\" \u00e9\n")");
     if (coin(random)) fields.push_back(R"("comment": {"a": [1, 2.5e3, null, true, "x"], "a": {"b": []}})");
     if (coin(random)) fields.push_back(R"("origin": )" + vector(false));
@@ -212,7 +216,8 @@ TEST(GraspJsonFast, BadLinesGiveTheReferenceMessagesWordForWord) {
   const std::string good =
       R"({"dimension": 2, "mu": 0.5, "contacts": [{"point": [0, 0], "normal": [0, 1]}, {"point": [0, 2], "normal": [0, -1]}]})";
   const std::string two = R"([{"point": [0, 0], "normal": [0, 1]}, {"point": [0, 2], "normal": [0, -1]}])";
-  const std::string two_3d = R"([{"point": [1, 0, 0], "normal": [1, 0, 0]}, {"point": [0, 1, 0], "normal": [0, 1, 0]}])";
+  const std::string two_3d =
+      R"([{"point": [1, 0, 0], "normal": [1, 0, 0]}, {"point": [0, 1, 0], "normal": [0, 1, 0]}])";
   const std::vector<std::string> bad = {
       "[1, 2]",
       "{",
@@ -242,7 +247,8 @@ TEST(GraspJsonFast, BadLinesGiveTheReferenceMessagesWordForWord) {
       R"({"dimension": 2, "mu": 0.5, "contacts": [{"point": [0, 0], "normal": [0, 1]}, {"point": [0, 2, 3], "normal": [0, -1]}]})",
       R"({"dimension": 2, "mu": 0.5, "contacts": [{"point": [0, 0], "normal": [0, 1], "model": "soft"}, {"point": [0, 2], "normal": [0, -1]}]})",
       R"({"dimension": 2, "contacts": )" + two + "}",
-      R"({"dimension": 2, "mu": 0.5, "object": {"polygon": [[0, 0], [2, 2], [2, 0], [0, 2]]}, "contacts": )" + two + "}",
+      R"({"dimension": 2, "mu": 0.5, "object": {"polygon": [[0, 0], [2, 2], [2, 0], [0, 2]]}, "contacts": )" + two +
+          "}",
       R"({"dimension": 2, "mu": 0.5, "object": {"polygon": [[0, 0], [2, 0], [2, 2], [0, 2]], "holes": []}, "contacts": )" +
           two + "}",
       R"({"dimension": 2, "mu": 0.5, "object": {"polygon": [[0, 0], [2, 0], [2, 2], [0, 2]]}, "contacts": [{"point": [1, 0], "normal": [0, 1]}, {"point": [1, 1], "normal": [0, -1]}]})",

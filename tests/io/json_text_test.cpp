@@ -69,8 +69,8 @@ TEST(JsonText, NumbersLookLikeNlohmannsAndReadBackExactly) {
   EXPECT_EQ(number_text(1e300), "1e+300");
   EXPECT_EQ(number_text(std::numeric_limits<double>::quiet_NaN()), "null");
   EXPECT_EQ(number_text(std::numeric_limits<double>::infinity()), "null");
-  for (const double value : {0.0, -0.0, 1.0, 2.0, 0.5, 1e-4, 1e-5, 9.99e14, 1e15, 1e16, 1e22, 5e-324, 2.2250738585072014e-308,
-                             1.7976931348623157e308, 0.1 + 0.2, 1.0 / 3.0, 123456.789})
+  for (const double value : {0.0, -0.0, 1.0, 2.0, 0.5, 1e-4, 1e-5, 9.99e14, 1e15, 1e16, 1e22, 5e-324,
+                             2.2250738585072014e-308, 1.7976931348623157e308, 0.1 + 0.2, 1.0 / 3.0, 123456.789})
     expect_number(value);
   std::mt19937_64 random(3);
   std::uniform_real_distribution<double> uniform(-10.0, 10.0);
@@ -79,7 +79,9 @@ TEST(JsonText, NumbersLookLikeNlohmannsAndReadBackExactly) {
   for (int i = 0; i < 200000; ++i) {
     double value = 0.0;
     switch (i % 3) {
-      case 0: value = uniform(random); break;
+      case 0:
+        value = uniform(random);
+        break;
       case 1:
         value = uniform(random) * std::pow(10.0, exponent(random));
         if (!std::isfinite(value)) continue;
@@ -98,9 +100,9 @@ TEST(JsonText, NumbersLookLikeNlohmannsAndReadBackExactly) {
 
 TEST(JsonText, StringsAreEscapedAsNlohmannEscapesThem) {
   for (const std::string& text : {std::string("plain"), std::string(""), std::string("quote \" and \\ backslash"),
-                                 std::string("new\nline\ttab\rcr\x1b[31m"), std::string("caf\xc3\xa9 \xe2\x82\xac"),
-                                 std::string("bad \xff\xfe bytes"), std::string("cut \xe2\x82"), std::string(1, '\0'),
-                                 std::string("\x7f del")}) {
+                                  std::string("new\nline\ttab\rcr\x1b[31m"), std::string("caf\xc3\xa9 \xe2\x82\xac"),
+                                  std::string("bad \xff\xfe bytes"), std::string("cut \xe2\x82"), std::string(1, '\0'),
+                                  std::string("\x7f del")}) {
     std::string ours;
     append_json_string(ours, text);
     EXPECT_EQ(ours, nlohmann::json(text).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)) << text;
@@ -112,9 +114,9 @@ TEST(JsonText, ShortNumberIsPrintfsFourDigits) {
   std::uniform_real_distribution<double> uniform(-10.0, 10.0);
   std::uniform_int_distribution<int> exponent(-320, 300);
   for (int i = 0; i < 100000; ++i) {
-    const double value = i < 10 ? std::vector<double>{0.0, -0.0, 1.0, 0.5, 1e-6, 123456.0, 0.00012345, 9999.5, 99995.0,
-                                                      1e300}[i]
-                                : uniform(random) * std::pow(10.0, exponent(random) / 10);
+    const double value =
+        i < 10 ? std::vector<double>{0.0, -0.0, 1.0, 0.5, 1e-6, 123456.0, 0.00012345, 9999.5, 99995.0, 1e300}[i]
+               : uniform(random) * std::pow(10.0, exponent(random) / 10);
     char expected[32];
     std::snprintf(expected, sizeof expected, "%.4g", value);
     EXPECT_EQ(short_number(value), expected);
