@@ -90,6 +90,8 @@ int run_check3d(const Check3d_arguments& arguments) {
   for (;;) {
     try {
       if (!reader.next(problem)) break;
+    } catch (const Grasp_input_error&) {
+      throw;  // the input as a whole (a NUL byte): never skipped
     } catch (const Error& error) {
       if (!arguments.skip_bad) throw;
       ++problems;

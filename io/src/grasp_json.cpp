@@ -294,22 +294,32 @@ Grasp_problem_reader::Grasp_problem_reader(std::string text, std::string source,
 
 Grasp_problem_reader::Grasp_problem_reader(std::unique_ptr<Impl> impl) : m_impl(std::move(impl)) { m_impl->start(); }
 
+namespace {
+
+/// throws the message of the first NUL byte of `text` if there is one at or after `from`.
+void reject_nul(std::string_view text, std::size_t from, const std::string& prefix) {
+  if (from >= text.size()) return;
+  const void* nul = std::memchr(text.data() + from, '\0', text.size() - from);
+  if (!nul) return;
+  const auto at = static_cast<std::size_t>(static_cast<const char*>(nul) - text.data());
+  const auto [line, column] = line_and_column(text, at);
+  throw Grasp_input_error(prefix + "NUL byte at byte " + std::to_string(at + 1) + " (line " + std::to_string(line) +
+                          ", column " + std::to_string(column) + ")");
+}
+
+}  // namespace
+
 void Grasp_problem_reader::Impl::start() {
   prefix = source + ": ";
   const std::string_view text = input.view();
   if (is_blank(text)) throw Error(prefix + "no grasp problem (the input is empty)");
-  // A NUL byte is never JSON; some parsers stop at it and silently drop the rest.
-  if (const void* nul = std::memchr(text.data(), '\0', text.size())) {
-    const auto at = static_cast<std::size_t>(static_cast<const char*>(nul) - text.data());
-    const auto [line, column] = line_and_column(text, at);
-    throw Error(prefix + "NUL byte at byte " + std::to_string(at + 1) + " (line " + std::to_string(line) + ", column " +
-                std::to_string(column) + ")");
-  }
+  // A NUL byte is never JSON; some parsers stop at it and silently drop the rest. One object
+  // is checked here; JSON Lines line by line as they are read (`next`), which saves a pass
+  // over a big file.
   // One JSON object (possibly over many lines)? For JSON Lines nlohmann stops at the second
   // object, so this costs one line.
   try {
     document = Json::parse(text.begin(), text.end());
-    document_line = line_and_column(text, text.find_first_not_of(" \t\r\n\f\v")).first;
   } catch (const Json::exception& whole_error) {
     // JSON Lines if the first non-blank line is a complete JSON value on its own.
     std::size_t start = 0;
@@ -318,13 +328,19 @@ void Grasp_problem_reader::Impl::start() {
       if (end == std::string_view::npos) end = text.size();
       const std::string_view first = text.substr(start, end - start);
       if (!is_blank(first)) {
-        if (!Json::accept(first.begin(), first.end())) throw Error(prefix + malformed(text, whole_error));
+        if (!Json::accept(first.begin(), first.end())) {
+          reject_nul(text, 0, prefix);
+          throw Error(prefix + malformed(text, whole_error));
+        }
         break;
       }
       start = end + 1;
     }
     input.pad(padding);
+    return;
   }
+  reject_nul(text, 0, prefix);
+  document_line = line_and_column(text, text.find_first_not_of(" \t\r\n\f\v")).first;
 }
 
 Grasp_problem_reader Grasp_problem_reader::open(const std::string& path, Json_parser parser) {
@@ -391,6 +407,7 @@ bool Grasp_problem_reader::next(Grasp_problem& problem) {
     const std::string_view line(text + start, end - start);
     const std::size_t number = impl.next_number++;
     impl.position = end + 1;
+    if (std::memchr(line.data(), '\0', line.size())) reject_nul(impl.input.view(), start, impl.prefix);
     if (is_blank(line)) continue;
     impl.line = number;
     if (impl.parser == Json_parser::fast &&
@@ -398,13 +415,18 @@ bool Grasp_problem_reader::next(Grasp_problem& problem) {
       return true;
     ++impl.reference_lines;
     const std::string line_prefix = impl.prefix + "line " + std::to_string(number) + ": ";
-    Json document;
     try {
-      document = Json::parse(line.begin(), line.end());
-    } catch (const Json::exception& error) {
-      throw Error(line_prefix + malformed(line, error));
+      Json document;
+      try {
+        document = Json::parse(line.begin(), line.end());
+      } catch (const Json::exception& error) {
+        throw Error(line_prefix + malformed(line, error));
+      }
+      problem = read_problem(document, line_prefix, number);
+    } catch (const Error&) {
+      reject_nul(impl.input.view(), impl.position, impl.prefix);  // a NUL byte later wins
+      throw;
     }
-    problem = read_problem(document, line_prefix, number);
     return true;
   }
   return false;

@@ -126,6 +126,18 @@ TEST_F(CheckBriefSkipBadCli, SkipBadInCheck3dAndWholeInputErrorsStillStop) {
   const Cli_run stopped = run("check3d '" + input + "'");
   EXPECT_EQ(stopped.status, 2);
   EXPECT_TRUE(stopped.out.empty());
+  // A NUL byte anywhere stops the input, even after a bad line and with --skip-bad (JSON Lines
+  // are checked for it as they are read).
+  const std::string nul_text =
+      good + "\n" + planar + "\n" + good + "\n" + good.substr(0, 10) + std::string(1, '\0') + "\n";
+  const std::string with_nul = file("nul.jsonl", nul_text);
+  for (const std::string options : {"", "--skip-bad "}) {
+    const Cli_run nul = run("check3d " + options + "'" + with_nul + "'");
+    EXPECT_EQ(nul.status, 2);
+    EXPECT_TRUE(nul.out.empty()) << nul.out;
+    EXPECT_THAT(nul.err, HasSubstr("nul.jsonl: NUL byte at byte " + std::to_string(nul_text.find('\0') + 1) +
+                                   " (line 4, column 11)"));
+  }
   // The input as a whole: not JSON Lines (a malformed first line), empty.
   for (const std::string& text : {std::string("{\"dimension\": 3,\n") + good + "\n", std::string("\n\n")}) {
     const Cli_run whole = run("check3d --skip-bad '" + file("whole.jsonl", text) + "'");

@@ -282,6 +282,26 @@ TEST(GraspJsonFast, BadLinesGiveTheReferenceMessagesWordForWord) {
     }
 }
 
+TEST(GraspJsonFast, ANulByteIsFoundWhereverItIsAndWinsOverABadLine) {
+  const std::string good =
+      R"({"dimension": 2, "mu": 0.5, "contacts": [{"point": [0, 0], "normal": [0, 1]}, {"point": [0, 2], "normal": [0, -1]}]})";
+  for (const std::string& text : {good + "\n" + good + "\n\n" + std::string(1, '\0') + "\n",
+                                  good + "\n{\"dimension\": 2}\n" + good + "x" + std::string(1, '\0') + "\n",
+                                  std::string(1, '\0') + good, good + std::string(1, '\0')}) {
+    const std::size_t at = text.find('\0');
+    for (const Json_parser parser : {Json_parser::fast, Json_parser::reference}) {
+      std::string message;
+      try {
+        parse_grasp_problems(text, "n.jsonl", parser);
+      } catch (const Grasp_input_error& error) {
+        message = error.what();
+      }
+      EXPECT_THAT(message, ::testing::StartsWith("n.jsonl: NUL byte at byte " + std::to_string(at + 1) + " (line "))
+          << text;
+    }
+  }
+}
+
 TEST(GraspJsonFast, ParseGraspProblemsGivesTheSameWithBothParsers) {
   const std::string text = read_file(data + "liu_3d.jsonl") + read_file(data + "box_form_closure_3d.jsonl");
   const auto fast = parse_grasp_problems(text, "x.jsonl", Json_parser::fast);

@@ -30,6 +30,7 @@
 /// "grasps.jsonl: line 3: contacts[1]: normal is zero",
 /// "grasp.json: malformed JSON at byte 41 (line 2, column 7): ...".
 
+#include <poinsot/geometry/error.h>
 #include <poinsot/geometry/friction_cone.h>
 #include <poinsot/geometry/grasp.h>
 #include <poinsot/geometry/polygon.h>
@@ -78,6 +79,15 @@ enum class Json_parser {
   reference,  ///< nlohmann::json only (the reader of earlier versions; for comparisons)
 };
 
+/// Bad input that is the whole input's rather than one problem's: a NUL byte. JSON Lines are
+/// checked for it as they are read, so `Grasp_problem_reader::next` throws it where it finds
+/// the byte (or instead of a bad problem's error, when the byte comes later): it stops the
+/// input even where bad problems are skipped, and no problem of the input may be used then.
+class Grasp_input_error : public Error {
+ public:
+  using Error::Error;
+};
+
 /// Reads the problems of one input (one JSON object, or JSON Lines) one at a time, in input
 /// order, so that a file of millions of grasps is not held as problems all at once. A JSON
 /// Lines file is read at the speed of the core: simdjson reads each line, and only a line it
@@ -87,8 +97,9 @@ enum class Json_parser {
 class Grasp_problem_reader {
  public:
   /// takes the whole input `text`; `source` names it in messages (a file name, "<stdin>").
-  /// Throws `Error` for what is wrong with the input as a whole (empty, a NUL byte, not JSON
-  /// and not JSON Lines), with the messages of `parse_grasp_problems`.
+  /// Throws `Error` for what is wrong with the input as a whole (empty, not JSON and not JSON
+  /// Lines, a NUL byte: in JSON Lines `next` finds that one), with the messages of
+  /// `parse_grasp_problems`.
   Grasp_problem_reader(std::string text, std::string source, Json_parser parser = Json_parser::fast);
   /// reads the file at `path`, or standard input when `path` is "-" (source "<stdin>").
   /// Throws `Error` when it cannot be read, and as the constructor above.
@@ -99,7 +110,8 @@ class Grasp_problem_reader {
 
   /// reads the next problem into `problem` (reusing its storage) and returns true; false at
   /// the end of the input. Throws `Error` for a bad problem, naming the source, the line and
-  /// the element; the next call then goes on with the problem after it.
+  /// the element; the next call then goes on with the problem after it. Throws
+  /// `Grasp_input_error` for a NUL byte in the input (at or after the line being read).
   bool next(Grasp_problem& problem);
   /// returns the 1-based input line of the problem last read or rejected by `next`.
   [[nodiscard]] std::size_t line() const;
