@@ -1,12 +1,20 @@
+#include "grasp_json_fast.h"
 #include "json_reading.h"
 
 #include <poinsot/geometry/error.h>
 #include <poinsot/io/grasp_json.h>
 
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <iterator>
 #include <sstream>
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace poinsot {
 
@@ -201,56 +209,241 @@ const Spatial_problem& Grasp_problem::spatial() const {
   throw Error("line " + std::to_string(line) + ": a dimension 2 problem where a spatial one was expected");
 }
 
-std::vector<Grasp_problem> parse_grasp_problems(std::string_view text, const std::string& source) {
-  const std::string prefix = source + ": ";
-  if (is_blank(text)) throw Error(prefix + "no grasp problem (the input is empty)");
-  // A NUL byte is never JSON; some parsers stop at it and silently drop the rest.
-  if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
-    const auto [line, column] = line_and_column(text, nul);
-    throw Error(prefix + "NUL byte at byte " + std::to_string(nul + 1) + " (line " + std::to_string(line) + ", column " +
-                std::to_string(column) + ")");
+/// The input of a reader: a string, or a file mapped into memory (no copy, no page-by-page
+/// faults: a million-grasp file is several hundred megabytes).
+class Input_text {
+ public:
+  Input_text() = default;
+  /// takes `text` (before any `map`).
+  void assign(std::string text) {
+    m_text = std::move(text);
+    m_data = m_text.data();
+    m_size = m_text.size();
   }
-  // One JSON object (possibly over many lines)?
+  /// maps the regular file open as `descriptor` (from byte `offset`) of `size` bytes; false
+  /// when it cannot be mapped (the caller reads it instead).
+  bool map(int descriptor, std::size_t offset, std::size_t size) {
+    const std::size_t length = offset + size;
+    void* address = ::mmap(nullptr, length, PROT_READ, MAP_PRIVATE | MAP_POPULATE, descriptor, 0);
+    if (address == MAP_FAILED) return false;
+    m_map = address;
+    m_map_length = length;
+    m_data = static_cast<const char*>(address) + offset;
+    m_size = size;
+    return true;
+  }
+  ~Input_text() {
+    if (m_map) ::munmap(m_map, m_map_length);
+  }
+  Input_text(const Input_text&) = delete;
+  Input_text& operator=(const Input_text&) = delete;
+
+  [[nodiscard]] std::string_view view() const { return {m_data, m_size}; }
+  /// returns how many bytes may be read after byte `offset` (the string's padding, the rest
+  /// of the mapping's last page).
+  [[nodiscard]] std::size_t readable_after(std::size_t offset) const {
+    if (m_map) {
+      const auto page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+      const std::size_t mapped = (m_map_length + page - 1) / page * page;
+      return mapped - (static_cast<std::size_t>(m_data - static_cast<const char*>(m_map)) + offset);
+    }
+    return m_text.size() - offset;
+  }
+  /// adds `count` readable bytes after the end of a string input (none to a mapped file).
+  void pad(std::size_t count) {
+    if (m_map) return;
+    m_text.append(count, ' ');
+    m_data = m_text.data();
+  }
+
+ private:
+  std::string m_text;
+  void* m_map = nullptr;
+  std::size_t m_map_length = 0;
+  const char* m_data = nullptr;
+  std::size_t m_size = 0;
+};
+
+struct Grasp_problem_reader::Impl {
+  Input_text input;
+  std::string source, prefix;
+  Json_parser parser = Json_parser::fast;
+  std::optional<Json> document;  ///< the single JSON object, when the input is one
+  std::size_t document_line = 0;
+  std::size_t position = 0;     ///< where the next JSON line starts
+  std::size_t next_number = 1;  ///< its 1-based line number
+  std::size_t line = 0;         ///< the line of the problem last read
+  std::size_t reference_lines = 0;
+  fast_json::Fast_problem_parser fast;
+
+  /// checks the input as a whole and finds its form (one object, or JSON Lines).
+  void start();
+};
+
+namespace {
+constexpr std::size_t padding = 64;  // simdjson::SIMDJSON_PADDING
+}  // namespace
+
+Grasp_problem_reader::Grasp_problem_reader(std::string text, std::string source, Json_parser parser)
+    : m_impl(std::make_unique<Impl>()) {
+  m_impl->input.assign(std::move(text));
+  m_impl->source = std::move(source);
+  m_impl->parser = parser;
+  m_impl->start();
+}
+
+Grasp_problem_reader::Grasp_problem_reader(std::unique_ptr<Impl> impl) : m_impl(std::move(impl)) { m_impl->start(); }
+
+namespace {
+
+/// throws the message of the first NUL byte of `text` if there is one at or after `from`.
+void reject_nul(std::string_view text, std::size_t from, const std::string& prefix) {
+  if (from >= text.size()) return;
+  const void* nul = std::memchr(text.data() + from, '\0', text.size() - from);
+  if (!nul) return;
+  const auto at = static_cast<std::size_t>(static_cast<const char*>(nul) - text.data());
+  const auto [line, column] = line_and_column(text, at);
+  throw Grasp_input_error(prefix + "NUL byte at byte " + std::to_string(at + 1) + " (line " + std::to_string(line) +
+                          ", column " + std::to_string(column) + ")");
+}
+
+}  // namespace
+
+void Grasp_problem_reader::Impl::start() {
+  prefix = source + ": ";
+  const std::string_view text = input.view();
+  if (is_blank(text)) throw Error(prefix + "no grasp problem (the input is empty)");
+  // A NUL byte is never JSON; some parsers stop at it and silently drop the rest. One object
+  // is checked here; JSON Lines line by line as they are read (`next`), which saves a pass
+  // over a big file.
+  // One JSON object (possibly over many lines)? For JSON Lines nlohmann stops at the second
+  // object, so this costs one line.
   try {
-    const Json document = Json::parse(text.begin(), text.end());
-    const std::size_t first = text.find_first_not_of(" \t\r\n\f\v");
-    return {read_problem(document, prefix, line_and_column(text, first).first)};
+    document = Json::parse(text.begin(), text.end());
   } catch (const Json::exception& whole_error) {
     // JSON Lines if the first non-blank line is a complete JSON value on its own.
-    std::vector<std::pair<std::size_t, std::string_view>> lines;
-    std::size_t start = 0, number = 1;
-    while (start <= text.size()) {
+    std::size_t start = 0;
+    while (start < text.size()) {
       std::size_t end = text.find('\n', start);
       if (end == std::string_view::npos) end = text.size();
-      const std::string_view line = text.substr(start, end - start);
-      if (!is_blank(line)) lines.emplace_back(number, line);
+      const std::string_view first = text.substr(start, end - start);
+      if (!is_blank(first)) {
+        if (!Json::accept(first.begin(), first.end())) {
+          reject_nul(text, 0, prefix);
+          throw Error(prefix + malformed(text, whole_error));
+        }
+        break;
+      }
       start = end + 1;
-      ++number;
     }
-    if (lines.empty() || !Json::accept(lines.front().second.begin(), lines.front().second.end()))
-      throw Error(prefix + malformed(text, whole_error));
-    std::vector<Grasp_problem> problems;
-    for (const auto& [line_number, line] : lines) {
-      const std::string line_prefix = prefix + "line " + std::to_string(line_number) + ": ";
+    input.pad(padding);
+    return;
+  }
+  reject_nul(text, 0, prefix);
+  document_line = line_and_column(text, text.find_first_not_of(" \t\r\n\f\v")).first;
+}
+
+Grasp_problem_reader Grasp_problem_reader::open(const std::string& path, Json_parser parser) {
+  if (path == "-") {
+    // Standard input redirected from a regular file is mapped like a named file.
+    struct stat status {};
+    const off_t offset = ::lseek(0, 0, SEEK_CUR);
+    if (::fstat(0, &status) == 0 && S_ISREG(status.st_mode) && offset >= 0 && status.st_size - offset > (1 << 20)) {
+      auto impl = std::make_unique<Impl>();
+      if (impl->input.map(0, static_cast<std::size_t>(offset), static_cast<std::size_t>(status.st_size - offset))) {
+        impl->source = "<stdin>";
+        impl->parser = parser;
+        return Grasp_problem_reader(std::move(impl));
+      }
+    }
+    return Grasp_problem_reader(read_standard_input(), "<stdin>", parser);
+  }
+  // A big regular file is mapped; anything else (small, a FIFO, unreadable) is read, with
+  // read_text_file's messages.
+  std::error_code error;
+  if (std::filesystem::is_regular_file(path, error) && std::filesystem::file_size(path, error) > (1 << 20)) {
+    const int descriptor = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (descriptor >= 0) {
+      struct stat status {};
+      auto impl = std::make_unique<Impl>();
+      const bool mapped = ::fstat(descriptor, &status) == 0 && S_ISREG(status.st_mode) && status.st_size > 0 &&
+                          impl->input.map(descriptor, 0, static_cast<std::size_t>(status.st_size));
+      ::close(descriptor);
+      if (mapped) {
+        impl->source = path;
+        impl->parser = parser;
+        return Grasp_problem_reader(std::move(impl));
+      }
+    }
+  }
+  return Grasp_problem_reader(read_text_file(path, "a grasp problem file"), path, parser);
+}
+
+Grasp_problem_reader::~Grasp_problem_reader() = default;
+Grasp_problem_reader::Grasp_problem_reader(Grasp_problem_reader&&) noexcept = default;
+Grasp_problem_reader& Grasp_problem_reader::operator=(Grasp_problem_reader&&) noexcept = default;
+
+std::size_t Grasp_problem_reader::line() const { return m_impl->line; }
+std::size_t Grasp_problem_reader::reference_lines() const { return m_impl->reference_lines; }
+std::size_t Grasp_problem_reader::input_size() const { return m_impl->input.view().size(); }
+const std::string& Grasp_problem_reader::source() const { return m_impl->source; }
+
+bool Grasp_problem_reader::next(Grasp_problem& problem) {
+  Impl& impl = *m_impl;
+  if (impl.document) {
+    if (impl.document_line == 0) return false;
+    impl.line = impl.document_line;
+    impl.document_line = 0;
+    const Json document = std::move(*impl.document);
+    problem = read_problem(document, impl.prefix, impl.line);
+    return true;
+  }
+  const char* const text = impl.input.view().data();
+  const std::size_t size = impl.input.view().size();
+  while (impl.position <= size) {
+    const std::size_t start = impl.position;
+    const void* newline = std::memchr(text + start, '\n', size - start);
+    const std::size_t end = newline ? static_cast<std::size_t>(static_cast<const char*>(newline) - text) : size;
+    const std::string_view line(text + start, end - start);
+    const std::size_t number = impl.next_number++;
+    impl.position = end + 1;
+    if (std::memchr(line.data(), '\0', line.size())) reject_nul(impl.input.view(), start, impl.prefix);
+    if (is_blank(line)) continue;
+    impl.line = number;
+    if (impl.parser == Json_parser::fast &&
+        impl.fast.parse(line, impl.input.readable_after(end), number, problem))
+      return true;
+    ++impl.reference_lines;
+    const std::string line_prefix = impl.prefix + "line " + std::to_string(number) + ": ";
+    try {
       Json document;
       try {
         document = Json::parse(line.begin(), line.end());
       } catch (const Json::exception& error) {
         throw Error(line_prefix + malformed(line, error));
       }
-      problems.push_back(read_problem(document, line_prefix, line_number));
+      problem = read_problem(document, line_prefix, number);
+    } catch (const Error&) {
+      reject_nul(impl.input.view(), impl.position, impl.prefix);  // a NUL byte later wins
+      throw;
     }
-    return problems;
+    return true;
   }
+  return false;
+}
+
+std::vector<Grasp_problem> parse_grasp_problems(std::string_view text, const std::string& source, Json_parser parser) {
+  Grasp_problem_reader reader{std::string(text), source, parser};
+  std::vector<Grasp_problem> problems;
+  for (Grasp_problem problem; reader.next(problem);) problems.push_back(problem);
+  return problems;
 }
 
 std::vector<Grasp_problem> read_grasp_problems(const std::string& path) {
-  if (path == "-") {
-    std::string text(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>{});
-    if (std::cin.bad()) throw Error("<stdin>: cannot read");
-    return parse_grasp_problems(text, "<stdin>");
-  }
-  return parse_grasp_problems(read_text_file(path, "a grasp problem file"), path);
+  Grasp_problem_reader reader = Grasp_problem_reader::open(path);
+  std::vector<Grasp_problem> problems;
+  for (Grasp_problem problem; reader.next(problem);) problems.push_back(problem);
+  return problems;
 }
 
 }  // namespace poinsot

@@ -113,4 +113,7 @@ struct Json_document {
 /// or is malformed (byte, line and column).
 std::vector<Json_document> json_documents(std::string_view text, const std::string& source, const std::string& what);
 
+/// returns all of standard input; throws `Error("<stdin>: cannot read")` when reading fails.
+std::string read_standard_input();
+
 }  // namespace poinsot::json_reading

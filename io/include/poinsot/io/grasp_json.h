@@ -30,11 +30,13 @@
 /// "grasps.jsonl: line 3: contacts[1]: normal is zero",
 /// "grasp.json: malformed JSON at byte 41 (line 2, column 7): ...".
 
+#include <poinsot/geometry/error.h>
 #include <poinsot/geometry/friction_cone.h>
 #include <poinsot/geometry/grasp.h>
 #include <poinsot/geometry/polygon.h>
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -71,10 +73,67 @@ struct Grasp_problem {
   [[nodiscard]] const Spatial_problem& spatial() const;
 };
 
+/// Which JSON parser reads JSON Lines problems.
+enum class Json_parser {
+  fast,       ///< simdjson On-Demand, with the reference parser for any line it does not accept
+  reference,  ///< nlohmann::json only (the reader of earlier versions; for comparisons)
+};
+
+/// Bad input that is the whole input's rather than one problem's: a NUL byte. JSON Lines are
+/// checked for it as they are read, so `Grasp_problem_reader::next` throws it where it finds
+/// the byte (or instead of a bad problem's error, when the byte comes later): it stops the
+/// input even where bad problems are skipped, and no problem of the input may be used then.
+class Grasp_input_error : public Error {
+ public:
+  using Error::Error;
+};
+
+/// Reads the problems of one input (one JSON object, or JSON Lines) one at a time, in input
+/// order, so that a file of millions of grasps is not held as problems all at once. A JSON
+/// Lines file is read at the speed of the core: simdjson reads each line, and only a line it
+/// does not accept (a bad problem, or an unusual but valid one) goes through nlohmann::json,
+/// which gives the verdict or the error message: the results and the messages are the same
+/// with either parser (`Json_parser::reference`).
+class Grasp_problem_reader {
+ public:
+  /// takes the whole input `text`; `source` names it in messages (a file name, "<stdin>").
+  /// Throws `Error` for what is wrong with the input as a whole (empty, not JSON and not JSON
+  /// Lines, a NUL byte: in JSON Lines `next` finds that one), with the messages of
+  /// `parse_grasp_problems`.
+  Grasp_problem_reader(std::string text, std::string source, Json_parser parser = Json_parser::fast);
+  /// reads the file at `path`, or standard input when `path` is "-" (source "<stdin>").
+  /// Throws `Error` when it cannot be read, and as the constructor above.
+  [[nodiscard]] static Grasp_problem_reader open(const std::string& path, Json_parser parser = Json_parser::fast);
+  ~Grasp_problem_reader();
+  Grasp_problem_reader(Grasp_problem_reader&&) noexcept;
+  Grasp_problem_reader& operator=(Grasp_problem_reader&&) noexcept;
+
+  /// reads the next problem into `problem` (reusing its storage) and returns true; false at
+  /// the end of the input. Throws `Error` for a bad problem, naming the source, the line and
+  /// the element; the next call then goes on with the problem after it. Throws
+  /// `Grasp_input_error` for a NUL byte in the input (at or after the line being read).
+  bool next(Grasp_problem& problem);
+  /// returns the 1-based input line of the problem last read or rejected by `next`.
+  [[nodiscard]] std::size_t line() const;
+  /// returns how many JSON lines so far were read by nlohmann::json rather than simdjson (bad
+  /// problems, unusual ones; every line with `Json_parser::reference`; 0 for one object).
+  [[nodiscard]] std::size_t reference_lines() const;
+  /// returns the length of the input in bytes.
+  [[nodiscard]] std::size_t input_size() const;
+  /// returns the name of the input in messages.
+  [[nodiscard]] const std::string& source() const;
+
+ private:
+  struct Impl;
+  explicit Grasp_problem_reader(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> m_impl;
+};
+
 /// parses `text` (one JSON object, or JSON Lines) into its problems in input order. `source`
 /// names the input in error messages (a file name, or "<stdin>"). Throws `Error` on the first
 /// bad problem (see the file comment) and when there is no problem at all.
-std::vector<Grasp_problem> parse_grasp_problems(std::string_view text, const std::string& source);
+std::vector<Grasp_problem> parse_grasp_problems(std::string_view text, const std::string& source,
+                                                Json_parser parser = Json_parser::fast);
 
 /// reads and parses the file at `path`, or standard input when `path` is "-". Throws `Error`
 /// when the file cannot be read, and as `parse_grasp_problems`.
