@@ -16,10 +16,12 @@
 /// quantity, then, if any sign is uncertain, on CGAL intervals, and last on CGAL::Mpzf.
 ///
 /// Floating-point part. The deciding forces get the thesis's magnitudes; Q_G's polygon is the
-/// exact convex hull of the tips of all forces through o, kept incrementally: pairs are
-/// visited in windows about each positive edge's angle, out to where no tip of a further pair
-/// can reach beyond the polygon found so far, and a tip the polygon certainly contains is
-/// dropped (`add_polygon_tips`, `Tip_hull`).
+/// exact convex hull of the tips of all forces through o: each positive edge's nearest
+/// negative edges by angle (the seeds) give a first hull, kept in angular order with bounds of
+/// its extent by direction; then walks visit the further pairs of each positive edge out to
+/// where no tip of a further pair can reach beyond it, skipping by the bounds, without a
+/// division, the pairs whose tips are certainly inside, and the tips the hull does not
+/// certainly contain give the final hull (`add_polygon_tips`, `Tip_hull`).
 
 #include "planar_grasp_validation.h"
 
@@ -34,6 +36,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -861,164 +864,161 @@ struct Tip {
 };
 
 /// returns a function of a non-zero vector's angle in [0, 2 pi), increasing, with values in
-/// [0, 4).
+/// [0, 4] (4 only by rounding, just below the positive x axis). Rounded: within 8 u (u =
+/// 2^-53) of the exact function, whose order on directions is that of the angle.
 double pseudo_angle(const Vector2& v) {
   const double x = v.x() / (std::abs(v.x()) + std::abs(v.y()));
   return v.y() >= 0.0 ? 1.0 - x : 3.0 + x;
 }
 
+/// returns whether p's direction comes before q's in angle about o (from the positive x axis
+/// counterclockwise), the nearer first on one ray, for pseudo-angles too close to tell. Exact.
+[[gnu::noinline]] bool exactly_angle_before(const Vector2& p, const Vector2& q) {
+  const CGAL::Orientation turn = exact_orientation(Vector2::Zero(), p, q);
+  if (turn != CGAL::COLLINEAR) return turn == CGAL::LEFT_TURN;
+  // (Close pseudo-angles: on one ray, not opposite; q = lambda p with lambda > 0.)
+  return std::abs(p.x()) < std::abs(q.x()) || (std::abs(p.x()) == std::abs(q.x()) && std::abs(p.y()) < std::abs(q.y()));
+}
+
+/// returns the unit direction of pseudo-angle `key` in [0, 4] (the inverse of
+/// `pseudo_angle`), rounded.
+Vector2 direction_of_pseudo_angle(double key) {
+  const double x = key <= 2.0 ? 1.0 - key : key - 3.0;
+  return Vector2(x, (key <= 2.0 ? 1.0 : -1.0) * (1.0 - std::abs(x))).normalized();
+}
+
+/// The unit directions of the pseudo-angles 4 i / 2^12, i = 0 ... 2^12 - 1 (sector ends).
+constexpr std::size_t tabulated_directions = std::size_t{1} << 12;
+const std::array<Vector2, tabulated_directions>& direction_table() {
+  static const std::array<Vector2, tabulated_directions> table = [] {
+    std::array<Vector2, tabulated_directions> directions;
+    for (std::size_t i = 0; i < tabulated_directions; ++i)
+      directions[i] = direction_of_pseudo_angle(4.0 * static_cast<double>(i) / static_cast<double>(tabulated_directions));
+    return directions;
+  }();
+  return table;
+}
+
 /// The convex hull of the tips of forces through o, with exact orientations (nearly
 /// coincident forces, which grasps produce, defeat rounded ones): the hull of the doubles.
-/// Until o is strictly inside, tips are only collected and `merge` builds the hull (Andrew's
-/// monotone chain). From then on the vertices are kept in increasing angle about o: a tip the
-/// hull certainly contains is dropped, a tip that sees the edge in its direction replaces the
-/// vertices it hides (in a large hull: is collected for a merge), and the rare tip too close
-/// to a vertex's direction to tell is collected for the next merge. A tip shorter than the
-/// hull's extent in its direction (bounds by sector of directions) is dropped without the
-/// exact test. (CGAL's hull functions allocate on every call, which the hot loop cannot
-/// afford.)
+/// Tips are collected, and `merge` builds the hull of the vertices and the collected tips:
+/// by Andrew's monotone chain until o is strictly inside, then by Graham's scan about o, the
+/// collected tips sorted by angle first (the vertices are already in angular order; the sort
+/// compares rounded pseudo-angles, exactly where they are too close to tell). Once o is
+/// inside, the directions about o are cut into sectors of equal pseudo-angle, about two per
+/// vertex, each with the hull edges whose directions meet it and a lower bound of the hull's
+/// extent over its directions: `contains` certifies a tip by the bound or by the lines of
+/// those edges, in constant time (no search), and the walks over pairs skip and stop by the
+/// bounds. Both are those of the hull at the last merge, which the hull only outgrows, so
+/// they stay valid between merges. (CGAL's hull functions allocate on every call, which the
+/// hot loop cannot afford.)
 class Tip_hull {
  public:
   void clear() {
     m_hull.clear();
-    m_angles.clear();
+    m_keys.clear();
     m_pending.clear();
+    m_pending_keys.clear();
+    m_inside = m_sectors_valid = false;
     m_radius_squared = 0.0;
   }
-  /// adds a tip (see the class comment); `outside`: `contains` is known to be false for it.
+  /// collects a tip for the next merge unless the hull certainly contains it; `outside`:
+  /// `contains` is known to be false for it.
   void add(const Tip& tip, bool outside = false) {
-    if (m_pending.size() > 4096) merge();  // (bounded memory)
-    if (m_radius_squared == 0.0) {
-      m_pending.push_back(tip);
-      return;
-    }
-    if (!outside && contains(tip.point)) return;
-    const double angle = pseudo_angle(tip.point);
-    const std::size_t n = m_hull.size(), k = find(angle);
-    std::size_t before = k == 0 ? n - 1 : k - 1, after = k == n ? 0 : k;
-    const Vector2 &a = m_hull[before].point, &b = m_hull[after].point, &t = tip.point;
-    if (m_orientation(a, b, t) != CGAL::RIGHT_TURN) {
-      // Inside or on the edge if the tip lies in the edge's wedge (then it is no vertex).
-      const Vector2 o = Vector2::Zero();
-      if (m_orientation(o, a, t) == CGAL::RIGHT_TURN || m_orientation(o, t, b) == CGAL::RIGHT_TURN)
-        m_pending.push_back(tip);
-      return;
-    }
-    // A large hull takes its new vertices in batches (a merge costs O(n log n), an insertion
-    // moves O(n) vertices).
-    if (n > 256) {
-      m_pending.push_back(tip);
-      if (m_pending.size() > n / 2) merge();
-      return;
-    }
-    // The vertices between the two tangents from the tip give way to it (at least two stay).
-    const auto next = [n](std::size_t i) { return i + 1 == n ? 0 : i + 1; };
-    const auto previous = [n](std::size_t i) { return i == 0 ? n - 1 : i - 1; };
-    std::size_t hidden = 0;
-    while (hidden + 2 < n && m_orientation(t, m_hull[after].point, m_hull[next(after)].point) != CGAL::LEFT_TURN) {
-      after = next(after);
-      ++hidden;
-    }
-    while (hidden + 2 < n && m_orientation(m_hull[previous(before)].point, m_hull[before].point, t) != CGAL::LEFT_TURN) {
-      before = previous(before);
-      ++hidden;
-    }
-    // Remove the hidden vertices (indices strictly between `before` and `after`, cyclically),
-    // then insert the tip where its angle belongs: both keep the angles increasing.
-    const auto erase = [&](std::size_t from, std::size_t to) {  // [from, to)
-      m_hull.erase(m_hull.begin() + static_cast<std::ptrdiff_t>(from), m_hull.begin() + static_cast<std::ptrdiff_t>(to));
-      m_angles.erase(m_angles.begin() + static_cast<std::ptrdiff_t>(from), m_angles.begin() + static_cast<std::ptrdiff_t>(to));
-    };
-    const std::size_t first_hidden = next(before);
-    if (hidden > 0 && first_hidden + hidden > n) {  // the hidden run wraps around
-      erase(first_hidden, n);
-      erase(0, hidden - (n - first_hidden));
-    } else if (hidden > 0) {
-      erase(first_hidden, first_hidden + hidden);
-    }
-    const auto at = std::upper_bound(m_angles.begin(), m_angles.end(), angle) - m_angles.begin();
-    m_hull.insert(m_hull.begin() + at, tip);
-    m_angles.insert(m_angles.begin() + at, angle);
-    if (++m_insertions % 32 == 0) update_disc();
+    const double key = pseudo_angle(tip.point);
+    if (!outside && contains(tip.point, key)) return;
+    add_outside(tip, key);
   }
-  /// returns the square of a radius r such that the disc |x| < r lies inside the hull (0 until
-  /// o is strictly inside).
-  double radius_squared() const { return m_radius_squared; }
-  /// returns the number of vertices.
+  /// collects a tip of pseudo-angle `key` for the next merge.
+  void add_outside(const Tip& tip, double key) {
+    m_pending.push_back(tip);
+    m_pending_keys.push_back(key);
+  }
+  /// returns whether collected tips need their pseudo-angles (o is strictly inside: merges
+  /// sort by angle).
+  bool keyed() const { return m_inside; }
+  /// returns the number of tips collected since the last merge.
+  std::size_t pending() const { return m_pending.size(); }
+  /// returns the number of vertices (at the last merge).
   std::size_t size() const { return m_hull.size(); }
-  /// The directions about o in 64 sectors of equal pseudo-angle, numbered counterclockwise
-  /// (modulo 64) from the positive x axis, for bounds of the hull's extent over ranges of
-  /// directions.
-  static constexpr int coarse_sectors = 64;
-  /// returns the coarse sector of a pseudo-angle.
-  static int coarse_sector(double pseudo_angle) {
-    return std::min(coarse_sectors - 1, static_cast<int>(pseudo_angle * (coarse_sectors / 4)));
-  }
-  /// returns the unit direction where coarse sector k (modulo 64) starts.
-  static const Vector2& coarse_sector_start(int k) {
-    static const std::array<Vector2, coarse_sectors> starts = [] {
-      std::array<Vector2, coarse_sectors> result;
-      for (int i = 0; i < coarse_sectors; ++i) {  // the inverse of pseudo_angle
-        const double angle = 4.0 * i / coarse_sectors, x = angle <= 2.0 ? 1.0 - angle : angle - 3.0;
-        result[static_cast<std::size_t>(i)] = Vector2(x, (angle <= 2.0 ? 1.0 : -1.0) * (1.0 - std::abs(x))).normalized();
-      }
-      return result;
-    }();
-    return starts[static_cast<std::size_t>(k & (coarse_sectors - 1))];
+  /// returns the square of a radius r such that the disc |x| < r lies inside the hull (0
+  /// until o is strictly inside).
+  double radius_squared() const { return m_radius_squared; }
+  /// returns the number of sectors, a power of 2 (0 until o is strictly inside).
+  int sectors() const { return m_sectors_valid ? static_cast<int>(m_low.size()) : 0; }
+  /// returns the sector of a pseudo-angle in [0, 4] (the last for NaN). \pre `sectors() > 0`.
+  int sector(double pseudo_angle) const {
+    const double scaled = pseudo_angle * m_scale;
+    const int last = static_cast<int>(m_low.size()) - 1;
+    return scaled < last ? static_cast<int>(scaled) : last;  // (scaled >= 0)
   }
   /// returns a lower bound of the square of the hull's extent from o over the directions of
-  /// coarse sector k (modulo 64) and its neighbours (0 until o is strictly inside).
-  double coarse_radius_squared(int k) const {
-    return m_radius_squared == 0.0 ? 0.0 : m_coarse[static_cast<std::size_t>(k & (coarse_sectors - 1))];
+  /// sector k (modulo the number of sectors). \pre `sectors() > 0`.
+  double extent_squared(int k) const { return m_low[static_cast<std::size_t>(k) & (m_low.size() - 1)]; }
+  /// returns the smallest bound over `steps + 1` consecutive sectors counterclockwise from
+  /// sector k (over all of them for `steps >= sectors() - 1`). \pre `sectors() > 0`.
+  double extent_squared_over(int k, int steps) const {
+    double bound = extent_squared(k);
+    for (int i = 1, last = std::min(steps, sectors() - 1); i <= last; ++i) bound = std::min(bound, extent_squared(k + i));
+    return bound;
   }
-  /// returns whether the hull certainly contains `point`: inside the disc, or strictly inside
-  /// the triangle of o and the hull edge in its direction by more than the rounding of the
-  /// three orientations (coordinates at most 2; the bound of `Orientation_2`). False for NaN.
-  bool contains(const Vector2& point) const {
+  /// returns the number of sectors counterclockwise from that of pseudo-angle `from` to that
+  /// of `to`, a full turn more when `to` is nearly a turn past `from`. \pre `sectors() > 0`.
+  int steps_between(double from, double to) const {
+    const int count = sectors();
+    int steps = (sector(to) - sector(from)) & (count - 1);
+    const double turn = to >= from ? to - from : to - from + 4.0;
+    if (turn * m_scale > steps + 2) steps += count;
+    return steps;
+  }
+  /// returns whether the hull certainly contains `point` (it is then no new vertex): inside the
+  /// disc or the bound of its sector, or strictly inside the line of every hull edge that
+  /// meets its sector, by more than the rounding of the orientation (coordinates at most 2;
+  /// the bound of `Orientation_2`). False until o is strictly inside, and for NaN.
+  bool contains(const Vector2& point) const { return contains(point, pseudo_angle(point)); }
+  /// `contains` for a point of pseudo-angle `key`.
+  bool contains(const Vector2& point, double key) const {
+    if (!m_sectors_valid) return false;
     const double square = point.squaredNorm();
     if (square < m_radius_squared) return true;
-    if (m_radius_squared == 0.0) return false;
-    const double angle = pseudo_angle(point);
-    const auto sector = std::min(m_sectors.size() - 1, static_cast<std::size_t>(angle * m_sector_scale));
-    if (square < m_sectors[sector]) return true;
-    const std::size_t n = m_hull.size(), k = find(angle);
-    const Vector2 &a = m_hull[k == 0 ? n - 1 : k - 1].point, &b = m_hull[k == n ? 0 : k].point;
+    const std::size_t k = static_cast<std::size_t>(sector(key));
+    if (square < m_low[k]) return true;
     constexpr double bound = 34.0 * 0x1p-53 * 4.5;
-    return cross(a, point) > bound && cross(point, b) > bound && cross(b - a, point - a) > bound;
-  }
-  /// returns the hull's vertices, counterclockwise from the lexicographically smallest.
-  const std::vector<Tip>& vertices() {
-    if (!m_pending.empty()) {
-      build();  // (Andrew's chain starts there)
-    } else {
-      const auto lowest = std::min_element(m_hull.begin(), m_hull.end(), [](const Tip& a, const Tip& b) {
-        return a.point.x() < b.point.x() || (a.point.x() == b.point.x() && a.point.y() < b.point.y());
-      });
-      std::rotate(m_hull.begin(), lowest, m_hull.end());
+    const std::size_t n = m_hull.size();
+    std::size_t e = m_first[k];
+    for (std::uint32_t count = m_count[k]; count > 0; --count) {
+      const std::size_t next = e + 1 == n ? 0 : e + 1;
+      const Vector2 &a = m_hull[e].point, &b = m_hull[next].point;
+      if (!(cross(b - a, point - a) > bound)) return false;
+      e = next;
     }
-    m_angles.clear();  // (no longer in angular order)
+    return true;
+  }
+  /// builds the hull of the vertices and the collected tips (see the class comment) and, when
+  /// o is strictly inside and `with_sectors`, the sectors.
+  void merge(bool with_sectors = true) {
+    if (m_pending.empty() && (m_sectors_valid || (m_inside && !with_sectors))) return;
+    if (m_inside) {
+      merge_about_origin();
+    } else {
+      build_monotone_chain();
+      m_inside = origin_strictly_inside();
+      if (m_inside) start_at_first_direction();
+    }
+    m_sectors_valid = with_sectors && m_inside && set_up_sectors();
+  }
+  /// returns the hull's vertices, counterclockwise from the lexicographically smallest, and
+  /// leaves the hull without its angular order (clear it before reuse).
+  const std::vector<Tip>& vertices() {
+    merge(false);
+    const auto lowest = std::min_element(m_hull.begin(), m_hull.end(), [](const Tip& a, const Tip& b) {
+      return a.point.x() < b.point.x() || (a.point.x() == b.point.x() && a.point.y() < b.point.y());
+    });
+    std::rotate(m_hull.begin(), lowest, m_hull.end());
+    m_keys.clear();
+    m_inside = m_sectors_valid = false;
     m_radius_squared = 0.0;
     return m_hull;
-  }
-  /// builds the hull of its vertices and the collected tips (Andrew's monotone chain), and,
-  /// when o is strictly inside, the vertices' angular order, the disc and the bounds by
-  /// direction.
-  void merge() {
-    if (m_pending.empty() && m_radius_squared > 0.0) {  // (vertices were inserted since)
-      update_disc();
-      return;
-    }
-    build();
-    m_angles.clear();
-    m_radius_squared = 0.0;
-    const std::size_t n = m_hull.size();
-    for (std::size_t i = 0; i < n; ++i)  // o strictly inside?
-      if (n < 3 || !(cross(m_hull[i].point, m_hull[i + 1 == n ? 0 : i + 1].point) > 0.0)) return;
-    const auto first = std::min_element(m_hull.begin(), m_hull.end(),
-                                        [](const Tip& a, const Tip& b) { return pseudo_angle(a.point) < pseudo_angle(b.point); });
-    std::rotate(m_hull.begin(), first, m_hull.end());
-    for (const Tip& tip : m_hull) m_angles.push_back(pseudo_angle(tip.point));
-    update_disc();
   }
 
  private:
@@ -1026,7 +1026,8 @@ class Tip_hull {
   /// the lexicographically smallest: the points are split by the line through the leftmost and
   /// rightmost ones (those on it are no vertices), each side is sorted by x, and one scan goes
   /// round (Andrew's monotone chain); the sorts move indices, not tips.
-  void build() {
+  void build_monotone_chain() {
+    m_pending_keys.clear();
     std::vector<Tip>& points = m_pending;
     points.insert(points.end(), m_hull.begin(), m_hull.end());
     m_hull.clear();
@@ -1065,86 +1066,298 @@ class Tip_hull {
     if (m_hull.size() > 1) m_hull.pop_back();  // the first point again
     points.clear();
   }
-  /// returns the number of vertices whose angle is at most `angle` (the angles increase), by
-  /// a branch-free binary search.
-  std::size_t find(double angle) const {
-    const double* base = m_angles.data();
-    std::size_t n = m_angles.size();
-    while (n > 1) {
-      const std::size_t half = n / 2;
-      base = base[half] <= angle ? base + half : base;
-      n -= half;
-    }
-    return static_cast<std::size_t>(base - m_angles.data()) + (*base <= angle ? 1 : 0);
-  }
-  /// sets the disc and the bounds by direction: the directions about o are cut into sectors of
-  /// equal pseudo-angle (about one per vertex), and a sector's bound is the smallest squared
-  /// distance from o to the line of an edge that spans its directions or those of a
-  /// neighbouring sector (a margin for rounded angles), less a relative margin far above the
-  /// rounding of the distances; the disc's is the smallest. \pre o strictly inside, the
-  /// vertices in angular order.
-  void update_disc() {
-    // (Small hulls need only the disc: their exact test is cheap, their walks short.)
+  /// returns whether o is strictly inside the hull (counterclockwise vertices). Exact.
+  bool origin_strictly_inside() const {
     const std::size_t n = m_hull.size();
-    int sectors = n < 16 ? 1 : 64;
-    while (sectors < 8192 && static_cast<std::size_t>(sectors) < n) sectors *= 2;
-    m_sector_scale = sectors / 4.0;
-    m_sectors.assign(static_cast<std::size_t>(sectors), std::numeric_limits<double>::infinity());
-    const auto sector = [&](double angle) { return std::min(sectors - 1, static_cast<int>(angle * m_sector_scale)); };
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t j = i + 1 == n ? 0 : i + 1;
-      const Vector2 &a = m_hull[i].point, &b = m_hull[j].point;
-      const double w = cross(a, b), distance = (1.0 - 1e-9) * w * w / (b - a).squaredNorm();
-      const int last = sector(m_angles[j]) + 1 + (j == 0 ? sectors : 0);
-      for (int k = sector(m_angles[i]) - 1; k <= last && sectors > 1; ++k) {
-        double& bound = m_sectors[static_cast<std::size_t>(k & (sectors - 1))];
-        bound = std::min(bound, distance);
-      }
-      if (sectors == 1) m_sectors[0] = std::min(m_sectors[0], distance);
-    }
-    m_radius_squared = *std::min_element(m_sectors.begin(), m_sectors.end());
-    if (n <= 256) return;  // (the coarse bounds stop the walks of large hulls only)
-    const std::size_t fine = m_sectors.size() / coarse_sectors;
-    for (std::size_t k = 0; k < static_cast<std::size_t>(coarse_sectors); ++k)
-      m_coarse[k] = *std::min_element(m_sectors.begin() + static_cast<std::ptrdiff_t>(k * fine),
-                                      m_sectors.begin() + static_cast<std::ptrdiff_t>((k + 1) * fine));
+    if (n < 3) return false;
+    for (std::size_t i = 0; i < n; ++i)
+      if (m_orientation(Vector2::Zero(), m_hull[i].point, m_hull[i + 1 == n ? 0 : i + 1].point) != CGAL::LEFT_TURN)
+        return false;
+    return true;
   }
+  /// rotates the (counterclockwise) vertices to start at the first direction from the positive
+  /// x axis and sets their keys. \pre o strictly inside.
+  void start_at_first_direction() {
+    m_keys.clear();
+    for (const Tip& tip : m_hull) m_keys.push_back(pseudo_angle(tip.point));
+    std::size_t first = 0;
+    for (std::size_t i = 1; i < m_hull.size(); ++i)
+      if (before(m_keys[i], m_hull[i].point, m_keys[first], m_hull[first].point)) first = i;
+    std::rotate(m_hull.begin(), m_hull.begin() + static_cast<std::ptrdiff_t>(first), m_hull.end());
+    std::rotate(m_keys.begin(), m_keys.begin() + static_cast<std::ptrdiff_t>(first), m_keys.end());
+  }
+  /// returns whether the direction of p (pseudo-angle a) comes before that of q (pseudo-angle
+  /// b) about o, the nearer first on one ray: by the rounded pseudo-angles where they differ by
+  /// more than their rounding (2^-48 is above twice 8 u), else exactly. Exact (a strict weak
+  /// order: equal points are equivalent). \pre neither point is o.
+  static bool before(double a, const Vector2& p, double b, const Vector2& q) {
+    constexpr double tell = 0x1p-48;
+    if (a < b - tell) return true;
+    if (a > b + tell) return false;
+    return exactly_angle_before(p, q);
+  }
+  /// sorts the indices `m_order` of tips of `m_pending` by angle (`before`, keys in
+  /// `m_pending_keys`): few by insertion; else by bucket of pseudo-angle (a counting sort,
+  /// about one bucket per tip) and then by insertion, which moves only indices within a bucket
+  /// or misplaced by rounding; if that turns out long (many tips in one bucket), by std::sort.
+  void sort_by_angle() {
+    const std::size_t n = m_order.size();
+    if (n <= 32 && insertion_sort(n * n)) return;
+    const std::size_t buckets = std::min<std::size_t>(std::bit_ceil(n), std::size_t{1} << 16);
+    const double scale = static_cast<double>(buckets) / 4.0, last = static_cast<double>(buckets - 1);
+    m_bucket_starts.assign(buckets + 1, 0);
+    m_buckets.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double scaled = m_pending_keys[i] * scale;  // (the keys are not NaN)
+      m_buckets[i] = static_cast<std::uint32_t>(scaled < last ? scaled : last);
+      ++m_bucket_starts[m_buckets[i] + 1];
+    }
+    for (std::size_t b = 0; b < buckets; ++b) m_bucket_starts[b + 1] += m_bucket_starts[b];
+    for (std::uint32_t i = 0; i < n; ++i) m_order[m_bucket_starts[m_buckets[i]]++] = i;
+    if (insertion_sort(8 * n + 64)) return;
+    std::sort(m_order.begin(), m_order.end(), [&](std::uint32_t i, std::uint32_t j) {
+      return before(m_pending_keys[i], m_pending[i].point, m_pending_keys[j], m_pending[j].point);
+    });
+  }
+  /// sorts `m_order` by angle by insertion, unless that takes more than `budget` moves (then
+  /// returns false, the indices permuted).
+  bool insertion_sort(std::size_t budget) {
+    std::uint32_t* order = m_order.data();
+    const std::size_t n = m_order.size();
+    std::size_t moves = 0;
+    for (std::size_t i = 1; i < n; ++i) {
+      const std::uint32_t moving = order[i];
+      const double key = m_pending_keys[moving];
+      if (key > m_pending_keys[order[i - 1]] + 0x1p-47) continue;  // (the common case, as `before`)
+      const Vector2& point = m_pending[moving].point;
+      std::size_t j = i;
+      for (; j > 0 && before(key, point, m_pending_keys[order[j - 1]], m_pending[order[j - 1]].point); --j)
+        order[j] = order[j - 1];
+      order[j] = moving;
+      moves += i - j;
+      if (moves > budget) return false;
+    }
+    return true;
+  }
+  /// replaces the vertices by the hull of them and the collected tips, in angular order from
+  /// the first direction after the positive x axis: the collected tips are sorted by angle
+  /// and merged with the vertices, and Graham's scan goes round o from the lexicographically
+  /// largest point (a vertex), keeping left turns only. \pre o strictly inside the vertices.
+  void merge_about_origin() {
+    // The collected tips (o itself, or NaN, is no vertex).
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < m_pending.size(); ++i) {
+      if (!(m_pending_keys[i] == m_pending_keys[i])) continue;
+      m_pending[kept] = m_pending[i];
+      m_pending_keys[kept++] = m_pending_keys[i];
+    }
+    m_pending.resize(kept);
+    m_pending_keys.resize(kept);
+    m_order.resize(kept);
+    for (std::size_t i = 0; i < kept; ++i) m_order[i] = static_cast<std::uint32_t>(i);
+    sort_by_angle();
+    // The sequence: the sorted tips and the vertices, merged in angular order (the vertices
+    // numbered after the tips).
+    const std::size_t vertices = m_hull.size(), total = kept + vertices;
+    m_sequence.resize(total);
+    std::size_t lexicographic_largest = 0;
+    for (std::size_t s = 0, t = 0, v = 0; s < total; ++s) {
+      const bool vertex = t == kept || (v < vertices && !before(m_pending_keys[m_order[t]], m_pending[m_order[t]].point,
+                                                                m_keys[v], m_hull[v].point));
+      Sequence_point& point = m_sequence[s];
+      if (vertex) {
+        point = {m_hull[v].point, m_keys[v], static_cast<std::uint32_t>(kept + v)};
+        ++v;
+      } else {
+        point = {m_pending[m_order[t]].point, m_pending_keys[m_order[t]], m_order[t]};
+        ++t;
+      }
+      const Vector2& largest = m_sequence[lexicographic_largest].point;
+      if (point.point.x() > largest.x() || (point.point.x() == largest.x() && point.point.y() > largest.y()))
+        lexicographic_largest = s;
+    }
+    // Graham's scan about o (positions in the sequence, cyclically from the largest, a vertex).
+    const std::uint32_t start = static_cast<std::uint32_t>(lexicographic_largest);
+    m_stack.resize(total + 1);
+    std::uint32_t* stack = m_stack.data();
+    std::size_t top = 0;  // the stack's size
+    stack[top++] = start;
+    for (std::size_t step = 1; step <= total; ++step) {
+      const std::uint32_t s = static_cast<std::uint32_t>(start + step < total ? start + step : start + step - total);
+      const Vector2& point = m_sequence[s].point;
+      while (top >= 2 &&
+             m_orientation(m_sequence[stack[top - 2]].point, m_sequence[stack[top - 1]].point, point) != CGAL::LEFT_TURN)
+        --top;
+      if (step < total) stack[top++] = s;  // (the last step only closes the chain at `start`)
+    }
+    // The vertices in the sequence's order (angular from the positive x axis).
+    const std::size_t first = static_cast<std::size_t>(std::min_element(stack, stack + top) - stack);
+    m_next_hull.clear();
+    m_keys.clear();
+    for (std::size_t i = 0; i < top; ++i) {
+      const Sequence_point& point = m_sequence[stack[first + i < top ? first + i : first + i - top]];
+      m_next_hull.push_back(point.from < kept ? m_pending[point.from] : m_hull[point.from - kept]);
+      m_keys.push_back(point.key);
+    }
+    m_hull.swap(m_next_hull);
+    m_pending.clear();
+    m_pending_keys.clear();
+  }
+  /// sets up the sectors: twice as many as vertices (a power of 2 from 16 to 2^16), each
+  /// with the edges whose pseudo-angle ranges (from the vertices' rounded keys, made
+  /// monotonic) meet the sector widened by a margin far above the keys' rounding: a direction
+  /// of the sector lies (exactly) between the two vertices of one of them. The sector's bound
+  /// is the smallest, over those edges, of the squared distance from o to the edge's line along
+  /// the sector's directions nearest to the line's normal (the distance to the line when the
+  /// normal may lie in the sector or is more than 60 degrees from both of its ends), less a
+  /// relative margin far above the rounding. Returns false if a vertex is too close to o for
+  /// rounded keys. \pre o strictly inside, the vertices in angular order from the positive x
+  /// axis.
+  bool set_up_sectors() {
+    const std::size_t n = m_hull.size();
+    m_edges.resize(n);
+    m_radius_squared = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vector2 &a = m_hull[i].point, &b = m_hull[i + 1 == n ? 0 : i + 1].point;
+      if (!(std::abs(a.x()) + std::abs(a.y()) > 1e-150)) {
+        m_radius_squared = 0.0;
+        return false;
+      }
+      // The edge's line is {x : normal . x = w}, w > 0 its distance from o times |normal|.
+      Edge_line& line = m_edges[i];
+      line.normal = Vector2(b.y() - a.y(), a.x() - b.x());
+      line.w = std::max(cross(a, b), 0.0);
+      line.length = line.normal.norm();
+      line.key = pseudo_angle(line.normal);
+      line.distance_squared = (1.0 - 1e-9) * line.w * line.w / line.normal.squaredNorm();
+      m_radius_squared = std::min(m_radius_squared, line.distance_squared);
+    }
+    const std::size_t sectors = std::clamp<std::size_t>(std::bit_ceil(2 * n), 16, std::size_t{1} << 16);
+    m_scale = static_cast<double>(sectors) / 4.0;
+    m_first.resize(sectors);
+    m_count.resize(sectors);
+    m_low.resize(sectors);
+    // The circle unrolled over three turns: edge i (0 <= i < 3 n) is the hull's edge i mod n
+    // and spans the keys [key[i], key[i + 1]], one turn below the hull's keys for i < n.
+    // (The keys made monotonic, within 16 u of the rounded ones.)
+    m_unrolled.resize(3 * n + 1);
+    for (std::size_t turn = 0, i = 0; turn < 3; ++turn)
+      for (std::size_t j = 0; j < n; ++j, ++i) {
+        m_unrolled[i] = m_keys[j] + 4.0 * (static_cast<double>(turn) - 1.0);
+        if (i > 0) m_unrolled[i] = std::max(m_unrolled[i], m_unrolled[i - 1]);
+      }
+    m_unrolled[3 * n] = std::max(m_keys[0] + 8.0, m_unrolled[3 * n - 1]);
+    constexpr double margin = 1e-12;  // far above the keys' rounding (8 u, 16 u made monotonic)
+    const double width = 4.0 / static_cast<double>(sectors);
+    const std::size_t own = static_cast<std::size_t>(std::min(m_unrolled[n] * m_scale, static_cast<double>(sectors - 1)));
+    std::size_t low = 0, high = 0;  // the first edge reaching the sector, the last starting in it
+    std::size_t first = 0;          // low modulo n
+    const std::array<Vector2, tabulated_directions>& table = direction_table();
+    const std::size_t stride = tabulated_directions / std::min(sectors, tabulated_directions);
+    const auto end_direction = [&](std::size_t k) {  // where sector k starts
+      return sectors <= tabulated_directions ? table[k * stride] : direction_of_pseudo_angle(static_cast<double>(k) * width);
+    };
+    Vector2 to = end_direction(own);
+    for (std::size_t j = 0; j < sectors; ++j) {
+      const std::size_t k = (own + j) & (sectors - 1);
+      const double lo = static_cast<double>(own + j) * width - margin, hi = lo + width + 2.0 * margin;
+      while (m_unrolled[low + 1] < lo) {
+        ++low;
+        first = first + 1 == n ? 0 : first + 1;
+      }
+      high = std::max(high, low);
+      while (m_unrolled[high + 1] <= hi) ++high;
+      const std::size_t count = std::min(high - low + 1, n);
+      m_first[k] = static_cast<std::uint32_t>(first);
+      m_count[k] = static_cast<std::uint32_t>(count);
+      // The sector's ends (their directions' rounding is far below the relative margin).
+      const Vector2 from = to;
+      to = end_direction((k + 1) & (sectors - 1));
+      const double k_lo = static_cast<double>(k) * width - 1e-9, k_hi = k_lo + width + 2e-9;
+      double bound = std::numeric_limits<double>::infinity();
+      for (std::size_t c = 0, e = first; c < count; ++c, e = e + 1 == n ? 0 : e + 1) {
+        const Edge_line& line = m_edges[e];
+        double along = line.length;  // where the normal's direction may be in the sector (keys: 8 u)
+        const bool normal_inside = (line.key >= k_lo && line.key <= k_hi) || (k == sectors - 1 && line.key < 1e-9) ||
+                                   (k == 0 && line.key > 4.0 - 1e-9);
+        if (!normal_inside) {
+          const double nearest = std::max(line.normal.dot(from), line.normal.dot(to));
+          if (nearest > 0.5 * line.length) along = nearest;
+        }
+        bound = std::min(bound, (1.0 - 1e-9) * line.w * line.w / (along * along));
+      }
+      m_low[k] = bound;
+    }
+    return true;
+  }
+
+  /// A point of the sequence a merge scans: its key and where it comes from (a collected tip,
+  /// or a vertex numbered after them).
+  struct Sequence_point {
+    Vector2 point;
+    double key;
+    std::uint32_t from;
+  };
+  /// A hull edge's line, for the sectors' bounds.
+  struct Edge_line {
+    Vector2 normal;  // outward, |b - a| long
+    double w = 0.0, length = 0.0, key = 0.0, distance_squared = 0.0;
+  };
 
   // The thesis's forces are at most 2 long (unit edges; a few ulps of rounding on top).
   Orientation_2 m_orientation{2.0 + 0x1p-30};
-  std::vector<Tip> m_hull;        // the vertices (in increasing angle about o once it is inside)
-  std::vector<double> m_angles;   // their pseudo-angles
+  std::vector<Tip> m_hull;        // the vertices (in angular order from the positive x axis once o is inside)
+  std::vector<double> m_keys;     // their pseudo-angles (made monotonic)
   std::vector<Tip> m_pending;     // tips for the next merge
-  std::vector<std::uint32_t> m_below, m_above;  // work buffers of `build`
-  std::vector<double> m_sectors;  // bounds of the extent by direction, squared (see update_disc)
-  std::array<double, coarse_sectors> m_coarse{};  // the same over coarse sectors
-  double m_sector_scale = 0.0;    // sectors per unit of pseudo-angle
-  std::size_t m_insertions = 0;
+  std::vector<double> m_pending_keys;  // their pseudo-angles
+  bool m_inside = false;          // o is strictly inside the vertices
+  bool m_sectors_valid = false;   // the sectors are set up
   double m_radius_squared = 0.0;
+  // The sectors (see set_up_sectors): first edge, number of edges, bound of the extent squared.
+  std::vector<std::uint32_t> m_first, m_count;
+  std::vector<double> m_low;
+  double m_scale = 0.0;           // sectors per unit of pseudo-angle
+  // Work buffers.
+  std::vector<std::uint32_t> m_below, m_above, m_order, m_buckets, m_stack;
+  std::vector<std::size_t> m_bucket_starts;
+  std::vector<Sequence_point> m_sequence;
+  std::vector<Tip> m_next_hull;
+  std::vector<double> m_unrolled;
+  std::vector<Edge_line> m_edges;
 };
+
+/// returns a pseudo-angle difference in (-2, 2] (modulo a turn, 4).
+double turn_of(double difference) {
+  return difference > 2.0 ? difference - 4.0 : difference <= -2.0 ? difference + 4.0 : difference;
+}
 
 /// Work buffers of the polygon's construction.
 struct Polygon_work {
   std::vector<int> positive, negative, through_origin;  // edge indices
   std::vector<double> angle;                            // pseudo-angle of each edge's direction
-  std::vector<Vector2> sorted_negative;                 // the negative edges' unit directions in angular order
+  std::vector<Vector2> negative_unit, negative_direction;  // the negative edges in angular order: unit, direction,
+  std::vector<double> negative_moment, negative_key;      // |moment| and pseudo-angle
   std::vector<bool> same_sense_added;                   // by positive edge (see `add_polygon_tips`)
   std::vector<int> order, bundle;                       // edges by expression, each edge's bundle
   std::vector<bool> both_signs;                         // by bundle
+  std::vector<int> sector;                              // the negative edges' sectors, in angular order
+  std::vector<double> gap;                              // bounds over the sectors between them (see the walks)
 };
 
 /// adds to `hull` the tips of every force through o that can be a vertex of Q_G's polygon
 /// (SPEC 2 table, thesis magnitudes); `hull` already holds the deciding forces' tips, which
 /// have o strictly inside. Edges through o give their unit edge, and two of them on one line in
 /// the same sense (e) their sum. A pair with opposite moments gives a tip at most |u_p + u_n|
-/// long (exactly 1 for d), so once the hull holds a disc of radius r > 1 only pairs with
-/// u_p . u_n >= r^2 / 2 - 1 can add a vertex: with both sides sorted by angle these form a
-/// window about each positive edge's angle, which a walk visits, after each positive edge's
-/// nearest negative edges have grown the hull (a large hull narrows the windows further by
-/// direction, see the walks). In the window a pair is first tried as (b), in floating point,
-/// and classified only if that tip may lie outside the hull (the tip of a c pair is the same
-/// up to rounding, and a d pair's unit tip is inside the disc). Few pairs (small grasps) are
-/// all visited, without sorting. Configurations are exact; the tips are floating point.
+/// long (exactly 1 for d), in a direction between u_p and u_n: once the hull holds a disc of
+/// radius r > 1, only pairs whose |u_p + u_n| reaches beyond the hull's extent over those
+/// directions can add a vertex. With both sides sorted by angle, each positive edge's two
+/// nearest negative edges on either side (the seeds) give a first hull; then a walk each way
+/// visits the further pairs, out to where no further pair can reach beyond it (see the
+/// walks). A pair certainly not parallel is (b), and its tip is compared with the bound
+/// before it is computed; other pairs are classified, and their tip is tried as (b) first
+/// once the disc holds every unit tip (then a c pair's tip is the same up to rounding, and a d
+/// pair's unit tip is inside). Few pairs (small grasps) are all visited, without sorting.
+/// Configurations are exact; the tips are floating point.
 void add_polygon_tips(const Floating_grasp& floating, Polygon_work& work, Tip_hull& hull) {
   const std::vector<Floating_edge>& edges = floating.edges;
   work.positive.clear();
@@ -1154,11 +1367,12 @@ void add_polygon_tips(const Floating_grasp& floating, Polygon_work& work, Tip_hu
     const CGAL::Sign sign = edges[i].moment_sign;
     (sign == CGAL::POSITIVE ? work.positive : sign == CGAL::NEGATIVE ? work.negative : work.through_origin).push_back(i);
   }
-  // Few pairs (small grasps) give one hull of all tips at the end; else the hull drops tips
-  // from now on (o is strictly inside that of the deciding forces).
+  // Few pairs (small grasps) are all visited and give one merge at the end; else the hull
+  // drops tips it certainly contains from now on (o is strictly inside that of the deciding
+  // forces).
   constexpr std::size_t few_pairs = 64;
   const bool few = work.positive.size() * work.negative.size() <= few_pairs;
-  if (!few) hull.merge();
+  if (!few || work.positive.size() * work.negative.size() > 24) hull.merge(false);  // (tiny sets: one monotone chain)
   const std::vector<int>& through = work.through_origin;
   for (std::size_t a = 0; a < through.size(); ++a) {
     const int j = through[a];
@@ -1209,7 +1423,19 @@ void add_polygon_tips(const Floating_grasp& floating, Polygon_work& work, Tip_hu
     }
     work.both_signs.push_back(signs[0] && signs[1]);
   };
+  // (A pair certainly not parallel is (b): its tip is `concurrent_tip`, in every stage.)
+  const double not_parallel = floating.bounds ? (*floating.bounds)[static_cast<int>(Quantity::direction_product)]
+                                              : std::numeric_limits<double>::infinity();
+  const double inaccurate_force = floating.bounds
+                                      ? accurate_bits * (*floating.bounds)[static_cast<int>(Quantity::force_coordinate)]
+                                      : std::numeric_limits<double>::infinity();  // (as `pair_direction`)
   const auto visit = [&](int p, int n) {
+    if (work.bundle.empty() && std::abs(cross(edges[p].direction, edges[n].direction)) > not_parallel) {
+      const Vector2 point = concurrent_tip(floating, p, n);
+      if (!hull.contains(point))
+        hull.add({point, {std::min(p, n), std::max(p, n), Pair_configuration::b_concurrent_origin_between}}, true);
+      return;
+    }
     if (same_expression(floating, edges[p], edges[n])) {
       if (!work.same_sense_added[p])
         hull.add({edges[p].unit + edges[n].unit, {std::min(p, n), std::max(p, n), Pair_configuration::c_parallel_same_sense}});
@@ -1243,71 +1469,125 @@ void add_polygon_tips(const Floating_grasp& floating, Polygon_work& work, Tip_hu
   const auto by_angle = [&](int a, int b) { return work.angle[a] < work.angle[b]; };
   std::sort(positive.begin(), positive.end(), by_angle);
   std::sort(negative.begin(), negative.end(), by_angle);
-  std::vector<Vector2>& sorted = work.sorted_negative;  // their unit directions, contiguous for the walks
-  sorted.clear();
-  for (const int n : negative) sorted.push_back(edges[n].unit);
   const std::size_t m = negative.size();
+  // The negative edges in angular order, contiguous for the walks.
+  work.negative_unit.resize(m);
+  work.negative_direction.resize(m);
+  work.negative_moment.resize(m);
+  work.negative_key.resize(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    const Floating_edge& edge = edges[negative[k]];
+    work.negative_unit[k] = edge.unit;
+    work.negative_direction[k] = edge.direction;
+    work.negative_moment[k] = edge.abs_moment;
+    work.negative_key[k] = work.angle[negative[k]];
+  }
   const auto next = [m](std::size_t k) { return k + 1 == m ? 0 : k + 1; };
   const auto previous = [m](std::size_t k) { return k == 0 ? m - 1 : k - 1; };
   const auto for_each_positive = [&](const auto& walk) {
     std::size_t position = 0;  // the first negative edge at or after the positive edge's angle
     for (const int p : positive) {
-      while (position < m && work.angle[negative[position]] < work.angle[p]) ++position;
+      while (position < m && work.negative_key[position] < work.angle[p]) ++position;
       walk(p, position == m ? 0 : position);
     }
   };
-  for_each_positive([&](int p, std::size_t k) {  // the seeds: the nearest by angle, on either side
-    visit(p, negative[k]);
-    if (m > 1) visit(p, negative[previous(k)]);
+  // returns whether the pair of positive edge p and the k-th negative edge is settled without
+  // `visit`: certainly not parallel (b, while no bundle is known), its tip is `concurrent_tip`
+  // (the same expression: the same doubles), (s . f / |f|^2) f with s = u_p + u_n and f the
+  // pair's force; it is inside if shorter than the bound `here` (squared, with the slack;
+  // compared without a division), or if the hull contains it, and is collected otherwise.
+  const auto settle = [&](int p, std::size_t k, const Vector2& s, double here) __attribute__((always_inline)) {
+    const Floating_edge& edge = edges[p];
+    const Vector2& direction = work.negative_direction[k];
+    if (!work.bundle.empty() || !(std::abs(cross(edge.direction, direction)) > not_parallel)) return false;
+    const Vector2 f = work.negative_moment[k] * edge.direction + edge.abs_moment * direction;
+    if (!(std::abs(f.x()) > inaccurate_force || std::abs(f.y()) > inaccurate_force)) return false;
+    const double square = f.squaredNorm();
+    if (!(square > 1e-280 && square < 1e280)) return false;
+    const double along = s.dot(f);
+    if (along * along < here * square) return true;
+    const Vector2 point = (along / square) * f;
+    const double key = hull.keyed() ? pseudo_angle(point) : 0.0;
+    if (hull.contains(point, key)) return true;
+    const int n = negative[k];
+    hull.add_outside({point, {std::min(p, n), std::max(p, n), Pair_configuration::b_concurrent_origin_between}}, key);
+    return true;
+  };
+  // The seeds: each positive edge's two nearest negative edges by angle on either side, whose
+  // tips make most of the polygon's vertices (the hull's sectors and bounds come from them).
+  constexpr std::size_t seeds = 4;
+  for_each_positive([&](int p, std::size_t k) {
+    const Vector2& u = edges[p].unit;
+    const std::array<std::size_t, seeds> nearest{k, previous(k), next(k), previous(previous(k))};  // (distinct: the first m)
+    for (std::size_t i = 0; i < std::min(seeds, m); ++i)
+      if (!settle(p, nearest[i], u + work.negative_unit[nearest[i]], 0.0)) visit(p, negative[nearest[i]]);
   });
   hull.merge();
-  // The walks, both ways from the seeds, stop once every tip a further pair can have lies inside
-  // the hull. A pair's tip lies in a direction d between u_p and u_n, at most |u_p + u_n| long
-  // (which only shrinks along the walk) and at most 1 + u_p . d. So in a sector of directions
-  // where 1 + u_p . d stays below the hull's extent no tip of p reaches beyond it, and the walk
-  // goes on while |u_p + u_n| reaches the extent in one of the other sectors; a pair is visited
-  // only if it reaches the extent in a sector from u_p to u_n. (Beyond beta = acos(r - 1) from
-  // u_p, r the disc's radius, no tip of p reaches beyond the disc.) Until the disc holds every
-  // unit tip (d pairs') there is no window.
-  constexpr int sectors = Tip_hull::coarse_sectors;
-  const auto extent = [&](const Vector2& u, int own, int turn, int j) {  // of the j-th sector from u's, or infinity
-    const int k = own + turn * j;  // (the angle to the sector's nearest direction, less a sector of margin)
-    const double cos = j <= 1 ? 1.0 : u.dot(Tip_hull::coarse_sector_start(turn > 0 ? k - 1 : k + 2));
-    const double radius = hull.coarse_radius_squared(k);
-    return (1.0 + cos) * (1.0 + cos) < (1.0 - slack) * radius ? std::numeric_limits<double>::infinity() : radius;
+  // The walks, both ways from the seeds. A pair's tip lies in a direction d between u_p and
+  // u_n, at most |u_p + u_n| long and at most 1 + u_p . d (and 1 + u_n . d). So a pair whose
+  // |u_p + u_n| stays below the hull's extent over the sectors from u_p to u_n (one sector of
+  // margin on either side: the keys are rounded) has its tip inside, and is skipped; and once
+  // moreover 1 + u_p . u_n stays below the disc's radius, no further pair of the walk (farther
+  // from u_p, so with a smaller |u_p + u_n| and a smaller 1 + u_p . d beyond u_n) has a tip
+  // outside: the walk stops (before half a turn: there both bounds are near 0). Until the disc
+  // holds every unit tip (d pairs') there is no window: every pair is visited.
+  // The bounds over the gaps between consecutive negative edges: gap[k] over the sectors from
+  // negative edge k's to the next one's.
+  const auto set_up_gaps = [&] {
+    if (hull.sectors() == 0) return;
+    work.sector.resize(m);
+    work.gap.resize(m);
+    for (std::size_t k = 0; k < m; ++k) work.sector[k] = hull.sector(work.negative_key[k]);
+    for (std::size_t k = 0; k < m; ++k)
+      work.gap[k] = hull.extent_squared_over(work.sector[k],
+                                             hull.steps_between(work.negative_key[k], work.negative_key[next(k)]));
   };
-  const auto stop = [&](const Vector2& u, int own, int turn) {
-    double smallest = std::numeric_limits<double>::infinity();
-    for (int j = 0; j < sectors / 2; ++j) {
-      smallest = std::min(smallest, extent(u, own, turn, j));
-      const double cos = u.dot(Tip_hull::coarse_sector_start(turn > 0 ? own + j : own - j + 1));
-      if (j >= 2 && (1.0 + cos) * (1.0 + cos) < (1.0 - slack) * hull.radius_squared()) break;  // the rest is in the disc
-    }
-    return (1.0 - slack) * smallest;
-  };
+  set_up_gaps();
   for_each_positive([&](int p, std::size_t seed) {
+    std::size_t visited = std::min(seeds, m);
+    if (visited == m) return;
+    if (!disc_covers_units() || hull.sectors() == 0) {
+      for (std::size_t k = next(next(seed)); visited < m; k = next(k), ++visited) visit(p, negative[k]);
+      return;
+    }
     const Vector2 u = edges[p].unit;
-    const int own = Tip_hull::coarse_sector(work.angle[p]);
-    std::size_t visited = std::min<std::size_t>(2, m);
-    const auto walk = [&](std::size_t k, auto step, int turn) {
-      const bool window = disc_covers_units();
-      // (The extent by direction pays where the hull has many vertices; else the disc.)
-      const bool by_direction = window && hull.size() > 256;
-      const double reach = !window ? 0.0 : by_direction ? stop(u, own, turn) : (1.0 - slack) * hull.radius_squared();
-      double nearer = std::numeric_limits<double>::infinity();  // the extent over the sectors from u_p to u_n
-      for (int covered = 0; visited < m; k = step(k), ++visited) {
-        const double sum = (u + sorted[k]).squaredNorm();
-        if (sum < reach) return;
-        if (by_direction) {
-          const int j = ((Tip_hull::coarse_sector(work.angle[negative[k]]) - own) * turn) & (sectors - 1);
-          for (; covered <= std::min(j + 1, sectors / 2); ++covered) nearer = std::min(nearer, extent(u, own, turn, covered));
-          if (sum < (1.0 - slack) * nearer) continue;
+    const double beyond = (1.0 - slack) * hull.radius_squared(), key = work.angle[p];
+    // `nearer`: the bound over the sectors from u_p to the walk's last edge (a sector of margin
+    // beyond u_p), `here` with a sector of margin beyond u_n.
+    const auto walk = [&](std::size_t k, auto step, int turn, double nearer) {
+      for (double last = 0.0; visited < m; ++visited) {
+        // (Past half a turn the other walk's: there a tip's directions are the other way round.)
+        const double offset = turn * turn_of(work.negative_key[k] - key);
+        if (offset < last) return;
+        last = offset;
+        const Vector2& v = work.negative_unit[k];
+        const double here = (1.0 - slack) * std::min(nearer, hull.extent_squared(work.sector[k] + turn));
+        const Vector2 s = u + v;
+        if (s.squaredNorm() < here) {
+          const double reach = 1.0 + u.dot(v);
+          if (reach * reach < beyond) return;
+        } else if (!settle(p, k, s, here)) {
+          visit(p, negative[k]);
         }
-        visit(p, negative[k]);
+        const std::size_t following = step(k);
+        nearer = std::min(nearer, work.gap[turn > 0 ? k : following]);
+        k = following;
       }
     };
-    walk(next(seed), next, 1);
-    walk(previous(previous(seed)), previous, -1);
+    const int own = hull.sector(key);
+    const std::size_t a = seed, b = next(a), c = next(b);  // counterclockwise: the seeds a, b, then c
+    walk(c, next, 1,
+         std::min({hull.extent_squared_over(own - 1, hull.steps_between(key, work.negative_key[a]) + 1), work.gap[a],
+                   work.gap[b]}));
+    const std::size_t d = previous(seed), e = previous(d), f = previous(e);  // clockwise: the seeds d, e, then f
+    walk(f, previous, -1,
+         std::min({hull.extent_squared_over(work.sector[d], hull.steps_between(work.negative_key[d], key) + 1),
+                   work.gap[e], work.gap[f]}));
+    // (A merge between walks tightens the bounds and keeps the collected tips few.)
+    if (hull.pending() > std::max<std::size_t>(4096, 4 * hull.size())) {
+      hull.merge();
+      set_up_gaps();
+    }
   });
 }
 
