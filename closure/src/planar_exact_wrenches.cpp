@@ -1,22 +1,16 @@
 #include "planar_exact_wrenches.h"
 
+#include <poinsot/geometry/friction_cone.h>
+
 namespace poinsot::detail {
 
 std::vector<Exact_cone_edge> exact_cone_edges(const Grasp_2& grasp) {
   std::vector<Exact_cone_edge> edges;
   edges.reserve(2 * grasp.contacts.size());
   for (std::size_t i = 0; i < grasp.contacts.size(); ++i) {
-    const Contact_2& contact = grasp.contacts[i];
-    const Exact_number zx(contact.normal.x()), zy(contact.normal.y());
-    const int index = static_cast<int>(i);
-    if (contact.mu == 0.0) {
-      edges.push_back({index, zx, zy});
-      continue;
-    }
-    // z + mu perp(z) = (zx - mu zy, zy + mu zx), then z - mu perp(z), as in cone_edges.
-    const Exact_number mu(contact.mu);
-    edges.push_back({index, zx - mu * zy, zy + mu * zx});
-    edges.push_back({index, zx + mu * zy, zy - mu * zx});
+    const Planar_cone_edges<Exact_number> cone = cone_edges<Exact_number>(grasp.contacts[i]);
+    for (int side = 0; side < cone.count; ++side)
+      edges.push_back({static_cast<int>(i), cone.edges[side][0], cone.edges[side][1]});
   }
   return edges;
 }

@@ -221,17 +221,24 @@ Exact_edge<NT> make_edge(const NT& rx, const NT& ry, NT vx, NT vy, const Sign_te
   return {std::move(vx), std::move(vy), std::move(abs_t), moment_sign, -1};
 }
 
-/// returns the cone edge of `contact` on side `side` (0: z + mu perp(z), 1: z - mu perp(z))
-/// as an exact expression in NT, about `origin`.
+/// returns the edges of `contact`'s friction cone (`cone_edges<NT>`: 0: z + mu perp(z), 1:
+/// z - mu perp(z)) as exact expressions in NT, about `origin`, in `edges[0 ... count - 1]`.
+template <class NT>
+int make_cone_edges(const Contact_2& contact, const Vector2& origin, const Sign_test<NT>& sign,
+                    std::array<Exact_edge<NT>, 2>& edges) {
+  const NT rx = NT(contact.point.x()) - NT(origin.x()), ry = NT(contact.point.y()) - NT(origin.y());
+  Planar_cone_edges<NT> cone = cone_edges<NT>(contact);
+  for (int side = 0; side < cone.count; ++side)
+    edges[side] = make_edge<NT>(rx, ry, std::move(cone.edges[side][0]), std::move(cone.edges[side][1]), sign);
+  return cone.count;
+}
+
+/// returns the cone edge of `contact` on side `side` (see `make_cone_edges`).
 template <class NT>
 Exact_edge<NT> make_cone_edge(const Contact_2& contact, int side, const Vector2& origin, const Sign_test<NT>& sign) {
-  const NT rx = NT(contact.point.x()) - NT(origin.x()), ry = NT(contact.point.y()) - NT(origin.y());
-  const Vector2 z = contact.normal;
-  if (contact.mu == 0.0) return make_edge<NT>(rx, ry, NT(z.x()), NT(z.y()), sign);
-  const NT zx(z.x()), zy(z.y()), mu(contact.mu);
-  const NT mu_zx = mu * zx, mu_zy = mu * zy;
-  return make_edge<NT>(rx, ry, side == 0 ? NT(zx - mu_zy) : NT(zx + mu_zy), side == 0 ? NT(zy + mu_zx) : NT(zy - mu_zx),
-                       sign);
+  std::array<Exact_edge<NT>, 2> edges;
+  make_cone_edges<NT>(contact, origin, sign, edges);
+  return std::move(edges[side]);
 }
 
 /// A force through o found by the exact analysis: which edges and which configuration.
@@ -331,13 +338,11 @@ void floating_edges(const Grasp_2& grasp, const std::optional<Static_bounds>& bo
   bool below_range = false;
   for (std::size_t i = 0; i < grasp.contacts.size(); ++i) {
     const Contact_2& contact = grasp.contacts[i];
-    const Vector2 r = contact.point - grasp.origin, z = contact.normal;
-    const double mu_zx = contact.mu * z.x(), mu_zy = contact.mu * z.y();
-    for (int side = 0; side < (contact.mu == 0.0 ? 1 : 2); ++side) {
+    const Vector2 r = contact.point - grasp.origin;
+    const Cone_edges_2 cone = cone_edges(contact);  // (the static stage's doubles)
+    for (int side = 0; side < cone.count; ++side) {
       Floating_edge edge;
-      edge.direction = contact.mu == 0.0 ? z
-                       : side == 0       ? Vector2(z.x() - mu_zy, z.y() + mu_zx)
-                                         : Vector2(z.x() + mu_zy, z.y() - mu_zx);
+      edge.direction = cone.edges[side];
       edge.contact = static_cast<int>(i);
       edge.side = side;
       edge.abs_moment = std::abs(r.x() * edge.direction.y() - r.y() * edge.direction.x());
@@ -641,9 +646,10 @@ void analyse(const std::vector<Contact_2>& contacts, const Vector2& origin, cons
   for (const Contact_2& contact : contacts) edge_count += contact.mu == 0.0 ? 1 : 2;
   boost::container::small_vector<Exact_edge<NT>, 16> edges;
   edges.reserve(edge_count);
+  std::array<Exact_edge<NT>, 2> cone;
   for (const Contact_2& contact : contacts)
-    for (int side = 0; side < (contact.mu == 0.0 ? 1 : 2); ++side) {
-      edges.push_back(make_cone_edge<NT>(contact, side, origin, sign));
+    for (int side = 0, count = make_cone_edges<NT>(contact, origin, sign, cone); side < count; ++side) {
+      edges.push_back(std::move(cone[side]));
       edges.back().index = static_cast<int>(edges.size()) - 1;
     }
   Edge_list<NT> positive, negative;

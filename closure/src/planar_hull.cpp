@@ -7,6 +7,7 @@
 #include "planar_hull_exact.h"
 
 #include <poinsot/closure/planar_baselines.h>
+#include <poinsot/geometry/friction_cone.h>
 #include <poinsot/geometry/wrench.h>
 
 #include "exact_numbers.h"
@@ -246,13 +247,8 @@ std::optional<Exact_hull_decision> filtered_decision(const Grasp_2& grasp) {
   };
   for (const Contact_2& contact : grasp.contacts) {
     const Interval rx = Interval(contact.point.x()) - ox, ry = Interval(contact.point.y()) - oy;
-    const Interval zx(contact.normal.x()), zy(contact.normal.y()), mu(contact.mu);
-    if (contact.mu == 0.0) {
-      add(rx, ry, zx, zy);
-    } else {
-      add(rx, ry, zx - mu * zy, zy + mu * zx);
-      add(rx, ry, zx + mu * zy, zy - mu * zx);
-    }
+    const Planar_cone_edges<Interval> cone = cone_edges<Interval>(contact);
+    for (int side = 0; side < cone.count; ++side) add(rx, ry, cone.edges[side][0], cone.edges[side][1]);
   }
   for (const Point& p : points)
     for (const Interval& coordinate : p)

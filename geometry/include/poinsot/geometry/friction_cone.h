@@ -10,30 +10,55 @@
 
 namespace poinsot {
 
-/// The edges of a planar friction cone: `z + mu perp(z)` and `z - mu perp(z)` (z rotated by
-/// +alpha, then -alpha, alpha = atan(mu)), or the single edge `z` when `mu = 0`. The edges
-/// are not normalised: they keep the length of `z`, so that they are the exact expressions
-/// the exact predicates are evaluated on.
+/// The edges of a planar friction cone in number type `NT`: their coordinates `{x, y}`, the
+/// second edge unused (zero) when `count` is 1.
+template <class NT>
+struct Planar_cone_edges {
+  std::array<std::array<NT, 2>, 2> edges;
+  int count = 0;
+};
+
+/// returns the edges of a planar contact's friction cone (SPEC 1), `z + mu perp(z)` then
+/// `z - mu perp(z)` (z rotated by +alpha, then -alpha, alpha = atan(mu)), or the single edge
+/// `z` when `mu = 0`, unnormalised (they keep the length of `z`), evaluated in `NT` from the
+/// input doubles as the one expression every planar method uses: `(zx - mu zy, zy + mu zx)`
+/// and `(zx + mu zy, zy - mu zx)`, each product `mu z` computed once. So they are exact for an
+/// exact `NT` (CGAL::Mpzf, Epeck's FT: exact predicates evaluate on them), enclosures for CGAL
+/// intervals, and the same rounded doubles everywhere for `double` (one rounding per
+/// operation, which the static filters' error bounds assume). `NT` must be constructible from
+/// `double` and have `+`, `-`, `*`. (Inline: the planar tests' hot loops call it per contact.)
+template <class NT>
+Planar_cone_edges<NT> cone_edges(const Contact_2& contact) {
+  const NT zx(contact.normal.x()), zy(contact.normal.y());
+  if (contact.mu == 0.0) return {{{{zx, zy}, {NT(0.0), NT(0.0)}}}, 1};
+  const NT mu(contact.mu);
+  const NT mu_zx = mu * zx, mu_zy = mu * zy;
+  return {{{{zx - mu_zy, zy + mu_zx}, {zx + mu_zy, zy - mu_zx}}}, 2};
+}
+
+/// The edges of a planar friction cone as vectors (`cone_edges<double>`): the second is zero
+/// when `count` is 1.
 struct Cone_edges_2 {
   std::array<Vector2, 2> edges;
   int count = 0;
 };
 
-/// returns the two (or one, for `mu = 0`) unnormalised cone edges of a planar contact.
-/// (Inline: the planar tests' hot loops call it per contact.)
+/// returns the two (or one, for `mu = 0`) unnormalised cone edges of a planar contact:
+/// `cone_edges<double>` as vectors (the same doubles).
 inline Cone_edges_2 cone_edges(const Contact_2& contact) {
-  const Vector2& z = contact.normal;
-  if (contact.mu == 0.0) return {{z, Vector2::Zero()}, 1};
-  return {{z + contact.mu * perp(z), z - contact.mu * perp(z)}, 2};
+  const Planar_cone_edges<double> cone = cone_edges<double>(contact);
+  return {{Vector2(cone.edges[0][0], cone.edges[0][1]), Vector2(cone.edges[1][0], cone.edges[1][1])}, cone.count};
 }
 
-/// returns the planar cone edges as unit vectors (what measures such as `Q_G` use).
+/// returns the planar cone edges as unit vectors (what measures such as `Q_G` use): those of
+/// `cone_edges` times one rounded 1 / |z +- mu perp(z)| per contact (one square root).
 inline Cone_edges_2 unit_cone_edges(const Contact_2& contact) {
   const Vector2& z = contact.normal;
   const double mu = contact.mu;
   const double inverse_length = 1.0 / std::sqrt(z.squaredNorm() * (1.0 + mu * mu));  // |z +- mu perp(z)|
-  if (mu == 0.0) return {{inverse_length * z, Vector2::Zero()}, 1};
-  return {{inverse_length * (z + mu * perp(z)), inverse_length * (z - mu * perp(z))}, 2};
+  Cone_edges_2 cone = cone_edges(contact);
+  for (int side = 0; side < cone.count; ++side) cone.edges[side] *= inverse_length;
+  return cone;
 }
 
 /// Options of the inscribed friction pyramid in 3D (SPEC 1).
