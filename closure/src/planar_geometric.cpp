@@ -377,12 +377,18 @@ void complete_floating_edges(const std::vector<CGAL::Sign>& moment_signs, const 
   const Grasp_2& grasp = *floating.grasp;
   std::vector<Floating_edge>& edges = floating.edges;
   for (std::size_t i = 0; i < edges.size(); ++i) edges[i].moment_sign = moment_signs[i];
-  const auto set_unit = [&](int i) {
-    if (i >= 0) edges[i].unit = unit_cone_edges(grasp.contacts[edges[i].contact]).edges[edges[i].side];
+  const auto set_unit = [&](int i) {  // (both edges of the contact at once)
+    if (i < 0 || edges[i].unit != Vector2::Zero()) return;
+    const Cone_edges_2 unit = unit_cone_edges(grasp.contacts[edges[i].contact]);
+    const int first = i - edges[i].side;
+    for (int side = 0; side < unit.count; ++side) edges[first + side].unit = unit.edges[side];
   };
   if (!all_units) {
-    for (const auto& record : records)
-      for (const int i : {record.first, record.second, record.along}) set_unit(i);
+    for (const auto& record : records) {
+      set_unit(record.first);
+      set_unit(record.second);
+      set_unit(record.along);
+    }
     return;
   }
   for (std::size_t i = 0; i < edges.size(); ++i) {
@@ -707,10 +713,106 @@ void analyse(const std::vector<Contact_2>& contacts, const Vector2& origin, cons
   }
 }
 
+/// The static filter's analysis of a small grasp in one pass over plain arrays (the hot loop
+/// of the planar synthesis decides 3 to 5 contacts): at most 12 cone edges, none through o,
+/// and at most 32 pairs with opposite moments, none possibly parallel. It follows
+/// `analyse<double>` step by step — the same forces in the same order, the same sign tests
+/// against the same bounds, so the same witnesses — without its containers, and fills the
+/// floating-point edges (the same doubles as `floating_edges`) on the way. Returns false, with
+/// `floating` unset, as soon as a sign is uncertain, a moment is too small for its rounded
+/// value (`accurate_bits`) or the grasp is outside those limits: the general chain decides
+/// then. Exact when it returns true.
+bool analyse_few(const Grasp_2& grasp, const Static_bounds& bounds, Exact_outcome& outcome, Floating_grasp& floating) {
+  constexpr int few_edges = 12, few_pairs = 32;
+  const auto bound = [&](Quantity quantity) { return bounds[static_cast<int>(quantity)]; };
+  const double moment_bound = bound(Quantity::moment), inaccurate = accurate_bits * moment_bound;
+  const double parallel_bound = bound(Quantity::direction_product), force_bound = bound(Quantity::force_coordinate);
+  const double product_bound = bound(Quantity::force_product);
+  int edge_count = 0;
+  for (const Contact_2& contact : grasp.contacts) edge_count += contact.mu == 0.0 ? 1 : 2;
+  if (edge_count > few_edges) return false;
+  floating.grasp = nullptr;
+  floating.bounds = bounds;
+  std::vector<Floating_edge>& edges = floating.edges;
+  edges.resize(static_cast<std::size_t>(edge_count));
+  outcome.moment_signs.resize(static_cast<std::size_t>(edge_count));
+  std::array<int, few_edges> positive, negative;
+  int positives = 0, negatives = 0, index = 0;
+  for (std::size_t i = 0; i < grasp.contacts.size(); ++i) {  // Step I
+    const Contact_2& contact = grasp.contacts[i];
+    const Vector2 r = contact.point - grasp.origin;
+    const Cone_edges_2 cone = cone_edges(contact);
+    for (int side = 0; side < cone.count; ++side, ++index) {
+      const Vector2& v = cone.edges[side];
+      const double t = r.x() * v.y() - r.y() * v.x(), abs_t = std::abs(t);
+      if (!(abs_t > moment_bound && abs_t > inaccurate)) return false;
+      const CGAL::Sign sign = t > 0.0 ? CGAL::POSITIVE : CGAL::NEGATIVE;
+      edges[index] = {v, Vector2::Zero(), Vector2::Zero(), abs_t, CGAL::ZERO, static_cast<int>(i), side};
+      outcome.moment_signs[index] = sign;
+      (sign == CGAL::POSITIVE ? positive[positives++] : negative[negatives++]) = index;
+    }
+  }
+  outcome.has_positive_moment = positives > 0;
+  outcome.has_negative_moment = negatives > 0;
+  outcome.balanced_pair = false;
+  outcome.span = Span::open_half_plane;
+  outcome.deciding.fill({});
+  if (positives * negatives > few_pairs) return false;
+  // Step II: every pair's force |t_n| v_p + |t_p| v_n, certainly not parallel (b) and not zero.
+  struct Pair_force {
+    Vector2 force;
+    int first, second;
+  };
+  std::array<Pair_force, few_pairs> forces;
+  int count = 0;
+  for (int a = 0; a < positives; ++a) {
+    const Floating_edge& p = edges[positive[a]];
+    const double px = p.direction.x(), py = p.direction.y(), pt = p.abs_moment;
+    for (int b = 0; b < negatives; ++b) {
+      const Floating_edge& n = edges[negative[b]];
+      const double nx = n.direction.x(), ny = n.direction.y(), nt = n.abs_moment;
+      const double fx = nt * px + pt * nx, fy = nt * py + pt * ny;
+      if (!(std::abs(px * ny - py * nx) > parallel_bound) || !(std::abs(fx) > force_bound || std::abs(fy) > force_bound))
+        return false;
+      forces[count++] = {Vector2(fx, fy), positive[a], negative[b]};
+    }
+  }
+  // How they sit around o (`decide_span`: certain signs are never zero, so no force is found
+  // opposite to the first and the gap between the extreme ones is not zero).
+  bool certain = true;
+  const auto orientation = [&](const Vector2& u, const Vector2& v) {
+    const double value = cross(u, v);
+    certain &= std::abs(value) > product_bound;
+    return value > 0.0;
+  };
+  int left = -1, right = -1;
+  for (int i = 1; i < count; ++i) {
+    if (orientation(forces[0].force, forces[i].force)) {
+      if (left < 0 || orientation(forces[left].force, forces[i].force)) left = i;
+    } else if (right < 0 || !orientation(forces[right].force, forces[i].force)) {
+      right = i;
+    }
+  }
+  if (left >= 0 && right >= 0)
+    outcome.span = orientation(forces[left].force, forces[right].force) ? Span::positive : Span::open_half_plane;
+  if (!certain) return false;
+  const auto record = [&](int i) {
+    return Force_record{std::min(forces[i].first, forces[i].second), std::max(forces[i].first, forces[i].second),
+                        Pair_configuration::b_concurrent_origin_between};
+  };
+  if (count > 0) outcome.deciding[reference] = record(0);
+  if (left >= 0) outcome.deciding[most_counterclockwise] = record(left);
+  if (right >= 0) outcome.deciding[most_clockwise] = record(right);
+  floating.grasp = &grasp;
+  return true;
+}
+
 /// runs the analysis with filtered arithmetic from stage `first` (run_filtered); returns the
 /// stage that decided. Exact.
 Geometric_arithmetic analyse_exactly(const Grasp_2& grasp, Floating_grasp& floating, Geometric_arithmetic first,
                                      const std::optional<Static_bounds>& bounds, Exact_outcome& outcome) {
+  if (first == Geometric_arithmetic::static_filter && bounds && analyse_few(grasp, *bounds, outcome, floating))
+    return Geometric_arithmetic::static_filter;
   Geometric_arithmetic decided_by = first;
   const auto rounded = [&]() -> const std::vector<Floating_edge>& {
     if (floating.grasp != &grasp) {

@@ -32,12 +32,13 @@ namespace {
 
 template <class Grasp>
 void validate_any_grasp(const Grasp& grasp, std::string_view method) {
-  const std::string prefix = method.empty() ? std::string() : std::string(method) + ": ";
-  if (grasp.contacts.empty()) throw Error(prefix + "grasp has no contacts");
+  // (The prefix only for a message: hot loops validate every grasp.)
+  const auto prefix = [method] { return method.empty() ? std::string() : std::string(method) + ": "; };
+  if (grasp.contacts.empty()) throw Error(prefix() + "grasp has no contacts");
   for (std::size_t i = 0; i < grasp.contacts.size(); ++i)
-    if (!is_valid_contact(grasp.contacts[i])) validate_contact(grasp.contacts[i], prefix + "contact " + std::to_string(i));
-  if (!grasp.origin.allFinite()) throw Error(prefix + "origin has a coordinate that is not finite");
-  if (!(std::isfinite(grasp.r_max) && grasp.r_max > 0.0)) throw Error(prefix + "r_max must be finite and positive");
+    if (!is_valid_contact(grasp.contacts[i])) validate_contact(grasp.contacts[i], prefix() + "contact " + std::to_string(i));
+  if (!grasp.origin.allFinite()) throw Error(prefix() + "origin has a coordinate that is not finite");
+  if (!(std::isfinite(grasp.r_max) && grasp.r_max > 0.0)) throw Error(prefix() + "r_max must be finite and positive");
 }
 
 }  // namespace
