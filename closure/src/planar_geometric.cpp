@@ -1013,7 +1013,7 @@ const std::array<Vector2, tabulated_directions>& direction_table() {
 /// by Andrew's monotone chain until o is strictly inside, then by Graham's scan about o, the
 /// collected tips sorted by angle first (the vertices are already in angular order; the sort
 /// compares rounded pseudo-angles, exactly where they are too close to tell). Once o is
-/// inside, the directions about o are cut into sectors of equal pseudo-angle, about two per
+/// inside, the directions about o are cut into sectors of equal pseudo-angle, about one per
 /// vertex, each with the hull edges whose directions meet it and a lower bound of the hull's
 /// extent over its directions: `contains` certifies a tip by the bound or by the lines of
 /// those edges, in constant time (no search), and the walks over pairs skip and stop by the
@@ -1311,7 +1311,7 @@ class Tip_hull {
     m_pending.clear();
     m_pending_keys.clear();
   }
-  /// sets up the sectors: twice as many as vertices (a power of 2 from 16 to 2^16), each
+  /// sets up the sectors: about as many as vertices (a power of 2 from 16 to 2^16), each
   /// with the edges whose pseudo-angle ranges (from the vertices' rounded keys, made
   /// monotonic) meet the sector widened by a margin far above the keys' rounding: a direction
   /// of the sector lies (exactly) between the two vertices of one of them. The sector's bound
@@ -1340,7 +1340,7 @@ class Tip_hull {
       line.distance_squared = (1.0 - 1e-9) * line.w * line.w / line.normal.squaredNorm();
       m_radius_squared = std::min(m_radius_squared, line.distance_squared);
     }
-    const std::size_t sectors = std::clamp<std::size_t>(std::bit_ceil(2 * n), 16, std::size_t{1} << 16);
+    const std::size_t sectors = std::clamp<std::size_t>(std::bit_ceil(n), 16, std::size_t{1} << 16);
     m_scale = static_cast<double>(sectors) / 4.0;
     m_first.resize(sectors);
     m_count.resize(sectors);
@@ -1478,7 +1478,7 @@ void add_polygon_tips(const Floating_grasp& floating, Polygon_work& work, Tip_hu
   // Few pairs (small grasps) are all visited and give one merge at the end; else the hull
   // drops tips it certainly contains from now on (o is strictly inside that of the deciding
   // forces).
-  constexpr std::size_t few_pairs = 64;
+  constexpr std::size_t few_pairs = 128;
   const bool few = work.positive.size() * work.negative.size() <= few_pairs;
   if (!few || work.positive.size() * work.negative.size() > 24) hull.merge(false);  // (tiny sets: one monotone chain)
   const std::vector<int>& through = work.through_origin;
