@@ -642,6 +642,10 @@ bool remove_zero_forces(Force_list<NT>& forces, std::size_t first, const Sign_te
   return any;
 }
 
+/// Grasps with at most this many pairs of cone edges with opposite moments have them all
+/// listed (cheaper than the Minkowski sum's machinery for small grasps: 6 frictional contacts).
+constexpr std::size_t listed_pairs = 36;
+
 /// The exact part of the test in number type NT (SPEC 2 Steps I and II and the verdict);
 /// `rounded()` returns the edges in floating point, whose rounded poles only order them.
 template <class NT, class Rounded>
@@ -677,8 +681,7 @@ void analyse(const std::vector<Contact_2>& contacts, const Vector2& origin, cons
   outcome.balanced_pair = false;
   std::array<int, 4> witness{};
   bool decided = false;
-  constexpr std::size_t few_pairs = 32;
-  if (!positive.empty() && !negative.empty() && positive.size() * negative.size() <= few_pairs) {
+  if (!positive.empty() && !negative.empty() && positive.size() * negative.size() <= listed_pairs) {
     const std::size_t first_pair = forces.size();
     for (const Exact_edge<NT>* p : positive)
       for (const Exact_edge<NT>* n : negative) forces.push_back(pair_force(*p, *n, sign));
@@ -715,7 +718,7 @@ void analyse(const std::vector<Contact_2>& contacts, const Vector2& origin, cons
 
 /// The static filter's analysis of a small grasp in one pass over plain arrays (the hot loop
 /// of the planar synthesis decides 3 to 5 contacts): at most 12 cone edges, none through o,
-/// and at most 32 pairs with opposite moments, none possibly parallel. It follows
+/// and at most `listed_pairs` pairs with opposite moments, none possibly parallel. It follows
 /// `analyse<double>` step by step — the same forces in the same order, the same sign tests
 /// against the same bounds, so the same witnesses — without its containers, and fills the
 /// floating-point edges (the same doubles as `floating_edges`) on the way. Returns false, with
@@ -723,9 +726,9 @@ void analyse(const std::vector<Contact_2>& contacts, const Vector2& origin, cons
 /// value (`accurate_bits`) or the grasp is outside those limits: the general chain decides
 /// then. Exact when it returns true.
 bool analyse_few(const Grasp_2& grasp, const Static_bounds& bounds, Exact_outcome& outcome, Floating_grasp& floating) {
-  constexpr int few_edges = 12, few_pairs = 32;
+  constexpr int few_edges = 12, few_pairs = static_cast<int>(listed_pairs);
   const auto bound = [&](Quantity quantity) { return bounds[static_cast<int>(quantity)]; };
-  const double moment_bound = bound(Quantity::moment), inaccurate = accurate_bits * moment_bound;
+  const double inaccurate = accurate_bits * bound(Quantity::moment);
   const double parallel_bound = bound(Quantity::direction_product), force_bound = bound(Quantity::force_coordinate);
   const double product_bound = bound(Quantity::force_product);
   int edge_count = 0;
@@ -741,15 +744,17 @@ bool analyse_few(const Grasp_2& grasp, const Static_bounds& bounds, Exact_outcom
   for (std::size_t i = 0; i < grasp.contacts.size(); ++i) {  // Step I
     const Contact_2& contact = grasp.contacts[i];
     const Vector2 r = contact.point - grasp.origin;
-    const Cone_edges_2 cone = cone_edges(contact);
+    const Cone_edges_2 cone = cone_edges(contact), unit = unit_cone_edges(contact);  // (the certificate's units)
     for (int side = 0; side < cone.count; ++side, ++index) {
       const Vector2& v = cone.edges[side];
       const double t = r.x() * v.y() - r.y() * v.x(), abs_t = std::abs(t);
-      if (!(abs_t > moment_bound && abs_t > inaccurate)) return false;
-      const CGAL::Sign sign = t > 0.0 ? CGAL::POSITIVE : CGAL::NEGATIVE;
-      edges[index] = {v, Vector2::Zero(), Vector2::Zero(), abs_t, CGAL::ZERO, static_cast<int>(i), side};
-      outcome.moment_signs[index] = sign;
-      (sign == CGAL::POSITIVE ? positive[positives++] : negative[negatives++]) = index;
+      if (!(abs_t > inaccurate)) return false;  // (above the moment's bound too)
+      const bool is_positive = t > 0.0;
+      edges[index] = {v, Vector2::Zero(), unit.edges[side], abs_t, CGAL::ZERO, static_cast<int>(i), side};
+      outcome.moment_signs[index] = is_positive ? CGAL::POSITIVE : CGAL::NEGATIVE;
+      positive[positives] = negative[negatives] = index;  // (branch-free)
+      positives += is_positive;
+      negatives += !is_positive;
     }
   }
   outcome.has_positive_moment = positives > 0;
@@ -973,7 +978,12 @@ struct Tip {
 
 /// returns a function of a non-zero vector's angle in [0, 2 pi), increasing, with values in
 /// [0, 4] (4 only by rounding, just below the positive x axis). Rounded: within 8 u (u =
-/// 2^-53) of the exact function, whose order on directions is that of the angle.
+/// 2^-53) of the exact function 1 - x / (|x| + |y|) (y >= 0) or 3 + x / (|x| + |y|), whose
+/// order on directions is that of the angle. (Derivation, first order: the sum |x| + |y| of
+/// exact terms rounds once (relative u), the quotient once (u), so the quotient, at most 1,
+/// is within 2 u; 1 - q or 3 + q, at most 4, rounds by at most half an ulp of 4, 4 u: 6 u in
+/// all; the margin covers O(u^2). Subnormal inputs: the sum and the quotient still round at
+/// most once each, the quotient relatively.)
 double pseudo_angle(const Vector2& v) {
   const double x = v.x() / (std::abs(v.x()) + std::abs(v.y()));
   return v.y() >= 0.0 ? 1.0 - x : 3.0 + x;
