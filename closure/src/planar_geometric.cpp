@@ -82,7 +82,11 @@ using Static_bounds = std::array<double, quantity_kinds>;
 // Derivation of the static bounds: standard first-order forward error analysis, u = 2^-53,
 // each operation rounding once (|fl(a op b) - (a op b)| <= u |fl(a op b)|, O(u^2) dropped).
 // R bounds every coordinate of the levers r = fl(c - o) and V every coordinate of the exact
-// cone edges (|z_x| + mu |z_y| and |z_y| + mu |z_x| bound both coordinates of both edges). A
+// cone edges (|z_x| + mu |z_y| and |z_y| + mu |z_x| bound both coordinates of both edges). z
+// is the normal as `cone_edges` scales it (friction_cone.h, `planar_cone_scale`): the input
+// itself for the grasps of practice, else 2^k times it, with its largest coordinate in
+// [1/4, 1/2), exact but for a coordinate below 2^-1022, which rounds by at most 2^-1075 <
+// 2^-1070 V, far inside the margin below (grasps with mu > 2^40 skip the static filter). A
 // quantity computed with error e and magnitude m is written (e | m).
 //   lever      r = fl(c - o): one rounding:                              (u R | R)
 //   edge       v_x = fl(z_x - fl(mu z_y)): mu z_y rounds by u V, the difference by u V
@@ -113,7 +117,13 @@ std::optional<Static_bounds> static_bounds(const std::vector<Contact_2>& contact
   for (const Contact_2& contact : contacts) {
     const Vector2 r = contact.point - origin;
     lever = std::max({lever, std::abs(r.x()), std::abs(r.y())});
-    const double zx = std::abs(contact.normal.x()), zy = std::abs(contact.normal.y());
+    double zx = std::abs(contact.normal.x()), zy = std::abs(contact.normal.y());
+    if (const Planar_cone_scale scale = planar_cone_scale(contact); scale.normal_exponent != 0 || scale.mu_exponent != 0)
+        [[unlikely]] {
+      if (scale.mu_exponent != 0) return std::nullopt;  // (mu > 2^40: intervals and exact numbers)
+      zx = std::ldexp(zx, scale.normal_exponent);  // the edges' scaled normal (friction_cone.h)
+      zy = std::ldexp(zy, scale.normal_exponent);
+    }
     direction = std::max({direction, zx + contact.mu * zy, zy + contact.mu * zx});
   }
   const double rv = lever * direction;
@@ -744,7 +754,8 @@ bool analyse_few(const Grasp_2& grasp, const Static_bounds& bounds, Exact_outcom
   for (std::size_t i = 0; i < grasp.contacts.size(); ++i) {  // Step I
     const Contact_2& contact = grasp.contacts[i];
     const Vector2 r = contact.point - grasp.origin;
-    const Cone_edges_2 cone = cone_edges(contact), unit = unit_cone_edges(contact);  // (the certificate's units)
+    const Planar_cone_scale scale = planar_cone_scale(contact);
+    const Cone_edges_2 cone = cone_edges(contact, scale), unit = unit_cone_edges(contact, scale, cone);  // (the certificate's units)
     for (int side = 0; side < cone.count; ++side, ++index) {
       const Vector2& v = cone.edges[side];
       const double t = r.x() * v.y() - r.y() * v.x(), abs_t = std::abs(t);
@@ -839,8 +850,8 @@ Geometric_arithmetic analyse_exactly(const Grasp_2& grasp, Floating_grasp& float
 // ---- Floating point: the forces' magnitudes, Q_G's polygon, the certificate ------------------
 
 /// returns the exact direction of the force |t_k| v_j + |t_j| v_k of edges j and k, rounded
-/// (after exact scaling by powers of 2 if it is below the doubles' range). Zero for a balanced
-/// pair.
+/// (after exact scaling by powers of 2 if it is below or above the doubles' range). Zero for a
+/// balanced pair.
 [[gnu::noinline]] Vector2 exact_pair_direction(const Floating_grasp& floating, int j, int k) {
   using NT = CGAL::Mpzf;
   const Sign_test<NT> sign;
@@ -851,10 +862,12 @@ Geometric_arithmetic analyse_exactly(const Grasp_2& grasp, Floating_grasp& float
   NT x = ek.abs_t * ej.vx + ej.abs_t * ek.vx, y = ek.abs_t * ej.vy + ej.abs_t * ek.vy;
   for (int scaled = 0;; ++scaled) {
     const Vector2 direction(CGAL::to_double(x), CGAL::to_double(y));
-    if (direction.cwiseAbs().maxCoeff() > 0x1p-900 || scaled == 3 || (CGAL::is_zero(x) && CGAL::is_zero(y)))
+    const double largest = direction.cwiseAbs().maxCoeff();  // (+inf when it overflows)
+    if ((largest > 0x1p-900 && largest < 0x1p900) || scaled == 3 || (CGAL::is_zero(x) && CGAL::is_zero(y)))
       return direction;
-    x = x * NT(0x1p1000);
-    y = y * NT(0x1p1000);
+    const NT factor(largest < 1.0 ? 0x1p1000 : 0x1p-1000);
+    x = x * factor;
+    y = y * factor;
   }
 }
 
