@@ -731,11 +731,13 @@ void analyse(const std::vector<Contact_2>& contacts, const Vector2& origin, cons
 /// and at most `listed_pairs` pairs with opposite moments, none possibly parallel. It follows
 /// `analyse<double>` step by step — the same forces in the same order, the same sign tests
 /// against the same bounds, so the same witnesses — without its containers, and fills the
-/// floating-point edges (the same doubles as `floating_edges`) on the way. Returns false, with
+/// floating-point edges (the same doubles as `floating_edges`, with their unit directions when
+/// `with_units`: what a certificate or Q_G needs) on the way. Returns false, with
 /// `floating` unset, as soon as a sign is uncertain, a moment is too small for its rounded
 /// value (`accurate_bits`) or the grasp is outside those limits: the general chain decides
 /// then. Exact when it returns true.
-bool analyse_few(const Grasp_2& grasp, const Static_bounds& bounds, Exact_outcome& outcome, Floating_grasp& floating) {
+bool analyse_few(const Grasp_2& grasp, const Static_bounds& bounds, bool with_units, Exact_outcome& outcome,
+                 Floating_grasp& floating) {
   constexpr int few_edges = 12, few_pairs = static_cast<int>(listed_pairs);
   const auto bound = [&](Quantity quantity) { return bounds[static_cast<int>(quantity)]; };
   const double inaccurate = accurate_bits * bound(Quantity::moment);
@@ -755,7 +757,9 @@ bool analyse_few(const Grasp_2& grasp, const Static_bounds& bounds, Exact_outcom
     const Contact_2& contact = grasp.contacts[i];
     const Vector2 r = contact.point - grasp.origin;
     const Planar_cone_scale scale = planar_cone_scale(contact);
-    const Cone_edges_2 cone = cone_edges(contact, scale), unit = unit_cone_edges(contact, scale, cone);  // (the certificate's units)
+    const Cone_edges_2 cone = cone_edges(contact, scale);
+    Cone_edges_2 unit{{Vector2::Zero(), Vector2::Zero()}, cone.count};  // (zero: set later if needed)
+    if (with_units) unit = unit_cone_edges(contact, scale, cone);
     for (int side = 0; side < cone.count; ++side, ++index) {
       const Vector2& v = cone.edges[side];
       const double t = r.x() * v.y() - r.y() * v.x(), abs_t = std::abs(t);
@@ -824,10 +828,11 @@ bool analyse_few(const Grasp_2& grasp, const Static_bounds& bounds, Exact_outcom
 }
 
 /// runs the analysis with filtered arithmetic from stage `first` (run_filtered); returns the
-/// stage that decided. Exact.
+/// stage that decided. `with_units`: the floating-point edges will be wanted with their unit
+/// directions. Exact.
 Geometric_arithmetic analyse_exactly(const Grasp_2& grasp, Floating_grasp& floating, Geometric_arithmetic first,
-                                     const std::optional<Static_bounds>& bounds, Exact_outcome& outcome) {
-  if (first == Geometric_arithmetic::static_filter && bounds && analyse_few(grasp, *bounds, outcome, floating))
+                                     const std::optional<Static_bounds>& bounds, bool with_units, Exact_outcome& outcome) {
+  if (first == Geometric_arithmetic::static_filter && bounds && analyse_few(grasp, *bounds, with_units, outcome, floating))
     return Geometric_arithmetic::static_filter;
   Geometric_arithmetic decided_by = first;
   const auto rounded = [&]() -> const std::vector<Floating_edge>& {
@@ -1809,7 +1814,8 @@ const Geometric_result& Geometric_checker::check(const Grasp_2& grasp) {
   Geometric_result& result = impl.result;
   const std::optional<Static_bounds> bounds = static_bounds(grasp.contacts, grasp.origin);
   impl.floating.grasp = nullptr;  // (computed when first needed)
-  result.decided_by = analyse_exactly(grasp, impl.floating, options.first_stage, bounds, impl.outcome);
+  const bool with_units = options.compute_certificate || options.compute_quality || options.keep_polygon;
+  result.decided_by = analyse_exactly(grasp, impl.floating, options.first_stage, bounds, with_units, impl.outcome);
   const Exact_outcome& outcome = impl.outcome;
   result.moments_of_both_signs = outcome.has_positive_moment && outcome.has_negative_moment;
 
