@@ -2,7 +2,9 @@
 /// the ellipse rx = 2, ry = 1 with 4 contacts at uniformly random angles and alpha = 20 deg
 /// (mu = tan 20 deg), o at the centre, decided by every planar method on the same grasps in
 /// one run. Per method: grasps evaluated, FC count, mean time per grasp, ratio to the
-/// geometric test, and disagreements with the geometric verdict. Single-threaded; times are
+/// geometric test, and disagreements with the geometric verdict. The geometric test appears
+/// four times: with its certificate (the reference row), with Q_G, with Q_G's polygon kept,
+/// and as the bare verdict. Single-threaded; times are
 /// the thread's CPU time (robust on a shared machine), the median of five interleaved rounds,
 /// with the elapsed time beside them.
 
@@ -122,6 +124,13 @@ int run_bench_fc2d(const Bench_fc2d_arguments& arguments) {
   quality_options.keep_polygon = false;
   Geometric_checker with_quality(quality_options);
   Geometric_checker full_report;
+  // The verdict alone (no certificate, no Q_G): the hot-loop form for samplers, and what the
+  // "geometric" row measured before issue 9 (its FC certificate was then optional and off).
+  Geometric_options bare_options;
+  bare_options.compute_quality = false;
+  bare_options.keep_polygon = false;
+  bare_options.compute_certificate = false;
+  Geometric_checker bare(bare_options);
   Planar_lp_options lp_3_2;
   Planar_lp_options lp_3_3;
   lp_3_3.rule = Planar_lp_rule::proposition_3_3;
@@ -131,6 +140,7 @@ int run_bench_fc2d(const Bench_fc2d_arguments& arguments) {
   rows.push_back({"geometric + Q_G", [&](const Grasp_2& g) { return with_quality.check(g).verdict.force_closure(); }});
   rows.push_back(
       {"geometric + Q_G + polygon", [&](const Grasp_2& g) { return full_report.check(g).verdict.force_closure(); }});
+  rows.push_back({"geometric, verdict only", [&](const Grasp_2& g) { return bare.check(g).verdict.force_closure(); }});
   // The baselines keep their GLPK workspace between grasps, as a planner's loop would.
   auto lp_3_2_checker = std::make_shared<Planar_lp_checker>(lp_3_2);
   auto lp_3_3_checker = std::make_shared<Planar_lp_checker>(lp_3_3);
@@ -255,7 +265,8 @@ const Command_registration registration(
           "time, which a busy machine inflates. 'x geometric' is the "
           "method's CPU time divided by the geometric test's (verdict and certificate, as ray shooting gives), "
           "'x geom+Q_G' divided by the geometric test's with Q_G (a verdict and a quality, as the LP variant "
-          "gives). 'disagreements' counts grasps whose force-closure verdict differs from the geometric test's.");
+          "gives); 'geometric, verdict only' has neither certificate nor Q_G (a sampler's hot loop). "
+          "'disagreements' counts grasps whose force-closure verdict differs from the geometric test's.");
       return [arguments] { return run_bench_fc2d(*arguments); };
     });
 

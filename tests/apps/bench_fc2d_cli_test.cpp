@@ -31,7 +31,8 @@ TEST(BenchFc2dCli, EveryMethodDecidesTheSameGraspsAndAgrees) {
   ASSERT_EQ(status, 0);
   EXPECT_EQ(report["grasps"], 150);
   EXPECT_EQ(report["contacts"], 4);
-  ASSERT_EQ(report["methods"].size(), 7u);
+  ASSERT_EQ(report["methods"].size(), 8u);
+  EXPECT_EQ(report["methods"][3]["method"], "geometric, verdict only");
   const long fc = report["methods"][0]["fc"];
   EXPECT_GT(fc, 0);
   EXPECT_LT(fc, 150);
