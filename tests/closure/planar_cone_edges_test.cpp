@@ -79,7 +79,9 @@ TEST(planar_cone_edges, unit_edges_are_the_edges_at_unit_length) {
       EXPECT_NEAR(cross(unit.edges[side], edges.edges[side].normalized()), 0.0, 4e-16);
       EXPECT_GT(unit.edges[side].dot(edges.edges[side]), 0.0);
     }
-    if (unit.count == 1) EXPECT_EQ(unit.edges[1], Vector2::Zero());
+    if (unit.count == 1) {
+      EXPECT_EQ(unit.edges[1], Vector2::Zero());
+    }
   }
 }
 

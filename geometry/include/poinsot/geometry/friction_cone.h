@@ -34,13 +34,24 @@ struct Planar_cone_scale {
   int mu_exponent = 0;
 };
 
-/// returns the scaling of `contact`'s cone edges (see `Planar_cone_scale`).
-/// \pre the normal is finite and non-zero and `mu` is finite and non-negative.
-inline Planar_cone_scale planar_cone_scale(const Contact_2& contact) {
-  const double largest = std::max(std::abs(contact.normal.x()), std::abs(contact.normal.y()));
+namespace detail {
+
+/// returns the scaling of an extreme contact (see `planar_cone_scale`).
+inline Planar_cone_scale extreme_cone_scale(const Contact_2& contact, double largest) {
   const bool big_mu = contact.mu > 0x1p40;
-  if (largest >= 0x1p-40 && largest <= 0x1p40 && !big_mu) [[likely]] return {};
   return {-2 - std::ilogb(largest), big_mu ? std::ilogb(contact.mu) : 0};  // (largest in [2^e, 2^(e+1)), e = ilogb)
+}
+
+}  // namespace detail
+
+/// returns the scaling of `contact`'s cone edges (see `Planar_cone_scale`). (Always inlined,
+/// as the constructions below: the planar tests' hot loops call them per contact, in
+/// translation units large enough for the compiler to stop inlining on its own.)
+/// \pre the normal is finite and non-zero and `mu` is finite and non-negative.
+[[gnu::always_inline]] inline Planar_cone_scale planar_cone_scale(const Contact_2& contact) {
+  const double largest = std::max(std::abs(contact.normal.x()), std::abs(contact.normal.y()));
+  if (largest >= 0x1p-40 && largest <= 0x1p40 && contact.mu <= 0x1p40) [[likely]] return {};
+  return detail::extreme_cone_scale(contact, largest);
 }
 
 namespace detail {
@@ -65,6 +76,32 @@ NT times_power_of_two(double x, int exponent) {
 
 }  // namespace detail
 
+namespace detail {
+
+/// returns the edges `(ax - mu zy, ay + mu zx)` and `(ax + mu zy, ay - mu zx)` in NT: the one
+/// expression of the cone edges, with `(ax, ay) = (zx, zy)` unless `mu` is scaled.
+template <class NT>
+[[gnu::always_inline]] inline Planar_cone_edges<NT> edges_of(const NT& ax, const NT& ay, const NT& zx, const NT& zy,
+                                                             const NT& mu) {
+  const NT mu_zx = mu * zx, mu_zy = mu * zy;
+  return {{{{ax - mu_zy, ay + mu_zx}, {ax + mu_zy, ay - mu_zx}}}, 2};
+}
+
+/// returns the cone edges of an extreme contact, scaled as `scale` says (see `cone_edges`).
+template <class NT>
+Planar_cone_edges<NT> scaled_cone_edges(const Contact_2& contact, const Planar_cone_scale& scale) {
+  const int k = scale.normal_exponent, m = scale.mu_exponent;
+  const double x = contact.normal.x(), y = contact.normal.y();
+  const NT zx = times_power_of_two<NT>(x, k), zy = times_power_of_two<NT>(y, k);
+  if (contact.mu == 0.0) return {{{{zx, zy}, {NT(0.0), NT(0.0)}}}, 1};
+  if (m == 0) return edges_of<NT>(zx, zy, zx, zy, NT(contact.mu));
+  // mu in [1, 2) (exact), and the z term scaled alike
+  return edges_of<NT>(times_power_of_two<NT>(x, k - m), times_power_of_two<NT>(y, k - m), zx, zy,
+                      NT(std::ldexp(contact.mu, -m)));
+}
+
+}  // namespace detail
+
 /// returns the edges of a planar contact's friction cone (SPEC 1), `z + mu perp(z)` then
 /// `z - mu perp(z)` (z rotated by +alpha, then -alpha, alpha = atan(mu)), or the single edge
 /// `z` when `mu = 0`, unnormalised, evaluated in `NT` from the input doubles as the one
@@ -79,28 +116,19 @@ NT times_power_of_two(double x, int exponent) {
 /// everywhere for `double` (one rounding per operation, which the static filters' error bounds
 /// assume; a scaled coordinate below 2^-1022 of an extreme normal or `mu` rounds by at most
 /// 2^-1075, which those bounds also cover). `NT` must be constructible from `double` and have
-/// `+`, `-`, `*`. (Inline: the planar tests' hot loops call it per contact.)
+/// `+`, `-`, `*`. (Always inlined but for the scaling: the planar tests' hot loops call it per
+/// contact.)
 template <class NT>
-Planar_cone_edges<NT> cone_edges(const Contact_2& contact, const Planar_cone_scale& scale) {
-  const int k = scale.normal_exponent, m = scale.mu_exponent;
-  const double x = contact.normal.x(), y = contact.normal.y();
-  const NT zx = k == 0 ? NT(x) : detail::times_power_of_two<NT>(x, k);
-  const NT zy = k == 0 ? NT(y) : detail::times_power_of_two<NT>(y, k);
+[[gnu::always_inline]] inline Planar_cone_edges<NT> cone_edges(const Contact_2& contact, const Planar_cone_scale& scale) {
+  if (scale.normal_exponent != 0 || scale.mu_exponent != 0) [[unlikely]] return detail::scaled_cone_edges<NT>(contact, scale);
+  const NT zx(contact.normal.x()), zy(contact.normal.y());
   if (contact.mu == 0.0) return {{{{zx, zy}, {NT(0.0), NT(0.0)}}}, 1};
-  if (m == 0) [[likely]] {
-    const NT mu(contact.mu);
-    const NT mu_zx = mu * zx, mu_zy = mu * zy;
-    return {{{{zx - mu_zy, zy + mu_zx}, {zx + mu_zy, zy - mu_zx}}}, 2};
-  }
-  const NT mu(std::ldexp(contact.mu, -m));  // in [1, 2): exact
-  const NT ax = detail::times_power_of_two<NT>(x, k - m), ay = detail::times_power_of_two<NT>(y, k - m);
-  const NT mu_zx = mu * zx, mu_zy = mu * zy;
-  return {{{{ax - mu_zy, ay + mu_zx}, {ax + mu_zy, ay - mu_zx}}}, 2};
+  return detail::edges_of<NT>(zx, zy, zx, zy, NT(contact.mu));
 }
 
 /// returns `cone_edges<NT>(contact, planar_cone_scale(contact))`.
 template <class NT>
-Planar_cone_edges<NT> cone_edges(const Contact_2& contact) {
+[[gnu::always_inline]] inline Planar_cone_edges<NT> cone_edges(const Contact_2& contact) {
   return cone_edges<NT>(contact, planar_cone_scale(contact));
 }
 
@@ -113,11 +141,13 @@ struct Cone_edges_2 {
 
 /// returns the two (or one, for `mu = 0`) unnormalised cone edges of a planar contact:
 /// `cone_edges<double>` as vectors (the same doubles, scaled as `planar_cone_scale` says).
-inline Cone_edges_2 cone_edges(const Contact_2& contact, const Planar_cone_scale& scale) {
+[[gnu::always_inline]] inline Cone_edges_2 cone_edges(const Contact_2& contact, const Planar_cone_scale& scale) {
   const Planar_cone_edges<double> cone = cone_edges<double>(contact, scale);
   return {{Vector2(cone.edges[0][0], cone.edges[0][1]), Vector2(cone.edges[1][0], cone.edges[1][1])}, cone.count};
 }
-inline Cone_edges_2 cone_edges(const Contact_2& contact) { return cone_edges(contact, planar_cone_scale(contact)); }
+[[gnu::always_inline]] inline Cone_edges_2 cone_edges(const Contact_2& contact) {
+  return cone_edges(contact, planar_cone_scale(contact));
+}
 
 /// returns the planar cone edges as unit vectors (what measures such as `Q_G` use), for any
 /// finite non-zero normal and finite `mu`: `edges` (which must be `cone_edges(contact,
@@ -125,7 +155,8 @@ inline Cone_edges_2 cone_edges(const Contact_2& contact) { return cone_edges(con
 /// normal as `scale` scales it, so that the square neither overflows nor underflows, and
 /// normals that differ by a power of two give the same doubles), or, for `mu > 2^40`, each
 /// edge normalised on its own (Eigen's `stableNormalized`). Floating point.
-inline Cone_edges_2 unit_cone_edges(const Contact_2& contact, const Planar_cone_scale& scale, Cone_edges_2 edges) {
+[[gnu::always_inline]] inline Cone_edges_2 unit_cone_edges(const Contact_2& contact, const Planar_cone_scale& scale,
+                                                           Cone_edges_2 edges) {
   if (scale.mu_exponent != 0) [[unlikely]] {
     for (int side = 0; side < edges.count; ++side) edges.edges[side] = edges.edges[side].stableNormalized();
     return edges;
