@@ -47,7 +47,6 @@ struct Method {
 };
 
 bool finite(const Vector2& v) { return v.allFinite(); }
-bool finite(const Vector3& v) { return v.allFinite(); }
 
 std::vector<Method> every_method() {
   std::vector<Method> methods;

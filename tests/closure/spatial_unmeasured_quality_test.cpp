@@ -26,8 +26,12 @@ TEST(SpatialUnmeasuredQuality, ExactlyDecidedClosureReportsNoZeroOptimum) {
     const Verdict verdict = checker.check(grasp, method);
     EXPECT_TRUE(verdict.force_closure()) << method_name(method);
     EXPECT_TRUE(verdict.exact);
-    if (verdict.quality.q1) EXPECT_GT(*verdict.quality.q1, 0.0);
-    if (verdict.quality.q2) EXPECT_GT(*verdict.quality.q2, 0.0);
+    if (verdict.quality.q1) {
+      EXPECT_GT(*verdict.quality.q1, 0.0);
+    }
+    if (verdict.quality.q2) {
+      EXPECT_GT(*verdict.quality.q2, 0.0);
+    }
   }
 }
 
