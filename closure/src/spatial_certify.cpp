@@ -326,6 +326,23 @@ bool exactly_feasible(const Exact_system& system) {
   return !solution.is_infeasible();
 }
 
+std::optional<double> exact_optimum(const Exact_system& system) {
+  using Number = Exact_lp_number;
+  if (system.shift != 0.0) throw std::logic_error("exact_optimum: the exact LP takes unshifted systems");
+  CGAL::Quadratic_program<Number> program(CGAL::EQUAL, true, Number(0), false, Number(0));
+  const int k = system.rows();
+  for (std::size_t j = 0; j < system.wrenches.size(); ++j) {
+    const Column<Number> a = basis_column<Number>(system, static_cast<int>(j));
+    for (int i = 0; i < k; ++i)
+      if (!CGAL::is_zero(a[i])) program.set_a(static_cast<int>(j), i, a[i]);
+    program.set_c(static_cast<int>(j), Number(1));
+  }
+  for (int i = 0; i < k; ++i) program.set_b(i, Number(system.b[i]));
+  const CGAL::Quadratic_program_solution<Number> solution = CGAL::solve_linear_program(program, Number());
+  if (solution.is_infeasible()) return std::nullopt;
+  return CGAL::to_double(solution.objective_value());
+}
+
 int exact_wrench_rank(std::span<const Primitive_wrench_3> wrenches, const Vector3& reference) {
   const Exact_system system{wrenches, reference, false, Eigen::VectorXd::Zero(6)};
   const int columns = static_cast<int>(wrenches.size());

@@ -85,6 +85,11 @@ bool separates_strictly(std::span<const Primitive_wrench_3> wrenches, const Vect
 /// (milliseconds): the fallback for bases that `is_feasible_basis` / `proves_infeasible` reject.
 bool exactly_feasible(const Exact_system& system);
 
+/// returns the optimum of `min 1^T x, A x = b, x >= 0` by CGAL's exact LP solver (rounded to
+/// double once), or nothing when it is infeasible: FC_Test_1's quality for an LP that only the
+/// exact solver decided. Exact up to the final rounding; slow (milliseconds).
+std::optional<double> exact_optimum(const Exact_system& system);
+
 /// returns the rank of the exact wrenches about `reference` (6 x N). Exact (rationals).
 int exact_wrench_rank(std::span<const Primitive_wrench_3> wrenches, const Vector3& reference);
 

@@ -45,8 +45,8 @@ Decision Spatial_decider::fc1_decision(const Spatial_layout& layout, const Grasp
     return decision;
   }
   decision.closure = Closure::force_closure;
-  // A grasp decided by the exact LP alone (FC by less than floating point resolves) has no
-  // measured optimum: no q1 rather than a meaningless one.
+  // The optimum of the quality LP: floating point, or CGAL's exact LP's when it decided alone
+  // (FC by less than floating point resolves); absent only if neither measured it.
   if (std::isfinite(span.objective)) quality.q1 = span.objective;
   // The torque columns with a positive null combination that span R^3, the LP's support and
   // the contact's own pyramid: their forces through c_k and torques both span (Prop. 4.3).

@@ -38,9 +38,16 @@ bool Spatial_decider::forces_reach(const Spatial_layout& layout, int k, const Ve
   m_contact_lp.b << force, 0.0, 0.0, 0.0;
   const double shift = m_options.certified ? certification_shift : 0.0;
   const Exact_system system{layout.sources, layout.points[k], false, m_contact_lp.b, shift, layout.torque_scale};
+  // The exact LP decides alone; for the quality LP (b = -zhat_k) it also gives the optimum.
+  auto exactly = [&] {
+    if (!first) return m_lp.exactly_feasible(system);
+    const std::optional<double> optimum = m_lp.exact_optimum(system);
+    if (optimum) span.objective = *optimum;
+    return optimum.has_value();
+  };
   if (exact_only) {
     span.support_known = false;
-    return m_lp.exactly_feasible(system);
+    return exactly();
   }
   if (shift != 0.0) m_contact_lp.b -= shift * m_edge_sum;
   const Lp_answer& answer = m_lp.solve(m_contact_lp);
@@ -49,7 +56,7 @@ bool Spatial_decider::forces_reach(const Spatial_layout& layout, int k, const Ve
   std::vector<int>& support = m_support;
   support.clear();
   if (!answer.solved) {
-    if (!m_lp.exactly_feasible(system)) return false;
+    if (!exactly()) return false;
     span.support_known = false;
     return true;
   }

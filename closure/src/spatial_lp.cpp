@@ -44,4 +44,10 @@ bool Spatial_lp::exactly_feasible(Exact_system system) {
   return detail::exactly_feasible(system);
 }
 
+std::optional<double> Spatial_lp::exact_optimum(Exact_system system) {
+  ++m_exact_fallbacks;
+  system.shift = 0.0;
+  return detail::exact_optimum(system);
+}
+
 }  // namespace poinsot::detail

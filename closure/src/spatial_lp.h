@@ -47,6 +47,9 @@ class Spatial_lp {
   /// returns whether `A x = b, x >= 0` is feasible by CGAL's exact LP solver, unshifted
   /// (exact), and counts the call in `exact_fallbacks`.
   bool exactly_feasible(Exact_system system);
+  /// returns the exact optimum of `min 1^T x` (see `detail::exact_optimum`), unshifted, or
+  /// nothing when infeasible; counts the call in `exact_fallbacks`.
+  std::optional<double> exact_optimum(Exact_system system);
 
   /// returns how many LPs went to the exact LP solver so far.
   long exact_fallbacks() const { return m_exact_fallbacks; }

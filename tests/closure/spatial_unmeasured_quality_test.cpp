@@ -1,8 +1,9 @@
-// FC_Test_1's `q1` and FC_Test_2's `q2` are LP optima: a grasp that is force closure by less
-// than floating point resolves (here two contacts on one facet of a 48-sided cylinder and one
-// opposite, exact m_ball 3e-17: the floating-point LP calls it marginal and CGAL's exact LP
-// decides) has no optimum to report. It used to report `q1 = 0`, the best possible value of a
-// minimised quality, so a planner ranked it first (issue 10's bench cylinder).
+// FC_Test_1's `q1` and FC_Test_2's `q2` are LP optima. For a grasp that is force closure by
+// less than floating point resolves (here two contacts on one facet of a 48-sided cylinder and
+// one opposite, exact m_ball 3e-17) the floating-point LP calls it marginal and CGAL's exact LP
+// decides; the optimum then comes from the exact LP too. It used to be reported as `q1 = 0`,
+// the best possible value of a minimised quality, so a planner ranked it first (issue 10's
+// bench cylinder).
 
 #include <poinsot/closure/spatial.h>
 
@@ -19,19 +20,16 @@ Grasp_3 barely_closed_cylinder_grasp() {
   return make_grasp(std::move(contacts), Vector3::Zero(), 78.262379212492647);
 }
 
-TEST(SpatialUnmeasuredQuality, ExactlyDecidedClosureReportsNoZeroOptimum) {
+TEST(SpatialUnmeasuredQuality, ExactlyDecidedClosureReportsTheExactOptimum) {
   const Grasp_3 grasp = barely_closed_cylinder_grasp();
   Spatial_checker checker;
   for (const Method method : {Method::fc1, Method::fc2}) {
     const Verdict verdict = checker.check(grasp, method);
     EXPECT_TRUE(verdict.force_closure()) << method_name(method);
     EXPECT_TRUE(verdict.exact);
-    if (verdict.quality.q1) {
-      EXPECT_GT(*verdict.quality.q1, 0.0);
-    }
-    if (verdict.quality.q2) {
-      EXPECT_GT(*verdict.quality.q2, 0.0);
-    }
+    const std::optional<double> quality = method == Method::fc1 ? verdict.quality.q1 : verdict.quality.q2;
+    ASSERT_TRUE(quality.has_value()) << method_name(method);
+    EXPECT_GT(*quality, 0.0);
   }
 }
 
