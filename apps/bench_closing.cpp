@@ -3,12 +3,12 @@
 /// the same postures in the same run: CPU time per posture and per closing, closings, rays,
 /// distance and closest-point queries, and the ratio. Objects: a 40 mm cube, icospheres of
 /// radius 25 mm refined 3 and 5 times (1 280 and 20 480 triangles), and a real model (assimp's
-/// Wuson, scaled to a 120 mm diagonal) when installed. Hands: the stand-ins of bench_hands.h.
+/// Wuson, scaled to a 120 mm diagonal) when installed. Hands: the stand-ins of geometry/coded_hands.h.
 
-#include "bench_hands.h"
 #include "command_registry.h"
 #include "cpu_time.h"
 
+#include <poinsot/geometry/coded_hands.h>
 #include <poinsot/geometry/error.h>
 #include <poinsot/io/mesh_io.h>
 #include <poinsot/synthesis/hand_closing.h>
@@ -68,7 +68,7 @@ std::vector<Transform3> palms_around(double radius, int directions, int rolls) {
       const Vector3 look = -out;
       Vector3 x = std::abs(look.x()) < 0.9 ? Vector3::UnitX() : Vector3::UnitY();
       x = Eigen::AngleAxisd(M_PI * r / rolls, look) * (x - x.dot(look) * look).normalized();
-      palms.push_back(bench_hands::palm_looking(radius * out, look, x));
+      palms.push_back(coded_hands::palm_looking(radius * out, look, x));
     }
   }
   return palms;
@@ -120,7 +120,7 @@ int run_bench_closing(const Bench_closing_arguments& args) {
   std::printf("| hand | object | method | closed / postures | closings | ms per posture | ms per closing | rays per closing "
               "| FCL queries per closing | closest points per closing | advancement / rays per posture | per closing |\n"
               "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-  const Hand hands[] = {bench_hands::two_finger_gripper(), bench_hands::parallel_jaw()};
+  const Hand hands[] = {coded_hands::two_finger_gripper(), coded_hands::parallel_jaw()};
   for (const Hand& hand : hands) {
     for (const Object& object : objects) {
       const Grasp_scene scene(object.mesh, {}, std::nullopt);

@@ -121,79 +121,37 @@ int run_check2d(const Check2d_arguments& arguments) {
     output += '\n';
   };
 
-  // Read, decide and write into one buffer, problem by problem. Without --skip-bad the first
-  // bad problem rejects the file and nothing is printed; which error is reported is as if the
-  // whole file were read first: a malformed or invalid problem anywhere, else the first
-  // dimension 3 problem, else an unwritable picture, else the first problem that could not be
-  // decided.
-  std::string output;
-  reserve_output(output, reader.input_size() / (arguments.brief ? 2 : 1) * (every_method ? 4 : 2));
-  Skipped_problems skipped;
-  std::string dimension_error;
-  std::exception_ptr decide_error;
+  // Read, decide and write into one buffer, problem by problem (problem_context.h); the error
+  // reported without --skip-bad is as if the whole file were read first: a malformed or
+  // invalid problem anywhere, else the first dimension 3 problem, else an unwritable picture,
+  // else the first problem that could not be decided.
   std::vector<std::pair<std::size_t, std::string>> pictures;  // (input line, SVG text)
-  std::size_t problems = 0;
-  Grasp_problem problem;
-  for (;;) {
-    try {
-      if (!reader.next(problem)) break;
-    } catch (const Grasp_input_error&) {
-      throw;  // the input as a whole (a NUL byte): never skipped
-    } catch (const Error& error) {
-      if (!arguments.skip_bad) throw;
-      ++problems;
-      skipped.add(output, reader.line(), error.what());
-      continue;
-    }
-    ++problems;
-    if (problem.dimension() != 2) {
-      const std::string message = source + ": line " + std::to_string(problem.line) + ": a dimension 3 problem (use poinsot check3d)";
-      if (arguments.skip_bad) skipped.add(output, problem.line, message);
-      else if (dimension_error.empty()) dimension_error = message;
-      continue;
-    }
-    if (!dimension_error.empty() || decide_error) continue;  // only the reading goes on
-    const std::size_t size = output.size();
-    try {
-      try {
-        decide(problem, output);
-      } catch (const Error&) {
-        rethrow_at(source, problem.line);
-      }
-    } catch (const Solver_failure&) {
-      output.resize(size);
-      if (arguments.skip_bad) throw;  // not bad input: it still stops the file (exit 1)
-      decide_error = std::current_exception();
-      continue;
-    } catch (const Error& error) {
-      output.resize(size);
-      if (arguments.skip_bad) skipped.add(output, problem.line, error.what());
-      else decide_error = std::current_exception();
-      continue;
-    }
-    if (!arguments.svg.empty()) {
-      Grasp_svg_options svg_options;
-      const std::string title = arguments.file == "-" ? std::string("<stdin>")
-                                                      : std::filesystem::path(arguments.file).filename().string();
-      svg_options.title = title + " line " + std::to_string(problem.line) +
-                          (problem.name.empty() ? std::string() : ": " + problem.name);
-      const Planar_problem& planar = problem.planar();
-      pictures.emplace_back(problem.line,
-                            grasp_svg(planar.grasp, planar.polygon ? &*planar.polygon : nullptr, geometric, svg_options));
-    }
-  }
-  if (!dimension_error.empty()) throw Error(dimension_error);
+  Checked_problems checked = check_problems(
+      reader, source, 2, arguments.skip_bad, reader.input_size() / (arguments.brief ? 2 : 1) * (every_method ? 4 : 2),
+      decide, [&](const Grasp_problem& problem) {
+        if (!arguments.svg.empty()) {
+          Grasp_svg_options svg_options;
+          const std::string title = arguments.file == "-" ? std::string("<stdin>")
+                                                          : std::filesystem::path(arguments.file).filename().string();
+          svg_options.title = title + " line " + std::to_string(problem.line) +
+                              (problem.name.empty() ? std::string() : ": " + problem.name);
+          const Planar_problem& planar = problem.planar();
+          pictures.emplace_back(problem.line,
+                                grasp_svg(planar.grasp, planar.polygon ? &*planar.polygon : nullptr, geometric, svg_options));
+        }
+      });
+  if (!checked.dimension_error.empty()) throw Error(checked.dimension_error);
   std::vector<std::pair<std::string, std::string>> files;
   for (auto& [line, picture] : pictures) {
-    files.emplace_back(svg_path(arguments.svg, line, problems), std::move(picture));
+    files.emplace_back(svg_path(arguments.svg, line, checked.problems), std::move(picture));
     check_output_path(files.back().first);
   }
-  if (decide_error) std::rethrow_exception(decide_error);
+  if (checked.decide_error) std::rethrow_exception(checked.decide_error);
 
   // Write: the pictures all or none, then the JSON lines.
   write_files_atomically(files);
-  write_output(output);
-  return skipped.status(source, problems);
+  write_output(checked.output);
+  return checked.skipped.status(source, checked.problems);
 }
 
 const Command_registration registration(

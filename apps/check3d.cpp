@@ -76,57 +76,17 @@ int run_check3d(const Check3d_arguments& arguments) {
     output += '\n';
   };
 
-  // Read, decide and write into one buffer, problem by problem; printed at the end. Without
-  // --skip-bad the first bad problem rejects the file and nothing is printed; the error
-  // reported is as if the whole file were read first: a malformed or invalid problem
-  // anywhere, else the first dimension 2 problem, else the first that could not be decided.
-  std::string output;
-  reserve_output(output, reader.input_size() / (arguments.brief ? 2 : 1) * (every_method ? 4 : 2));
-  Skipped_problems skipped;
-  std::string dimension_error;
-  std::exception_ptr decide_error;
-  std::size_t problems = 0;
-  Grasp_problem problem;
-  for (;;) {
-    try {
-      if (!reader.next(problem)) break;
-    } catch (const Grasp_input_error&) {
-      throw;  // the input as a whole (a NUL byte): never skipped
-    } catch (const Error& error) {
-      if (!arguments.skip_bad) throw;
-      ++problems;
-      skipped.add(output, reader.line(), error.what());
-      continue;
-    }
-    ++problems;
-    if (problem.dimension() != 3) {
-      const std::string message = source + ": line " + std::to_string(problem.line) + ": a dimension 2 problem (use poinsot check2d)";
-      if (arguments.skip_bad) skipped.add(output, problem.line, message);
-      else if (dimension_error.empty()) dimension_error = message;
-      continue;
-    }
-    if (!dimension_error.empty() || decide_error) continue;  // only the reading goes on
-    const std::size_t size = output.size();
-    try {
-      try {
-        decide(problem, output);
-      } catch (const Error&) {
-        rethrow_at(source, problem.line);
-      }
-    } catch (const Solver_failure&) {
-      output.resize(size);
-      if (arguments.skip_bad) throw;  // not bad input: it still stops the file (exit 1)
-      decide_error = std::current_exception();
-    } catch (const Error& error) {
-      output.resize(size);
-      if (arguments.skip_bad) skipped.add(output, problem.line, error.what());
-      else decide_error = std::current_exception();
-    }
-  }
-  if (!dimension_error.empty()) throw Error(dimension_error);
-  if (decide_error) std::rethrow_exception(decide_error);
-  write_output(output);
-  return skipped.status(source, problems);
+  // Read, decide and write into one buffer, problem by problem (problem_context.h); printed at
+  // the end. The error reported without --skip-bad is as if the whole file were read first: a
+  // malformed or invalid problem anywhere, else the first dimension 2 problem, else the first
+  // that could not be decided.
+  const Checked_problems checked = check_problems(
+      reader, source, 3, arguments.skip_bad, reader.input_size() / (arguments.brief ? 2 : 1) * (every_method ? 4 : 2),
+      decide, [](const Grasp_problem&) {});
+  if (!checked.dimension_error.empty()) throw Error(checked.dimension_error);
+  if (checked.decide_error) std::rethrow_exception(checked.decide_error);
+  write_output(checked.output);
+  return checked.skipped.status(source, checked.problems);
 }
 
 const Command_registration registration(

@@ -7,10 +7,12 @@
 /// written in one go at the end (nothing at all when the file is rejected).
 
 #include <poinsot/geometry/error.h>
+#include <poinsot/io/grasp_json.h>
 #include <poinsot/io/json_text.h>
 
 #include <cstdint>
 #include <cstdio>
+#include <exception>
 #include <iostream>
 #include <string>
 
@@ -72,6 +74,73 @@ inline void reserve_output(std::string& output, std::size_t bytes) {
   const auto end = (reinterpret_cast<std::uintptr_t>(output.data()) + output.capacity()) & ~(huge - 1);
   if (end > begin)
     ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);  // a hint: failure is harmless
+}
+
+/// What reading and deciding every problem of one input left (`check_problems`).
+struct Checked_problems {
+  std::string output;                ///< the JSON lines (and, with --skip-bad, the error lines)
+  Skipped_problems skipped;
+  std::size_t problems = 0;          ///< problems read, bad ones included
+  std::string dimension_error;       ///< without --skip-bad: the first problem of the other dimension
+  std::exception_ptr decide_error;   ///< without --skip-bad: the first problem that could not be decided
+};
+
+/// reads, decides and writes into one buffer, problem by problem (check2d, check3d): the
+/// caller prints it at the end. `decide(problem, output)` appends a problem's line;
+/// `decided(problem)` runs after each problem decided (check2d draws it). Without `skip_bad`
+/// the first bad problem rejects the file, and the error reported is as if the whole file were
+/// read first: a reading error is thrown at once (a malformed or invalid problem anywhere);
+/// the first problem of the other dimension and the first that could not be decided are kept
+/// (the caller throws them in that order) while only the reading goes on. With `skip_bad` bad
+/// problems become error lines; an input bad as a whole and a solver failure still stop it.
+template <class Decide, class Decided>
+Checked_problems check_problems(Grasp_problem_reader& reader, const std::string& source, int dimension, bool skip_bad,
+                                std::size_t reserve, Decide&& decide, Decided&& decided) {
+  Checked_problems checked;
+  reserve_output(checked.output, reserve);
+  Grasp_problem problem;
+  for (;;) {
+    try {
+      if (!reader.next(problem)) break;
+    } catch (const Grasp_input_error&) {
+      throw;  // the input as a whole (a NUL byte): never skipped
+    } catch (const Error& error) {
+      if (!skip_bad) throw;
+      ++checked.problems;
+      checked.skipped.add(checked.output, reader.line(), error.what());
+      continue;
+    }
+    ++checked.problems;
+    if (problem.dimension() != dimension) {
+      const std::string other = std::to_string(5 - dimension);
+      const std::string message = source + ": line " + std::to_string(problem.line) + ": a dimension " + other +
+                                  " problem (use poinsot check" + other + "d)";
+      if (skip_bad) checked.skipped.add(checked.output, problem.line, message);
+      else if (checked.dimension_error.empty()) checked.dimension_error = message;
+      continue;
+    }
+    if (!checked.dimension_error.empty() || checked.decide_error) continue;  // only the reading goes on
+    const std::size_t size = checked.output.size();
+    try {
+      try {
+        decide(problem, checked.output);
+      } catch (const Error&) {
+        rethrow_at(source, problem.line);
+      }
+    } catch (const Solver_failure&) {
+      checked.output.resize(size);
+      if (skip_bad) throw;  // not bad input: it still stops the file (exit 1)
+      checked.decide_error = std::current_exception();
+      continue;
+    } catch (const Error& error) {
+      checked.output.resize(size);
+      if (skip_bad) checked.skipped.add(checked.output, problem.line, error.what());
+      else checked.decide_error = std::current_exception();
+      continue;
+    }
+    decided(problem);
+  }
+  return checked;
 }
 
 /// writes `output` to standard output in one piece (main checks that the write succeeded).

@@ -311,36 +311,38 @@ bool separates_strictly(std::span<const Primitive_wrench_3> wrenches, const Vect
   return holds(Rational()).value_or(false);
 }
 
-bool exactly_feasible(const Exact_system& system) {
+namespace {
+
+/// solves `min c^T x, A x = b, x >= 0` (c = 1 with `unit_costs`, else 0) with CGAL's exact LP
+/// solver on the exact entries of an unshifted system, and returns `read(solution)` (the
+/// solution refers to the program, so it is read while the program lives).
+template <class Read>
+auto solve_exactly(const Exact_system& system, bool unit_costs, Read read) {
   using Number = Exact_lp_number;
-  if (system.shift != 0.0) throw std::logic_error("exactly_feasible: the exact LP takes unshifted systems");
+  if (system.shift != 0.0) throw std::logic_error("exact LP: it takes unshifted systems");
   CGAL::Quadratic_program<Number> program(CGAL::EQUAL, true, Number(0), false, Number(0));
   const int k = system.rows();
   for (std::size_t j = 0; j < system.wrenches.size(); ++j) {
     const Column<Number> a = basis_column<Number>(system, static_cast<int>(j));
     for (int i = 0; i < k; ++i)
       if (!CGAL::is_zero(a[i])) program.set_a(static_cast<int>(j), i, a[i]);
+    if (unit_costs) program.set_c(static_cast<int>(j), Number(1));
   }
   for (int i = 0; i < k; ++i) program.set_b(i, Number(system.b[i]));
-  const CGAL::Quadratic_program_solution<Number> solution = CGAL::solve_linear_program(program, Number());
-  return !solution.is_infeasible();
+  return read(CGAL::solve_linear_program(program, Number()));
+}
+
+}  // namespace
+
+bool exactly_feasible(const Exact_system& system) {
+  return solve_exactly(system, false, [](const auto& solution) { return !solution.is_infeasible(); });
 }
 
 std::optional<double> exact_optimum(const Exact_system& system) {
-  using Number = Exact_lp_number;
-  if (system.shift != 0.0) throw std::logic_error("exact_optimum: the exact LP takes unshifted systems");
-  CGAL::Quadratic_program<Number> program(CGAL::EQUAL, true, Number(0), false, Number(0));
-  const int k = system.rows();
-  for (std::size_t j = 0; j < system.wrenches.size(); ++j) {
-    const Column<Number> a = basis_column<Number>(system, static_cast<int>(j));
-    for (int i = 0; i < k; ++i)
-      if (!CGAL::is_zero(a[i])) program.set_a(static_cast<int>(j), i, a[i]);
-    program.set_c(static_cast<int>(j), Number(1));
-  }
-  for (int i = 0; i < k; ++i) program.set_b(i, Number(system.b[i]));
-  const CGAL::Quadratic_program_solution<Number> solution = CGAL::solve_linear_program(program, Number());
-  if (solution.is_infeasible()) return std::nullopt;
-  return CGAL::to_double(solution.objective_value());
+  return solve_exactly(system, true, [](const auto& solution) -> std::optional<double> {
+    if (solution.is_infeasible()) return std::nullopt;
+    return CGAL::to_double(solution.objective_value());
+  });
 }
 
 int exact_wrench_rank(std::span<const Primitive_wrench_3> wrenches, const Vector3& reference) {

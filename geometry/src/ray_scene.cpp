@@ -8,8 +8,6 @@
 
 namespace poinsot {
 
-namespace detail {
-
 Vector3 closest_point_on_triangle(const Vector3& p, const Vector3& a, const Vector3& b, const Vector3& c) {
   const Vector3 ab = b - a, ac = c - a, ap = p - a;
   const double d1 = ab.dot(ap), d2 = ac.dot(ap);
@@ -32,6 +30,8 @@ Vector3 closest_point_on_triangle(const Vector3& p, const Vector3& a, const Vect
   const double v = vb / sum, w = vc / sum;
   return a + v * ab + w * ac;
 }
+
+namespace detail {
 
 Vector3 unit_triangle_normal(const Triangle_mesh& mesh, std::uint32_t triangle) {
   const Vector3 n = triangle_normal(mesh, triangle);

@@ -31,9 +31,6 @@ class Ray_backend_engine {
 std::unique_ptr<Ray_backend_engine> make_embree_engine();
 std::unique_ptr<Ray_backend_engine> make_aabb_tree_engine();
 
-/// returns the point of triangle `abc` closest to `p` (Ericson, Real-Time Collision
-/// Detection 5.1.5), in double.
-Vector3 closest_point_on_triangle(const Vector3& p, const Vector3& a, const Vector3& b, const Vector3& c);
 
 /// returns the unit normal of triangle `triangle` of `mesh` ((b - a) x (c - a), normalised;
 /// zero for a degenerate triangle).

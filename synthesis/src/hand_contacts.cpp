@@ -3,33 +3,13 @@
 
 #include "posture_steps.h"
 
+#include <poinsot/geometry/ray_scene.h>
+
 #include <algorithm>
 #include <cmath>
 
 namespace poinsot::detail {
 namespace {
-
-/// returns the point of triangle abc closest to p (Ericson, Real-Time Collision Detection 5.1.5)
-Vector3 closest_on_triangle(const Vector3& p, const Vector3& a, const Vector3& b, const Vector3& c) {
-  const Vector3 ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0.0 && d2 <= 0.0) return a;
-  const Vector3 bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0.0 && d4 <= d3) return b;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return a + (d1 / (d1 - d3)) * ab;
-  const Vector3 cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0.0 && d5 <= d6) return c;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return a + (d2 / (d2 - d6)) * ac;
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
-  const double sum = va + vb + vc;
-  if (!(sum > 0.0)) return a;
-  return a + (vb / sum) * ab + (vc / sum) * ac;
-}
 
 /// the closest point of the object to `p` with its triangle (the scene's nearest surface when it
 /// is the object's; else the triangle `hint`)
@@ -45,7 +25,7 @@ bool project_on_object(const Prepared_hand& hand, const Vector3& p, int hint, Ve
   }
   if (hint < 0 || hint >= static_cast<int>(scene.object.size())) return false;
   const auto [a, b, c] = scene.object.corners(static_cast<std::size_t>(hint));
-  point = closest_on_triangle(p, a, b, c);
+  point = closest_point_on_triangle(p, a, b, c);
   triangle = static_cast<std::uint32_t>(hint);
   return true;
 }

@@ -53,6 +53,10 @@ struct Ray_hit {
 };
 
 /// The surface point closest to a query point.
+/// returns the point of triangle `abc` closest to `p` (Ericson, Real-Time Collision Detection
+/// 5.1.5); a degenerate triangle gives `a`. Floating point.
+[[nodiscard]] Vector3 closest_point_on_triangle(const Vector3& p, const Vector3& a, const Vector3& b, const Vector3& c);
+
 struct Closest_point {
   Vector3 point = Vector3::Zero();
   double distance = 0.0;

@@ -1,18 +1,16 @@
 #pragma once
-/// \file bench_hands.h
-/// The hands of `poinsot bench closing`, built in code: stand-ins until the built-in hand files
-/// (Barrett BH8-280, Franka Hand) are available to the benchmarks. The same hands as the tests'
-/// `tests/support/test_hands.h`: a two-finger revolute gripper with breakaway proximal/distal
-/// fingers (a two-finger Barrett, distal at `dof / 3`) and a prismatic parallel jaw with the
-/// Franka Hand's dimensions (`../shared/reference/hands-research.md` 5.3).
+/// \file coded_hands.h
+/// Hands built in code, for the closing tests and `poinsot bench closing` (no hand file
+/// needed): a two-finger revolute gripper whose fingers have a breakaway proximal/distal
+/// coupling (a two-finger Barrett, distal at `dof / 3`), and a prismatic parallel jaw with the
+/// Franka Hand's dimensions (`../shared/reference/hands-research.md` 5.3: pads, finger boxes
+/// and the body's bounding box; franka_ros `franka_hand.xacro`). Lengths in mm, angles in rad.
 
 #include <poinsot/geometry/hand.h>
 
 #include <cmath>
-#include <string>
 
-namespace poinsot::apps::bench_hands {
-
+namespace poinsot::coded_hands {
 
 inline Transform3 translation(double x, double y, double z) {
   Transform3 t = Transform3::Identity();
@@ -157,4 +155,4 @@ inline Transform3 palm_looking(const Vector3& position, const Vector3& direction
   return t;
 }
 
-}  // namespace poinsot::apps::bench_hands
+}  // namespace poinsot::coded_hands
