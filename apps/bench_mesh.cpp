@@ -9,6 +9,7 @@
 #include "command_registry.h"
 #include "cpu_time.h"
 #include "options.h"
+#include "process_timing.h"
 
 #include <poinsot/geometry/error.h>
 #include <poinsot/geometry/mesh_repair.h>
@@ -36,7 +37,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-extern char** environ;
 
 namespace poinsot::apps {
 namespace {
@@ -95,40 +95,6 @@ Load_timing time_load(const std::string& path) {
   timing.triangles = loaded.mesh.size();
   timing.closed = loaded.report.closed;
   timing.components = loaded.report.components;
-  return timing;
-}
-
-/// A whole process: wall time, CPU time of the child and its peak memory.
-struct Process_timing {
-  double wall = INFINITY;
-  double cpu = INFINITY;
-  double max_rss_mb = 0.0;
-  int status = -1;
-};
-
-/// runs `arguments` (argv[0] is the program) with stdout and stderr to /dev/null.
-Process_timing run_process(const std::vector<std::string>& arguments) {
-  std::vector<char*> argv;
-  for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  Process_timing timing;
-  const auto start = std::chrono::steady_clock::now();
-  pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) throw Error("bench mesh: cannot run " + arguments[0]);
-  int status = 0;
-  rusage usage{};
-  wait4(pid, &status, 0, &usage);
-  timing.wall = seconds_since(start);
-  timing.cpu = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-               1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
-  timing.max_rss_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;
-  timing.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return timing;
 }
 

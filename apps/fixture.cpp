@@ -44,10 +44,7 @@ std::string picture_path(const std::string& base, std::size_t line, std::size_t 
 /// parses "X,Y" or "X,Y,Z" into a point of the layout's dimension.
 template <int D>
 Eigen::Matrix<double, D, 1> datum_point(const std::string& text) {
-  std::vector<double> values;
-  std::stringstream stream(text);
-  std::string part;
-  while (std::getline(stream, part, ',')) values.push_back(number_from_text(part, "--datum"));
+  const std::vector<double> values = numbers_from_text(text, "--datum");
   if (values.size() != static_cast<std::size_t>(D))
     throw Error("--datum: \"" + text + "\" has " + std::to_string(values.size()) + " coordinates, the layout has dimension " +
                 std::to_string(D));

@@ -17,6 +17,7 @@
 #include <string>
 #include <system_error>
 #include <type_traits>
+#include <vector>
 
 namespace poinsot::apps {
 
@@ -64,7 +65,7 @@ inline CLI::Validator non_empty_path() {
 }
 
 /// returns the number `text` holds in full (std::stod; "1e3", "-0.5"); throws `Error`
-/// "WHAT: 'TEXT' is not a number" otherwise, or when it is not finite.
+/// "WHAT: 'TEXT' is not a finite number" otherwise, or when it is not finite.
 inline double number_from_text(const std::string& text, const std::string& what) {
   std::size_t used = 0;
   double value = 0.0;
@@ -73,8 +74,20 @@ inline double number_from_text(const std::string& text, const std::string& what)
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used == 0 || used != text.size() || !std::isfinite(value)) throw Error(what + ": '" + text + "' is not a number");
+  if (used == 0 || used != text.size() || !std::isfinite(value)) throw Error(what + ": '" + text + "' is not a finite number");
   return value;
+}
+
+/// returns the comma-separated numbers of `text` ("1,2.5,-3"), each as `number_from_text`.
+inline std::vector<double> numbers_from_text(const std::string& text, const std::string& what) {
+  std::vector<double> numbers;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', start);
+    numbers.push_back(number_from_text(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start), what));
+    if (comma == std::string::npos) return numbers;
+    start = comma + 1;
+  }
 }
 
 }  // namespace poinsot::apps

@@ -61,26 +61,6 @@ struct Synth3d_arguments {
   std::string out;
 };
 
-double parse_number(const std::string& text, const std::string& what) {
-  std::size_t used = 0;
-  double value = 0.0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !std::isfinite(value))
-    throw Error(what + ": '" + text + "' is not a finite number");
-  return value;
-}
-
-std::vector<double> parse_numbers(const std::string& text, const std::string& what) {
-  std::vector<double> numbers;
-  std::stringstream stream(text);
-  for (std::string item; std::getline(stream, item, ',');) numbers.push_back(parse_number(item, what));
-  return numbers;
-}
-
 /// adds one `--region` to the constraints: cone:X,Y,Z,DEG | box:X0,Y0,Z0,X1,Y1,Z1 | faces:A[-B],...
 void add_region(const std::string& text, const Loaded_mesh& loaded, Surface_constraints& constraints,
                 std::vector<std::pair<long long, long long>>& face_ranges) {
@@ -89,14 +69,14 @@ void add_region(const std::string& text, const Loaded_mesh& loaded, Surface_cons
   const std::string body = colon == std::string::npos ? std::string() : text.substr(colon + 1);
   const std::string what = "--region " + text;
   if (kind == "cone") {
-    const std::vector<double> v = parse_numbers(body, what);
+    const std::vector<double> v = numbers_from_text(body, what);
     if (v.size() != 4) throw Error(what + ": a cone is cone:X,Y,Z,DEGREES (outward normal within DEGREES of X,Y,Z)");
     if (!(v[3] >= 0.0 && v[3] <= 180.0)) throw Error(what + ": the half-angle must be in [0, 180] degrees");
     const Vector3 direction(v[0], v[1], v[2]);
     if (!(direction.norm() > 0.0)) throw Error(what + ": the cone direction is zero");
     constraints.normal_cones.push_back({direction, v[3] * std::numbers::pi / 180.0});
   } else if (kind == "box") {
-    const std::vector<double> v = parse_numbers(body, what);
+    const std::vector<double> v = numbers_from_text(body, what);
     if (v.size() != 6) throw Error(what + ": a box is box:XMIN,YMIN,ZMIN,XMAX,YMAX,ZMAX");
     Box_3 box{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}};
     if (!(box.min.array() <= box.max.array()).all()) throw Error(what + ": a minimum corner exceeds the maximum");
@@ -105,8 +85,8 @@ void add_region(const std::string& text, const Loaded_mesh& loaded, Surface_cons
     std::stringstream stream(body);
     for (std::string item; std::getline(stream, item, ',');) {
       const auto dash = item.find('-', 1);
-      const double first = parse_number(dash == std::string::npos ? item : item.substr(0, dash), what);
-      const double last = dash == std::string::npos ? first : parse_number(item.substr(dash + 1), what);
+      const double first = number_from_text(dash == std::string::npos ? item : item.substr(0, dash), what);
+      const double last = dash == std::string::npos ? first : number_from_text(item.substr(dash + 1), what);
       if (first != std::floor(first) || last != std::floor(last) || first < 0 || last < first)
         throw Error(what + ": '" + item + "' is not a face number or a range A-B of the file's faces");
       face_ranges.emplace_back(static_cast<long long>(first), static_cast<long long>(last));
