@@ -164,10 +164,18 @@ nlohmann::json layout_json(const Spatial_layout& layout, const Loaded_mesh& load
                         {"problem", problem_json(layout, cone_edges, rank)},
                         {"chain", layout.chain},
                         {"evaluation", layout.evaluation}};
-  if (layout.locating)
+  if (layout.locating) {
     out["locating"] = {{"det_gtg", layout.locating->det_gtg},
                        {"rank", layout.locating->rank},
                        {"condition", number_or_null(layout.locating->condition)}};
+    // The layout as a file `poinsot fixture analyse` reads unchanged (roles, the same origin).
+    nlohmann::json fixture_contacts = nlohmann::json::array();
+    for (const Layout_contact& c : layout.contacts)
+      fixture_contacts.push_back({{"point", vector_json(c.location.point)},
+                                  {"normal", vector_json(c.location.normal)},
+                                  {"role", std::string(contact_role_name(c.role))}});
+    out["fixture_layout"] = {{"dimension", 3}, {"origin", vector_json(layout.grasp.origin)}, {"contacts", fixture_contacts}};
+  }
   return out;
 }
 

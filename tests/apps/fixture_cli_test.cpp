@@ -183,6 +183,28 @@ TEST_F(FixtureCli, Synth2dDOptimalFixtureIsAnalysedUnchanged) {
   EXPECT_THAT(all_clamps.err, HasSubstr("leave no locator"));
 }
 
+/// synth3d --fixture on a 50 mm cube: its best layout's `fixture_layout` is read unchanged by
+/// `fixture analyse`, which finds the part located, in form closure, with one clamp.
+TEST_F(FixtureCli, Synth3dFixtureIsAnalysedUnchanged) {
+  std::string cube;
+  for (const char* v : {"-25 -25 -25", "25 -25 -25", "25 25 -25", "-25 25 -25", "-25 -25 25", "25 -25 25", "25 25 25", "-25 25 25"})
+    cube += std::string("v ") + v + "\n";
+  for (const char* f : {"1 3 2", "1 4 3", "5 6 7", "5 7 8", "1 2 6", "1 6 5", "2 3 7", "2 7 6", "3 4 8", "3 8 7", "4 1 5", "4 5 8"})
+    cube += std::string("f ") + f + "\n";
+  const Cli_run synth = run("synth3d '" + file("cube.obj", cube) + "' --fixture --seed 1 --steps 40");
+  ASSERT_EQ(synth.status, 0) << synth.err;
+  const Json layout = Json::parse(synth.out)["layouts"][0];
+  ASSERT_TRUE(layout.contains("fixture_layout"));
+  const Cli_run analysed = run("fixture analyse '" + file("layout.json", layout["fixture_layout"].dump()) + "'");
+  ASSERT_EQ(analysed.status, 0) << analysed.err;
+  const Json report = analysed.json_lines().at(0);
+  EXPECT_EQ(report["rank"], 6);
+  EXPECT_TRUE(report["deterministic"].get<bool>());
+  EXPECT_TRUE(report["form_closure"].get<bool>());
+  EXPECT_EQ(report["clamps"], 1);
+  EXPECT_EQ(layout["closure"], "force_closure");  // (frictionless: form closure)
+}
+
 TEST_F(FixtureCli, BenchFixtureRunsAndItsLpAgreesWithTheExactVerdict) {
   const Cli_run result = run("bench fixture --layouts 40");
   ASSERT_EQ(result.status, 0) << result.err;
