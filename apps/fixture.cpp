@@ -14,6 +14,7 @@
 #include <poinsot/io/atomic_file.h>
 #include <poinsot/io/fixture_json.h>
 #include <poinsot/io/fixture_pictures.h>
+#include <poinsot/io/mesh_io.h>
 
 #include <algorithm>
 #include <cmath>
@@ -83,7 +84,7 @@ int run_fixture_analyse(const Fixture_arguments& arguments) {
   std::vector<std::pair<std::string, std::string>> pictures;
   for (const Fixture_problem& problem : problems) {
     if (!arguments.svg.empty()) check_output_path(picture_path(arguments.svg, problem.line, problems.size()));
-    if (!arguments.out.empty()) check_output_path(picture_path(arguments.out, problem.line, problems.size()));
+    if (!arguments.out.empty()) check_scene_path(picture_path(arguments.out, problem.line, problems.size()));
   }
   // Options that depend on the layout's dimension, read before any analysis (their errors name the option or file).
   auto has_dimension = [&](int d) {

@@ -138,6 +138,8 @@ TEST_F(FixtureCli, BadLayoutsExitTwoNamingTheField) {
   expect_bad_input(run("fixture analyse '" + data + "block-3-2-1.json' --svg '" + (m_dir / "x.svg").string() + "'"), "--svg draws 2D");
   EXPECT_FALSE(fs::exists(m_dir / "x.svg"));
   expect_bad_input(run("fixture analyse '" + file("j.json", "") + "'"), "no fixture layout");
+  expect_bad_input(run("fixture analyse '" + data + "block-3-2-1.json' --out '" + (m_dir / "x.txt").string() + "'"),
+                   "unknown output format '.txt'");
 }
 
 TEST_F(FixtureCli, ThreeDimensionalPictureIsAScene) {
