@@ -59,12 +59,21 @@ std::vector<Eigen::Matrix<double, D, 1>> datum_points(const Fixture_arguments& a
   return datums;
 }
 
+/// The most locators `locating_accuracy` enumerates the tolerance box's vertices for.
+constexpr std::size_t max_accuracy_locators = 20;
+
 template <int D>
 Fixture_report analyse(const Fixture_spec<D>& spec, const std::vector<Eigen::Matrix<double, D, 1>>& datums,
                        const Fixture_arguments& arguments) {
   Fixture_report report;
   report.analysis = analyse_locating<D>(spec.layout);
-  if (report.analysis.deterministic) report.accuracy = locating_accuracy<D>(spec.layout, arguments.tolerance, datums);
+  if (!report.analysis.deterministic)
+    report.accuracy_note = "the locators do not fix the part (see free_motions)";
+  else if (report.analysis.locator_count > max_accuracy_locators)
+    report.accuracy_note = "the worst cases are enumerated for at most " + std::to_string(max_accuracy_locators) +
+                           " locators; this layout has " + std::to_string(report.analysis.locator_count);
+  else
+    report.accuracy = locating_accuracy<D>(spec.layout, arguments.tolerance, datums);
   report.clamp = plan_clamps<D>(spec.layout, spec.loads, spec.limits);
   for (const Fixture_load<D>& load : spec.loads) report.load_names.push_back(load.name);
   return report;

@@ -306,6 +306,7 @@ Json report_json(const Fixture_problem& problem, const Fixture_spec<D>& spec, co
     json["accuracy"] = accuracy;
   } else {
     json["accuracy"] = nullptr;
+    if (!report.accuracy_note.empty()) json["accuracy_note"] = report.accuracy_note;
   }
   const Clamp_plan& plan = report.clamp;
   Json clamp;

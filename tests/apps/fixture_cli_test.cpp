@@ -103,7 +103,26 @@ TEST_F(FixtureCli, UnlocatedLayoutNamesItsFreeMotionAndHasNoAccuracy) {
   EXPECT_EQ(report["free_motions"][0]["kind"], "translation");
   EXPECT_THAT(report["free_motions"][0]["description"].get<std::string>(), HasSubstr("slide along (1, 0)"));
   EXPECT_TRUE(report["accuracy"].is_null());
+  EXPECT_THAT(report["accuracy_note"].get<std::string>(), HasSubstr("do not fix the part"));
   EXPECT_FALSE(report["form_closure"].get<bool>());
+}
+
+TEST_F(FixtureCli, ManyLocatorsAreAnalysedWithoutTheEnumeratedAccuracy) {
+  // 24 locators around a square (6 per side): located, but the tolerance box has 2^24 vertices.
+  std::string contacts;
+  for (int i = 0; i < 6; ++i) {
+    const std::string t = std::to_string(1 + i);
+    contacts += (i ? "," : "") + std::string("{\"point\": [") + t + ", 0], \"normal\": [0, 1]},{\"point\": [" + t +
+                ", 8], \"normal\": [0, -1]},{\"point\": [0, " + t + "], \"normal\": [1, 0]},{\"point\": [8, " + t +
+                "], \"normal\": [-1, 0]}";
+  }
+  const Cli_run result = run("fixture analyse '" + file("many.json", "{\"dimension\": 2, \"contacts\": [" + contacts + "]}") + "'");
+  ASSERT_EQ(result.status, 0) << result.err;
+  const Json report = result.json_lines().at(0);
+  EXPECT_TRUE(report["deterministic"].get<bool>());
+  EXPECT_TRUE(report["form_closure"].get<bool>());
+  EXPECT_TRUE(report["accuracy"].is_null());
+  EXPECT_THAT(report["accuracy_note"].get<std::string>(), HasSubstr("at most 20 locators"));
 }
 
 TEST_F(FixtureCli, GravityAloneThatPullsThePartAwayHasNoClampPlan) {

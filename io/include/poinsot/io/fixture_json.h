@@ -65,6 +65,7 @@ std::vector<Fixture_load<D>> read_fixture_loads(const std::string& path, const E
 struct Fixture_report {
   Locating_analysis analysis;
   std::optional<Locating_accuracy> accuracy;  ///< nothing when the layout is not deterministic
+  std::string accuracy_note;                  ///< why there is no accuracy (printed as `accuracy_note`)
   Clamp_plan clamp;
   std::vector<std::string> load_names;
 };
