@@ -5,6 +5,7 @@
 /// markers and friction cones (`--out best.glb|.gltf|.ply`). Exit 0, or 2 for bad input.
 
 #include "command_registry.h"
+#include "json_output.h"
 #include "options.h"
 #include "progress.h"
 
@@ -50,8 +51,6 @@ struct Contacts_arguments {
   std::size_t top = 0;
   bool no_self_check = false;
 };
-
-nlohmann::json vector_json(const Vector3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
 
 void put_quality(nlohmann::json& line, const char* key, const std::optional<double>& value) {
   if (value && std::isfinite(*value)) line[key] = *value;
@@ -244,16 +243,8 @@ int run_contacts(const Contacts_arguments& args) {
     if (!args.support_normal.empty()) {
       if (args.support_normal.size() != 3) throw Error("--support-normal needs three numbers");
       normal = {args.support_normal[0], args.support_normal[1], args.support_normal[2]};
-      if (!(normal.norm() > 0.0) || !normal.allFinite()) throw Error("--support-normal must be non-zero and finite");
     }
-    normal.normalize();
-    // the support plane touches the mesh at its lowest point along the normal
-    Support_plane plane;
-    plane.normal = normal;
-    plane.point = loaded.mesh.vertices.front();
-    for (const Vector3& p : loaded.mesh.vertices)
-      if (p.dot(normal) < plane.point.dot(normal)) plane.point = p;
-    options.support = plane;
+    options.support = lowest_support_plane(loaded.mesh, normal);
     options.min_support_distance = args.support_distance;
   }
 

@@ -7,6 +7,7 @@
 /// 2 for bad input.
 
 #include "command_registry.h"
+#include "json_output.h"
 #include "options.h"
 #include "progress.h"
 
@@ -52,8 +53,6 @@ double unit_scale(const std::string& units) {
   if (units == "m") return 1000.0;
   throw Error("--units: '" + units + "' is not mm, cm or m");
 }
-
-nlohmann::json vector_json(const Vector3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
 
 /// the problem field: exactly what `poinsot check3d` reads (io/grasp_json.h)
 nlohmann::json problem_json(const Planned_grasp& grasp) {
@@ -124,7 +123,7 @@ nlohmann::json grasp_json(const Hand& hand, const Planned_grasp& grasp, std::siz
           {"closure", std::string(closure_name(grasp.fc1.closure))},
           {"exact", grasp.fc1.exact},
           {"quality", quality},
-          {"palm", {{"position", vector_json(grasp.hand.palm.translation())},
+          {"palm", {{"position", vector_json(Vector3(grasp.hand.palm.translation()))},
                     {"quaternion", {rotation.w(), rotation.x(), rotation.y(), rotation.z()}}}},
           {"dofs", dofs},
           {"joints", joints},

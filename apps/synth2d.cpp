@@ -4,6 +4,7 @@
 /// why), 2 for bad input.
 
 #include "command_registry.h"
+#include "json_output.h"
 #include "options.h"
 #include "progress.h"
 
@@ -56,10 +57,6 @@ Boundary_interval parse_interval(const std::string& text, const std::string& wha
   if (colon == std::string::npos) throw Error(what + ": '" + text + "' is not BEGIN:END");
   return {number_from_text(text.substr(0, colon), what), number_from_text(text.substr(colon + 1), what)};
 }
-
-nlohmann::json vector_json(const Vector2& v) { return nlohmann::json::array({v.x(), v.y()}); }
-
-nlohmann::json number_or_null(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }
 
 nlohmann::json qualities_json(const Planar_layout& layout) {
   nlohmann::json q = nlohmann::json::object();

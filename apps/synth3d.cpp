@@ -6,6 +6,7 @@
 /// proof), 2 for bad input.
 
 #include "command_registry.h"
+#include "json_output.h"
 #include "options.h"
 #include "progress.h"
 
@@ -97,10 +98,6 @@ void add_region(const std::string& text, const Loaded_mesh& loaded, Surface_cons
   }
   (void)loaded;
 }
-
-nlohmann::json vector_json(const Vector3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
-
-nlohmann::json number_or_null(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }
 
 /// the problem: exactly what `poinsot check3d` reads (io/grasp_json.h)
 nlohmann::json problem_json(const Spatial_layout& layout, int cone_edges, std::size_t rank) {
@@ -278,16 +275,8 @@ int run_synth3d(const Synth3d_arguments& args) {
     Vector3 normal = Vector3::UnitZ();
     if (!args.support_normal.empty()) {
       normal = {args.support_normal[0], args.support_normal[1], args.support_normal[2]};
-      if (!(normal.norm() > 0.0) || !normal.allFinite()) throw Error("--support-normal must be non-zero and finite");
     }
-    normal.normalize();
-    // the support plane touches the mesh at its lowest point along the normal
-    Support_plane plane;
-    plane.normal = normal;
-    plane.point = loaded.mesh.vertices.front();
-    for (const Vector3& p : loaded.mesh.vertices)
-      if (p.dot(normal) < plane.point.dot(normal)) plane.point = p;
-    options.constraints.support = plane;
+    options.constraints.support = lowest_support_plane(loaded.mesh, normal);
     options.constraints.min_support_distance = *args.support_distance;
   } else if (!args.support_normal.empty()) {
     throw Error("--support-normal needs --support-distance D");

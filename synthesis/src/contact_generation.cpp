@@ -89,6 +89,17 @@ bool ranks_before(const Contact_candidate& a, const Contact_candidate& b, Contac
   return a.index < b.index;
 }
 
+Support_plane lowest_support_plane(const Triangle_mesh& mesh, const Vector3& normal) {
+  if (!(normal.norm() > 0.0) || !normal.allFinite()) throw Error("--support-normal must be non-zero and finite");
+  if (mesh.vertices.empty()) throw Error("support plane: the mesh has no vertex");
+  Support_plane plane;
+  plane.normal = normal.normalized();
+  plane.point = mesh.vertices.front();
+  for (const Vector3& p : mesh.vertices)
+    if (p.dot(plane.normal) < plane.point.dot(plane.normal)) plane.point = p;
+  return plane;
+}
+
 std::string_view contact_kind_name(Contact_kind kind) {
   switch (kind) {
     case Contact_kind::three_ray: return "three-ray";

@@ -50,6 +50,11 @@ struct Support_plane {
   Vector3 normal = Vector3::UnitZ();
 };
 
+/// returns the support plane with unit normal along `normal` that touches the mesh from below
+/// (through its lowest vertex along `normal`). Throws `Error` for a zero or non-finite normal
+/// or a mesh without vertices.
+[[nodiscard]] Support_plane lowest_support_plane(const Triangle_mesh& mesh, const Vector3& normal);
+
 /// Options of `generate_contacts`, with their defaults.
 struct Contact_generation_options {
   Contact_kind kind = Contact_kind::three_ray;
