@@ -21,18 +21,13 @@ void Point_grid::build(const std::vector<Vector3>& points, double cell_size) {
     low = low.cwiseMin(p);
     high = high.cwiseMax(p);
   }
-  m_origin = low;
-  // at most about 64^3 cells
-  m_cell = std::max(cell_size, (high - low).maxCoeff() / 64.0);
-  if (!(m_cell > 0.0)) m_cell = 1.0;
-  for (int k = 0; k < 3; ++k) m_dims[k] = 1 + static_cast<int>(std::floor((high[k] - low[k]) / m_cell));
-  const std::size_t cells = static_cast<std::size_t>(m_dims[0]) * m_dims[1] * m_dims[2];
+  m_frame.fit(low, high, cell_size);
+  const std::size_t cells = m_frame.cell_count();
   std::vector<std::size_t> cell_of(points.size());
   m_start.assign(cells + 1, 0);
   for (std::size_t i = 0; i < points.size(); ++i) {
-    std::array<int, 3> c;
-    for (int k = 0; k < 3; ++k) c[k] = std::clamp(cell_coordinate(points[i][k], k), 0, m_dims[k] - 1);
-    cell_of[i] = (static_cast<std::size_t>(c[0]) * m_dims[1] + c[1]) * m_dims[2] + c[2];
+    const Vector3& p = points[i];
+    cell_of[i] = m_frame.index(m_frame.clamped(p[0], 0), m_frame.clamped(p[1], 1), m_frame.clamped(p[2], 2));
     ++m_start[cell_of[i] + 1];
   }
   for (std::size_t c = 0; c < cells; ++c) m_start[c + 1] += m_start[c];
@@ -41,13 +36,13 @@ void Point_grid::build(const std::vector<Vector3>& points, double cell_size) {
   for (std::size_t i = 0; i < points.size(); ++i) m_order[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
   m_cells.clear();
   m_cell_index.assign(cells, -1);
-  for (int x = 0; x < m_dims[0]; ++x)
-    for (int y = 0; y < m_dims[1]; ++y)
-      for (int z = 0; z < m_dims[2]; ++z) {
-        const std::size_t c = (static_cast<std::size_t>(x) * m_dims[1] + y) * m_dims[2] + z;
+  for (int x = 0; x < m_frame.dims[0]; ++x)
+    for (int y = 0; y < m_frame.dims[1]; ++y)
+      for (int z = 0; z < m_frame.dims[2]; ++z) {
+        const std::size_t c = m_frame.index(x, y, z);
         if (m_start[c] == m_start[c + 1]) continue;
         m_cell_index[c] = static_cast<std::int32_t>(m_cells.size());
-        m_cells.push_back({m_origin + m_cell * Vector3(x + 0.5, y + 0.5, z + 0.5), m_start[c], m_start[c + 1]});
+        m_cells.push_back({m_frame.origin + m_frame.cell * Vector3(x + 0.5, y + 0.5, z + 0.5), m_start[c], m_start[c + 1]});
       }
 }
 
@@ -60,18 +55,15 @@ void Segment_grid::build(const std::vector<Feature_edge>& edges, double cell_siz
     low = low.cwiseMin(e.a).cwiseMin(e.b);
     high = high.cwiseMax(e.a).cwiseMax(e.b);
   }
-  m_origin = low;
-  m_cell = std::max(cell_size, (high - low).maxCoeff() / 64.0);
-  if (!(m_cell > 0.0)) m_cell = 1.0;
-  for (int k = 0; k < 3; ++k) m_dims[k] = 1 + static_cast<int>(std::floor((high[k] - low[k]) / m_cell));
-  const std::size_t cells = static_cast<std::size_t>(m_dims[0]) * m_dims[1] * m_dims[2];
+  m_frame.fit(low, high, cell_size);
+  const std::size_t cells = m_frame.cell_count();
   std::vector<std::vector<std::uint32_t>> lists(cells);
   for (std::size_t i = 0; i < edges.size(); ++i) {
     const Vector3 a = edges[i].a.cwiseMin(edges[i].b), b = edges[i].a.cwiseMax(edges[i].b);
-    for (int x = clamped(a[0], 0); x <= clamped(b[0], 0); ++x)
-      for (int y = clamped(a[1], 1); y <= clamped(b[1], 1); ++y)
-        for (int z = clamped(a[2], 2); z <= clamped(b[2], 2); ++z)
-          lists[(static_cast<std::size_t>(x) * m_dims[1] + y) * m_dims[2] + z].push_back(static_cast<std::uint32_t>(i));
+    for (int x = m_frame.clamped(a[0], 0); x <= m_frame.clamped(b[0], 0); ++x)
+      for (int y = m_frame.clamped(a[1], 1); y <= m_frame.clamped(b[1], 1); ++y)
+        for (int z = m_frame.clamped(a[2], 2); z <= m_frame.clamped(b[2], 2); ++z)
+          lists[m_frame.index(x, y, z)].push_back(static_cast<std::uint32_t>(i));
   }
   m_start.assign(cells + 1, 0);
   for (std::size_t c = 0; c < cells; ++c) {
