@@ -20,6 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -62,9 +63,26 @@ struct Synth3d_arguments {
   std::string out;
 };
 
-/// adds one `--region` to the constraints: cone:X,Y,Z,DEG | box:X0,Y0,Z0,X1,Y1,Z1 | faces:A[-B],...
-void add_region(const std::string& text, const Loaded_mesh& loaded, Surface_constraints& constraints,
-                std::vector<std::pair<long long, long long>>& face_ranges) {
+/// The triangle selections of `--region`: one mask per kind given (faces, group, material),
+/// each the union of its regions; the allowed triangles are in every mask.
+struct Triangle_regions {
+  std::vector<std::pair<long long, long long>> face_ranges;
+  std::vector<std::string> groups;
+  std::vector<std::string> materials;
+};
+
+/// splits "A,B,C" into its non-empty items.
+std::vector<std::string> comma_items(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream stream(text);
+  for (std::string item; std::getline(stream, item, ',');)
+    if (!item.empty()) items.push_back(item);
+  return items;
+}
+
+/// adds one `--region` to the constraints: cone:X,Y,Z,DEG | box:X0,Y0,Z0,X1,Y1,Z1 |
+/// faces:A[-B],... | group:NAME,... | material:NAME,...
+void add_region(const std::string& text, Surface_constraints& constraints, Triangle_regions& regions) {
   const auto colon = text.find(':');
   const std::string kind = colon == std::string::npos ? text : text.substr(0, colon);
   const std::string body = colon == std::string::npos ? std::string() : text.substr(colon + 1);
@@ -83,20 +101,49 @@ void add_region(const std::string& text, const Loaded_mesh& loaded, Surface_cons
     if (!(box.min.array() <= box.max.array()).all()) throw Error(what + ": a minimum corner exceeds the maximum");
     constraints.boxes.push_back(box);
   } else if (kind == "faces") {
-    std::stringstream stream(body);
-    for (std::string item; std::getline(stream, item, ',');) {
+    const std::vector<std::string> items = comma_items(body);
+    for (const std::string& item : items) {
       const auto dash = item.find('-', 1);
       const double first = number_from_text(dash == std::string::npos ? item : item.substr(0, dash), what);
       const double last = dash == std::string::npos ? first : number_from_text(item.substr(dash + 1), what);
       if (first != std::floor(first) || last != std::floor(last) || first < 0 || last < first)
         throw Error(what + ": '" + item + "' is not a face number or a range A-B of the file's faces");
-      face_ranges.emplace_back(static_cast<long long>(first), static_cast<long long>(last));
+      regions.face_ranges.emplace_back(static_cast<long long>(first), static_cast<long long>(last));
     }
-    if (face_ranges.empty()) throw Error(what + ": no face given");
+    if (items.empty()) throw Error(what + ": no face given");
+  } else if (kind == "group" || kind == "material") {
+    const std::vector<std::string> names = comma_items(body);
+    if (names.empty()) throw Error(what + ": no name given");
+    std::vector<std::string>& list = kind == "group" ? regions.groups : regions.materials;
+    list.insert(list.end(), names.begin(), names.end());
   } else {
-    throw Error(what + ": the kind must be cone, box or faces");
+    throw Error(what + ": the kind must be cone, box, faces, group or material");
   }
-  (void)loaded;
+}
+
+/// puts in `constraints.triangles` the triangles of `loaded` allowed by the face, group and
+/// material regions (none given: no restriction). Throws `Error` when they leave no triangle.
+void select_triangles(const Triangle_regions& regions, const Loaded_mesh& loaded, Surface_constraints& constraints) {
+  std::vector<std::vector<bool>> masks;
+  if (!regions.face_ranges.empty()) {
+    std::vector<bool>& mask = masks.emplace_back(loaded.mesh.size(), false);
+    for (std::uint32_t t = 0; t < loaded.mesh.size(); ++t) {
+      const long long face = t < loaded.source_triangle.size() ? loaded.source_triangle[t] : t;
+      mask[t] = std::any_of(regions.face_ranges.begin(), regions.face_ranges.end(),
+                            [&](const auto& range) { return face >= range.first && face <= range.second; });
+    }
+    if (std::none_of(mask.begin(), mask.end(), [](bool b) { return b; }))
+      throw Error("--region faces: no face of the mesh file has those numbers");
+  }
+  if (!regions.groups.empty()) masks.push_back(triangles_named(loaded, Part_name::group, regions.groups, "--region group"));
+  if (!regions.materials.empty())
+    masks.push_back(triangles_named(loaded, Part_name::material, regions.materials, "--region material"));
+  if (masks.empty()) return;
+  for (std::uint32_t t = 0; t < loaded.mesh.size(); ++t)
+    if (std::all_of(masks.begin(), masks.end(), [&](const std::vector<bool>& mask) { return mask[t]; }))
+      constraints.triangles.push_back(t);
+  if (constraints.triangles.empty())
+    throw Error("--region: the face, group and material regions have no triangle in common");
 }
 
 /// the problem: exactly what `poinsot check3d` reads (io/grasp_json.h)
@@ -149,6 +196,11 @@ nlohmann::json layout_json(const Spatial_layout& layout, const Loaded_mesh& load
          {"mesh_triangle", t},
          {"barycentric", {1.0 - c.location.where.u - c.location.where.v, c.location.where.u, c.location.where.v}},
          {"role", std::string(contact_role_name(c.role))}});
+    if (t < loaded.triangle_part.size()) {
+      const Mesh_part& part = loaded.parts[loaded.triangle_part[t]];
+      contacts.back()["group"] = part.group;
+      contacts.back()["material"] = part.material;
+    }
   }
   nlohmann::json out = {{"rank", rank},
                         {"objective", number_or_null(layout.objective)},
@@ -259,18 +311,9 @@ int run_synth3d(const Synth3d_arguments& args) {
   const Loaded_mesh loaded = load_mesh(args.mesh, load_options);
   for (const std::string& obstacle : args.obstacles)
     options.constraints.obstacles.push_back(load_mesh(obstacle, load_options).mesh);
-  std::vector<std::pair<long long, long long>> face_ranges;
-  for (const std::string& region : args.regions) add_region(region, loaded, options.constraints, face_ranges);
-  if (!face_ranges.empty()) {
-    for (std::uint32_t t = 0; t < loaded.mesh.size(); ++t) {
-      const long long face = t < loaded.source_triangle.size() ? loaded.source_triangle[t] : t;
-      if (std::any_of(face_ranges.begin(), face_ranges.end(),
-                      [&](const auto& range) { return face >= range.first && face <= range.second; }))
-        options.constraints.triangles.push_back(t);
-    }
-    if (options.constraints.triangles.empty())
-      throw Error("--region faces: no face of the mesh file has those numbers");
-  }
+  Triangle_regions triangle_regions;
+  for (const std::string& region : args.regions) add_region(region, options.constraints, triangle_regions);
+  select_triangles(triangle_regions, loaded, options.constraints);
   if (args.support_distance) {
     Vector3 normal = Vector3::UnitZ();
     if (!args.support_normal.empty()) {
@@ -379,7 +422,8 @@ const Command_registration registration{
       command.add_option("--region", args->regions,
                          "allowed region (repeatable; a union within a kind, an intersection across kinds): "
                          "cone:X,Y,Z,DEG (outward normal within DEG of X,Y,Z), box:X0,Y0,Z0,X1,Y1,Z1, "
-                         "faces:A-B,C,... (the file's face numbers)");
+                         "faces:A-B,C,... (the file's face numbers), group:NAME,... (OBJ g/o names, node or mesh "
+                         "names), material:NAME,...");
       command.add_option("--min-spacing", args->min_spacing, "least distance between two contacts");
       command.add_option(
           "--edge-margin", args->edge_margin,

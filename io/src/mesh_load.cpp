@@ -17,9 +17,11 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <tuple>
 
 namespace poinsot {
 namespace {
@@ -307,6 +309,7 @@ void check_scene(const aiScene* scene, const std::string& path) {
 struct Placed_mesh {
   unsigned mesh;
   Eigen::Matrix4d transform;
+  const aiNode* node;  ///< the node that places it
 };
 
 /// returns the meshes the nodes place, depth first (a node's meshes, then its children),
@@ -330,7 +333,7 @@ std::vector<Placed_mesh> placed_meshes(const aiScene* scene, const std::string& 
       if (m >= scene->mNumMeshes)
         throw Error(path + ": cannot read mesh: a node names mesh " + std::to_string(m) + " of " +
                     std::to_string(scene->mNumMeshes));
-      placed.push_back({m, world});
+      placed.push_back({m, world, visit.node});
     }
     if (visit.node->mNumChildren > 0 && !visit.node->mChildren) continue;
     for (unsigned i = visit.node->mNumChildren; i-- > 0;)
@@ -339,11 +342,48 @@ std::vector<Placed_mesh> placed_meshes(const aiScene* scene, const std::string& 
   return placed;
 }
 
+/// returns the names of the part `node` places from `mesh` (control characters replaced by
+/// '?', so that messages listing them stay on one line).
+Mesh_part part_of(const aiScene* scene, const aiMesh& mesh, const aiNode& node) {
+  auto clean = [](const aiString& name) {
+    std::string text(name.C_Str());
+    for (char& c : text)
+      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+    return text;
+  };
+  Mesh_part part{clean(node.mName), clean(mesh.mName), {}};
+  if (scene->mMaterials && mesh.mMaterialIndex < scene->mNumMaterials && scene->mMaterials[mesh.mMaterialIndex]) {
+    aiString material;
+    if (scene->mMaterials[mesh.mMaterialIndex]->Get(AI_MATKEY_NAME, material) == aiReturn_SUCCESS)
+      part.material = clean(material);
+  }
+  return part;
+}
+
+/// The parts met so far, each listed once (a map, since a hostile file may have millions).
+class Part_table {
+ public:
+  explicit Part_table(std::vector<Mesh_part>& parts) : parts_(parts) {}
+  /// returns the index of `part`, appending it when it is new.
+  std::uint32_t index(Mesh_part part) {
+    auto key = std::make_tuple(part.group, part.mesh, part.material);
+    const auto [entry, added] = index_.try_emplace(std::move(key), static_cast<std::uint32_t>(parts_.size()));
+    if (added) parts_.push_back(std::move(part));
+    return entry->second;
+  }
+
+ private:
+  std::vector<Mesh_part>& parts_;
+  std::map<std::tuple<std::string, std::string, std::string>, std::uint32_t> index_;
+};
+
 /// What a reader gives `load_mesh`: the welded triangles, the file's face of each, and
 /// what it ignored or converted.
 struct Read_mesh {
   Triangle_mesh mesh;
   std::vector<std::uint32_t> source_face;
+  std::vector<Mesh_part> parts;              ///< the file's named parts (none for binary STL)
+  std::vector<std::uint32_t> triangle_part;  ///< each triangle's index in `parts`
   std::size_t ignored = 0;  ///< points and lines
   std::vector<std::string> warnings;
   Mesh_stage_seconds seconds;
@@ -427,11 +467,14 @@ void read_with_assimp(const std::string& path, const Mesh_load_options& options,
     if (scene->mMeshes[item.mesh]) total_faces += scene->mMeshes[item.mesh]->mNumFaces;
   reserve_huge(mesh.triangles, total_faces);
   reserve_huge(source_face, total_faces);
+  reserve_huge(read.triangle_part, total_faces);
+  Part_table parts(read.parts);
   Vertex_welder welder(mesh.vertices);
   std::vector<std::uint32_t> welded;
   for (const Placed_mesh& item : placed) {
     const aiMesh* source = scene->mMeshes[item.mesh];
     if (!source) continue;
+    const std::uint32_t part = parts.index(part_of(scene, *source, *item.node));
     // a mirroring transform reverses the winding, which turns the triangles back
     const bool identity = item.transform.isIdentity(0.0);
     const Eigen::Matrix4d transform = options.scale * item.transform;
@@ -458,6 +501,7 @@ void read_with_assimp(const std::string& path, const Mesh_load_options& options,
       mesh.triangles.push_back(triangle);
       const std::uint32_t local_face = file_face[item.mesh].empty() ? f : file_face[item.mesh][f];
       source_face.push_back(local_face == none ? none : face_offset[item.mesh] + local_face);
+      read.triangle_part.push_back(part);
     }
   }
   seconds.weld = seconds_since(start);
@@ -553,6 +597,11 @@ Loaded_mesh load_mesh(const std::string& path, const Mesh_load_options& options)
   report_float_precision(mesh, read.warnings);
 
   Loaded_mesh loaded = prepare_mesh(std::move(mesh), options, path);
+  if (!read.parts.empty()) {
+    loaded.parts = std::move(read.parts);
+    loaded.triangle_part.reserve(loaded.source_triangle.size());
+    for (const std::uint32_t index : loaded.source_triangle) loaded.triangle_part.push_back(read.triangle_part[index]);
+  }
   for (std::uint32_t& index : loaded.source_triangle) index = read.source_face[index];
   loaded.seconds.import = read.seconds.import;
   loaded.seconds.weld = read.seconds.weld;
@@ -561,6 +610,40 @@ Loaded_mesh load_mesh(const std::string& path, const Mesh_load_options& options)
     loaded.report.warnings.push_back(std::to_string(read.ignored) + " points or lines ignored (not surfaces)");
   loaded.report.warnings.insert(loaded.report.warnings.end(), read.warnings.begin(), read.warnings.end());
   return loaded;
+}
+
+std::vector<bool> triangles_named(const Loaded_mesh& loaded, Part_name kind, std::span<const std::string> names,
+                                  const std::string& where) {
+  const char* kind_name = kind == Part_name::group ? "group" : "material";
+  if (loaded.parts.empty())
+    throw Error(where + ": the mesh file names no " + kind_name + "s (binary STL has none)");
+  auto matches = [&](const Mesh_part& part, const std::string& name) {
+    return kind == Part_name::group ? part.group == name || part.mesh == name : part.material == name;
+  };
+  std::vector<bool> part_selected(loaded.parts.size(), false);
+  for (const std::string& name : names) {
+    bool found = false;
+    for (std::size_t p = 0; p < loaded.parts.size(); ++p)
+      if (matches(loaded.parts[p], name)) part_selected[p] = found = true;
+    if (found) continue;
+    std::vector<std::string> known;
+    for (const Mesh_part& part : loaded.parts) {
+      for (const std::string* known_name : kind == Part_name::group
+                                               ? std::vector<const std::string*>{&part.group, &part.mesh}
+                                               : std::vector<const std::string*>{&part.material})
+        if (!known_name->empty() && std::find(known.begin(), known.end(), *known_name) == known.end())
+          known.push_back(*known_name);
+    }
+    std::string list;
+    for (std::size_t k = 0; k < known.size() && k < 20; ++k) list += (k ? ", '" : "'") + known[k] + "'";
+    if (known.size() > 20) list += ", ...";
+    throw Error(where + ": the mesh has no " + kind_name + " '" + name + "'" +
+                (known.empty() ? std::string(" (it names none)") : " (it has " + list + ")"));
+  }
+  std::vector<bool> selected(loaded.mesh.size(), false);
+  for (std::size_t t = 0; t < loaded.triangle_part.size() && t < selected.size(); ++t)
+    selected[t] = part_selected[loaded.triangle_part[t]];
+  return selected;
 }
 
 }  // namespace poinsot

@@ -191,6 +191,69 @@ TEST(MeshIo, SourceTrianglesAreTheFilesFaceNumbers) {
   EXPECT_EQ(tetrahedron.source_triangle, (std::vector<std::uint32_t>{0, 3, 4, 5}));
 }
 
+/// a unit cube in OBJ with groups (bottom, top, sides) and materials (steel, rubber); the
+/// sides group has both materials, so assimp splits it into two meshes
+const char* grouped_cube_obj =
+    "mtllib grouped.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\no body\n"
+    "g bottom\nusemtl steel\nf 1 4 3 2\ng top\nusemtl rubber\nf 5 6 7 8\ng sides\nusemtl steel\nf 1 2 6 5\n"
+    "f 2 3 7 6\nusemtl rubber\nf 3 4 8 7\nf 4 1 5 8\n";
+
+/// returns the outward unit normal of triangle `t`
+Vector3 outward_normal(const Triangle_mesh& mesh, std::size_t t) {
+  const auto& [a, b, c] = mesh.triangles[t];
+  return (mesh.vertices[b] - mesh.vertices[a]).cross(mesh.vertices[c] - mesh.vertices[a]).normalized();
+}
+
+TEST(MeshIo, GroupsAndMaterialsNameTheirTriangles) {
+  write_text(temporary_path("grouped.mtl"), "newmtl steel\nKd 0.5 0.5 0.5\nnewmtl rubber\nKd 0.1 0.1 0.1\n");
+  const std::string path = temporary_path("grouped.obj");
+  write_text(path, grouped_cube_obj);
+  const Loaded_mesh cube = load_mesh(path);
+  ASSERT_EQ(cube.mesh.size(), 12u);
+  ASSERT_EQ(cube.triangle_part.size(), 12u);
+  ASSERT_EQ(cube.parts.size(), 4u);
+  auto count = [](const std::vector<bool>& mask) { return std::count(mask.begin(), mask.end(), true); };
+  const std::vector<std::string> top{"top"}, sides{"sides"}, rubber{"rubber"}, steel_and_top{"steel", "top"};
+  const std::vector<bool> top_mask = triangles_named(cube, Part_name::group, top, "test");
+  EXPECT_EQ(count(top_mask), 2);
+  for (std::size_t t = 0; t < 12; ++t) {
+    if (top_mask[t]) {
+      EXPECT_GT(outward_normal(cube.mesh, t).z(), 0.999);
+    }
+  }
+  // the sides group covers both of its per-material meshes
+  EXPECT_EQ(count(triangles_named(cube, Part_name::group, sides, "test")), 8);
+  // rubber: the top and the faces y = 1 and x = 0
+  const std::vector<bool> rubber_mask = triangles_named(cube, Part_name::material, rubber, "test");
+  EXPECT_EQ(count(rubber_mask), 6);
+  for (std::size_t t = 0; t < 12; ++t) {
+    const Vector3 n = outward_normal(cube.mesh, t);
+    EXPECT_EQ(rubber_mask[t], n.z() > 0.999 || n.y() > 0.999 || n.x() < -0.999) << t;
+  }
+  // a name the file does not have: one line listing the names it has
+  try {
+    (void)triangles_named(cube, Part_name::material, steel_and_top, "--region material");
+    FAIL() << "no error for an unknown material";
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("--region material: the mesh has no material 'top'"), std::string::npos) << message;
+    EXPECT_NE(message.find("'steel'"), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos);
+  }
+  // binary STL names no parts
+  const std::string stl = temporary_path("unnamed.stl");
+  std::string binary(80, ' ');
+  const std::uint32_t one = 1;
+  binary.append(reinterpret_cast<const char*>(&one), 4);
+  const float record[12] = {0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0};
+  binary.append(reinterpret_cast<const char*>(record), sizeof record);
+  binary.append(2, '\0');
+  write_text(stl, binary);
+  const Loaded_mesh unnamed = load_mesh(stl);
+  EXPECT_TRUE(unnamed.parts.empty());
+  EXPECT_THROW((void)triangles_named(unnamed, Part_name::group, top, "test"), Error);
+}
+
 TEST(MeshIo, UnitConversionsAreReported) {
   // assimp applies Collada's <unit meter="0.01"> and <up_axis> to the root node
   const Loaded_mesh duck = load_mesh(models + "/Collada/duck.dae");

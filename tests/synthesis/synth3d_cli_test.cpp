@@ -147,6 +147,46 @@ TEST_F(Synth3dCli, RegionsAndSpacingOnTheCommandLine) {
   }
 }
 
+TEST_F(Synth3dCli, RegionsByGroupAndMaterialNamedInTheFile) {
+  // a unit cube whose groups are bottom, top and sides, materials steel (bottom, x = 1 and
+  // y = 0 sides) and rubber (top, y = 1 and x = 0 sides)
+  std::ofstream(m_dir / "parts.mtl") << "newmtl steel\nKd 0.5 0.5 0.5\nnewmtl rubber\nKd 0.1 0.1 0.1\n";
+  const std::string mesh = (m_dir / "parts.obj").string();
+  std::ofstream(mesh) << "mtllib parts.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\n"
+                         "v 0 1 1\ng bottom\nusemtl steel\nf 1 4 3 2\ng top\nusemtl rubber\nf 5 6 7 8\ng sides\n"
+                         "usemtl steel\nf 1 2 6 5\nf 2 3 7 6\nusemtl rubber\nf 3 4 8 7\nf 4 1 5 8\n";
+  // top and bottom only: every contact pushes along z
+  const testing::Cli_run caps = run("synth3d '" + mesh + "' --contacts 4 --region group:top,bottom --top 2" + quick);
+  ASSERT_EQ(caps.status, 0) << caps.err;
+  for (const nlohmann::json& layout : nlohmann::json::parse(caps.out)["layouts"]) {
+    for (const nlohmann::json& contact : layout["problem"]["contacts"])
+      EXPECT_NEAR(std::abs(contact["normal"][2].get<double>()), 1.0, 1e-12) << contact;
+    // each contact names its part: the top is rubber, the bottom steel
+    for (const nlohmann::json& contact : layout["contacts"]) {
+      const bool top = contact["point"][2].get<double>() > 0.5;
+      EXPECT_EQ(contact["group"], top ? "top" : "bottom") << contact;
+      EXPECT_EQ(contact["material"], top ? "rubber" : "steel") << contact;
+    }
+  }
+  // the sides group intersected with steel: the faces x = 1 and y = 0 only, whose inward
+  // normals (-x, +y) cannot push the cube along +x: no force closure (exit 3), where the
+  // sides alone (their union with steel would too) allow one
+  const testing::Cli_run steel_sides =
+      run("synth3d '" + mesh + "' --contacts 4 --region group:sides --region material:steel" + quick);
+  EXPECT_EQ(steel_sides.status, 3) << steel_sides.out << steel_sides.err;
+  EXPECT_EQ(run("synth3d '" + mesh + "' --contacts 4 --region group:sides" + quick).status, 0);
+  // a name the file lacks and an empty intersection are bad input
+  for (const std::string& region : {std::string("group:handle"), std::string("material:wood"),
+                                    std::string("group:top --region material:steel"), std::string("group:")}) {
+    const testing::Cli_run r = run("synth3d '" + mesh + "' --contacts 4 --region " + region + quick);
+    EXPECT_EQ(r.status, 2) << region << "\n" << r.err;
+    EXPECT_TRUE(r.out.empty()) << region;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << region << "\n" << r.err;
+  }
+  const testing::Cli_run unknown = run("synth3d '" + mesh + "' --contacts 4 --region group:handle" + quick);
+  EXPECT_NE(unknown.err.find("no group 'handle' (it has 'bottom', 'top', 'sides'"), std::string::npos) << unknown.err;
+}
+
 TEST_F(Synth3dCli, BadOptionsExitTwoWithOneLine) {
   const std::string mesh = cube();
   for (const std::string& arguments : {std::string("synth3d '") + mesh + "' --contacts 0",

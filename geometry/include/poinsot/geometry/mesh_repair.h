@@ -59,6 +59,17 @@ struct Mesh_stage_seconds {
   double properties = 0.0;         ///< mass properties, volume, origin and `r_max`
 };
 
+/// A named part of a mesh file: the triangles that one node of the file places from one of
+/// its meshes with one material. OBJ: `group` is the `g` (or `o`) name, `material` the
+/// `usemtl` name; glTF, Collada, FBX, ...: the node's and the mesh's names. Empty strings for
+/// what the file does not name.
+struct Mesh_part {
+  std::string group;     ///< name of the node that places the triangles
+  std::string mesh;      ///< name of the file's mesh (assimp names an OBJ group's per-material meshes)
+  std::string material;  ///< name of the material
+  friend bool operator==(const Mesh_part&, const Mesh_part&) = default;
+};
+
 /// A validated mesh with the quantities the grasp tests need (what `prepare_mesh` and io's
 /// `load_mesh` return).
 struct Loaded_mesh {
@@ -73,6 +84,11 @@ struct Loaded_mesh {
   /// to `prepare_mesh`, or (io's `load_mesh`) in the file, faces numbered in the file's order
   /// (mesh after mesh as assimp lists them; a polygon's triangles share the polygon's index)
   std::vector<std::uint32_t> source_triangle;
+  /// (io's `load_mesh`) the file's named parts, each listed once; empty when the format names
+  /// none (binary STL, `prepare_mesh`)
+  std::vector<Mesh_part> parts;
+  /// for each triangle of `mesh`, its index in `parts` (empty when `parts` is)
+  std::vector<std::uint32_t> triangle_part;
   Mesh_stage_seconds seconds;  ///< time spent in each stage
 };
 

@@ -30,6 +30,19 @@ struct Mesh_load_options : Mesh_repair_options {
 /// assimp allocate or loop for minutes).
 Loaded_mesh load_mesh(const std::string& path, const Mesh_load_options& options = {});
 
+/// Which name of a mesh part (`Mesh_part`) a selection matches.
+enum class Part_name {
+  group,     ///< the part's group: the name of the node that places it, or of its mesh
+  material,  ///< the part's material name
+};
+
+/// returns, for each triangle of `loaded.mesh`, whether its part (`Loaded_mesh::parts`) has
+/// one of `names` as its group or material (exact, case-sensitive comparison). Throws `Error`
+/// naming `where` when a name belongs to no part (the message lists the names the file has,
+/// up to 20) or when the file names no parts at all (binary STL).
+[[nodiscard]] std::vector<bool> triangles_named(const Loaded_mesh& loaded, Part_name kind,
+                                                std::span<const std::string> names, const std::string& where);
+
 /// Options of the written markers (sizes in model units; 0 = automatic from the mesh size).
 struct Marker_options {
   double marker_radius = 0.0;  ///< contact sphere radius; default 1.5 % of the bounding-box diagonal
