@@ -57,6 +57,7 @@ struct Synth3d_arguments {
   int moves = 0;
   double cooling = 0.95;
   int stagnation = Annealing_schedule{}.stagnation_steps;
+  int polish = Spatial_synthesis_options{}.polish_evaluations;
   long long max_evaluations = 0;
   double scale = 1.0;
   bool no_self_check = false;
@@ -213,6 +214,10 @@ nlohmann::json layout_json(const Spatial_layout& layout, const Loaded_mesh& load
                         {"problem", problem_json(layout, cone_edges, rank)},
                         {"chain", layout.chain},
                         {"evaluation", layout.evaluation}};
+  if (layout.annealed_objective) {
+    out["annealed_objective"] = number_or_null(*layout.annealed_objective);
+    out["polish_evaluations"] = layout.polish_evaluations;
+  }
   if (layout.locating) {
     out["locating"] = {{"det_gtg", layout.locating->det_gtg},
                        {"rank", layout.locating->rank},
@@ -294,6 +299,7 @@ int run_synth3d(const Synth3d_arguments& args) {
   options.schedule.moves_per_step = args.moves;
   options.schedule.cooling = args.cooling;
   options.schedule.stagnation_steps = args.stagnation;
+  options.polish_evaluations = args.polish;
   options.schedule.max_evaluations = args.max_evaluations;
   options.constraints.min_spacing = args.min_spacing;
   if (args.edge_margin) {
@@ -462,6 +468,11 @@ const Command_registration registration{
               "--stagnation", args->stagnation,
               "stop a chain after this many steps without a 0.01% gain, 0 to 1e6 (default 30; 0: full schedule)")
           ->check(integer_range<long long>(0, 1000000));
+      command
+          .add_option("--polish", args->polish,
+                      "objective rball: Qhull evaluations of the final local search from each returned layout, 0 to "
+                      "100000 (default 96; 0: none)")
+          ->check(integer_range<long long>(0, 100000));
       command
           .add_option("--max-evaluations", args->max_evaluations,
                       "stop after this many evaluations over all chains, 0 to 1e12 (0: no limit)")

@@ -820,6 +820,62 @@ Spatial_layout finish_layout(const Prepared& prepared, const Archived& archived,
   return layout;
 }
 
+/// returns Qhull's L1 r_ball of the contacts at `locations` (canonical order), -inf when the
+/// hull does not contain the origin strictly.
+double qhull_r_ball(const Prepared& prepared, const Layout_state& locations, Spatial_checker& checker) {
+  std::vector<Contact_3> contacts;
+  for (const Surface_location& location : locations) contacts.push_back(prepared.contact(location));
+  Grasp_3 grasp;
+  grasp.origin = prepared.origin;
+  grasp.r_max = prepared.r_max;
+  for (std::size_t i : canonical_contact_permutation(contacts)) grasp.contacts.push_back(contacts[i]);
+  const Verdict verdict = checker.hull(grasp);
+  const double r = verdict.quality.r_ball_l1.value_or(-std::numeric_limits<double>::infinity());
+  return r > 0.0 ? r : -std::numeric_limits<double>::infinity();
+}
+
+/// the final local search of an r_ball layout on Qhull's value (synth3d.h): deterministic
+/// pattern search over the contacts' tangent planes. Returns the Qhull calls it made.
+int polish_r_ball(const Prepared& prepared, Layout_state& locations, Spatial_checker& checker) {
+  const int budget = prepared.options.polish_evaluations;
+  const double diagonal = prepared.surface->diagonal();
+  const double spacing = prepared.options.constraints.min_spacing;
+  int used = 0;
+  double best = qhull_r_ball(prepared, locations, checker);
+  ++used;
+  for (double step = 0.02 * diagonal; step >= 1e-4 * diagonal && used < budget;) {
+    bool improved = false;
+    for (std::size_t k = 0; k < locations.size() && used < budget; ++k) {
+      const Vector3 t1 = locations[k].normal.unitOrthogonal();
+      const Vector3 t2 = locations[k].normal.cross(t1).normalized();
+      for (const Vector3& direction : {Vector3(t1), Vector3(-t1), Vector3(t2), Vector3(-t2)}) {
+        if (used >= budget) break;
+        const Surface_location moved =
+            prepared.surface->closest(locations[k].point + step * direction, 2.0 * step, locations[k]);
+        if (moved.where.triangle == locations[k].where.triangle && (moved.point - locations[k].point).norm() == 0.0)
+          continue;
+        if (!prepared.allowed(moved)) continue;
+        if (spacing > 0.0 && std::any_of(locations.begin(), locations.end(), [&](const Surface_location& other) {
+              return &other != &locations[k] && (other.point - moved.point).norm() < spacing;
+            }))
+          continue;
+        Layout_state candidate = locations;
+        candidate[k] = moved;
+        const double r = qhull_r_ball(prepared, candidate, checker);
+        ++used;
+        if (r > best) {
+          best = r;
+          locations = std::move(candidate);
+          improved = true;
+          break;
+        }
+      }
+    }
+    if (!improved) step *= 0.5;
+  }
+  return used;
+}
+
 /// merges the chains' archives (chain order), re-checks, ranks and keeps the best `top`.
 void finish(const Prepared& prepared, std::vector<std::vector<Archived>>& archives, Spatial_synthesis_result& result) {
   std::vector<Archived> merged;
@@ -835,17 +891,32 @@ void finish(const Prepared& prepared, std::vector<std::vector<Archived>>& archiv
   if (prepared.options.objective == Spatial_objective::r_ball)
     std::stable_sort(layouts.begin(), layouts.end(),
                      [](const Spatial_layout& a, const Spatial_layout& b) { return a.objective > b.objective; });
-  for (Spatial_layout& layout : layouts) {
-    if (static_cast<int>(result.layouts.size()) >= prepared.options.top) break;
-    if (!layout.fc1.force_closure()) continue;
+  auto repeats = [&](const Spatial_layout& layout) {
     std::vector<Vector3> points;
     for (const Layout_contact& c : layout.contacts) points.push_back(c.location.point);
-    const bool repeated = std::any_of(result.layouts.begin(), result.layouts.end(), [&](const Spatial_layout& kept) {
+    return std::any_of(result.layouts.begin(), result.layouts.end(), [&](const Spatial_layout& kept) {
       std::vector<Vector3> other;
       for (const Layout_contact& c : kept.contacts) other.push_back(c.location.point);
       return hausdorff_distance(points, other) < prepared.distinct;
     });
-    if (!repeated) result.layouts.push_back(std::move(layout));
+  };
+  for (Spatial_layout& layout : layouts) {
+    if (static_cast<int>(result.layouts.size()) >= prepared.options.top) break;
+    if (!layout.fc1.force_closure() || repeats(layout)) continue;
+    if (prepared.options.objective == Spatial_objective::r_ball && prepared.options.polish_evaluations > 0) {
+      Archived polished;
+      for (const Layout_contact& c : layout.contacts) polished.contacts.push_back(c.location);
+      const int used = polish_r_ball(prepared, polished.contacts, checker);
+      polished.chain = layout.chain;
+      polished.evaluation = layout.evaluation;
+      Spatial_layout better = finish_layout(prepared, polished, checker);
+      const double annealed = layout.objective;
+      // kept only when still force closure (the exact verdict), better, and distinct
+      if (better.fc1.force_closure() && better.objective > annealed && !repeats(better)) layout = std::move(better);
+      layout.annealed_objective = annealed;
+      layout.polish_evaluations = used;
+    }
+    result.layouts.push_back(std::move(layout));
   }
   result.feasible = !result.layouts.empty();
   if (!result.feasible) {

@@ -230,11 +230,18 @@ TEST(Synth3d, SphereRBallMatchesTheRegularTetrahedron) {
   expect_valid_layout(surface, result.layouts.front());
   const double found = result.layouts.front().objective;
   EXPECT_EQ(found, *result.layouts.front().hull.quality.r_ball_l1);
-  // within a few percent of the tetrahedron (measured: 2 to 7 % below it, the search scoring
-  // an upper bound of r_ball; see synth3d.h)
-  EXPECT_GT(found, 0.90 * expected) << "found " << found << ", tetrahedron " << expected;
-  std::printf("sphere, 4 hard contacts, mu 0.5: annealed r_ball %.5f, regular tetrahedron %.5f (%+.1f %%)\n", found,
-              expected, 100.0 * (found / expected - 1.0));
+  // the final Qhull pattern search starts from the annealed layout and never loses
+  ASSERT_TRUE(result.layouts.front().annealed_objective);
+  EXPECT_GE(found, *result.layouts.front().annealed_objective);
+  EXPECT_GT(result.layouts.front().polish_evaluations, 1);
+  EXPECT_LE(result.layouts.front().polish_evaluations, options.polish_evaluations);
+  // within 2 % of the tetrahedron or above it (measured without the final search: 2 to 7 %
+  // below it, the annealing scoring an upper bound of r_ball; see synth3d.h)
+  EXPECT_GT(found, 0.98 * expected) << "found " << found << ", tetrahedron " << expected;
+  std::printf("sphere, 4 hard contacts, mu 0.5: annealed r_ball %.5f, after the final search %.5f (%d Qhull calls), "
+              "regular tetrahedron %.5f (%+.1f %%)\n",
+              *result.layouts.front().annealed_objective, found, result.layouts.front().polish_evaluations, expected,
+              100.0 * (found / expected - 1.0));
 }
 
 std::vector<std::vector<Vector3>> points_of(const Spatial_synthesis_result& result) {

@@ -20,10 +20,14 @@
 /// The verdict of every evaluated layout is the exact FC_Test_1 (SPEC 9). `r_ball` during the
 /// search is an upper bound of the L1 `r_ball`: the support function's minimum over 256 fixed
 /// directions of R^6, refined by 50 projected subgradient steps on the sphere from the six
-/// lowest (about 60 us per layout instead of Qhull's 20 ms). Every chain keeps max(4 top, 16)
-/// layouts for this objective, and the returned ones carry Qhull's value and are ranked by it.
-/// A long search exploits the bound's errors: on a sphere the best layout is 2 to 7 % below
-/// the regular tetrahedron's Qhull `r_ball`.
+/// lowest (about 60 us per layout instead of Qhull's 10-20 ms). Every chain keeps max(4 top,
+/// 16) layouts for this objective, and the returned ones carry Qhull's value and are ranked by
+/// it. A long search exploits the bound's errors (on a sphere the annealed layout was 2 to 7 %
+/// below the regular tetrahedron's Qhull `r_ball`), so each returned layout is then improved by
+/// a deterministic pattern search on Qhull's value itself: each contact in turn tries steps of
+/// length `s` along +-t1, +-t2 of its tangent plane (back to the surface by the closest-point
+/// query, constraints kept), first improvement accepted, `s` halved after a sweep without one,
+/// from 2 % of the box diagonal down to 0.01 %, at most `polish_evaluations` Qhull calls.
 ///
 /// Moves: one contact per move: with probability 0.1 a fresh area-uniform point of its
 /// allowed region, otherwise a tangent step of length `|N(0,1)| max(1e-3, 0.15 sqrt(T/T0))`
@@ -139,6 +143,9 @@ struct Spatial_synthesis_options {
   int chains = 4;               ///< independent annealing chains (>= 1), fixed whatever the threads
   int threads = 0;              ///< worker threads; 0: all cores
   Annealing_schedule schedule;  ///< the thesis's by default (moves and evaluations shared by the chains)
+  /// objective rball: Qhull evaluations of the final local search from each returned layout
+  /// (see the file comment); 0: none
+  int polish_evaluations = 96;
   /// called with (temperature steps done over all chains, steps planned); serialised (never
   /// called by two threads at once)
   std::function<void(long long, long long)> progress;
@@ -166,6 +173,10 @@ struct Spatial_layout {
   std::optional<Locating_summary> locating;  ///< fixture mode
   int chain = 0;                             ///< the chain that found it
   long long evaluation = 0;                  ///< its evaluation within that chain (1-based)
+  /// objective rball: Qhull `r_ball` of the annealed layout before the final local search
+  /// (equal to `objective` when the search gained nothing or did not run)
+  std::optional<double> annealed_objective;
+  int polish_evaluations = 0;  ///< Qhull evaluations the final local search spent on it
 };
 
 /// What one chain did.
