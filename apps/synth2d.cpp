@@ -6,6 +6,7 @@
 #include "command_registry.h"
 #include "json_output.h"
 #include "options.h"
+#include "schedule_options.h"
 #include "progress.h"
 
 #include <poinsot/closure/planar_baselines.h>
@@ -46,10 +47,7 @@ struct Synth2d_arguments {
   std::vector<std::string> contact_intervals;
   double min_arc_spacing = 0.0;
   double min_spacing = 0.0;
-  int steps = 150;
-  int moves = 0;
-  double cooling = 0.95;
-  int stagnation = Annealing_schedule{}.stagnation_steps;
+  Schedule_arguments schedule;
 };
 
 Boundary_interval parse_interval(const std::string& text, const std::string& what) {
@@ -190,10 +188,7 @@ int run_synth2d(const Synth2d_arguments& arguments) {
   options.top = arguments.top;
   options.distinct_distance = arguments.distinct;
   options.seed = arguments.seed;
-  options.schedule.temperature_steps = arguments.steps;
-  options.schedule.moves_per_step = arguments.moves;
-  options.schedule.cooling = arguments.cooling;
-  options.schedule.stagnation_steps = arguments.stagnation;
+  options.schedule = schedule_from(arguments.schedule);
   for (const std::string& text : arguments.intervals)
     options.constraints.shared_intervals.push_back(parse_interval(text, "--interval"));
   if (!arguments.contact_intervals.empty()) {
@@ -291,13 +286,7 @@ const Command_registration registration{
                          "allowed interval I:BEGIN:END for contact I only (repeatable)");
       command.add_option("--min-arc-spacing", arguments->min_arc_spacing, "least arc length between contacts");
       command.add_option("--min-spacing", arguments->min_spacing, "least Euclidean distance between contacts");
-      command.add_option("--steps", arguments->steps, "temperature steps, 1 to 1e6 (default 150)")->check(integer_range<long long>(1, 1000000));
-      command.add_option("--moves", arguments->moves, "moves per temperature step, 1 to 1e9 (default 100 n)")
-          ->check(integer_range<long long>(1, 1000000000));
-      command.add_option("--cooling", arguments->cooling, "cooling factor (default 0.95)");
-      command.add_option("--stagnation", arguments->stagnation,
-                         "stop after this many steps without a 0.01% improvement, 0 to 1e6 (default 30; 0 runs the full schedule)")
-          ->check(integer_range<long long>(0, 1000000));
+      add_schedule_options(command, arguments->schedule, "");
       return [arguments] { return run_synth2d(*arguments); };
     }};
 

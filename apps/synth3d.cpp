@@ -9,6 +9,7 @@
 #include "json_output.h"
 #include "options.h"
 #include "progress.h"
+#include "schedule_options.h"
 
 #include <poinsot/closure/spatial.h>
 #include <poinsot/closure/verdict.h>
@@ -53,12 +54,8 @@ struct Synth3d_arguments {
   int threads = 0;
   int chains = 4;
   int edges = 12;
-  int steps = 150;
-  int moves = 0;
-  double cooling = 0.95;
-  int stagnation = Annealing_schedule{}.stagnation_steps;
+  Schedule_arguments schedule;
   int polish = Spatial_synthesis_options{}.polish_evaluations;
-  long long max_evaluations = 0;
   double scale = 1.0;
   bool no_self_check = false;
   std::string out;
@@ -270,7 +267,6 @@ int run_synth3d(const Synth3d_arguments& args) {
   if (!args.obstacles.empty() && args.reach <= 0.0)
     throw Error("--obstacle needs --reach L (the obstacles block the reach rays)");
   if (!(std::isfinite(args.distinct) && args.distinct >= 0.0)) throw Error("--distinct must be finite and >= 0");
-  if (!(args.cooling > 0.0 && args.cooling < 1.0)) throw Error("--cooling must be in (0, 1)");
   if (!(std::isfinite(args.scale) && args.scale > 0.0)) throw Error("--scale must be finite and > 0");
 
   Spatial_synthesis_options options;
@@ -295,12 +291,8 @@ int run_synth3d(const Synth3d_arguments& args) {
   options.seed = args.seed;
   options.threads = args.threads;
   options.chains = args.chains;
-  options.schedule.temperature_steps = args.steps;
-  options.schedule.moves_per_step = args.moves;
-  options.schedule.cooling = args.cooling;
-  options.schedule.stagnation_steps = args.stagnation;
+  options.schedule = schedule_from(args.schedule);
   options.polish_evaluations = args.polish;
-  options.schedule.max_evaluations = args.max_evaluations;
   options.constraints.min_spacing = args.min_spacing;
   if (args.edge_margin) {
     if (!(std::isfinite(*args.edge_margin) && *args.edge_margin >= 0.0))
@@ -457,26 +449,12 @@ const Command_registration registration{
           ->check(integer_range<long long>(1, 256));
       command.add_option("--edges", args->edges, "friction pyramid edges m, 3 to 1024 (default 12)")
           ->check(integer_range<long long>(3, 1024));
-      command.add_option("--steps", args->steps, "temperature steps, 1 to 1e6 (default 150)")
-          ->check(integer_range<long long>(1, 1000000));
-      command
-          .add_option("--moves", args->moves, "moves per temperature step over all chains, 1 to 1e9 (default 100 n)")
-          ->check(integer_range<long long>(1, 1000000000));
-      command.add_option("--cooling", args->cooling, "cooling factor in (0, 1) (default 0.95)");
-      command
-          .add_option(
-              "--stagnation", args->stagnation,
-              "stop a chain after this many steps without a 0.01% gain, 0 to 1e6 (default 30; 0: full schedule)")
-          ->check(integer_range<long long>(0, 1000000));
+      add_schedule_options(command, args->schedule, " over all chains");
       command
           .add_option("--polish", args->polish,
                       "objective rball: Qhull evaluations of the final local search from each returned layout, 0 to "
                       "100000 (default 96; 0: none)")
           ->check(integer_range<long long>(0, 100000));
-      command
-          .add_option("--max-evaluations", args->max_evaluations,
-                      "stop after this many evaluations over all chains, 0 to 1e12 (0: no limit)")
-          ->check(integer_range<long long>(0, 1000000000000LL));
       command.add_option("--scale", args->scale, "multiply coordinates (unit change)");
       command.add_flag("--no-self-intersection-check", args->no_self_check, "skip the self-intersection test");
       command.add_option("--out", args->out, "write the mesh with every layout's contacts (.glb, .gltf or .ply)")
