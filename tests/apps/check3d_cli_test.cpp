@@ -13,8 +13,6 @@
 
 namespace {
 
-using ::testing::HasSubstr;
-using ::testing::StartsWith;
 using Json = nlohmann::json;
 namespace fs = std::filesystem;
 
@@ -22,16 +20,7 @@ const std::string data = std::string(POINSOT_DATA_DIR) + "/";
 
 using poinsot::testing::Cli_run;
 
-class Check3dCli : public poinsot::testing::Cli_test {
- protected:
-  void expect_bad_input(const Cli_run& run, const std::string& message) {
-    EXPECT_EQ(run.status, 2);
-    EXPECT_TRUE(run.out.empty()) << run.out;
-    EXPECT_THAT(run.err, StartsWith("poinsot: error: "));
-    EXPECT_THAT(run.err, HasSubstr(message));
-    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
-  }
-};
+using Check3dCli = poinsot::testing::Cli_test;
 
 TEST_F(Check3dCli, LiuGraspsOneLinePerProblemInOrder) {
   const Cli_run result = run("check3d '" + data + "liu_3d.jsonl'");

@@ -16,7 +16,6 @@
 namespace {
 
 using ::testing::HasSubstr;
-using ::testing::StartsWith;
 using Json = nlohmann::json;
 namespace fs = std::filesystem;
 using poinsot::testing::Cli_run;
@@ -25,13 +24,6 @@ const std::string data = std::string(POINSOT_DATA_DIR) + "/fixtures/";
 
 class FixtureCli : public poinsot::testing::Cli_test {
  protected:
-  void expect_bad_input(const Cli_run& run, const std::string& message) {
-    EXPECT_EQ(run.status, 2) << run.err;
-    EXPECT_TRUE(run.out.empty()) << run.out;
-    EXPECT_THAT(run.err, StartsWith("poinsot: error: "));
-    EXPECT_THAT(run.err, HasSubstr(message));
-    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
-  }
   /// returns the check2d/check3d verdict of the report's `problem`.
   Json check_problem(const Json& report) {
     const std::string path = file("problem.json", report["problem"].dump());

@@ -15,21 +15,11 @@
 
 namespace {
 
-using ::testing::HasSubstr;
-using ::testing::StartsWith;
 using Json = nlohmann::json;
 using poinsot::testing::Cli_run;
 
 class HandsCli : public poinsot::testing::Cli_test {
  protected:
-  void expect_bad_input(const Cli_run& run, const std::string& message) {
-    EXPECT_EQ(run.status, 2);
-    EXPECT_TRUE(run.out.empty()) << run.out;
-    EXPECT_THAT(run.err, StartsWith("poinsot: error: "));
-    EXPECT_THAT(run.err, HasSubstr(message));
-    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
-  }
-
   static std::vector<std::string> names(const Json& array) {
     std::vector<std::string> result;
     for (const Json& entry : array)

@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -77,6 +78,16 @@ class Cli_test : public ::testing::Test {
     result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     result.err = read_text(err);
     return result;
+  }
+
+  /// expects what bad input gives: exit status 2, nothing on stdout, one line on stderr
+  /// starting "poinsot: error: " and containing `message`.
+  static void expect_bad_input(const Cli_run& run, const std::string& message) {
+    EXPECT_EQ(run.status, 2) << run.err;
+    EXPECT_TRUE(run.out.empty()) << run.out;
+    EXPECT_EQ(run.err.rfind("poinsot: error: ", 0), 0u) << run.err;
+    EXPECT_NE(run.err.find(message), std::string::npos) << "expected '" << message << "' in: " << run.err;
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
   }
 
   std::filesystem::path m_dir;
