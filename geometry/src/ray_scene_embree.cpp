@@ -96,8 +96,10 @@ class Embree_engine final : public Ray_backend_engine {
       const Triangle_mesh& mesh = meshes[id];
       std::vector<float>& vertices = m_vertices[id];
       vertices.resize(3 * mesh.vertices.size() + 1, 0.0f);  // one float of padding (16-byte loads)
-      for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
+      for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
         for (int k = 0; k < 3; ++k) vertices[3 * i + k] = static_cast<float>(mesh.vertices[i][k]);
+        m_magnitude = std::max(m_magnitude, mesh.vertices[i].cwiseAbs().maxCoeff());
+      }
       RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
       rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, vertices.data(), 0,
                                  3 * sizeof(float), mesh.vertices.size());
@@ -182,14 +184,10 @@ class Embree_engine final : public Ray_backend_engine {
       Vector3 point;
       std::optional<Closest_point> best;
     } search{m_meshes, point, std::nullopt};
-    // a radius that surely contains the scene when no bound is given
-    double radius = max_distance;
-    if (!std::isfinite(radius)) {
-      double magnitude = point.cwiseAbs().maxCoeff();
-      for (const Triangle_mesh& mesh : *m_meshes)
-        for (const Vector3& p : mesh.vertices) magnitude = std::max(magnitude, p.cwiseAbs().maxCoeff());
-      radius = 4.0 * magnitude + 1.0;
-    }
+    // a radius that surely contains the scene when no bound is given (the largest
+    // coordinate, found at build)
+    const double radius =
+        std::isfinite(max_distance) ? max_distance : 4.0 * std::max(m_magnitude, point.cwiseAbs().maxCoeff()) + 1.0;
     Flush_denormals_guard guard;
     alignas(16) RTCPointQuery query;
     query.x = static_cast<float>(point.x());
@@ -248,6 +246,7 @@ class Embree_engine final : public Ray_backend_engine {
   }
 
   const std::vector<Triangle_mesh>* m_meshes = nullptr;
+  double m_magnitude = 0.0;  ///< the largest absolute vertex coordinate of the scene
   std::vector<std::vector<float>> m_vertices;
   RTCScene m_scene = nullptr;
 };
