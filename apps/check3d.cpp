@@ -7,6 +7,7 @@
 /// labelling line.
 
 #include "command_registry.h"
+#include "html_option.h"
 #include "problem_context.h"
 #include "options.h"
 
@@ -31,12 +32,47 @@ struct Check3d_arguments {
   bool floating_point = false;
   bool brief = false;
   bool skip_bad = false;
+  std::string html;
+};
+
+/// The --html page of the decided problems: each problem's contacts and friction cones (sized
+/// from its r_max; there is no object), its origin, its verdict and qualities; the first
+/// `max_rows` problems (the page says when there were more).
+struct Html_problems {
+  static constexpr std::size_t max_rows = 1000;
+  Viewer_page page;
+  std::size_t decided = 0;
+  explicit Html_problems(const std::string& source) {
+    page.title = "poinsot check3d: " + source;
+    page.columns = {"Q1", "Q2", "r_ball L1"};
+    page.notes.push_back("Each problem's contacts, friction cones and origin (grey); there is no object mesh.");
+  }
+  void add(const Grasp_problem& problem, const Verdict& verdict) {
+    if (++decided > max_rows) {
+      if (decided == max_rows + 1) page.notes.push_back("Only the first " + std::to_string(max_rows) + " problems are shown.");
+      return;
+    }
+    const Grasp_3& grasp = problem.spatial().grasp;
+    Viewer_result row;
+    row.label = problem.name.empty() ? "line " + std::to_string(problem.line) : problem.name;
+    row.verdict = verdict_text(verdict.closure);
+    row.good = verdict.force_closure();
+    row.values = {verdict.quality.q1, verdict.quality.q2, verdict.quality.r_ball_l1};
+    Marker_options markers;
+    markers.marker_radius = 0.04 * grasp.r_max;
+    markers.cone_height = 0.3 * grasp.r_max;
+    const Colour colour = palette_colour(page.results.size());
+    row.parts = contact_viewer_parts(grasp.contacts, Triangle_mesh{}, markers, colour, row.label);
+    row.parts.push_back({row.label + " origin", {0.5, 0.5, 0.5}, icosphere(1, 0.03 * grasp.r_max, grasp.origin), 1.0});
+    page.results.push_back(std::move(row));
+  }
 };
 
 int run_check3d(const Check3d_arguments& arguments) {
   if (arguments.edges && *arguments.edges < 3)
     throw Error("--edges: a friction pyramid needs at least 3 edges, got " + std::to_string(*arguments.edges));
   const std::string source = source_name(arguments.file);
+  if (!arguments.html.empty()) check_html_path(arguments.html);
   // The input as a whole (unreadable, empty, not JSON): an error before anything else.
   Grasp_problem_reader reader = Grasp_problem_reader::open(arguments.file);
 
@@ -48,6 +84,8 @@ int run_check3d(const Check3d_arguments& arguments) {
   // set-up per grasp.
   std::map<std::pair<int, double>, Spatial_checker> checkers;
   std::vector<Named_verdict> verdicts;
+  Html_problems page(source);
+  Verdict page_verdict;
   auto decide = [&](const Grasp_problem& problem, std::string& output) {
     Spatial_options options;
     options.certified = !arguments.floating_point;
@@ -64,12 +102,14 @@ int run_check3d(const Check3d_arguments& arguments) {
     }
     if (!every_method) {
       const Verdict verdict = checker.check(grasp, method);
+      if (!arguments.html.empty()) page_verdict = verdict;
       if (arguments.brief) append_brief_json(output, verdict, problem.line);
       else append_verdict_json(output, verdict, grasp, context);
     } else {
       verdicts.clear();
       for (Method each : {Method::fc1, Method::fc2, Method::rayshoot, Method::hull})
         verdicts.push_back({std::string(method_name(each)), checker.check(grasp, each)});
+      if (!arguments.html.empty()) page_verdict = verdicts.front().verdict;
       if (arguments.brief) append_brief_json(output, verdicts, problem.line);
       else append_verdicts_json(output, verdicts, grasp, context);
     }
@@ -82,9 +122,12 @@ int run_check3d(const Check3d_arguments& arguments) {
   // that could not be decided.
   const Checked_problems checked = check_problems(
       reader, source, 3, arguments.skip_bad, reader.input_size() / (arguments.brief ? 2 : 1) * (every_method ? 4 : 2),
-      decide, [](const Grasp_problem&) {});
+      decide, [&](const Grasp_problem& problem) {
+        if (!arguments.html.empty()) page.add(problem, page_verdict);
+      });
   if (!checked.dimension_error.empty()) throw Error(checked.dimension_error);
   if (checked.decide_error) std::rethrow_exception(checked.decide_error);
+  if (!arguments.html.empty()) write_viewer_html(arguments.html, page.page);
   write_output(checked.output);
   return checked.skipped.status(source, checked.problems);
 }
@@ -113,6 +156,7 @@ const Command_registration registration(
       command.add_flag("--skip-bad", arguments->skip_bad,
                        "JSON Lines: report a bad problem as {\"line\": N, \"error\": \"...\"} in its place and go on "
                        "(exit status 2 after all lines when any was bad)");
+      add_html_option(command, arguments->html, "each decided problem's contacts and friction cones, its verdict and qualities");
       command.footer(
           "Verdicts are exact by default: each LP's floating-point basis is certified in exact arithmetic, "
           "with CGAL's exact LP solver as the fallback. "

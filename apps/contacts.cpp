@@ -5,6 +5,7 @@
 /// markers and friction cones (`--out best.glb|.gltf|.ply`). Exit 0, or 2 for bad input.
 
 #include "command_registry.h"
+#include "html_option.h"
 #include "json_output.h"
 #include "options.h"
 #include "progress.h"
@@ -39,6 +40,7 @@ struct Contacts_arguments {
   std::uint64_t seed = 1;
   int threads = 0;
   std::string out;
+  std::string html;
   int best = 5;
   double scale = 1.0;
   int edges = 12;
@@ -211,6 +213,32 @@ nlohmann::json file_face(const Loaded_mesh& loaded, std::uint32_t triangle) {
   return loaded.source_triangle[triangle];
 }
 
+/// the --html page: the mesh and the best --best candidates (force closure or not), each with
+/// its contacts and friction cones
+Viewer_page contacts_page(const Contacts_arguments& args, const Loaded_mesh& loaded,
+                          const Contact_generation_result& result, Contact_kind kind) {
+  Viewer_page page;
+  page.title = "poinsot contacts: " + std::string(contact_kind_name(kind)) + " on " + args.mesh;
+  page.notes.push_back("The best " + std::to_string(std::min<std::size_t>(args.best, result.candidates.size())) +
+                       " of " + std::to_string(result.candidates.size()) + " evaluated candidates (--best), mu " +
+                       number_text(args.mu) + ", seed " + std::to_string(args.seed) + ".");
+  page.scene.push_back({"object", {0.7, 0.7, 0.72}, loaded.mesh, 1.0});
+  page.columns = {"Q1", "Q2", "r_ball L1", "hull volume"};
+  for (std::size_t k = 0; k < result.candidates.size() && static_cast<int>(k) < args.best; ++k) {
+    const Contact_candidate& candidate = result.candidates[k];
+    Viewer_result row;
+    row.label = "candidate " + std::to_string(k + 1) + " (trial " + std::to_string(candidate.index) + ")";
+    row.verdict = verdict_text(candidate.fc1.closure);
+    row.good = candidate.fc1.force_closure();
+    row.values = {candidate.fc1.quality.q1, candidate.fc2 ? candidate.fc2->quality.q2 : std::nullopt,
+                  candidate.hull ? candidate.hull->quality.r_ball_l1 : std::nullopt,
+                  candidate.hull ? candidate.hull->quality.volume : std::nullopt};
+    row.parts = contact_viewer_parts(candidate.contacts, loaded.mesh, Marker_options{}, palette_colour(k), row.label);
+    page.results.push_back(std::move(row));
+  }
+  return page;
+}
+
 int run_contacts(const Contacts_arguments& args) {
   Contact_generation_options options;
   if (args.kind == "three-ray") options.kind = Contact_kind::three_ray;
@@ -225,6 +253,7 @@ int run_contacts(const Contacts_arguments& args) {
   if (args.edges < 3) throw Error("--edges must be at least 3");
   if (args.count == 0) throw Error("--count must be positive");
   if (!args.out.empty()) check_scene_path(args.out);
+  if (!args.html.empty()) check_html_path(args.html);
   options.count = args.count;
   options.mu = args.mu;
   options.seed = args.seed;
@@ -254,7 +283,7 @@ int run_contacts(const Contacts_arguments& args) {
   auto progress = std::make_shared<Progress>("contacts", static_cast<long long>(args.count));
   options.progress = [progress](std::size_t done) { progress->update(static_cast<long long>(done)); };
   // with --top, only the candidates printed or drawn are kept (memory does not grow with --count)
-  const std::size_t keep = args.top > 0 ? std::max<std::size_t>(args.top, args.out.empty() ? 0 : args.best) : 0;
+  const std::size_t keep = args.top > 0 ? std::max<std::size_t>(args.top, args.out.empty() && args.html.empty() ? 0 : args.best) : 0;
   const Contact_generator generator(scene, object, loaded.origin, loaded.r_max, options);
   Kept_result kept;
   if (keep > 0) {
@@ -306,6 +335,7 @@ int run_contacts(const Contacts_arguments& args) {
     }
     write_mesh_with_contacts(args.out, loaded.mesh, grasps);
   }
+  if (!args.html.empty()) write_viewer_html(args.html, contacts_page(args, loaded, result, options.kind));
 
   const Mesh_report& report = loaded.report;
   for (const std::string& warning : report.warnings) std::cerr << "poinsot contacts: warning: " << warning << "\n";
@@ -343,7 +373,8 @@ const Command_registration registration{
           ->capture_default_str();
       add_threads_option(command, args->threads);
       command.add_option("--out", args->out, "write the mesh with the best grasps' markers (.glb, .gltf or .ply)")->check(non_empty_path());
-      command.add_option("--best", args->best, "force-closure grasps drawn in --out, 0 to 1000")->check(integer_range<long long>(0, 1000))->capture_default_str();
+      add_html_option(command, args->html, "the best --best candidates, force closure or not, with contacts and friction cones");
+      command.add_option("--best", args->best, "force-closure grasps drawn in --out, candidates shown by --html, 0 to 1000")->check(integer_range<long long>(0, 1000))->capture_default_str();
       command.add_option("--scale", args->scale, "multiply coordinates (unit change)")->capture_default_str();
       command.add_option("--edges", args->edges, "friction pyramid edges m, 3 to 1024")->check(integer_range<long long>(3, 1024))->capture_default_str();
       command.add_option("--rank", args->rank, "q1 (FC_Test_1, contacts in canonical order), q2 (FC_Test_2: mean over every contact, "

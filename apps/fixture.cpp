@@ -6,6 +6,7 @@
 /// written: bad input (exit 2) leaves no output at all.
 
 #include "command_registry.h"
+#include "html_option.h"
 #include "options.h"
 #include "problem_context.h"
 
@@ -33,6 +34,7 @@ struct Fixture_arguments {
   std::string load_file;
   std::string svg;
   std::string out;
+  std::string html;
 };
 
 /// returns the picture path of one layout: `base` for a single layout, `stem-<line>.ext` for several.
@@ -79,6 +81,41 @@ Fixture_report analyse(const Fixture_spec<D>& spec, const std::vector<Eigen::Mat
   return report;
 }
 
+/// the --html page: every 3D layout of the file, its locators and clamps coloured by role and
+/// the first load's reaction arrows (the pictures of `--out`)
+Viewer_page fixture_page(const std::string& source, const std::vector<Fixture_problem>& problems,
+                         const std::vector<Fixture_report>& reports) {
+  Viewer_page page;
+  page.title = "poinsot fixture analyse: " + source;
+  page.notes.push_back(std::to_string(problems.size()) + " layouts. Arrows: locators and clamps push into the part "
+                       "at their contacts; reactions (under each layout's first load) are drawn in proportion to the "
+                       "force, the largest at a fixed length.");
+  page.columns = {"locators", "clamps", "D-optimality", "condition", "worst translation", "clamp force"};
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    const Fixture_report& report = reports[i];
+    Viewer_result row;
+    row.label = problems[i].name.empty() ? "line " + std::to_string(problems[i].line) : problems[i].name;
+    row.verdict = report.analysis.form_closure ? "form closure" : report.analysis.deterministic ? "deterministic" : "not deterministic";
+    if (!report.load_names.empty() && !report.clamp.feasible) row.verdict += ", clamping infeasible";
+    row.good = report.analysis.deterministic && (report.load_names.empty() || report.clamp.feasible);
+    const auto accuracy = [&](double Locating_accuracy::*field) {
+      return report.accuracy ? std::optional<double>((*report.accuracy).*field) : std::nullopt;
+    };
+    row.values = {static_cast<double>(report.analysis.locator_count), static_cast<double>(report.analysis.clamp_count),
+                  accuracy(&Locating_accuracy::d_optimality), accuracy(&Locating_accuracy::condition_number),
+                  accuracy(&Locating_accuracy::worst_translation),
+                  report.clamp.feasible && report.analysis.clamp_count > 0 ? std::optional<double>(report.clamp.total_force) : std::nullopt};
+    for (const Scene_part& part : fixture_scene_parts(problems[i], report)) {
+      row.parts.push_back(viewer_part(part));
+      row.parts.back().name = row.label + " " + part.name;
+      if (std::none_of(page.legend.begin(), page.legend.end(), [&](const Viewer_legend& l) { return l.label == part.name; }))
+        page.legend.push_back({part.name, part.colour});
+    }
+    page.results.push_back(std::move(row));
+  }
+  return page;
+}
+
 int run_fixture_analyse(const Fixture_arguments& arguments) {
   if (!(arguments.tolerance >= 0.0) || !std::isfinite(arguments.tolerance))
     throw Error("--tolerance: must be finite and >= 0");
@@ -87,9 +124,12 @@ int run_fixture_analyse(const Fixture_arguments& arguments) {
   for (const Fixture_problem& problem : problems) {
     if (!arguments.svg.empty() && problem.dimension() != 2)
       throw Error(source + ": line " + std::to_string(problem.line) + ": --svg draws 2D layouts; use --out for a 3D one");
+    if (!arguments.html.empty() && problem.dimension() != 3)
+      throw Error(source + ": line " + std::to_string(problem.line) + ": --html shows 3D layouts; use --svg for a 2D one");
     if (!arguments.out.empty() && problem.dimension() != 3)
       throw Error(source + ": line " + std::to_string(problem.line) + ": --out draws 3D layouts; use --svg for a 2D one");
   }
+  if (!arguments.html.empty()) check_html_path(arguments.html);
   std::vector<std::pair<std::string, std::string>> pictures;
   for (const Fixture_problem& problem : problems) {
     if (!arguments.svg.empty()) check_output_path(picture_path(arguments.svg, problem.line, problems.size()));
@@ -123,6 +163,7 @@ int run_fixture_analyse(const Fixture_arguments& arguments) {
   if (!arguments.out.empty())
     for (std::size_t i = 0; i < problems.size(); ++i)
       write_fixture_scene(picture_path(arguments.out, problems[i].line, problems.size()), problems[i], reports[i]);
+  if (!arguments.html.empty()) write_viewer_html(arguments.html, fixture_page(source, problems, reports));
   write_files_atomically(pictures);
   std::cout << output << std::flush;
   return 0;
@@ -147,6 +188,7 @@ const Command_registration registration(
       command.add_option("--out", arguments->out, "draw each 3D layout to OUT.glb, .gltf or .ply (several: OUT-<line>.glb)")
           ->check(non_empty_path())
           ->excludes(svg);
+      add_html_option(command, arguments->html, "every 3D layout: locators and clamps by role, reaction arrows");
       command.footer(
           "Output: one JSON line per layout, in input order: rank, deterministic, free_motions, form_closure, "
           "layout/datums (3-2-1), unloading_motion, accuracy (d_optimality, condition_number, worst cases), clamp "

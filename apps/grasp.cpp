@@ -7,6 +7,7 @@
 /// 2 for bad input.
 
 #include "command_registry.h"
+#include "html_option.h"
 #include "json_output.h"
 #include "options.h"
 #include "progress.h"
@@ -43,6 +44,7 @@ struct Grasp_arguments {
   std::string objective = "q1";
   std::string units = "mm";
   std::string out;
+  std::string html;
   std::string closing = "rays";
   bool no_self_check = false;
 };
@@ -172,6 +174,7 @@ int run_grasp(const Grasp_arguments& args) {
   if (args.postures < 0) throw Error("--postures must be positive");
   if (args.mu && !(std::isfinite(*args.mu) && *args.mu >= 0.0)) throw Error("--mu must be finite and >= 0");
   if (!args.out.empty()) check_scene_path(args.out);
+  if (!args.html.empty()) check_html_path(args.html);
   Hand_planner_options options;
   if (args.objective == "q1") options.objective = Grasp_objective::q1;
   else if (args.objective == "rball") options.objective = Grasp_objective::r_ball;
@@ -252,6 +255,31 @@ int run_grasp(const Grasp_arguments& args) {
     }
     write_scene(args.out, parts);
   }
+  if (!args.html.empty()) {
+    Viewer_page page;
+    page.title = "poinsot grasp: " + hand.name + " on " + args.mesh;
+    page.notes.push_back(std::to_string(result.grasps.size()) + " distinct force-closure grasps of " +
+                         std::to_string(result.summary.postures) + " postures, objective " + args.objective +
+                         ", seed " + std::to_string(args.seed) + "; lengths in mm.");
+    page.scene.push_back({"object", {0.7, 0.7, 0.72}, object.mesh, 1.0});
+    for (std::size_t k = 0; k < obstacles.size(); ++k)
+      page.scene.push_back({"obstacle " + std::to_string(k + 1), {0.45, 0.35, 0.25}, obstacles[k], 1.0});
+    if (table) page.scene.push_back({"table", {0.55, 0.45, 0.35}, table_mesh(object.mesh, *table), 0.6});
+    page.columns = {"Q1", "r_ball L1", "min distance"};
+    for (std::size_t k = 0; k < result.grasps.size(); ++k) {
+      const Planned_grasp& grasp = result.grasps[k];
+      Viewer_result row;
+      row.label = "grasp " + std::to_string(k + 1);
+      row.verdict = verdict_text(grasp.fc1.closure);
+      row.good = grasp.fc1.force_closure();
+      row.values = {grasp.fc1.quality.q1, grasp.hull.quality.r_ball_l1, grasp.hand.min_distance};
+      row.parts.push_back({row.label + " hand", palette_colour(k), posed_hand_mesh(hand, grasp.hand), 1.0});
+      append_parts(row.parts, contact_viewer_parts(grasp.grasp.contacts, object.mesh, Marker_options{},
+                                                   {0.1, 0.1, 0.1}, row.label));
+      page.results.push_back(std::move(row));
+    }
+    write_viewer_html(args.html, page);
+  }
   std::fwrite(text.data(), 1, text.size(), stdout);
   std::fflush(stdout);
   const Hand_planner_summary& s = result.summary;
@@ -285,6 +313,7 @@ const Command_registration registration{
       command.add_option("--units", args->units, "the meshes' length unit: mm, cm or m (results are in mm)")->capture_default_str();
       command.add_option("--out", args->out, "write the scene with the hand in each best grasp (.glb, .gltf or .ply)")
           ->check(non_empty_path());
+      add_html_option(command, args->html, "the object, obstacles, table and the hand posed in each grasp with its contacts");
       command.add_option("--closing", args->closing, "rays (Embree) or advancement (FCL conservative advancement, the baseline)")
           ->capture_default_str();
       command.add_flag("--no-self-intersection-check", args->no_self_check, "skip the meshes' self-intersection test");

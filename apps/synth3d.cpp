@@ -6,6 +6,7 @@
 /// proof), 2 for bad input.
 
 #include "command_registry.h"
+#include "html_option.h"
 #include "json_output.h"
 #include "options.h"
 #include "progress.h"
@@ -60,6 +61,7 @@ struct Synth3d_arguments {
   double scale = 1.0;
   bool no_self_check = false;
   std::string out;
+  std::string html;
 };
 
 /// adds one `--region` to the constraints: cone:X,Y,Z,DEG | box:X0,Y0,Z0,X1,Y1,Z1 | faces:A[-B],...
@@ -199,8 +201,49 @@ void draw(const std::string& path, const Loaded_mesh& loaded, const Spatial_synt
   write_scene(path, parts);
 }
 
+/// the --html page: the part, the obstacles and every layout's contacts (fixtures: locators
+/// blue, clamps orange, as `fixture analyse` draws them; grasps: palette colour k, with
+/// friction cones)
+Viewer_page synth3d_page(const Synth3d_arguments& args, const Loaded_mesh& loaded,
+                         const Spatial_synthesis_options& options, const Spatial_synthesis_result& result) {
+  constexpr Colour locator_colour{0.12, 0.47, 0.71}, clamp_colour{1.0, 0.5, 0.05};
+  Viewer_page page;
+  page.title = std::string("poinsot synth3d") + (options.fixture ? " --fixture" : "") + " on " + args.mesh;
+  page.notes.push_back(std::to_string(result.layouts.size()) + " layouts of " + std::to_string(options.contacts) +
+                       " contacts, objective " + std::string(objective_name(options.objective)) + ", mu " +
+                       number_text(options.mu) + ", seed " + std::to_string(options.seed) + ".");
+  if (!result.feasible) page.notes.push_back("No layout: " + result.reason);
+  page.scene.push_back({"part", {0.7, 0.7, 0.72}, loaded.mesh, 1.0});
+  for (std::size_t k = 0; k < options.constraints.obstacles.size(); ++k)
+    page.scene.push_back({"obstacle " + std::to_string(k + 1), {0.45, 0.35, 0.25}, options.constraints.obstacles[k], 1.0});
+  if (options.fixture) page.legend = {{"locator", locator_colour}, {"clamp", clamp_colour}};
+  page.columns = {"objective", "Q1", "Q2", "r_ball L1"};
+  if (options.fixture) page.columns.push_back("locating condition");
+  for (std::size_t k = 0; k < result.layouts.size(); ++k) {
+    const Spatial_layout& layout = result.layouts[k];
+    Viewer_result row;
+    row.label = "layout " + std::to_string(k + 1);
+    row.verdict = verdict_text(layout.fc1.closure);
+    row.good = layout.fc1.force_closure();
+    row.values = {layout.objective, layout.fc1.quality.q1, layout.fc2.quality.q2, layout.hull.quality.r_ball_l1};
+    if (options.fixture)
+      row.values.push_back(layout.locating ? std::optional<double>(layout.locating->condition) : std::nullopt);
+    std::vector<Contact_3> locators, clamps;
+    for (std::size_t i = 0; i < layout.contacts.size(); ++i)
+      (layout.contacts[i].role == Contact_role::clamp ? clamps : locators).push_back(layout.grasp.contacts[i]);
+    const Colour colour = options.fixture ? locator_colour : palette_colour(k);
+    append_parts(row.parts, contact_viewer_parts(locators, loaded.mesh, Marker_options{}, colour,
+                                                 row.label + (options.fixture ? " locators" : "")));
+    if (!clamps.empty())
+      append_parts(row.parts, contact_viewer_parts(clamps, loaded.mesh, Marker_options{}, clamp_colour, row.label + " clamps"));
+    page.results.push_back(std::move(row));
+  }
+  return page;
+}
+
 int run_synth3d(const Synth3d_arguments& args) {
   if (!args.out.empty()) check_scene_path(args.out);
+  if (!args.html.empty()) check_html_path(args.html);
   if (!(std::isfinite(args.mu) && args.mu >= 0.0)) throw Error("--mu must be finite and >= 0");
   if (args.soft && !(std::isfinite(*args.soft) && *args.soft > 0.0))
     throw Error("--soft: the torsion GAMMA must be > 0");
@@ -346,6 +389,7 @@ int run_synth3d(const Synth3d_arguments& args) {
   for (const std::string& warning : result.warnings) warnings.push_back(warning);
   output["warnings"] = warnings;
   if (!args.out.empty()) draw(args.out, loaded, result);
+  if (!args.html.empty()) write_viewer_html(args.html, synth3d_page(args, loaded, options, result));
   std::cout << output.dump(2) << "\n";
   if (!result.feasible) std::cerr << "poinsot: no layout: " << result.reason << "\n";
   return result.feasible ? 0 : 3;
@@ -426,6 +470,7 @@ const Command_registration registration{
       command.add_flag("--no-self-intersection-check", args->no_self_check, "skip the self-intersection test");
       command.add_option("--out", args->out, "write the mesh with every layout's contacts (.glb, .gltf or .ply)")
           ->check(non_empty_path());
+      add_html_option(command, args->html, "the part, obstacles and every layout's contacts; fixtures by role");
       command.footer(
           "Each layout's \"problem\" is a spatial grasp problem that poinsot check3d accepts unchanged (contacts in "
           "the canonical order that Q1 is computed in). Contact \"triangle\" numbers are the file's own faces; "

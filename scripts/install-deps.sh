@@ -9,6 +9,7 @@ packages=(
   libglpk-dev libqhull-dev libtbb-dev libembree-dev libassimp-dev assimp-testmodels libfcl-dev
   libdxflib-dev libtinyxml2-dev nlohmann-json3-dev libsimdjson-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  chromium libjs-three  # the --html viewer: three.js embedded at build time, Chromium for its browser test
 )
 
 sudo_cmd=()

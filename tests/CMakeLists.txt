@@ -24,3 +24,14 @@ poinsot_add_test_suite(closure poinsot::closure poinsot::geometry CGAL::CGAL)
 poinsot_add_test_suite(synthesis poinsot::synthesis poinsot::io poinsot::closure poinsot::geometry nlohmann_json::nlohmann_json)
 poinsot_add_test_suite(io poinsot::io poinsot::closure poinsot::geometry nlohmann_json::nlohmann_json)
 poinsot_add_test_suite(apps nlohmann_json::nlohmann_json)
+
+# The HTML viewer in a real browser (issue 15): headless Chromium opens each kind of --html
+# page (tests/viewer/check_viewer_pages.py, Python standard library only); skipped (exit 77)
+# only when Chromium is not installed.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME viewer_pages_in_chromium
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/viewer/check_viewer_pages.py
+                   --poinsot $<TARGET_FILE:poinsot> --data ${PROJECT_SOURCE_DIR}/data)
+  set_tests_properties(viewer_pages_in_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+endif()

@@ -182,7 +182,7 @@ Colour colour_of(const char* hex) {
 
 }  // namespace
 
-void write_fixture_scene(const std::string& path, const Fixture_problem& problem, const Fixture_report& report) {
+std::vector<Scene_part> fixture_scene_parts(const Fixture_problem& problem, const Fixture_report& report) {
   const auto* spec = std::get_if<Fixture_spec<3>>(&problem.content);
   if (!spec) throw Error("fixture picture: a 3D scene draws a 3D layout");
   const Fixture_layout<3>& layout = spec->layout;
@@ -208,7 +208,11 @@ void write_fixture_scene(const std::string& path, const Fixture_problem& problem
   std::vector<Scene_part> parts;
   for (Scene_part* part : {&locators, &clamps, &reactions})
     if (!part->mesh.triangles.empty()) parts.push_back(std::move(*part));
-  write_scene(path, parts);
+  return parts;
+}
+
+void write_fixture_scene(const std::string& path, const Fixture_problem& problem, const Fixture_report& report) {
+  write_scene(path, fixture_scene_parts(problem, report));
 }
 
 }  // namespace poinsot

@@ -6,6 +6,8 @@
 #include <poinsot/geometry/primitive_mesh.h>
 #include <poinsot/io/mesh_io.h>
 
+#include "scene_gltf.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -193,6 +195,14 @@ std::string lowercase_extension(const std::string& path) {
 }
 
 }  // namespace
+
+Triangle_mesh friction_cone_mesh(const Vector3& apex, const Vector3& axis, double height, double radius, int segments) {
+  return cone(apex, axis, height, radius, segments);
+}
+
+std::string scene_glb_bytes(std::span<const Scene_part> parts) {
+  return glb_bytes(std::vector<Part>(parts.begin(), parts.end()));
+}
 
 Colour palette_colour(std::size_t index) { return palette[index % palette.size()]; }
 

@@ -15,13 +15,19 @@
 /// and one for the reactions.
 
 #include <poinsot/io/fixture_json.h>
+#include <poinsot/io/mesh_io.h>
 
 #include <string>
+#include <vector>
 
 namespace poinsot {
 
 /// returns the SVG document of a 2D layout's report. Throws `Error` for a 3D layout.
 std::string fixture_svg(const Fixture_problem& problem, const Fixture_report& report);
+
+/// returns the 3D layout's picture as parts "locators", "clamps" and "reactions" (each only
+/// when not empty). Throws `Error` for a 2D layout.
+std::vector<Scene_part> fixture_scene_parts(const Fixture_problem& problem, const Fixture_report& report);
 
 /// writes the 3D layout's picture to `path` (.glb, .gltf or .ply). Throws `Error` for a 2D
 /// layout or a bad path.
