@@ -12,6 +12,7 @@
 
 #include <poinsot/closure/fixture.h>
 #include <poinsot/geometry/error.h>
+#include <poinsot/geometry/primitive_mesh.h>
 #include <poinsot/io/atomic_file.h>
 #include <poinsot/io/fixture_json.h>
 #include <poinsot/io/fixture_pictures.h>
@@ -89,7 +90,8 @@ Viewer_page fixture_page(const std::string& source, const std::vector<Fixture_pr
   page.title = "poinsot fixture analyse: " + source;
   page.notes.push_back(std::to_string(problems.size()) + " layouts. Arrows: locators and clamps push into the part "
                        "at their contacts; reactions (under each layout's first load) are drawn in proportion to the "
-                       "force, the largest at a fixed length.");
+                       "force, the largest at a fixed length. The grey box is the contacts' bounding box (a layout file has no part "
+                       "shape).");
   page.columns = {"locators", "clamps", "D-optimality", "condition", "worst translation", "clamp force"};
   for (std::size_t i = 0; i < problems.size(); ++i) {
     const Fixture_report& report = reports[i];
@@ -105,6 +107,17 @@ Viewer_page fixture_page(const std::string& source, const std::vector<Fixture_pr
                   accuracy(&Locating_accuracy::d_optimality), accuracy(&Locating_accuracy::condition_number),
                   accuracy(&Locating_accuracy::worst_translation),
                   report.clamp.feasible && report.analysis.clamp_count > 0 ? std::optional<double>(report.clamp.total_force) : std::nullopt};
+    // the part's shape is not in a layout file: its contacts' bounding box, see-through, for depth
+    const auto& contacts = std::get<Fixture_spec<3>>(problems[i].content).layout.contacts;
+    Box_3 box{contacts.front().point, contacts.front().point};
+    for (const auto& c : contacts) {
+      box.min = box.min.cwiseMin(c.point);
+      box.max = box.max.cwiseMax(c.point);
+    }
+    const Vector3 half = (0.5 * (box.max - box.min)).cwiseMax(Vector3::Constant(0.01 * std::max(box.diagonal(), 1e-9)));
+    Triangle_mesh outline = box_mesh(half);
+    for (Vector3& v : outline.vertices) v += 0.5 * (box.min + box.max);
+    row.parts.push_back({row.label + " contacts' bounding box", {0.7, 0.7, 0.72}, std::move(outline), 0.25});
     for (const Scene_part& part : fixture_scene_parts(problems[i], report)) {
       row.parts.push_back(viewer_part(part));
       row.parts.back().name = row.label + " " + part.name;

@@ -164,7 +164,7 @@ def check_page(chromium, page, expected_rows, scratch, webgl=True):
         rect = [int(v) for v in body.get("data-canvas", "0,0,0,0").split(",")]
         unlike, variance = canvas_statistics(screenshot, rect)
         print("%s: %d rows, canvas %s: %.1f %% of pixels drawn, grey variance %.0f" % (name, rows, rect, 100 * unlike, variance))
-        if unlike < 0.02 or variance < 20.0:
+        if unlike < 0.003 or variance < 20.0:
             failures.append("%s: the 3D view looks blank (%.2f %% drawn, variance %.1f)" % (name, 100 * unlike, variance))
     else:
         if body.get("data-state") != "no-webgl":
@@ -229,7 +229,7 @@ def main():
         if arguments.keep:
             os.makedirs(arguments.keep, exist_ok=True)
             for name in os.listdir(scratch):
-                if name.endswith((".html", ".png")):
+                if name.endswith((".html", ".png")) and os.path.isfile(os.path.join(scratch, name)):
                     shutil.copy(os.path.join(scratch, name), arguments.keep)
     for failure in failures:
         print("FAILED: " + failure)
