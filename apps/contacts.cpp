@@ -216,11 +216,11 @@ nlohmann::json file_face(const Loaded_mesh& loaded, std::uint32_t triangle) {
 /// the --html page: the mesh and the best --best candidates (force closure or not), each with
 /// its contacts and friction cones
 Viewer_page contacts_page(const Contacts_arguments& args, const Loaded_mesh& loaded,
-                          const Contact_generation_result& result, Contact_kind kind) {
+                          const Contact_generation_result& result, std::size_t evaluated, Contact_kind kind) {
   Viewer_page page;
   page.title = "poinsot contacts: " + std::string(contact_kind_name(kind)) + " on " + args.mesh;
   page.notes.push_back("The best " + std::to_string(std::min<std::size_t>(args.best, result.candidates.size())) +
-                       " of " + std::to_string(result.candidates.size()) + " evaluated candidates (--best), mu " +
+                       " of " + std::to_string(evaluated) + " evaluated candidates (--best), mu " +
                        number_text(args.mu) + ", seed " + std::to_string(args.seed) + ".");
   page.scene.push_back({"object", {0.7, 0.7, 0.72}, loaded.mesh, 1.0});
   page.columns = {"Q1", "Q2", "r_ball L1", "hull volume"};
@@ -335,7 +335,7 @@ int run_contacts(const Contacts_arguments& args) {
     }
     write_mesh_with_contacts(args.out, loaded.mesh, grasps);
   }
-  if (!args.html.empty()) write_viewer_html(args.html, contacts_page(args, loaded, result, options.kind));
+  if (!args.html.empty()) write_viewer_html(args.html, contacts_page(args, loaded, result, kept.evaluated, options.kind));
 
   const Mesh_report& report = loaded.report;
   for (const std::string& warning : report.warnings) std::cerr << "poinsot contacts: warning: " << warning << "\n";

@@ -36,11 +36,20 @@ std::string escaped_html(std::string_view text) {
   out.reserve(text.size());
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -138,8 +147,10 @@ std::string results_table(const Viewer_page& page) {
             escaped_html(result.label) + "</td><td class=\"verdict " + (result.good ? "good" : "bad") +
             "\" data-value=\"" + escaped_html(result.verdict) + "\">" + escaped_html(result.verdict) + "</td>";
     for (const std::optional<double>& value : result.values) {
-      if (value && std::isfinite(*value)) html += "<td data-value=\"" + number_text(*value) + "\">" + number_text(*value) + "</td>";
-      else html += "<td data-value=\"\">&ndash;</td>";
+      if (value && std::isfinite(*value))
+        html += "<td data-value=\"" + number_text(*value) + "\">" + number_text(*value) + "</td>";
+      else
+        html += "<td data-value=\"\">&ndash;</td>";
     }
     html += "</tr>\n";
   }
@@ -170,9 +181,9 @@ bool html_viewer_available() {
 
 void check_html_path(const std::string& path) {
   std::string extension = std::filesystem::path(path).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (extension != ".html" && extension != ".htm")
-    throw Error(path + ": an HTML page must end in .html or .htm");
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  if (extension != ".html" && extension != ".htm") throw Error(path + ": an HTML page must end in .html or .htm");
   if (!html_viewer_available()) throw Error(path + ": " + std::string(missing_three_js));
   check_output_path(path);
 }
@@ -180,7 +191,8 @@ void check_html_path(const std::string& path) {
 std::string viewer_html(const Viewer_page& page) {
   if (!html_viewer_available()) throw Error(std::string(missing_three_js));
   const Scene_data scene = scene_data(page);
-  std::string data = nlohmann::json{{"glb", base64(scene.glb)}, {"parts", scene.parts}, {"results", scene.results}}.dump();
+  std::string data =
+      nlohmann::json{{"glb", base64(scene.glb)}, {"parts", scene.parts}, {"results", scene.results}}.dump();
   // inside <script>: no "<" at all, so nothing can end the element ("\u003c" is the same JSON)
   std::string safe_data;
   safe_data.reserve(data.size());
@@ -192,24 +204,29 @@ std::string viewer_html(const Viewer_page& page) {
   html += script_element(viewer_file("viewer_errors")->text, "error script");
   html += "<div id=\"view\"><canvas id=\"canvas\"></canvas>" + fallback_text(page) +
           "<div id=\"hint\">drag: orbit &middot; wheel: zoom &middot; right-drag: pan</div></div>\n";
-  html += "<aside id=\"panel\">\n<h1>" + escaped_html(page.title) + "</h1>\n<ul id=\"errors\" class=\"bad\" hidden></ul>\n";
+  html +=
+      "<aside id=\"panel\">\n<h1>" + escaped_html(page.title) + "</h1>\n<ul id=\"errors\" class=\"bad\" hidden></ul>\n";
   for (const std::string& note : page.notes) html += "<p class=\"note\">" + escaped_html(note) + "</p>\n";
   html += "<p class=\"note\">Meshes are shown in full, never decimated: " + std::to_string(scene.triangles) +
           " triangles in all.</p>\n";
   if (!page.legend.empty()) {
     html += "<p class=\"legend\">";
     for (const Viewer_legend& entry : page.legend)
-      html += "<span><i class=\"swatch\" style=\"background:" + colour_css(entry.colour) + "\"></i>" + escaped_html(entry.label) + "</span>";
+      html += "<span><i class=\"swatch\" style=\"background:" + colour_css(entry.colour) + "\"></i>" +
+              escaped_html(entry.label) + "</span>";
     html += "</p>\n";
   }
-  html += "<p class=\"note\">Click a row to show that result alone; click a heading to sort.</p>\n"
-          "<button id=\"show-all\" type=\"button\">Show all results</button>\n";
+  html +=
+      "<p class=\"note\">Click a row to show that result alone; click a heading to sort.</p>\n"
+      "<button id=\"show-all\" type=\"button\">Show all results</button>\n";
   html += results_table(page);
-  html += "<footer>Drawn with three.js r111 (Debian libjs-three), embedded in this page; its licence:\n"
-          "<details><summary>three.js copyright and licence (MIT/Expat)</summary><pre>" +
-          escaped_html(viewer_file("copyright")->text) + "</pre></details>\nWritten by poinsot.</footer>\n</aside>\n";
+  html +=
+      "<footer>Drawn with three.js r111 (Debian libjs-three), embedded in this page; its licence:\n"
+      "<details><summary>three.js copyright and licence (MIT/Expat)</summary><pre>" +
+      escaped_html(viewer_file("copyright")->text) + "</pre></details>\nWritten by poinsot.</footer>\n</aside>\n";
   html += "<script type=\"application/json\" id=\"poinsot-data\">" + safe_data + "</script>\n";
-  html += "<!-- three.js r111, Copyright 2010-2017 three.js authors, MIT licence (the notice is in the page footer) -->\n";
+  html +=
+      "<!-- three.js r111, Copyright 2010-2017 three.js authors, MIT licence (the notice is in the page footer) -->\n";
   html += script_element(viewer_file("three")->text, "three.min.js");
   html += script_element(viewer_file("GLTFLoader")->text, "GLTFLoader.js");
   html += script_element(viewer_file("OrbitControls")->text, "OrbitControls.js");

@@ -20,7 +20,9 @@ const char* cube_obj =
 
 std::size_t rows(const std::string& html) {
   std::size_t n = 0;
-  for (std::size_t at = html.find("<tr data-result="); at != std::string::npos; at = html.find("<tr data-result=", at + 1)) ++n;
+  for (std::size_t at = html.find("<tr data-result="); at != std::string::npos;
+       at = html.find("<tr data-result=", at + 1))
+    ++n;
   return n;
 }
 
@@ -31,14 +33,16 @@ class HtmlCli : public poinsot::testing::Cli_test {
     if (command == "contacts") return "contacts '" + cube + "' --count 50";
     if (command == "synth3d") return "synth3d '" + cube + "' --steps 5";
     if (command == "grasp") return "grasp '" + cube + "' --hand parallel-jaw --postures 8";
-    if (command == "fixture") return "fixture analyse '" + std::string(POINSOT_DATA_DIR) + "/fixtures/block-3-2-1.json'";
+    if (command == "fixture")
+      return "fixture analyse '" + std::string(POINSOT_DATA_DIR) + "/fixtures/block-3-2-1.json'";
     return "check3d '" + std::string(POINSOT_DATA_DIR) + "/liu_3d.jsonl'";
   }
 };
 
 TEST_F(HtmlCli, BadPathIsRefusedBeforeAnyWork) {
   for (const char* command : {"contacts", "synth3d", "grasp", "fixture", "check3d"}) {
-    for (const std::string& bad : {(m_dir / "page.glb").string(), (m_dir / "missing" / "page.html").string(), m_dir.string() + "/"}) {
+    for (const std::string& bad :
+         {(m_dir / "page.glb").string(), (m_dir / "missing" / "page.html").string(), m_dir.string() + "/"}) {
       const poinsot::testing::Cli_run result = run(command_on_cube(command) + " --html '" + bad + "'");
       EXPECT_EQ(result.status, 2) << command << " " << bad << ": " << result.err;
       EXPECT_EQ(result.out, "") << command;
@@ -78,7 +82,8 @@ TEST_F(HtmlCli, PageHasOneRowPerResult) {
     const std::string html = poinsot::testing::read_text(page);
     EXPECT_EQ(rows(html), 1u);
     // locators and clamps coloured by role, reaction arrows: a legend entry each
-    for (const char* role : {"locators", "clamps", "reactions"}) EXPECT_NE(html.find(std::string("</i>") + role), std::string::npos) << role;
+    for (const char* role : {"locators", "clamps", "reactions"})
+      EXPECT_NE(html.find(std::string("</i>") + role), std::string::npos) << role;
   }
 }
 

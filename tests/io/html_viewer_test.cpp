@@ -97,8 +97,8 @@ TEST(HtmlViewer, ThisBuildEmbedsThreeJs) {
 TEST(HtmlViewer, PageIsSelfContainedWithThreeJsAndItsLicence) {
   const std::string html = viewer_html(two_grasps());
   EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
-  EXPECT_NE(html.find("REVISION=\"111\""), std::string::npos);     // three.min.js r111
-  EXPECT_NE(html.find("exports.GLTFLoader"), std::string::npos);   // examples/js/loaders/GLTFLoader.js
+  EXPECT_NE(html.find("REVISION=\"111\""), std::string::npos);    // three.min.js r111
+  EXPECT_NE(html.find("exports.GLTFLoader"), std::string::npos);  // examples/js/loaders/GLTFLoader.js
   EXPECT_NE(html.find("exports.OrbitControls"), std::string::npos);
   EXPECT_NE(html.find("Permission is hereby granted, free of charge"), std::string::npos);  // the MIT notice
   EXPECT_NE(html.find("three.js authors"), std::string::npos);

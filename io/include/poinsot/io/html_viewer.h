@@ -54,7 +54,7 @@ struct Viewer_page {
   std::vector<std::string> columns;  ///< the quality columns ("Q1", "r_ball L1", ...)
   std::vector<Viewer_result> results;
   std::vector<Viewer_legend> legend;
-  std::vector<std::string> notes;    ///< lines shown under the title
+  std::vector<std::string> notes;  ///< lines shown under the title
 };
 
 /// returns whether this build embeds three.js (it does when `libjs-three` was installed at
