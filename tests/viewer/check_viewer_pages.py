@@ -175,6 +175,45 @@ def check_page(chromium, page, expected_rows, scratch, webgl=True):
     return failures
 
 
+# Appended to a copy of the grasp page: once the scene is drawn, sorts the table by Q1 (two
+# clicks on its heading: descending), records the row order, then clicks the first row.
+INTERACTION = """<script>
+(function wait() {
+  if (document.body.dataset.state !== 'ready') { setTimeout(wait, 50); return; }
+  var headings = Array.prototype.slice.call(document.querySelectorAll('#results thead th'));
+  var q1 = headings.filter(function (h) { return h.textContent === 'Q1'; })[0];
+  q1.click();
+  q1.click();
+  var rows = document.querySelectorAll('#results tbody tr');
+  document.body.dataset.sortedOrder = Array.prototype.map.call(rows, function (r) { return r.dataset.result; }).join(',');
+  rows[0].click();
+})();
+</script>
+"""
+
+
+def check_interaction(chromium, page, q1_values, scratch):
+    """sorting by Q1 and clicking a row, in the browser: returns the failures"""
+    copy = os.path.join(scratch, "interaction.html")
+    with open(page) as f:
+        html = f.read()
+    with open(copy, "w") as f:
+        f.write(html.replace("</body>", INTERACTION + "</body>"))
+    dom, _ = open_page(chromium, copy, os.path.join(scratch, "interaction.png"))
+    body = body_attributes(dom)
+    expected = sorted(range(len(q1_values)), key=lambda k: -q1_values[k])
+    failures = []
+    if body.get("data-errors") != "0":
+        failures.append("interaction: script errors")
+    if body.get("data-sorted-order") != ",".join(str(k) for k in expected):
+        failures.append("interaction: sorted by Q1 descending gave rows %s, expected %s" % (body.get("data-sorted-order"), expected))
+    if body.get("data-shown") != str(expected[0] + 1) or body.get("data-shown-results") != "1":
+        failures.append("interaction: clicking the first row showed %s (%s results drawn), expected result %d alone" %
+                        (body.get("data-shown"), body.get("data-shown-results"), expected[0] + 1))
+    print("interaction: rows sorted by Q1 %s, clicked row shows result %s alone" % (body.get("data-sorted-order"), body.get("data-shown")))
+    return failures
+
+
 def write_pages(binary, data, scratch):
     """writes one page of each kind; returns [(page, expected rows)]"""
     cylinder = os.path.join(data, "meshes", "cylinder.obj")
@@ -192,7 +231,9 @@ def write_pages(binary, data, scratch):
     page = os.path.join(scratch, "grasp.html")
     out = run_poinsot(binary, ["grasp", cylinder, "--hand", "barrett", "--postures", "120", "--top", "4", "--seed", "1",
                                "--table", "lowest", "--threads", "2", "--html", page])
-    pages.append((page, len(json.loads(out)["grasps"])))
+    grasps = json.loads(out)["grasps"]
+    pages.append((page, len(grasps)))
+    q1_values = [grasp["quality"]["q1"] for grasp in grasps]
 
     page = os.path.join(scratch, "fixture.html")
     out = run_poinsot(binary, ["fixture", "analyse", os.path.join(data, "fixtures", "block-3-2-1.json"), "--html", page])
@@ -201,7 +242,7 @@ def write_pages(binary, data, scratch):
     page = os.path.join(scratch, "check3d.html")
     out = run_poinsot(binary, ["check3d", os.path.join(data, "box_form_closure_3d.jsonl"), "--html", page])
     pages.append((page, len(out.splitlines())))
-    return pages
+    return pages, q1_values
 
 
 def main():
@@ -216,7 +257,7 @@ def main():
               "the HTML viewer was not tested in a browser")
         return SKIP
     with tempfile.TemporaryDirectory(prefix="poinsot_viewer_") as scratch:
-        pages = write_pages(arguments.poinsot, arguments.data, scratch)
+        pages, q1_values = write_pages(arguments.poinsot, arguments.data, scratch)
         for page, rows in pages:
             if rows == 0:
                 print("FAILED: %s: the command returned no result to show" % os.path.basename(page))
@@ -224,8 +265,10 @@ def main():
         jobs = [(page, rows, True) for page, rows in pages] + [(pages[2][0], pages[2][1], False)]
         failures = []
         with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
-            for result in pool.map(lambda job: check_page(chromium, job[0], job[1], scratch, job[2]), jobs):
-                failures += result
+            futures = [pool.submit(check_page, chromium, page, rows, scratch, webgl) for page, rows, webgl in jobs]
+            futures.append(pool.submit(check_interaction, chromium, pages[2][0], q1_values, scratch))
+            for future in futures:
+                failures += future.result()
         if arguments.keep:
             os.makedirs(arguments.keep, exist_ok=True)
             for name in os.listdir(scratch):
@@ -233,7 +276,8 @@ def main():
                     shutil.copy(os.path.join(scratch, name), arguments.keep)
     for failure in failures:
         print("FAILED: " + failure)
-    print("%d passed, %d failed" % (len(jobs) - len({f.split(':')[0] for f in failures}), len({f.split(':')[0] for f in failures})))
+    failed = len({failure.split(":")[0] for failure in failures})
+    print("viewer pages: %d passed, %d failed" % (len(jobs) + 1 - failed, failed))
     return 1 if failures else 0
 
 

@@ -106,9 +106,13 @@
     });
     scene.add(gltf.scene);
     showResult = function (index) {
+      var shown = 0;
       resultMeshes.forEach(function (meshes, k) {
         meshes.forEach(function (mesh) { mesh.visible = index < 0 || k === index; });
+        if (meshes.length > 0 && meshes[0].visible) ++shown;
       });
+      body.dataset.shown = index < 0 ? 'all' : String(index + 1);  // what is drawn, for the browser test
+      body.dataset.shownResults = String(shown);
       render();
     };
 
