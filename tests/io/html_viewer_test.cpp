@@ -91,7 +91,7 @@ Viewer_page two_grasps() {
 
 TEST(HtmlViewer, ThisBuildEmbedsThreeJs) {
   // the build machine has libjs-three (scripts/install-deps.sh); without it --html is refused
-  ASSERT_TRUE(html_viewer_available());
+  ASSERT_TRUE(html_viewer_available()) << "this build has no three.js: install libjs-three (scripts/install-deps.sh) and reconfigure";
 }
 
 TEST(HtmlViewer, PageIsSelfContainedWithThreeJsAndItsLicence) {
