@@ -6,6 +6,7 @@
 #include <poinsot/geometry/primitive_mesh.h>
 #include <poinsot/io/atomic_file.h>
 #include <poinsot/io/html_viewer.h>
+#include <poinsot/io/svg.h>  // xml_escape
 
 #include "scene_gltf.h"
 #include "viewer_files.h"
@@ -31,30 +32,6 @@ const std::string_view missing_three_js =
     "this poinsot was built without three.js (Debian package libjs-three, /usr/share/javascript/three): "
     "install it (scripts/install-deps.sh) and rebuild to write HTML pages";
 
-std::string escaped_html(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 std::string number_text(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%.6g", value);
@@ -66,22 +43,6 @@ std::string colour_css(const Colour& colour) {
   auto channel = [](double c) { return static_cast<int>(std::lround(255.0 * std::clamp(c, 0.0, 1.0))); };
   std::snprintf(text, sizeof text, "#%02x%02x%02x", channel(colour[0]), channel(colour[1]), channel(colour[2]));
   return text;
-}
-
-std::string base64(std::string_view data) {
-  static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((data.size() + 2) / 3 * 4);
-  for (std::size_t i = 0; i < data.size(); i += 3) {
-    std::uint32_t chunk = static_cast<std::uint32_t>(static_cast<unsigned char>(data[i])) << 16;
-    if (i + 1 < data.size()) chunk |= static_cast<std::uint32_t>(static_cast<unsigned char>(data[i + 1])) << 8;
-    if (i + 2 < data.size()) chunk |= static_cast<unsigned char>(data[i + 2]);
-    out.push_back(alphabet[(chunk >> 18) & 63]);
-    out.push_back(alphabet[(chunk >> 12) & 63]);
-    out.push_back(i + 1 < data.size() ? alphabet[(chunk >> 6) & 63] : '=');
-    out.push_back(i + 2 < data.size() ? alphabet[chunk & 63] : '=');
-  }
-  return out;
 }
 
 /// an embedded script, checked to hold no "</script" (which would end the element early)
@@ -135,7 +96,7 @@ Scene_data scene_data(const Viewer_page& page) {
 std::string results_table(const Viewer_page& page) {
   std::string html = "<table id=\"results\" data-rows=\"" + std::to_string(page.results.size()) +
                      "\">\n<thead><tr><th>#</th><th class=\"label\">result</th><th class=\"verdict\">verdict</th>";
-  for (const std::string& column : page.columns) html += "<th>" + escaped_html(column) + "</th>";
+  for (const std::string& column : page.columns) html += "<th>" + xml_escape(column) + "</th>";
   html += "</tr></thead>\n<tbody>\n";
   for (std::size_t k = 0; k < page.results.size(); ++k) {
     const Viewer_result& result = page.results[k];
@@ -143,9 +104,9 @@ std::string results_table(const Viewer_page& page) {
       throw Error("HTML viewer: result '" + result.label + "' has " + std::to_string(result.values.size()) +
                   " values for " + std::to_string(page.columns.size()) + " columns");
     html += "<tr data-result=\"" + std::to_string(k) + "\"><td data-value=\"" + std::to_string(k + 1) + "\">" +
-            std::to_string(k + 1) + "</td><td class=\"label\" data-value=\"" + escaped_html(result.label) + "\">" +
-            escaped_html(result.label) + "</td><td class=\"verdict " + (result.good ? "good" : "bad") +
-            "\" data-value=\"" + escaped_html(result.verdict) + "\">" + escaped_html(result.verdict) + "</td>";
+            std::to_string(k + 1) + "</td><td class=\"label\" data-value=\"" + xml_escape(result.label) + "\">" +
+            xml_escape(result.label) + "</td><td class=\"verdict " + (result.good ? "good" : "bad") +
+            "\" data-value=\"" + xml_escape(result.verdict) + "\">" + xml_escape(result.verdict) + "</td>";
     for (const std::optional<double>& value : result.values) {
       if (value && std::isfinite(*value))
         html += "<td data-value=\"" + number_text(*value) + "\">" + number_text(*value) + "</td>";
@@ -164,10 +125,10 @@ std::string fallback_text(const Viewer_page& page) {
       "(WebGL is off or unsupported). The results are listed on the right; the same scene opens in any glTF "
       "viewer when the command is run with <code>--out scene.glb</code>. The scene holds:</p><ul>";
   for (const Viewer_part& part : page.scene)
-    html += "<li>" + escaped_html(part.name) + ": " + std::to_string(part.mesh.triangles.size()) + " triangles</li>";
+    html += "<li>" + xml_escape(part.name) + ": " + std::to_string(part.mesh.triangles.size()) + " triangles</li>";
   for (const Viewer_result& result : page.results) {
-    html += "<li>" + escaped_html(result.label) + " (" + escaped_html(result.verdict) + "):";
-    for (const Viewer_part& part : result.parts) html += " " + escaped_html(part.name) + ";";
+    html += "<li>" + xml_escape(result.label) + " (" + xml_escape(result.verdict) + "):";
+    for (const Viewer_part& part : result.parts) html += " " + xml_escape(part.name) + ";";
     html += "</li>";
   }
   return html + "</ul></div>\n";
@@ -192,28 +153,28 @@ std::string viewer_html(const Viewer_page& page) {
   if (!html_viewer_available()) throw Error(std::string(missing_three_js));
   const Scene_data scene = scene_data(page);
   std::string data =
-      nlohmann::json{{"glb", base64(scene.glb)}, {"parts", scene.parts}, {"results", scene.results}}.dump();
+      nlohmann::json{{"glb", scene_base64(scene.glb)}, {"parts", scene.parts}, {"results", scene.results}}.dump();
   // inside <script>: no "<" at all, so nothing can end the element ("\u003c" is the same JSON)
   std::string safe_data;
   safe_data.reserve(data.size());
   for (char c : data) safe_data += c == '<' ? std::string("\\u003c") : std::string(1, c);
 
   std::string html = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" +
-                     escaped_html(page.title) + "</title>\n<style>\n" + std::string(viewer_file("viewer_style")->text) +
+                     xml_escape(page.title) + "</title>\n<style>\n" + std::string(viewer_file("viewer_style")->text) +
                      "</style>\n</head>\n<body data-state=\"loading\">\n";
   html += script_element(viewer_file("viewer_errors")->text, "error script");
   html += "<div id=\"view\"><canvas id=\"canvas\"></canvas>" + fallback_text(page) +
           "<div id=\"hint\">drag: orbit &middot; wheel: zoom &middot; right-drag: pan</div></div>\n";
   html +=
-      "<aside id=\"panel\">\n<h1>" + escaped_html(page.title) + "</h1>\n<ul id=\"errors\" class=\"bad\" hidden></ul>\n";
-  for (const std::string& note : page.notes) html += "<p class=\"note\">" + escaped_html(note) + "</p>\n";
+      "<aside id=\"panel\">\n<h1>" + xml_escape(page.title) + "</h1>\n<ul id=\"errors\" class=\"bad\" hidden></ul>\n";
+  for (const std::string& note : page.notes) html += "<p class=\"note\">" + xml_escape(note) + "</p>\n";
   html += "<p class=\"note\">Meshes are shown in full, never decimated: " + std::to_string(scene.triangles) +
           " triangles in all.</p>\n";
   if (!page.legend.empty()) {
     html += "<p class=\"legend\">";
     for (const Viewer_legend& entry : page.legend)
       html += "<span><i class=\"swatch\" style=\"background:" + colour_css(entry.colour) + "\"></i>" +
-              escaped_html(entry.label) + "</span>";
+              xml_escape(entry.label) + "</span>";
     html += "</p>\n";
   }
   html +=
@@ -223,7 +184,7 @@ std::string viewer_html(const Viewer_page& page) {
   html +=
       "<footer>Drawn with three.js r111 (Debian libjs-three), embedded in this page; its licence:\n"
       "<details><summary>three.js copyright and licence (MIT/Expat)</summary><pre>" +
-      escaped_html(viewer_file("copyright")->text) + "</pre></details>\nWritten by poinsot.</footer>\n</aside>\n";
+      xml_escape(viewer_file("copyright")->text) + "</pre></details>\nWritten by poinsot.</footer>\n</aside>\n";
   html += "<script type=\"application/json\" id=\"poinsot-data\">" + safe_data + "</script>\n";
   html +=
       "<!-- three.js r111, Copyright 2010-2017 three.js authors, MIT licence (the notice is in the page footer) -->\n";

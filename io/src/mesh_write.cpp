@@ -204,6 +204,8 @@ std::string scene_glb_bytes(std::span<const Scene_part> parts) {
   return glb_bytes(std::vector<Part>(parts.begin(), parts.end()));
 }
 
+std::string scene_base64(const std::string& data) { return base64(data); }
+
 Colour palette_colour(std::size_t index) { return palette[index % palette.size()]; }
 
 Triangle_mesh contact_markers(std::span<const Contact_3> contacts, const Triangle_mesh& mesh,

@@ -17,4 +17,7 @@ Triangle_mesh friction_cone_mesh(const Vector3& apex, const Vector3& axis, doubl
 /// named by the part's name.
 std::string scene_glb_bytes(std::span<const Scene_part> parts);
 
+/// returns `data` in base64 (RFC 4648, padded), as the .gltf writer embeds its buffer.
+std::string scene_base64(const std::string& data);
+
 }  // namespace poinsot
