@@ -535,7 +535,12 @@ class Closing {
       poses.clear();
       nodes.push_back(s);
       for (int k = 0; k < per_chunk && nodes.back() < to; ++k) nodes.push_back(std::min(to, nodes.back() + h));
-      for (double node : nodes) poses.push_back(link_frame_at(m_hand, m_state, m_rates, link, node));
+      // the poses at the nodes, computed when a shape needs them (most of a closing's steps,
+      // cut short by self pairs, have every shape skipped by its broad-phase bound)
+      auto need_poses = [&] {
+        if (poses.empty())
+          for (double node : nodes) poses.push_back(link_frame_at(m_hand, m_state, m_rates, link, node));
+      };
       const int chords = static_cast<int>(nodes.size()) - 1;
       const double chunk_end = nodes.back();
       auto first_chord_after = [&](double skip) {
@@ -547,9 +552,13 @@ class Closing {
       std::size_t used = 0;
       for (std::size_t i = 0; i < link_shapes.size(); ++i) {
         const Prepared_shape& shape = m_hand.shapes[link_shapes[i]];
-        if (scene.table_z) best = std::min(best, table_event(link, shape, nodes, poses));
+        if (scene.table_z) {
+          need_poses();
+          best = std::min(best, table_event(link, shape, nodes, poses));
+        }
         // broad phase: the shape's bounding sphere against every surface of the scene
         if (cache.shape_skip[i] >= chunk_end) continue;
+        need_poses();
         if (cache.shape_skip[i] <= s) {
           const double speed = speed_bound(motion, shape.centre, shape.radius, to - s);
           const double reach = shape.radius + speed * (to - s) + margin;
@@ -651,6 +660,11 @@ class Closing {
         }
         if (!a.points.empty())
           for (const Transform3& pose : poses) a.inverse.push_back((pose * shape.shape->pose).inverse());
+      }
+      if (used == 0) {  // nothing to cast in this chunk
+        if (best < infinity) return std::max(best, 0.0);
+        s = chunk_end;
+        continue;
       }
       const std::span<const Active_shape> active(scratch.active.data(), used);
       // chord by chord: the first chord with a hit holds the earliest contact

@@ -27,27 +27,30 @@ Hand_state translated(const Hand_state& state, const Vector3& direction, double 
   return moved;
 }
 
-/// returns whether the ray `origin + t direction`, `t >= 0`, passes within `radius` of the box
-bool ray_near_box(const Vector3& origin, const Vector3& direction, double radius, const Box_3& box) {
+/// returns the smallest `t >= 0` at which the ray `origin + t direction` comes within `radius`
+/// of the box along each axis (the entry into the box grown by `radius`), or +infinity when it
+/// never does
+double ray_box_entry(const Vector3& origin, const Vector3& direction, double radius, const Box_3& box) {
   double t0 = 0.0, t1 = infinity;
   for (int k = 0; k < 3; ++k) {
     const double low = box.min[k] - radius, high = box.max[k] + radius;
     if (std::abs(direction[k]) < 1e-300) {
-      if (origin[k] < low || origin[k] > high) return false;
+      if (origin[k] < low || origin[k] > high) return infinity;
       continue;
     }
     double a = (low - origin[k]) / direction[k], b = (high - origin[k]) / direction[k];
     if (a > b) std::swap(a, b);
     t0 = std::max(t0, a);
     t1 = std::min(t1, b);
-    if (t0 > t1) return false;
+    if (t0 > t1) return infinity;
   }
-  return true;
+  return t0;
 }
 
 Approach_hits approach_by_rays(const Prepared_hand& hand, const Hand_state& start, const Vector3& z,
                                Query_counters& counters) {
   const Grasp_scene::Impl& scene = hand.scene;
+  const double tolerance = hand.options.contact_tolerance;
   const std::vector<Transform3> frames = link_frames(hand, start);
   Approach_hits hits;
   // the table: exact, from each shape's lowest point
@@ -57,38 +60,82 @@ Approach_hits approach_by_rays(const Prepared_hand& hand, const Hand_state& star
                                    *scene.table_z);
       hits.blocking = std::min(hits.blocking, std::max(gap, 0.0) / -z.z());
     }
-  // forward rays from the samples of the clusters whose sweep passes near a mesh
-  std::vector<Ray> rays;
-  for (const Prepared_shape& shape : hand.shapes) {
+  // forward rays from the samples of the clusters whose sweep passes near a mesh, front to back:
+  // clusters in the order of the travel at which their sphere can first reach a mesh's box, and
+  // rays no longer than the first hit found so far plus the tolerance. A hit farther than that
+  // changes none of the minima below (the stop is at most one tolerance before its hit), so the
+  // result is that of casting every ray to infinity.
+  struct Candidate {
+    double entry;
+    std::uint32_t shape, cluster;
+  };
+  // buffers kept per thread (each posture approaches once; the ray arrays are large)
+  struct Scratch {
+    std::vector<Candidate> candidates;
+    std::vector<Ray> rays;
+    std::vector<std::optional<Ray_hit>> found;
+  };
+  static thread_local Scratch scratch;
+  std::vector<Candidate>& candidates = scratch.candidates;
+  std::vector<Ray>& rays = scratch.rays;
+  std::vector<std::optional<Ray_hit>>& found = scratch.found;
+  candidates.clear();
+  for (std::size_t s = 0; s < hand.shapes.size(); ++s) {
+    const Prepared_shape& shape = hand.shapes[s];
     const Transform3& frame = frames[shape.link];
-    for (const Sample_cluster& cluster : shape.clusters) {
+    for (std::size_t c = 0; c < shape.clusters.size(); ++c) {
+      const Sample_cluster& cluster = shape.clusters[c];
       const Vector3 centre = frame * cluster.centre;
-      bool near = false;
-      for (std::uint32_t g = 0; g < scene.mesh_count() && !near; ++g)
-        near = ray_near_box(centre, z, cluster.radius + hand.options.contact_tolerance, scene.boxes[g]);
-      if (!near) continue;
-      for (std::size_t n = cluster.begin; n < cluster.end; ++n) {
-        const Shape_sample& sample = shape.samples[n];
-        if (!sample.feature && (frame.linear() * sample.normal).dot(z) < -1e-3) continue;  // faces away from the motion
-        rays.push_back(Ray{frame * sample.point, z, 0.0, infinity});
+      double entry = infinity;
+      for (std::uint32_t g = 0; g < scene.mesh_count(); ++g)
+        entry = std::min(entry, ray_box_entry(centre, z, cluster.radius + tolerance, scene.boxes[g]));
+      if (entry < infinity) candidates.push_back({entry, static_cast<std::uint32_t>(s), static_cast<std::uint32_t>(c)});
+    }
+  }
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+    return a.entry < b.entry || (a.entry == b.entry && (a.shape < b.shape || (a.shape == b.shape && a.cluster < b.cluster)));
+  });
+  constexpr std::size_t batch = 256;
+  auto bound = [&] { return std::min(hits.object, hits.blocking) + tolerance; };
+  auto cast = [&] {
+    found.assign(rays.size(), std::nullopt);
+    scene.rays.first_hits(rays, found);
+    counters.rays += rays.size();
+    for (std::size_t r = 0; r < rays.size(); ++r) {
+      if (!found[r]) continue;
+      const Ray_hit& hit = *found[r];
+      if (scene.closed[hit.geometry] && hit.normal.dot(z) >= 0.0) continue;
+      const double t = refine_hit(scene.mesh(hit.geometry), hit.triangle, rays[r].origin, z, hit.t);
+      if (hit.geometry == 0) {
+        hits.object = std::min(hits.object, t);
+        hits.object_stop = std::min(hits.object_stop, t - stop_margin(tolerance, hit.normal, z));
+      } else {
+        hits.blocking = std::min(hits.blocking, t);
       }
     }
-  }
-  std::vector<std::optional<Ray_hit>> found(rays.size());
-  scene.rays.first_hits(rays, found);
-  counters.rays += rays.size();
-  for (std::size_t r = 0; r < rays.size(); ++r) {
-    if (!found[r]) continue;
-    const Ray_hit& hit = *found[r];
-    if (scene.closed[hit.geometry] && hit.normal.dot(z) >= 0.0) continue;
-    const double t = refine_hit(scene.mesh(hit.geometry), hit.triangle, rays[r].origin, z, hit.t);
-    if (hit.geometry == 0) {
-      hits.object = std::min(hits.object, t);
-      hits.object_stop = std::min(hits.object_stop, t - stop_margin(hand.options.contact_tolerance, hit.normal, z));
-    } else {
-      hits.blocking = std::min(hits.blocking, t);
+    rays.clear();
+  };
+  rays.clear();
+  for (const Candidate& candidate : candidates) {
+    const double far = bound();
+    if (candidate.entry > far) {
+      if (rays.empty()) break;
+      cast();  // the pending rays may lower the bound further; later clusters enter later still
+      if (candidate.entry > bound()) break;
     }
+    const Prepared_shape& shape = hand.shapes[candidate.shape];
+    const Sample_cluster& cluster = shape.clusters[candidate.cluster];
+    const Transform3& frame = frames[shape.link];
+    // float t of Embree: a little beyond the bound
+    const double t_far = std::isfinite(far) ? far + 1e-3 * (1.0 + far) : infinity;
+    for (std::size_t n = cluster.begin; n < cluster.end; ++n) {
+      const Shape_sample& sample = shape.samples[n];
+      if (!sample.feature && (frame.linear() * sample.normal).dot(z) < -1e-3) continue;  // faces away from the motion
+      rays.push_back(Ray{frame * sample.point, z, 0.0, t_far});
+    }
+    if (rays.size() >= batch) cast();
   }
+  if (!rays.empty()) cast();
   // reverse rays: the scene's feature points along -z against every shape, as far as matters
   double reach = std::min(hits.object, hits.blocking);
   if (!std::isfinite(reach)) {

@@ -17,7 +17,7 @@ bool project_on_object(const Prepared_hand& hand, const Vector3& p, int hint, Ve
                        Query_counters& counters) {
   const Grasp_scene::Impl& scene = hand.scene;
   ++counters.closest_point_queries;
-  const std::optional<Closest_point> nearest = scene.rays.closest_point(p);
+  const std::optional<Closest_point> nearest = scene.rays.closest_point(p, hand.surface_within(p));
   if (nearest && nearest->geometry == 0) {
     point = nearest->point;
     triangle = nearest->triangle;

@@ -182,7 +182,7 @@ double Prepared_hand::object_distance(const std::vector<Transform3>& frames, boo
   for (std::size_t s = 0; s < shapes.size(); ++s) {
     const Vector3 centre = frames[shapes[s].link] * shapes[s].centre;
     ++counters.closest_point_queries;
-    const std::optional<Closest_point> nearest = scene.rays.closest_point(centre);
+    const std::optional<Closest_point> nearest = scene.rays.closest_point(centre, surface_within(centre));
     const double bound = nearest ? nearest->distance - shapes[s].radius : infinity;
     candidates.push_back({check_inside && bound > 0.0 ? 0.0 : bound, static_cast<int>(s)});
   }

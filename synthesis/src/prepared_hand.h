@@ -87,6 +87,14 @@ class Prepared_hand {
   /// returns the pose of shape `s` (shape frame in the object frame) for the link frames `links`.
   Transform3 shape_world(int s, const Transform3& link_frame) const { return link_frame * shapes[s].shape->pose; }
 
+  /// returns a distance within which some surface of the scene surely lies from `p` (the
+  /// distance to a corner of the object's first triangle, rounded up): the search radius of a closest-point
+  /// query that must find the nearest surface. An unbounded query starts from a radius found by
+  /// a pass over every vertex of the scene (a million-triangle object pays that per query).
+  double surface_within(const Vector3& p) const {
+    return (p - scene.object.vertices[scene.object.triangles.front()[0]]).norm() * (1.0 + 1e-9) + 1e-9;
+  }
+
   /// returns the signed separation of posed shape `s` from mesh `geometry` (the pieces of a big
   /// box queried nearest first, skipped when their bounding sphere is clear of the scene).
   Separation mesh_separation(int s, const Transform3& shape_world, std::uint32_t geometry, Query_counters& counters) const;
