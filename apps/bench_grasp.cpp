@@ -1,6 +1,6 @@
 /// `poinsot bench grasp`: the robot-hand planner (SPEC 8) on the thesis's table 5.2 objects
 /// (sizes chosen for the Barrett and printed), two real models from assimp-testmodels (the
-/// duck, Wuson) and a >= 1M-triangle subdivision of Wuson: per object and hand, the time for
+/// duck, Wuson) and a >= 1M-triangle subdivision of Wuson (1 078 548 triangles): per object and hand, the time for
 /// the posture budget, closings scored, FC share, best `Q1` and `r_ball`, rays cast and rays
 /// per second, beside the thesis's figures. Then closing by Embree ray casts against closing by
 /// FCL conservative advancement on the same postures, side by side in one run.
@@ -76,11 +76,17 @@ Triangle_mesh diamond(double radius, double height) {
   return mesh;
 }
 
-Bench_object load_model(const std::string& name, const std::string& path, double diagonal, int subdivide) {
+/// the model scaled to `diagonal` mm; with `at_least` triangles, uniformly subdivided (each
+/// triangle into `n^2`) to at least that many
+Bench_object load_model(const std::string& name, const std::string& path, double diagonal, std::size_t at_least = 0) {
   Mesh_load_options options;
   options.check_self_intersections = false;
   Triangle_mesh mesh = load_mesh(path, options).mesh;
-  if (subdivide > 1) mesh = subdivide_uniform(mesh, subdivide);
+  if (at_least > mesh.size()) {
+    int n = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(at_least) / static_cast<double>(mesh.size()))));
+    while (mesh.size() * static_cast<std::size_t>(n) * static_cast<std::size_t>(n) < at_least) ++n;
+    mesh = subdivide_uniform(mesh, n);
+  }
   mesh = scaled_to(std::move(mesh), diagonal);
   const Box_3 box = bounding_box(mesh);
   char size[96];
@@ -105,9 +111,9 @@ Bench_object make_object(const std::string& name, const std::string& models) {
     append_mesh(mesh, handle);
     return {name, "head 50 x 50 x 100, handle r 12 x 100", centred(std::move(mesh))};
   }
-  if (name == "duck") return load_model(name, models + "/Collada/duck.dae", 160.0, 1);
-  if (name == "wuson") return load_model(name, models + "/STL/Wuson.stl", 160.0, 1);
-  if (name == "wuson-1m") return load_model(name, models + "/STL/Wuson.stl", 160.0, 7);
+  if (name == "duck") return load_model(name, models + "/Collada/duck.dae", 160.0);
+  if (name == "wuson") return load_model(name, models + "/STL/Wuson.stl", 160.0);
+  if (name == "wuson-1m") return load_model(name, models + "/STL/Wuson.stl", 160.0, 1000000);
   throw Error("--objects: unknown object '" + name + "'");
 }
 
