@@ -1,11 +1,14 @@
 /// `poinsot bench grasp`: the robot-hand planner (SPEC 8) on the thesis's table 5.2 objects
 /// (sizes chosen for the Barrett and printed), two real models from assimp-testmodels (the
-/// duck, Wuson) and a >= 1M-triangle subdivision of Wuson (1 078 548 triangles): per object and hand, the time for
-/// the posture budget, closings scored, FC share, best `Q1` and `r_ball`, rays cast and rays
+/// duck, Wuson) and a >= 1M-triangle subdivision of Wuson (1 078 548 triangles): per object and
+/// hand, the elapsed and the process CPU time for the posture budget (CPU time is robust on a
+/// shared machine), closings scored, FC share, best `Q1` and `r_ball`, rays cast and rays
 /// per second, beside the thesis's figures. Then closing by Embree ray casts against closing by
-/// FCL conservative advancement on the same postures, side by side in one run.
+/// FCL conservative advancement on the same postures, side by side in one run (CPU time of the
+/// one thread).
 
 #include "command_registry.h"
+#include "cpu_time.h"
 #include "options.h"
 
 #include <poinsot/geometry/error.h>
@@ -15,7 +18,6 @@
 #include <poinsot/synthesis/hand_planner.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -125,10 +127,6 @@ std::vector<std::string> split(const std::string& list) {
   return items;
 }
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 Posture_frame frame_of(const Triangle_mesh& mesh) {
   const Mesh_properties properties = mesh_properties(mesh);
   Posture_frame frame;
@@ -146,7 +144,9 @@ void plan_row(const std::string& hand_name, const Bench_object& object, const Be
   options.threads = args.threads;
   options.top = 1;
   options.frame = frame_of(object.mesh);
+  const double cpu_start = process_cpu_seconds();
   const Hand_planner_result result = plan_hand_grasps(hand, scene, options);
+  const double cpu = process_cpu_seconds() - cpu_start;
   const Hand_planner_summary& s = result.summary;
   std::string q1 = "-", r_ball = "-";
   if (!result.grasps.empty()) {
@@ -158,8 +158,8 @@ void plan_row(const std::string& hand_name, const Bench_object& object, const Be
     std::snprintf(text, sizeof text, "%.3f", result.grasps[0].hull.quality.r_ball_l1.value_or(NAN));
     r_ball = text;
   }
-  std::printf("| %s | %s | %s | %zu | %lld | %.2f | %lld | %lld | %.0f %% | %s | %s | %.3g | %.3g |\n", object.name.c_str(),
-              object.size.c_str(), hand_name.c_str(), object.mesh.size(), s.postures, s.seconds, s.invalid, s.scored,
+  std::printf("| %s | %s | %s | %zu | %lld | %.2f | %.2f | %lld | %lld | %.0f %% | %s | %s | %.3g | %.3g |\n", object.name.c_str(),
+              object.size.c_str(), hand_name.c_str(), object.mesh.size(), s.postures, s.seconds, cpu, s.invalid, s.scored,
               s.postures > 0 ? 100.0 * s.fc_postures / s.postures : 0.0, q1.c_str(), r_ball.c_str(),
               static_cast<double>(s.rays_cast), s.seconds > 0 ? s.rays_cast / s.seconds : 0.0);
   std::fflush(stdout);
@@ -182,7 +182,7 @@ void compare_closing(const Bench_object& object, const Bench_grasp_arguments& ar
   for (int method = 0; method < 2; ++method) {
     Closing_options options;
     options.method = method == 0 ? Closing_method::rays : Closing_method::conservative_advancement;
-    const auto start = std::chrono::steady_clock::now();
+    const double start = thread_cpu_seconds();
     for (const Hand_posture& posture : postures) {
       const Posture_execution execution = execute_posture(hand, scene, posture, options);
       closings[method] += static_cast<long long>(execution.closings.size());
@@ -190,7 +190,7 @@ void compare_closing(const Bench_object& object, const Bench_grasp_arguments& ar
       queries[method] += execution.distance_queries;
       rays[method] += execution.rays_cast;
     }
-    seconds[method] = seconds_since(start);
+    seconds[method] = thread_cpu_seconds() - start;
   }
   std::printf("| %s | %zu | %d | %.3f | %lld | %lld | %.3g | %.3f | %lld | %lld | %.3g | **%.1fx** |\n", object.name.c_str(),
               object.mesh.size(), args.compare_postures, seconds[0], closings[0], contacts[0], static_cast<double>(rays[0]),
@@ -205,8 +205,8 @@ int run_bench_grasp(const Bench_grasp_arguments& args) {
   getloadavg(load, 3);
   std::printf("# poinsot bench grasp\n\nload average at start %.2f; %d postures per object (four-finger: half), seed %llu\n\n",
               load[0], args.postures, static_cast<unsigned long long>(args.seed));
-  std::printf("| object | size (mm) | hand | triangles | postures | time (s) | invalid | closings scored | FC share | best Q1 "
-              "| its r_ball | rays | rays/s |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| object | size (mm) | hand | triangles | postures | time (s) | CPU (s) | invalid | closings scored | FC share "
+              "| best Q1 | its r_ball | rays | rays/s |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::vector<Bench_object> objects;
   for (const std::string& name : split(args.objects)) objects.push_back(make_object(name, args.models));
   for (const Bench_object& object : objects) plan_row("barrett", object, args);
@@ -217,9 +217,9 @@ int run_bench_grasp(const Bench_grasp_arguments& args) {
   std::printf("\nThesis (table 5.2, Barrett, Pentium-M 1.7 GHz, GraspIt + GLPK): 45-139 s per object for 1000 postures, "
               "FC share >= 47 %%, best Q1 0.71-0.78, r_ball 0.115-0.676; real models 61-486 s.\n\n");
   if (args.compare_postures > 0) {
-    std::printf("Closing the same %d random Barrett postures, one thread: Embree ray casts against FCL conservative "
-                "advancement\n\n| object | triangles | postures | rays: time (s) | closings | contacts | rays cast | "
-                "advancement: time (s) | closings | contacts | distance queries | advancement / rays |\n"
+    std::printf("Closing the same %d random Barrett postures, one thread (CPU time of the thread): Embree ray casts "
+                "against FCL conservative advancement\n\n| object | triangles | postures | rays: CPU (s) | closings | contacts | rays cast | "
+                "advancement: CPU (s) | closings | contacts | distance queries | advancement / rays |\n"
                 "|---|---|---|---|---|---|---|---|---|---|---|---|\n",
                 args.compare_postures);
     for (const Bench_object& object : objects) compare_closing(object, args);
