@@ -20,8 +20,10 @@ if(CCACHE_PROGRAM)
 endif()
 
 option(POINSOT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(POINSOT_BUILD_PYTHON "Build the poinsot Python module (pybind11, python/)" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 include(PoinsotDependencies)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
@@ -35,7 +37,25 @@ add_subdirectory(synthesis)
 add_subdirectory(io)
 add_subdirectory(apps)
 
+# The installed package: `cmake --install build/release --prefix PREFIX` puts the libraries,
+# their headers, the `poinsot` executable and lib/cmake/poinsot/ (config, version, targets,
+# the GLPK/dxflib finder) under PREFIX; consumers `find_package(poinsot 0.1)`.
+include(CMakePackageConfigHelpers)
+set(poinsot_config_dir ${CMAKE_INSTALL_LIBDIR}/cmake/poinsot)
+install(EXPORT poinsotTargets NAMESPACE poinsot:: DESTINATION ${poinsot_config_dir})
+configure_package_config_file(cmake/poinsotConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/poinsotConfig.cmake
+  INSTALL_DESTINATION ${poinsot_config_dir})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/poinsotConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/poinsotConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/poinsotConfigVersion.cmake
+  cmake/PoinsotSystemLibraries.cmake DESTINATION ${poinsot_config_dir})
+
 if(POINSOT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# after enable_testing(): python/ adds the pytest suite to ctest
+if(POINSOT_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()

@@ -5,3 +5,4 @@ add_executable(poinsot ${app_sources})
 target_link_libraries(poinsot PRIVATE poinsot::synthesis poinsot::closure poinsot::io
   poinsot::geometry nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_features(poinsot PRIVATE cxx_std_20)
+install(TARGETS poinsot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

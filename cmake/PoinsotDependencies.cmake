@@ -19,25 +19,16 @@ if(POINSOT_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
 
-# GLPK ships no CMake package: an imported target from its header and library.
-find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
-find_library(GLPK_LIBRARY glpk REQUIRED)
-add_library(poinsot_glpk INTERFACE)
-target_include_directories(poinsot_glpk SYSTEM INTERFACE ${GLPK_INCLUDE_DIR})
-target_link_libraries(poinsot_glpk INTERFACE ${GLPK_LIBRARY})
-add_library(GLPK::GLPK ALIAS poinsot_glpk)
-
-# dxflib ships no CMake package either.
-find_path(DXFLIB_INCLUDE_DIR dl_dxf.h PATH_SUFFIXES dxflib REQUIRED)
-find_library(DXFLIB_LIBRARY dxflib REQUIRED)
-add_library(poinsot_dxflib INTERFACE)
-target_include_directories(poinsot_dxflib SYSTEM INTERFACE ${DXFLIB_INCLUDE_DIR})
-target_link_libraries(poinsot_dxflib INTERFACE ${DXFLIB_LIBRARY})
-add_library(dxflib::dxflib ALIAS poinsot_dxflib)
+# GLPK and dxflib ship no CMake package: imported targets GLPK::GLPK and dxflib::dxflib made
+# from their headers and libraries by cmake/PoinsotSystemLibraries.cmake, which is installed
+# beside poinsotConfig.cmake so that the installed package recreates them the same way.
+include(${CMAKE_CURRENT_LIST_DIR}/PoinsotSystemLibraries.cmake)
+find_package(Threads REQUIRED)  # synthesis runs std::thread workers beside TBB
 
 # poinsot_add_library(NAME PUBLIC_DEPS ... PRIVATE_DEPS ...): one library per top-level
 # folder, sources globbed from src/, public headers in include/poinsot/<name>/, C++20 for
-# the library and whoever links it.
+# the library and whoever links it. Each library is installed with its headers and exported
+# as poinsot::NAME (cmake/poinsotConfig.cmake.in).
 function(poinsot_add_library name)
   cmake_parse_arguments(ARG "" "" "PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
@@ -47,8 +38,13 @@ function(poinsot_add_library name)
   add_library(poinsot_${name} STATIC ${sources})
   add_library(poinsot::${name} ALIAS poinsot_${name})
   target_include_directories(poinsot_${name}
-    PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(poinsot_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
   target_compile_features(poinsot_${name} PUBLIC cxx_std_20)
+  # position-independent code: the Python module (python/) links these static libraries into
+  # a shared object
+  set_target_properties(poinsot_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
+  install(TARGETS poinsot_${name} EXPORT poinsotTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endfunction()

@@ -1,3 +1,3 @@
 poinsot_add_library(synthesis
   PUBLIC_DEPS poinsot::closure poinsot::geometry
-  PRIVATE_DEPS TBB::tbb fcl)
+  PRIVATE_DEPS TBB::tbb fcl Threads::Threads)
