@@ -9,6 +9,7 @@ packages=(
   libglpk-dev libqhull-dev libtbb-dev libembree-dev libassimp-dev assimp-testmodels libfcl-dev
   libdxflib-dev libtinyxml2-dev nlohmann-json3-dev libsimdjson-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-distributed python3-matplotlib  # the Python module, its tests, poinsot.label on Dask, examples/ (issue 14)
 )
 
 sudo_cmd=()
