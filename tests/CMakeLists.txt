@@ -24,3 +24,6 @@ poinsot_add_test_suite(closure poinsot::closure poinsot::geometry CGAL::CGAL)
 poinsot_add_test_suite(synthesis poinsot::synthesis poinsot::io poinsot::closure poinsot::geometry nlohmann_json::nlohmann_json)
 poinsot_add_test_suite(io poinsot::io poinsot::closure poinsot::geometry nlohmann_json::nlohmann_json)
 poinsot_add_test_suite(apps nlohmann_json::nlohmann_json)
+
+# The installed package, built against by a separate project (tests/package/).
+add_subdirectory(package)
