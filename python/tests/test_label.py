@@ -20,6 +20,7 @@ from conftest import ASSIMP_MODELS
 MODELS = ["OBJ/box.obj", "OFF/Cube.off", "PLY/cube.ply", "PLY/cube_binary.ply", "STL/Spider_binary.stl",
           "OBJ/spider.obj", "3DS/RotatingCube.3DS", "OFF/invalid.off"]
 LABEL = [sys.executable, "-m", "poinsot.label"]
+COUNT = "1500"  # trials per mesh: enough work per mesh that a worker is killed with meshes in flight
 
 
 @pytest.fixture(scope="module")
@@ -37,7 +38,7 @@ def mesh_dir(tmp_path_factory):
 
 
 def label(mesh_dir, out_dir, *options):
-    done = subprocess.run([*LABEL, str(mesh_dir), str(out_dir), "--count", "150", *options], capture_output=True,
+    done = subprocess.run([*LABEL, str(mesh_dir), str(out_dir), "--count", COUNT, *options], capture_output=True,
                           text=True, timeout=300)
     return done.returncode, done.stderr
 
@@ -75,7 +76,7 @@ def test_bad_mesh_is_reported_and_the_others_labelled(serial):
     assert len(records) == len(MODELS)
     failed = {name: r for name, r in records.items() if r["status"] == "failed"}
     assert list(failed) == ["OFF_invalid.off"]
-    assert failed["OFF_invalid.off"]["error"].startswith("/") or "invalid.off" in failed["OFF_invalid.off"]["error"]
+    assert failed["OFF_invalid.off"]["error"].endswith("OFF_invalid.off: no triangles with three distinct vertices")
     assert len(arrays) == len(MODELS) - 1
     cube = arrays["OFF_Cube.off"]
     assert cube["points"].shape[1:] == (3, 3) and len(cube["closure"]) == records["OFF_Cube.off"]["candidates"]
@@ -110,16 +111,20 @@ def test_killed_worker_loses_no_mesh(mesh_dir, tmp_path, serial):
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
             Client(cluster) as client:
         pids = client.run(os.getpid)
-        runner = subprocess.Popen([*LABEL, str(mesh_dir), str(tmp_path), "--count", "150", "--scheduler",
+        runner = subprocess.Popen([*LABEL, str(mesh_dir), str(tmp_path), "--count", COUNT, "--scheduler",
                                    cluster.scheduler_address], stderr=subprocess.PIPE, text=True)
         # kill one worker as soon as the first mesh is done (others are in flight then)
         deadline = time.monotonic() + 120
         while not any(name.endswith(".npz") for name in os.listdir(tmp_path)) and time.monotonic() < deadline:
             time.sleep(0.02)
+        done_before_kill = sum(name.endswith(".npz") for name in os.listdir(tmp_path))
         victim = sorted(pids.values())[0]
         os.kill(victim, signal.SIGKILL)
         _, err = runner.communicate(timeout=300)
     assert runner.returncode == 3, err
+    assert done_before_kill < len(MODELS) - 1  # the worker died mid-run
+    with pytest.raises(ProcessLookupError):
+        os.kill(victim, 0)
     index, arrays = labels(tmp_path)
     assert len(index["meshes"]) == len(MODELS)
     assert_same_labels(arrays, serial[1])
