@@ -6,7 +6,7 @@
 Generates three-ray contact candidates on the mesh (default: assimp's Wuson.off test model,
 Debian assimp-testmodels), decides each with the exact FC_Test_1, and draws two panels: the
 mesh with the three best force-closure grasps (contact points and inward normals) and the
-distribution of Q1 over the force-closure candidates (smaller is better), with the share of
+distribution of log10 Q1 over the force-closure candidates (smaller is better), with the share of
 force-closure candidates. Also prints one line per drawn grasp.
 """
 
@@ -42,7 +42,7 @@ axes = figure.add_subplot(1, 2, 1, projection="3d")
 axes.add_collection3d(Poly3DCollection(vertices[faces], facecolor="#d0d0d8", edgecolor="#9090a0", linewidth=0.1,
                                        alpha=0.35))
 low, high = vertices.min(axis=0), vertices.max(axis=0)
-centre, half = (low + high) / 2, (high - low).max() / 2
+centre, half = (low + high) / 2, 0.55 * (high - low).max() / 2
 for set_limits, c in zip((axes.set_xlim, axes.set_ylim, axes.set_zlim), centre):
     set_limits(c - half, c + half)
 size = labels["mesh"]["r_max"]
@@ -57,8 +57,8 @@ axes.legend(fontsize=8, loc="upper left")
 axes.set_axis_off()
 
 histogram = figure.add_subplot(1, 2, 2)
-histogram.hist(labels["q1"][fc], bins=40, color="#1f77b4")
-histogram.set_xlabel("Q1 of the force-closure candidates (smaller is better)")
+histogram.hist(np.log10(labels["q1"][fc]), bins=40, color="#1f77b4")
+histogram.set_xlabel("log10 Q1 of the force-closure candidates (smaller is better)")
 histogram.set_ylabel("candidates")
 histogram.set_title(f"{fc.sum()} of {len(fc)} candidates force closure, mu = {arguments.mu}", fontsize=10)
 figure.tight_layout()

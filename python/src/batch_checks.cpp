@@ -215,7 +215,7 @@ struct Planar_checkers {
 
 py::dict check2d(const Double_array& points, const Double_array& normals, const py::object& mu, const std::string& method_text,
                  const py::object& origin, const py::object& r_max, double w1, double w2, const std::string& lp_rule,
-                 bool exact, bool certificates, bool skip_bad, int threads) {
+                 bool exact, bool quality, bool certificates, bool skip_bad, int threads) {
   const std::optional<Method> method = method_from_name(method_text);
   if (!method || (*method != Method::geometric && *method != Method::lp && *method != Method::rayshoot && *method != Method::hull))
     throw Error("method: '" + method_text + "' is not geometric, lp, rayshoot or hull");
@@ -234,6 +234,7 @@ py::dict check2d(const Double_array& points, const Double_array& normals, const 
   geometric_options.w1 = w1;
   geometric_options.w2 = w2;
   geometric_options.keep_polygon = false;
+  geometric_options.compute_quality = quality;  // false: the verdict only (Q_G is most of the cost)
   geometric_options.compute_certificate = certificates;
   Planar_lp_options lp_options;
   lp_options.rule = lp_rule == "3.3" ? Planar_lp_rule::proposition_3_3 : Planar_lp_rule::proposition_3_2;
@@ -337,13 +338,14 @@ void register_batch_checks(py::module_& module) {
   using namespace pybind11::literals;
   module.def("check2d", &check2d, "points"_a, "normals"_a, "mu"_a, "method"_a = "geometric", "origin"_a = py::none(),
              "r_max"_a = py::none(), "w1"_a = 1.0, "w2"_a = 1.0, "lp_rule"_a = "3.2", "exact"_a = false,
-             "certificates"_a = false, "skip_bad"_a = false, "threads"_a = 0,
+             "quality"_a = true, "certificates"_a = false, "skip_bad"_a = false, "threads"_a = 0,
              R"(Planar force closure of N grasps of k contacts: points[N, k, 2], inward normals[N, k, 2], mu a
 number or [N] or [N, k]; method geometric (exact, Q_G), lp, rayshoot or hull. origin None (the
 contact centroid), [2] or [N, 2]; r_max None (SPEC 1), a number or [N]. Returns a dict: "closure"
 int8[N] (FORCE_CLOSURE 2, MARGINAL 1, NOT_IN_EQUILIBRIUM 0, BAD -1), "exact" bool[N], the
 method's qualities as float64[N] (NaN where not measured), "certificates" (a list) on request,
-"errors" {index: message} with skip_bad. Releases the GIL; threads 0 uses every core.)");
+"errors" {index: message} with skip_bad. quality=False skips Q_G (geometric: the verdict only).
+Releases the GIL; threads 0 uses every core.)");
   module.def("check3d", &check3d, "points"_a, "normals"_a, "mu"_a, "method"_a = "fc1", "edges"_a = 12, "phase"_a = 0.0,
              "model"_a = "hard", "torsion"_a = 0.0, "origin"_a = py::none(), "r_max"_a = py::none(),
              "certified"_a = true, "certificates"_a = false, "skip_bad"_a = false, "threads"_a = 0,
