@@ -104,6 +104,13 @@ Grasp_vectors grasp_vectors(const py::object& given, const Batch_shape& shape, i
               std::to_string(dimension) + ")");
 }
 
+/// throws the `Error` the JSON reader throws for this contact ("contacts[1]: normal is zero", the
+/// element named as in a problem file) when it is invalid; builds no message otherwise.
+template <class Contact>
+void reject_bad_contact(const Contact& contact, py::ssize_t index) {
+  if (!is_valid_contact(contact)) validate_contact(contact, "contacts[" + std::to_string(index) + "]");
+}
+
 /// The outcome of a batch: codes, exactness, qualities, optionally certificates and errors.
 struct Batch_answers {
   std::vector<std::int8_t> closure;
@@ -257,6 +264,7 @@ py::dict check2d(const Double_array& points, const Double_array& normals, const 
     for (py::ssize_t c = 0; c < shape.contacts; ++c) {
       const py::ssize_t at = (i * shape.contacts + c) * 2;
       contacts[static_cast<std::size_t>(c)] = {{p[at], p[at + 1]}, {n[at], n[at + 1]}, friction.at(i, c)};
+      reject_bad_contact(contacts[static_cast<std::size_t>(c)], c);
     }
     std::optional<Vector2> o;
     if (origins.given) {
@@ -318,6 +326,7 @@ py::dict check3d(const Double_array& points, const Double_array& normals, const 
       contact.mu = friction.at(i, c);
       contact.model = model;
       if (model == Contact_model::soft) contact.torsion = torsions.at(i, c);
+      reject_bad_contact(contact, c);
     }
     std::optional<Vector3> o;
     if (origins.given) {

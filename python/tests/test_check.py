@@ -125,9 +125,9 @@ def test_bad_grasp_message_matches_cli(binary, tmp_path):
     write_problems(path, points, normals, 0.364, 2)
     status, out, err = run_cli(binary, "check2d", path, check=False)
     assert status == 2 and out == ""
-    # the command names the line and the JSON element, the module the grasp and the contact:
-    # the library's description of the fault is the same words
-    assert "normal is zero" in message and "normal is zero" in err
+    # the command: "poinsot: error: FILE: line 7: contacts[1]: normal is zero"; the module
+    # names the grasp instead of the file and line, the rest is the same
+    assert err.strip() == f"poinsot: error: {path}: line 7: " + message[len("grasp 6: "):]
 
 
 def test_skip_bad_reports_each_bad_grasp():
