@@ -128,3 +128,23 @@ def test_killed_worker_loses_no_mesh(mesh_dir, tmp_path, serial):
     index, arrays = labels(tmp_path)
     assert len(index["meshes"]) == len(MODELS)
     assert_same_labels(arrays, serial[1])
+
+
+def test_hand_grasps_are_labelled(tmp_path):
+    import poinsot
+    from conftest import box_mesh, write_off
+    meshes = tmp_path / "meshes"
+    meshes.mkdir()
+    vertices, faces = box_mesh((20.0, 15.0, 25.0))  # mm
+    write_off(meshes / "block.off", vertices, faces)
+    status, err = label(meshes, tmp_path / "out", "--serial", "--hand", "parallel-jaw", "--postures", "30")
+    assert status == 0, err
+    index, arrays = labels(tmp_path / "out")
+    stored = arrays["block.off"]
+    planned = poinsot.grasp(str(meshes / "block.off"), hand="parallel-jaw", postures=30, seed=1, threads=1)
+    assert index["meshes"]["block.off"]["hand_grasps"] == len(planned["grasps"]) > 0
+    offsets = stored["hand_offsets"]
+    for g, grasp in enumerate(planned["grasps"]):
+        np.testing.assert_array_equal(stored["hand_points"][offsets[g]:offsets[g + 1]], grasp["points"])
+        assert stored["hand_q1"][g] == grasp["quality"]["q1"]
+        np.testing.assert_array_equal(stored["hand_palm"][g], grasp["palm"])
