@@ -47,4 +47,12 @@ if(POINSOT_BUILD_TESTS)
     COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python_tests PROPERTIES TIMEOUT 600
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;POINSOT_BINARY=$<TARGET_FILE:poinsot>;POINSOT_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+  # the package installed by `cmake --install` (tests/package's prefix) imports and works from
+  # there alone
+  add_test(NAME python_installed_import
+    COMMAND ${Python_EXECUTABLE} -c "import poinsot, numpy; assert poinsot.__file__.startswith('${POINSOT_INSTALLED_PREFIX}'); r = poinsot.check2d(numpy.array([[[-1.0, 0.0], [1.0, 0.0]]]), numpy.array([[[1.0, 0.0], [-1.0, 0.0]]]), 0.5); assert r['closure'][0] == poinsot.FORCE_CLOSURE, r")
+  # (run outside build/release/python, whose poinsot/ would come first on the path)
+  set_tests_properties(python_installed_import PROPERTIES FIXTURES_REQUIRED poinsot_installed_prefix
+    WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/tests/package
+    ENVIRONMENT "PYTHONPATH=${POINSOT_INSTALLED_PREFIX}/${POINSOT_PYTHON_INSTALL_DIR}")
 endif()
