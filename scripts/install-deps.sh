@@ -10,6 +10,7 @@ packages=(
   libdxflib-dev libtinyxml2-dev nlohmann-json3-dev libsimdjson-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   chromium libjs-three  # the --html viewer: three.js embedded at build time, Chromium for its browser test
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-distributed python3-matplotlib  # the Python module, its tests, poinsot.label on Dask, examples/ (issue 14)
 )
 
 sudo_cmd=()

@@ -35,3 +35,6 @@ if(Python3_Interpreter_FOUND)
                    --poinsot $<TARGET_FILE:poinsot> --data ${PROJECT_SOURCE_DIR}/data)
   set_tests_properties(viewer_pages_in_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
+
+# The installed package, built against by a separate project (tests/package/).
+add_subdirectory(package)
