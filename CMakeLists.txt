@@ -20,6 +20,7 @@ if(CCACHE_PROGRAM)
 endif()
 
 option(POINSOT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(POINSOT_FUZZ "Build the libFuzzer targets of the readers (clang; scripts/fuzz.sh)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(PoinsotDependencies)
@@ -34,6 +35,9 @@ add_subdirectory(closure)
 add_subdirectory(synthesis)
 add_subdirectory(io)
 add_subdirectory(apps)
+if(POINSOT_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(POINSOT_BUILD_TESTS)
   enable_testing()

@@ -9,6 +9,7 @@ packages=(
   libglpk-dev libqhull-dev libtbb-dev libembree-dev libassimp-dev assimp-testmodels libfcl-dev
   libdxflib-dev libtinyxml2-dev nlohmann-json3-dev libsimdjson-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  clang libclang-rt-14-dev  # libFuzzer, ASan and UBSan for the reader fuzz targets (scripts/fuzz.sh)
 )
 
 sudo_cmd=()

@@ -489,7 +489,7 @@ bool read_binary_stl(const std::string& path, std::uintmax_t size, const Mesh_lo
   Vertex_welder welder(mesh.vertices);
   welder.reserve(count / 2 + 16);       // a closed mesh has about n / 2 vertices
   constexpr std::size_t chunk = 20000;  // records read at a time (1 MB)
-  std::vector<unsigned char> buffer(50 * chunk);
+  std::vector<unsigned char> buffer(50 * std::min<std::size_t>(chunk, count));  // a small file, a small buffer
   double reading = 0.0;
   const auto start = Clock::now();
   for (std::uint32_t first = 0; first < count;) {

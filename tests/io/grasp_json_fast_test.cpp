@@ -8,6 +8,8 @@
 #include <poinsot/io/grasp_json.h>
 #include <poinsot/io/json_text.h>
 
+#include "support/grasp_problem_difference.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -33,52 +35,6 @@ std::string read_file(const std::string& path) {
   std::stringstream buffer;
   buffer << in.rdbuf();
   return buffer.str();
-}
-
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-
-template <class Vector>
-bool same_vector(const Vector& a, const Vector& b) {
-  for (Eigen::Index i = 0; i < a.size(); ++i)
-    if (!same_bits(a[i], b[i])) return false;
-  return true;
-}
-
-/// describes the first difference between two problems, or returns "".
-std::string difference(const Grasp_problem& a, const Grasp_problem& b) {
-  if (a.line != b.line) return "line";
-  if (a.name != b.name) return "name";
-  if (a.dimension() != b.dimension()) return "dimension";
-  if (a.dimension() == 2) {
-    const Planar_problem &p = a.planar(), &q = b.planar();
-    if (p.polygon.has_value() != q.polygon.has_value()) return "polygon";
-    if (p.polygon) {
-      if (p.polygon->size() != q.polygon->size()) return "polygon size";
-      for (std::size_t i = 0; i < p.polygon->size(); ++i)
-        if (!same_vector(p.polygon->vertex(i), q.polygon->vertex(i))) return "polygon vertex";
-    }
-    if (!same_vector(p.grasp.origin, q.grasp.origin)) return "origin";
-    if (!same_bits(p.grasp.r_max, q.grasp.r_max)) return "r_max";
-    if (p.grasp.contacts.size() != q.grasp.contacts.size()) return "contact count";
-    for (std::size_t i = 0; i < p.grasp.contacts.size(); ++i) {
-      const Contact_2 &c = p.grasp.contacts[i], &d = q.grasp.contacts[i];
-      if (!same_vector(c.point, d.point) || !same_vector(c.normal, d.normal) || !same_bits(c.mu, d.mu))
-        return "contact " + std::to_string(i);
-    }
-  } else {
-    const Spatial_problem &p = a.spatial(), &q = b.spatial();
-    if (p.cone.edges != q.cone.edges || !same_bits(p.cone.phase, q.cone.phase)) return "cone";
-    if (!same_vector(p.grasp.origin, q.grasp.origin)) return "origin";
-    if (!same_bits(p.grasp.r_max, q.grasp.r_max)) return "r_max";
-    if (p.grasp.contacts.size() != q.grasp.contacts.size()) return "contact count";
-    for (std::size_t i = 0; i < p.grasp.contacts.size(); ++i) {
-      const Contact_3 &c = p.grasp.contacts[i], &d = q.grasp.contacts[i];
-      if (!same_vector(c.point, d.point) || !same_vector(c.normal, d.normal) || !same_bits(c.mu, d.mu) ||
-          c.model != d.model || !same_bits(c.torsion, d.torsion))
-        return "contact " + std::to_string(i);
-    }
-  }
-  return "";
 }
 
 /// What a reader gives for each line: the problem, or the error message.
@@ -115,7 +71,7 @@ std::size_t expect_same(const std::string& text, const std::string& what) {
   for (std::size_t i = 0; i < std::min(fast.errors.size(), reference.errors.size()); ++i) {
     EXPECT_EQ(fast.errors[i], reference.errors[i]) << what << ", entry " << i;
     if (fast.errors[i].empty() && reference.errors[i].empty()) {
-      EXPECT_EQ(difference(fast.problems[i], reference.problems[i]), "") << what << ", entry " << i;
+      EXPECT_EQ(problem_difference(fast.problems[i], reference.problems[i]), "") << what << ", entry " << i;
     }
   }
   const auto bad = static_cast<std::size_t>(
@@ -308,7 +264,7 @@ TEST(GraspJsonFast, ParseGraspProblemsGivesTheSameWithBothParsers) {
   const auto reference = parse_grasp_problems(text, "x.jsonl", Json_parser::reference);
   ASSERT_EQ(fast.size(), reference.size());
   ASSERT_GE(fast.size(), 4u);
-  for (std::size_t i = 0; i < fast.size(); ++i) EXPECT_EQ(difference(fast[i], reference[i]), "") << i;
+  for (std::size_t i = 0; i < fast.size(); ++i) EXPECT_EQ(problem_difference(fast[i], reference[i]), "") << i;
 }
 
 TEST(GraspJsonFast, BigFilesAreMappedAndReadTheSame) {

@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets of the readers (fuzz/, clang with ASan and UBSan) in
+# ${POINSOT_FUZZ_BUILD_DIR:-build/fuzz} and runs each for SECONDS (default 12: one minute for
+# the five), or for POINSOT_FUZZ_RUNS inputs each when that is set. The seed corpus is
+# fuzz/corpus/<target> plus the bundled files of data/; what a run finds is kept in
+# build/fuzz/corpus/<target> for the next run. Exits non-zero when a target crashes, leaks,
+# hits a sanitizer, exceeds 2 GB or takes more than 10 s on one input; the input that did it
+# is left in build/fuzz/crashes/.
+#   scripts/fuzz.sh [SECONDS] [TARGET...]     e.g. scripts/fuzz.sh 600 grasp_json
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds="${1:-12}"
+shift || true
+targets=("$@")
+[[ ${#targets[@]} -gt 0 ]] || targets=(grasp_json outline_dxf outline_svg mesh_assimp mesh_binary_stl)
+build_dir="${POINSOT_FUZZ_BUILD_DIR:-build/fuzz}"
+jobs="${POINSOT_JOBS:-$(nproc)}"
+
+cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+  -DCMAKE_C_COMPILER=clang -DPOINSOT_FUZZ=ON -DPOINSOT_BUILD_TESTS=OFF >/dev/null
+cmake --build "$build_dir" -j "$jobs" --target $(printf 'fuzz_%s ' "${targets[@]}")
+
+# seeds: the committed corpus and the bundled data of each reader's format
+seeds_of() {
+  case "$1" in
+    grasp_json) find data -maxdepth 1 -name '*.json' -o -maxdepth 1 -name '*.jsonl' ;;
+    outline_dxf) find data -name '*.dxf' ;;
+    outline_svg) find data -name '*.svg' ;;
+  esac
+}
+mkdir -p "$build_dir/crashes"
+export LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp:print_suppressions=0"
+status=0
+for target in "${targets[@]}"; do
+  corpus="$build_dir/corpus/$target"
+  mkdir -p "$corpus"
+  cp -n fuzz/corpus/"$target"/* "$corpus"/ 2>/dev/null || true
+  for seed in $(seeds_of "$target"); do cp -n "$seed" "$corpus/data-$(basename "$seed")"; done
+  if [[ -n "${POINSOT_FUZZ_RUNS:-}" ]]; then limit=(-runs="$POINSOT_FUZZ_RUNS"); else limit=(-max_total_time="$seconds"); fi
+  log="$build_dir/$target.log"
+  echo "fuzz_$target: ${limit[*]}"
+  if "$build_dir/fuzz/fuzz_$target" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+      -print_final_stats=1 -artifact_prefix="$build_dir/crashes/$target-" "$corpus" >"$log" 2>&1; then
+    grep -E '^stat::number_of_executed_units' "$log" | sed "s/^/  /"
+  else
+    status=1
+    echo "fuzz_$target FAILED (log $log):"
+    grep -E -A30 'ERROR|==[0-9]+==|disagree|accepted' "$log" | head -60 || tail -40 "$log"
+  fi
+done
+exit $status
