@@ -1,7 +1,8 @@
 /// `poinsot bench io`: how fast `check2d` and `check3d` label JSON Lines grasps (issue 11,
 /// Throughput). Writes `--grasps` seeded 4-contact grasps (planar: on an ellipse; spatial: on
 /// an ellipsoid) as JSON Lines to a scratch folder, then
-/// 1. whole processes side by side in one run (CPU time of the child, wall time, peak memory):
+/// 1. whole processes side by side in one run (CPU time of the child, wall time, peak memory;
+///    standard output into a regular file of the scratch folder):
 ///    `check2d` default, `check2d --brief`, `check2d --brief --method geometric` and
 ///    `--method rayshoot`, `check3d --brief` (fc1), and with `--baseline BINARY` (an older
 ///    `poinsot`) the same commands without `--brief` (which it does not have) for both;
@@ -113,11 +114,12 @@ void write_spatial_grasps(const std::string& path, std::size_t count, std::uint6
   std::ofstream(path, std::ios::binary) << text;
 }
 
-/// runs the command `runs` times and keeps the fastest (CPU time); throws when it fails.
-Process_timing best_of(const std::vector<std::string>& arguments, int runs) {
+/// runs the command `runs` times, its standard output into the file `output` (as a user
+/// labelling grasps would), and keeps the fastest (CPU time); throws when it fails.
+Process_timing best_of(const std::vector<std::string>& arguments, int runs, const std::string& output) {
   Process_timing best;
   for (int run = 0; run < runs; ++run) {
-    const Process_timing timing = run_process(arguments);
+    const Process_timing timing = run_process(arguments, output);
     if (timing.status != 0)
       throw Error("bench io: " + arguments[1] + " exited with status " + std::to_string(timing.status));
     if (timing.cpu < best.cpu) best = timing;
@@ -243,6 +245,7 @@ int run_bench_io(const Bench_io_arguments& arguments) {
     }
   } cleanup{folder, arguments.keep.empty()};
   const std::string planar = (folder / "planar.jsonl").string(), spatial = (folder / "spatial.jsonl").string();
+  const std::string output = (folder / "output.jsonl").string();  // the commands' standard output
   // Made in a child process: Linux carries a parent's peak memory into the children it
   // starts, which would hide the commands' own peak memory.
   std::fflush(stdout);
@@ -279,7 +282,7 @@ int run_bench_io(const Bench_io_arguments& arguments) {
   for (Command_row& row : rows) {
     std::vector<std::string> ours = {self};
     ours.insert(ours.end(), row.arguments.begin(), row.arguments.end());
-    row.ours = best_of(ours, arguments.runs);
+    row.ours = best_of(ours, arguments.runs, output);
     if (!arguments.baseline.empty()) {
       std::vector<std::string> theirs = {arguments.baseline};
       for (const std::string& argument : row.arguments)
@@ -299,11 +302,13 @@ int run_bench_io(const Bench_io_arguments& arguments) {
           break;
         }
       }
-      if (!done) row.theirs = best_of(theirs, arguments.runs);
+      if (!done) row.theirs = best_of(theirs, arguments.runs, output);
     }
   }
-  std::printf("### Whole processes (us per grasp; CPU time of the process, wall in brackets; best of %d)\n\n",
-              arguments.runs);
+  std::printf(
+      "### Whole processes (us per grasp; CPU time of the process, wall in brackets; best of %d; standard output "
+      "into a file)\n\n",
+      arguments.runs);
   if (arguments.baseline.empty()) {
     std::printf("| command | this build | peak MB |\n|---|---:|---:|\n");
     for (const Command_row& row : rows)

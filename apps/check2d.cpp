@@ -3,7 +3,8 @@
 /// one JSON line per problem on stdout in input order (io/verdict_json.h), and optionally
 /// draws the geometric test's picture (io/grasp_svg.h). Problems are read, decided and their
 /// lines written into one buffer one at a time (a file of millions of grasps is not held as
-/// problems), and the buffer is printed at the end: bad input (exit 2) leaves no output at
+/// problems), and the buffer is printed at the end, or as it grows into a regular file that is
+/// cut back on failure (problem_context.h `Standard_output`): bad input (exit 2) leaves no output at
 /// all, unless `--skip-bad` reports each bad problem in its place. `--brief` prints the short
 /// labelling line.
 
@@ -126,9 +127,10 @@ int run_check2d(const Check2d_arguments& arguments) {
   // invalid problem anywhere, else the first dimension 3 problem, else an unwritable picture,
   // else the first problem that could not be decided.
   std::vector<std::pair<std::size_t, std::string>> pictures;  // (input line, SVG text)
+  Standard_output out;  // streams into a regular file, cut back if the input is bad
   Checked_problems checked = check_problems(
       reader, source, 2, arguments.skip_bad, reader.input_size() / (arguments.brief ? 2 : 1) * (every_method ? 4 : 2),
-      decide, [&](const Grasp_problem& problem) {
+      out, decide, [&](const Grasp_problem& problem) {
         if (!arguments.svg.empty()) {
           Grasp_svg_options svg_options;
           const std::string title = arguments.file == "-" ? std::string("<stdin>")
@@ -150,7 +152,7 @@ int run_check2d(const Check2d_arguments& arguments) {
 
   // Write: the pictures all or none, then the JSON lines.
   write_files_atomically(files);
-  write_output(checked.output);
+  out.finish(checked.output);
   return checked.skipped.status(source, checked.problems);
 }
 

@@ -2,7 +2,8 @@
 /// one JSON problem or JSON Lines with `"dimension": 3` (io/grasp_json.h), decides each with
 /// the chosen method (closure/spatial.h), and prints one JSON line per problem on stdout in
 /// input order (io/verdict_json.h). Problems are read, decided and their lines written into
-/// one buffer one at a time, printed at the end: bad input (exit 2) leaves no output at all,
+/// one buffer one at a time, printed at the end or streamed (problem_context.h
+/// `Standard_output`): bad input (exit 2) leaves no output at all,
 /// unless `--skip-bad` reports each bad problem in its place. `--brief` prints the short
 /// labelling line.
 
@@ -80,12 +81,13 @@ int run_check3d(const Check3d_arguments& arguments) {
   // the end. The error reported without --skip-bad is as if the whole file were read first: a
   // malformed or invalid problem anywhere, else the first dimension 2 problem, else the first
   // that could not be decided.
+  Standard_output out;  // streams into a regular file, cut back if the input is bad
   const Checked_problems checked = check_problems(
       reader, source, 3, arguments.skip_bad, reader.input_size() / (arguments.brief ? 2 : 1) * (every_method ? 4 : 2),
-      decide, [](const Grasp_problem&) {});
+      out, decide, [](const Grasp_problem&) {});
   if (!checked.dimension_error.empty()) throw Error(checked.dimension_error);
   if (checked.decide_error) std::rethrow_exception(checked.decide_error);
-  write_output(checked.output);
+  out.finish(checked.output);
   return checked.skipped.status(source, checked.problems);
 }
 

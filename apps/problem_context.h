@@ -3,10 +3,11 @@
 /// What check2d and check3d share around deciding the problems of one input file: errors
 /// raised while deciding a problem name the file and the line, like the parser's
 /// ("grasps.jsonl: line 3: lp: r_max must be finite and positive"); with `--skip-bad` a bad
-/// problem becomes a JSON error line in the output instead of stopping the file; the output is
-/// written in one go at the end (nothing at all when the file is rejected).
+/// problem becomes a JSON error line in the output instead of stopping the file; nothing of the
+/// output remains when the file is rejected (`Standard_output`).
 
 #include <poinsot/geometry/error.h>
+#include <poinsot/io/atomic_file.h>
 #include <poinsot/io/grasp_json.h>
 #include <poinsot/io/json_text.h>
 
@@ -16,7 +17,10 @@
 #include <iostream>
 #include <string>
 
+#include <fcntl.h>
 #include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace poinsot::apps {
 
@@ -76,6 +80,68 @@ inline void reserve_output(std::string& output, std::size_t bytes) {
     ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);  // a hint: failure is harmless
 }
 
+/// Standard output as check2d and check3d write their lines. When it is a regular file that
+/// ends where writing starts (`> out.jsonl`, `>> out.jsonl`), or /dev/null, the lines are
+/// written as they are made, a megabyte at a time (an output of hundreds of megabytes is not
+/// held, and its pages need not be cleared by the kernel), and when the input turns out bad
+/// the file is cut back to its length before (`ftruncate`; on SIGINT, SIGTERM and SIGHUP
+/// too): nothing of the output remains, as if it had been held. Anything else (a pipe, a
+/// terminal, a file with data after the write position) gets the whole output at the end.
+class Standard_output {
+ public:
+  /// bytes gathered before they are written early
+  static constexpr std::size_t chunk = std::size_t(1) << 20;
+
+  Standard_output() {
+    std::cout.flush();
+    std::fflush(stdout);
+    struct stat status {};
+    if (::fstat(STDOUT_FILENO, &status) != 0) return;
+    if (S_ISCHR(status.st_mode)) {
+      struct stat null {};
+      m_streaming = ::stat("/dev/null", &null) == 0 && S_ISCHR(null.st_mode) && null.st_rdev == status.st_rdev;
+      return;
+    }
+    if (!S_ISREG(status.st_mode)) return;
+    const int flags = ::fcntl(STDOUT_FILENO, F_GETFL);
+    const off_t offset = ::lseek(STDOUT_FILENO, 0, SEEK_CUR);
+    if (flags < 0 || offset < 0) return;
+    if (!(flags & O_APPEND) && offset != status.st_size) return;  // writing would overwrite data for good
+    m_start = (flags & O_APPEND) ? status.st_size : offset;
+    m_truncate = m_streaming = true;
+    truncate_standard_output_on_signal(static_cast<long long>(m_start));
+  }
+  /// a bad input (an exception on its way out) leaves standard output as it was.
+  ~Standard_output() {
+    if (m_kept || !m_truncate) return;
+    std::fflush(stdout);
+    if (::ftruncate(STDOUT_FILENO, m_start) == 0) ::lseek(STDOUT_FILENO, m_start, SEEK_SET);
+    keep_standard_output_on_signal();
+  }
+  Standard_output(const Standard_output&) = delete;
+  Standard_output& operator=(const Standard_output&) = delete;
+
+  /// returns whether lines are written as they are made.
+  [[nodiscard]] bool streaming() const { return m_streaming; }
+  /// writes and clears `output` when lines are written as they are made and it holds a chunk.
+  void write_early(std::string& output) {
+    if (!m_streaming || output.size() < chunk) return;
+    std::fwrite(output.data(), 1, output.size(), stdout);
+    output.clear();
+  }
+  /// writes the rest of the output; what was written stays (main checks that writing succeeded).
+  void finish(const std::string& output) {
+    std::fwrite(output.data(), 1, output.size(), stdout);
+    std::fflush(stdout);
+    m_kept = true;
+    if (m_truncate) keep_standard_output_on_signal();
+  }
+
+ private:
+  bool m_streaming = false, m_truncate = false, m_kept = false;
+  off_t m_start = 0;
+};
+
 /// What reading and deciding every problem of one input left (`check_problems`).
 struct Checked_problems {
   std::string output;                ///< the JSON lines (and, with --skip-bad, the error lines)
@@ -86,7 +152,7 @@ struct Checked_problems {
 };
 
 /// reads, decides and writes into one buffer, problem by problem (check2d, check3d): the
-/// caller prints it at the end. `decide(problem, output)` appends a problem's line;
+/// caller prints it at the end (`out.finish`), or `out` writes it as it grows. `decide(problem, output)` appends a problem's line;
 /// `decided(problem)` runs after each problem decided (check2d draws it). Without `skip_bad`
 /// the first bad problem rejects the file, and the error reported is as if the whole file were
 /// read first: a reading error is thrown at once (a malformed or invalid problem anywhere);
@@ -95,9 +161,9 @@ struct Checked_problems {
 /// problems become error lines; an input bad as a whole and a solver failure still stop it.
 template <class Decide, class Decided>
 Checked_problems check_problems(Grasp_problem_reader& reader, const std::string& source, int dimension, bool skip_bad,
-                                std::size_t reserve, Decide&& decide, Decided&& decided) {
+                                std::size_t reserve, Standard_output& out, Decide&& decide, Decided&& decided) {
   Checked_problems checked;
-  reserve_output(checked.output, reserve);
+  reserve_output(checked.output, out.streaming() ? 2 * Standard_output::chunk : reserve);
   Grasp_problem problem;
   for (;;) {
     try {
@@ -139,14 +205,10 @@ Checked_problems check_problems(Grasp_problem_reader& reader, const std::string&
       continue;
     }
     decided(problem);
+    out.write_early(checked.output);
   }
   return checked;
 }
 
-/// writes `output` to standard output in one piece (main checks that the write succeeded).
-inline void write_output(const std::string& output) {
-  std::cout.flush();
-  std::fwrite(output.data(), 1, output.size(), stdout);
-}
 
 }  // namespace poinsot::apps

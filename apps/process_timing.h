@@ -27,15 +27,15 @@ struct Process_timing {
   int status = -1;
 };
 
-/// runs `arguments` (argv[0] is the program) with stdout and stderr to /dev/null; throws
-/// `Error` when it cannot be started.
-inline Process_timing run_process(const std::vector<std::string>& arguments) {
+/// runs `arguments` (argv[0] is the program) with stdout to `output` (created or emptied;
+/// default /dev/null) and stderr to /dev/null; throws `Error` when it cannot be started.
+inline Process_timing run_process(const std::vector<std::string>& arguments, const std::string& output = "/dev/null") {
   std::vector<char*> argv;
   for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
   Process_timing timing;
   const auto start = std::chrono::steady_clock::now();

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets of the readers (fuzz/, clang with ASan and UBSan) in
 # ${POINSOT_FUZZ_BUILD_DIR:-build/fuzz} and runs each for SECONDS (default 12: one minute for
-# the five), or for POINSOT_FUZZ_RUNS inputs each when that is set. The seed corpus is
+# the five), or until POINSOT_FUZZ_RUNS inputs when that is set and comes first. The seed corpus is
 # fuzz/corpus/<target> plus the bundled files of data/; what a run finds is kept in
 # build/fuzz/corpus/<target> for the next run. Exits non-zero when a target crashes, leaks,
 # hits a sanitizer, exceeds 2 GB or takes more than 10 s on one input; the input that did it
@@ -36,7 +36,8 @@ for target in "${targets[@]}"; do
   mkdir -p "$corpus"
   cp -n fuzz/corpus/"$target"/* "$corpus"/ 2>/dev/null || true
   for seed in $(seeds_of "$target"); do cp -n "$seed" "$corpus/data-$(basename "$seed")"; done
-  if [[ -n "${POINSOT_FUZZ_RUNS:-}" ]]; then limit=(-runs="$POINSOT_FUZZ_RUNS"); else limit=(-max_total_time="$seconds"); fi
+  limit=(-max_total_time="$seconds")
+  [[ -z "${POINSOT_FUZZ_RUNS:-}" ]] || limit+=(-runs="$POINSOT_FUZZ_RUNS")
   log="$build_dir/$target.log"
   echo "fuzz_$target: ${limit[*]}"
   if "$build_dir/fuzz/fuzz_$target" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \

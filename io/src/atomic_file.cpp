@@ -1,6 +1,7 @@
 #include <poinsot/geometry/error.h>
 #include <poinsot/io/atomic_file.h>
 
+#include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -24,9 +25,16 @@ char pending_paths[max_pending][max_path];
 volatile std::sig_atomic_t pending_used[max_pending];
 std::mutex pending_mutex;
 
+/// The length standard output (a regular file) is cut back to on a signal; -1: none.
+std::atomic<long long> standard_output_length{-1};
+static_assert(std::atomic<long long>::is_always_lock_free);  // read in the signal handler
+
 extern "C" void remove_pending_and_reraise(int signal_number) {
   for (int i = 0; i < max_pending; ++i)
     if (pending_used[i]) ::unlink(pending_paths[i]);
+  if (const long long length = standard_output_length.load(); length >= 0) {
+    [[maybe_unused]] const int ignored = ::ftruncate(1, static_cast<off_t>(length));
+  }
   std::signal(signal_number, SIG_DFL);
   std::raise(signal_number);
 }
@@ -118,6 +126,13 @@ void write_temporary(const std::string& path, const fs::path& temporary, std::st
 }
 
 }  // namespace
+
+void truncate_standard_output_on_signal(long long length) {
+  install_handlers();
+  standard_output_length.store(length);
+}
+
+void keep_standard_output_on_signal() { standard_output_length.store(-1); }
 
 void check_output_path(const std::string& path) {
   if (path.empty()) throw Error("an output path is empty");

@@ -130,6 +130,10 @@ bool validate_any(ondemand::value value) {
   return false;
 }
 
+// Keys are compared as they are in the line (`raw_json_string`, no unescaping, no copy): a
+// key written with escapes ("po\u0069nt") matches no field and the line goes to the reference
+// reader, which reads it. The keys of a "comment" are unescaped, to be validated.
+
 bool read_contact(ondemand::value value, Raw_contact& contact) {
   ondemand::object object;
   if (value.get_object().get(object)) return false;
@@ -137,8 +141,8 @@ bool read_contact(ondemand::value value, Raw_contact& contact) {
   unsigned seen = 0;
   for (auto entry : object) {
     ondemand::field field;
-    std::string_view key;
-    if (std::move(entry).get(field) || field.unescaped_key().get(key)) return false;
+    if (std::move(entry).get(field)) return false;
+    const ondemand::raw_json_string key = field.key();  // a raw key (see above)
     unsigned bit = 0;
     bool ok = false;
     if (key == "point")
@@ -164,8 +168,7 @@ bool read_polygon(ondemand::value value, std::vector<Vector2>& vertices) {
   bool found = false;
   for (auto entry : object) {
     ondemand::field field;
-    std::string_view key;
-    if (std::move(entry).get(field) || field.unescaped_key().get(key) || key != "polygon" || found) return false;
+    if (std::move(entry).get(field) || !(field.key() == "polygon") || found) return false;  // a raw key (see above)
     found = true;
     ondemand::array array;
     if (field.value().get_array().get(array)) return false;
@@ -187,8 +190,8 @@ bool read_raw(ondemand::document& document, Raw_problem& raw, std::string& name)
   unsigned seen = 0;
   for (auto entry : object) {
     ondemand::field field;
-    std::string_view key;
-    if (std::move(entry).get(field) || field.unescaped_key().get(key)) return false;
+    if (std::move(entry).get(field)) return false;
+    const ondemand::raw_json_string key = field.key();  // a raw key (see above)
     ondemand::value value = field.value();
     unsigned bit = 0;
     bool ok = false;

@@ -20,6 +20,7 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <vector>
 
 namespace poinsot {
 namespace {
@@ -29,6 +30,37 @@ std::string one_line(std::string text) {
     if (c == '\n' || c == '\r') c = ' ';
   while (!text.empty() && text.back() == ' ') text.pop_back();
   return text;
+}
+
+/// throws `Error` when `line` (line `number` of a PLY header, without its line end) holds a
+/// control character, or is a `format`, `element NAME COUNT`, `property TYPE NAME` or
+/// `property list COUNT_TYPE TYPE NAME` line of the wrong shape or not in ASCII. Other lines
+/// (comments, and free text such as some Blender exports write) are let through, as assimp
+/// skips them. assimp 5.2 reads past its buffer (SIGSEGV) on some malformed headers: a control
+/// character instead of the line end before `end_header` was found by fuzz_mesh_assimp.
+void check_ply_header_line(const std::string& path, const std::string& line, std::size_t number) {
+  std::istringstream words(line);
+  std::vector<std::string> word;
+  for (std::string w; words >> w;) word.push_back(w);
+  const bool declaration = !word.empty() && (word[0] == "format" || word[0] == "element" || word[0] == "property");
+  bool good = true;
+  for (const char c : line) {
+    const auto byte = static_cast<unsigned char>(c);
+    if ((byte < 0x20 && c != '\t') || byte == 0x7f || (byte >= 0x80 && declaration)) good = false;
+  }
+  if (good && declaration) {
+    if (word[0] == "format") good = word.size() == 3;
+    else if (word[0] == "element") good = word.size() == 3 && word[2].find_first_not_of("0123456789") == std::string::npos;
+    else good = word.size() == 3 || (word.size() == 5 && word[1] == "list");
+  }
+  if (!good) {
+    std::string shown;
+    for (const char c : line.substr(0, 60)) {
+      const auto byte = static_cast<unsigned char>(c);
+      shown += byte < 0x20 || byte >= 0x7f ? '?' : c;
+    }
+    throw Error(path + ": PLY header line " + std::to_string(number) + " is malformed: '" + shown + "'");
+  }
 }
 
 /// Some headers (OFF, PLY) declare element counts that make assimp reserve or loop over
@@ -69,15 +101,18 @@ void check_declared_counts(const std::string& path, std::uintmax_t file_size) {
     }
   } else if (first == "ply") {
     std::string line;
-    while (std::getline(in, line)) {
+    bool ended = false;
+    for (std::size_t number = 2; !ended && std::getline(in, line); ++number) {
       line = trimmed(line);
-      if (line == "end_header") break;
+      if (line == "end_header") ended = true;
+      else check_ply_header_line(path, line, number);
       std::istringstream words(line);
       std::string keyword, name;
       unsigned long long count = 0;
       words >> keyword >> name >> count;
       if (keyword == "element") too_many(count, ("'" + name + "' elements").c_str());
     }
+    if (!ended) throw Error(path + ": PLY header has no end_header line");
   }
 }
 

@@ -6,9 +6,11 @@
 #include <dl_creationadapter.h>
 #include <dl_dxf.h>
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <iterator>
 #include <string_view>
 #include <fstream>
@@ -167,52 +169,103 @@ class Outline_collector final : public DL_CreationAdapter {
   std::vector<Vertex> m_vertices;
 };
 
-/// checks every LWPOLYLINE vertex count (group 90) against the bytes left in the file before
-/// dxflib sees it: dxflib allocates the declared count up front, so a 130-byte file declaring
-/// 1e9 vertices would allocate 32 GB. A vertex takes at least 8 bytes ("10\nX\n20\nY\n").
-void check_declared_counts(const std::string& path, const std::string& text) {
-  std::size_t position = 0, line = 1;
-  bool in_lwpolyline = false;
-  auto next_line = [&](std::string_view& out) {
-    if (position >= text.size()) return false;
-    std::size_t end = text.find('\n', position);
-    if (end == std::string::npos) end = text.size();
-    out = std::string_view(text).substr(position, end - position);
-    position = end + 1;
-    ++line;
+/// Reads the lines of a DXF text as dxflib 3 does (`DL_Dxf::getStrippedLine`), so that the
+/// checks below pair group codes and values exactly as dxflib will: `fgets` of at most 1023
+/// bytes (a longer line comes in pieces), the text up to a NUL byte, trailing CR, LF (and for
+/// a group code, spaces and tabs) removed; a piece that starts with a NUL byte leaves the
+/// previous line's text in place.
+class Dxflib_lines {
+ public:
+  explicit Dxflib_lines(std::string_view text) : m_text(text) {}
+
+  /// reads the next line into `out` (see above); false at the end of the text.
+  bool next(std::string& out, bool group_code) {
+    if (m_position >= m_text.size()) return false;
+    constexpr std::size_t fgets_limit = 1023;  // DL_DXF_MAXLINE - 1
+    const std::size_t limit = std::min(m_text.size() - m_position, fgets_limit);
+    std::size_t length = m_text.substr(m_position, limit).find('\n');
+    length = length == std::string_view::npos ? limit : length + 1;
+    std::string_view piece = m_text.substr(m_position, length);
+    m_position += length;
+    ++m_line;
+    if (piece.front() == '\0') return true;
+    piece = piece.substr(0, piece.find('\0'));
+    auto strip = [&](char c) { return c == '\n' || c == '\r' || (group_code && (c == ' ' || c == '\t')); };
+    while (!piece.empty() && strip(piece.back())) piece.remove_suffix(1);
+    if (group_code) piece.remove_prefix(std::min(piece.find_first_not_of(" \t"), piece.size()));
+    out.assign(piece);
     return true;
-  };
+  }
+  /// returns the 1-based number of the line last read (pieces of a long line counted apart).
+  [[nodiscard]] std::size_t line() const { return m_line; }
+  /// returns the bytes after the line last read.
+  [[nodiscard]] std::size_t bytes_left() const { return m_text.size() - std::min(m_position, m_text.size()); }
+
+ private:
+  std::string_view m_text;
+  std::size_t m_position = 0, m_line = 0;
+};
+
+/// returns `text` read as dxflib reads an integer (`strtol`, then cut to `int`: leading
+/// blanks, a sign, digits, anything after them ignored, 0 when there is no digit).
+int dxflib_int(const std::string& text) {
+  char* end = nullptr;
+  return static_cast<int>(std::strtol(text.c_str(), &end, 10));
+}
+
+/// A count dxflib allocates for as soon as it reads it (`new double[k * count]` in
+/// `DL_Dxf::handleLWPolylineData`, `handleSplineData`, `handleLeaderData`), and the fewest
+/// bytes each counted item takes in a file ("10\nX\n20\nY\n" for a vertex, "40\nK\n" for
+/// a knot).
+struct Declared_count {
+  std::string_view entity;
+  int group;
+  std::string_view items;
+  std::size_t bytes_per_item;
+};
+constexpr Declared_count declared_counts[] = {
+    {"LWPOLYLINE", 90, "vertices", 8}, {"SPLINE", 72, "knots", 4},    {"SPLINE", 73, "control points", 8},
+    {"SPLINE", 74, "fit points", 8},   {"LEADER", 76, "vertices", 8},
+};
+
+/// checks, before dxflib sees the file, every count it would allocate for (`Declared_count`)
+/// against the bytes left in the file: a 130-byte file declaring 1e9 LWPOLYLINE vertices
+/// would make it allocate 32 GB. Also refuses a real-valued group whose value is not a
+/// finite number. Lines are paired as dxflib pairs them (`Dxflib_lines`).
+void check_declared_counts(const std::string& path, const std::string& text) {
   auto trimmed = [](std::string_view v) {
     while (!v.empty() && std::isspace(static_cast<unsigned char>(v.front()))) v.remove_prefix(1);
     while (!v.empty() && std::isspace(static_cast<unsigned char>(v.back()))) v.remove_suffix(1);
     return v;
   };
-  std::string_view code, value;
-  while (next_line(code) && next_line(value)) {
-    code = trimmed(code);
-    value = trimmed(value);
-    if (code == "0") in_lwpolyline = value == "LWPOLYLINE";
-    int group = -1;
-    std::from_chars(code.data(), code.data() + code.size(), group);
+  Dxflib_lines lines(text);
+  std::string code, value, entity;
+  while (lines.next(code, true) && lines.next(value, false)) {
+    const int group = dxflib_int(code);
+    // group 0 starts an entity, 9 a header variable; both end the entity before (a superset of
+    // dxflib's exact comparison: blanks around the name are ignored here)
+    if (group == 0 || group == 9) entity = trimmed(value);
     const bool real = (group >= 10 && group <= 59) || (group >= 110 && group <= 149) || (group >= 210 && group <= 239) ||
                       (group >= 1010 && group <= 1059);
     if (real) {
-      std::string_view number = value;
+      std::string_view number = trimmed(value);
       if (!number.empty() && number.front() == '+') number.remove_prefix(1);
       double parsed = 0.0;
       const auto [end, error] = std::from_chars(number.data(), number.data() + number.size(), parsed);
       if (error != std::errc{} || end != number.data() + number.size() || !std::isfinite(parsed))
-        throw Error(path + ": line " + std::to_string(line - 1) + ": group " + std::to_string(group) + " value '" +
-                    std::string(value.substr(0, 40)) + "' is not a finite number");
+        throw Error(path + ": line " + std::to_string(lines.line()) + ": group " + std::to_string(group) + " value '" +
+                    std::string(trimmed(value).substr(0, 40)) + "' is not a finite number");
       continue;
     }
-    if (!in_lwpolyline || code != "90") continue;
-    long long count = 0;
-    const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), count);
-    const long long room = static_cast<long long>((text.size() - std::min(position, text.size())) / 8 + 1);
-    if (error != std::errc{} || end != value.data() + value.size() || count < 0 || count > room)
-      throw Error(path + ": line " + std::to_string(line - 1) + ": LWPOLYLINE declares " + std::string(value) +
-                  " vertices, more than the rest of the file can hold");
+    for (const Declared_count& declared : declared_counts) {
+      if (group != declared.group || entity != declared.entity) continue;
+      const long long count = dxflib_int(value);
+      const auto room = static_cast<long long>(lines.bytes_left() / declared.bytes_per_item + 1);
+      if (count > room)
+        throw Error(path + ": line " + std::to_string(lines.line()) + ": " + entity + " declares " +
+                    std::to_string(count) + " " + std::string(declared.items) +
+                    ", more than the rest of the file can hold");
+    }
   }
 }
 

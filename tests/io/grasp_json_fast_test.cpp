@@ -168,6 +168,24 @@ TEST(GraspJsonFast, GeneratedLinesInEveryFormReadTheSameAndBySimdjson) {
   EXPECT_GT(std::count(fast.errors.begin(), fast.errors.end(), std::string()), 1200);
 }
 
+TEST(GraspJsonFast, EscapedKeysGoToTheReferenceReaderAndReadTheSame) {
+  // The fast reader compares keys as written: a key spelt with escapes is read by the
+  // reference reader (one line each here), to the same problem; a bad one to the same message.
+  const std::string text =
+      R"({"dimension": 2, "mu": 0.5, "contacts": [{"po\u0069nt": [0, 0], "normal": [0, 1]}, {"point": [0, 2], "normal": [0, -1]}]})"
+      "\n"
+      R"({"dim\u0065nsion": 2, "mu": 0.5, "\u006fbject": {"polyg\u006fn": [[-1, 0], [1, 0], [1, 2], [-1, 2]]}, "contacts": [{"point": [0, 0], "normal": [0, 1]}, {"point": [0, 2], "normal": [0, -1]}]})"
+      "\n"
+      R"({"dimension": 2, "mu": 0.5, "contacts": [{"poin\u0074x": [0, 0], "normal": [0, 1]}, {"point": [0, 2], "normal": [0, -1]}]})"
+      "\n";
+  EXPECT_EQ(expect_same(text, "escaped keys"), 2u);
+  const Outcome fast = read_each(text, Json_parser::fast);
+  ASSERT_EQ(fast.errors.size(), 3u);
+  EXPECT_EQ(fast.errors[0], "");
+  EXPECT_EQ(fast.errors[1], "");
+  EXPECT_THAT(fast.errors[2], ::testing::HasSubstr("pointx"));
+}
+
 TEST(GraspJsonFast, BadLinesGiveTheReferenceMessagesWordForWord) {
   const std::string good =
       R"({"dimension": 2, "mu": 0.5, "contacts": [{"point": [0, 0], "normal": [0, 1]}, {"point": [0, 2], "normal": [0, -1]}]})";

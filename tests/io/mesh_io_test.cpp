@@ -13,6 +13,9 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace poinsot {
 namespace {
@@ -157,6 +160,48 @@ TEST(MeshIo, MissingUnknownAndTrianglelessFilesAreOneLineErrors) {
     load_mesh(nan_file);
   } catch (const Error& e) {
     EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
+  }
+}
+
+TEST(MeshIo, MalformedPlyHeadersAreRefusedBeforeAssimpReadsThem) {
+  // Found by fuzz_mesh_assimp (issue 11): a control character instead of the line end before
+  // end_header made assimp 5.2 read past its buffer (SIGSEGV in `poinsot contacts`).
+  const std::string header =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 4\nproperty list uchar int vertex_indices\x0f" "end_header\n";
+  static const char body_bytes[] =
+      "\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x80?\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x80?\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x80?"
+      "\x03\0\0\0\0\x02\0\0\0\x01\0\0\0\x03\0\0\0\0\x01\0\0\0\x03\xff\xff\xff\xff\xff\xff\xff\xff\x02\0\0\0"
+      "\x03\0\0\0\x03\0\0\0\0\x03\0\0\0\x02\0\0\0";
+  const std::string body(body_bytes, sizeof body_bytes - 1);
+  const std::string fuzzed = temporary_path("fuzzed.ply");
+  write_text(fuzzed, header + body);
+  expect_one_line_error(fuzzed, "PLY header line 8 is malformed: 'property list uchar int vertex_indices?end_header'");
+  // the same file with its line end: assimp reads it, and the loader finds the bad index
+  std::string fixed = header;
+  fixed[fixed.find('\x0f')] = '\n';
+  const std::string well_formed = temporary_path("well_formed.ply");
+  write_text(well_formed, fixed + body);
+  expect_one_line_error(well_formed, "index out of range");
+  // other malformed headers, and none at its end
+  for (const auto& [text, fragment] : std::vector<std::pair<std::string, std::string>>{
+           {"ply\nformat ascii 1.0\nelement vertex\nend_header\n", "line 3 is malformed"},
+           {"ply\nformat ascii 1.0\nelement vertex 3 extra\nend_header\n", "line 3 is malformed"},
+           {"ply\nformat ascii 1.0\nproperty list uchar vertex_indices\nend_header\n", "line 3 is malformed"},
+           {"ply\nformat ascii 1.0\ncomment made \x01" "by a tool\nend_header\n", "line 3 is malformed: 'comment made ?by a tool'"},
+           {"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n", "no end_header"}}) {
+    const std::string file = temporary_path("header.ply");
+    write_text(file, text);
+    expect_one_line_error(file, fragment);
+  }
+  // every PLY file assimp ships passes the header check (any error is assimp's or the mesh's),
+  // Wuson.ply with its line of free text among the declarations too
+  for (const auto& entry : std::filesystem::directory_iterator(models + "/PLY")) {
+    try {
+      (void)load_mesh(entry.path().string());
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()).find("PLY header"), std::string::npos) << e.what();
+    }
   }
 }
 

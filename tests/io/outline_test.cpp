@@ -11,6 +11,10 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 #include <filesystem>
 #include <fstream>
@@ -140,6 +144,39 @@ TEST(Outline, DxfDeclaredCountsAndNumbersAreNotTrusted) {
   }
   const std::string radius = write_temp("radius.dxf", dxf("0\nCIRCLE\n8\n0\n10\n0\n20\n0\n40\n1e999\n"));
   EXPECT_NE(error_of([&] { read_outline(radius); }).find("group 40 value '1e999'"), std::string::npos);
+}
+
+TEST(Outline, DxfCountsAreCheckedWhereverDxflibReadsThem) {
+  // Found by fuzz_outline_dxf (issue 11): dxflib reads a group code with strtol, so "," is
+  // group 0 and starts the LWPOLYLINE; the count check read it as no group and let dxflib
+  // allocate 4e9 doubles. The file as the fuzzer found it:
+  const std::string fuzzed = write_temp("fuzzed.dxf", "ION2\nENTITIES\n,\nLWPOLYLINE\n90\n1000000000\n70\n0\n\n70\n0\n20\nEC\n0\n");
+  EXPECT_NE(error_of([&] { read_outline(fuzzed); }).find("line 6: LWPOLYLINE declares 1000000000 vertices"),
+            std::string::npos);
+  // group codes and counts as strtol reads them: a sign, blanks, trailing text
+  for (const auto& [code, count] : std::vector<std::pair<std::string, std::string>>{
+           {"+90", "1000000000"}, {" 90 ", "+1000000000"}, {"90abc", "1000000000xyz"}, {"090", " 1000000000"}}) {
+    const std::string file = write_temp("codes.dxf", dxf("0\nLWPOLYLINE\n8\n0\n" + code + "\n" + count + "\n70\n1\n"));
+    EXPECT_NE(error_of([&] { read_outline(file); }).find("LWPOLYLINE declares 1000000000 vertices"), std::string::npos)
+        << code << " " << count;
+  }
+  // the other counts dxflib allocates for up front: SPLINE knots, control and fit points, LEADER vertices
+  for (const auto& [entity, group, items] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"SPLINE", "72", "knots"}, {"SPLINE", "73", "control points"}, {"SPLINE", "74", "fit points"},
+           {"LEADER", "76", "vertices"}}) {
+    const std::string file = write_temp("counts.dxf", dxf("0\n" + entity + "\n8\n0\n" + group + "\n500000000\n"));
+    EXPECT_NE(error_of([&] { read_outline(file); }).find(entity + " declares 500000000 " + items), std::string::npos)
+        << entity << " " << group;
+  }
+  // dxflib reads at most 1023 bytes of a line: a longer one is two lines, which shifts the
+  // pairs: here the "90" at the end of a 1025-byte comment is a group code, and its count read
+  const std::string shifted = write_temp(
+      "shifted.dxf", dxf("0\nLWPOLYLINE\n8\n0\n999\n" + std::string(1023, 'c') + "90\n1000000000\n"));
+  EXPECT_NE(error_of([&] { read_outline(shifted); }).find("LWPOLYLINE declares 1000000000 vertices"),
+            std::string::npos);
+  // a count that fits is still read
+  EXPECT_NO_THROW(read_outline(write_temp(
+      "fits.dxf", dxf("0\nLWPOLYLINE\n8\n0\n+90\n+4\n70\n1\n10\n0\n20\n0\n10\n1\n20\n0\n10\n1\n20\n1\n10\n0\n20\n1\n"))));
 }
 
 TEST(Outline, SvgPathsCurvesAndShapes) {
