@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -89,12 +90,21 @@ Outline read_outline(const std::string& path) {
 }
 
 std::unique_ptr<Planar_boundary> make_boundary(const Outline& outline, const Boundary_options& options) {
+  std::unique_ptr<Planar_boundary> boundary;
   try {
-    if (outline.polygonal()) return std::make_unique<Polygon_boundary>(Polygon_2(outline.vertices()), options);
-    return std::make_unique<Curve_boundary>(outline.pieces, options);
+    if (outline.polygonal()) boundary = std::make_unique<Polygon_boundary>(Polygon_2(outline.vertices()), options);
+    else boundary = std::make_unique<Curve_boundary>(outline.pieces, options);
   } catch (const Error& error) {
     throw Error(outline.source + ": " + error.what());
   }
+  // Coordinates near the double range (a 3e300-wide rectangle, found by fuzz_outline_svg)
+  // overflow in the shoelace sums or the distances: refused here rather than passed on as a
+  // NaN centroid or an infinite r_max.
+  if (!(std::isfinite(boundary->perimeter()) && boundary->perimeter() > 0.0) || !boundary->centroid().allFinite() ||
+      !(std::isfinite(boundary->r_max()) && boundary->r_max() > 0.0))
+    throw Error(outline.source + ": the outline is too large for double precision (its perimeter, centroid or r_max "
+                                 "is not finite)");
+  return boundary;
 }
 
 std::unique_ptr<Planar_boundary> read_boundary(const std::string& path, const Boundary_options& options) {

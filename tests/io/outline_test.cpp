@@ -179,6 +179,28 @@ TEST(Outline, DxfCountsAreCheckedWhereverDxflibReadsThem) {
       "fits.dxf", dxf("0\nLWPOLYLINE\n8\n0\n+90\n+4\n70\n1\n10\n0\n20\n0\n10\n1\n20\n0\n10\n1\n20\n1\n10\n0\n20\n1\n"))));
 }
 
+TEST(Outline, OutlinesTooLargeForDoublePrecisionAreRefused) {
+  // Found by fuzz_outline_svg (issue 11): a 3e300-wide rectangle made a NaN centroid and an
+  // infinite r_max (the shoelace sums overflow), which synth2d then reported as "no room for
+  // the contacts". The fuzzer's input (with its garbage attribute bytes) and a plain one:
+  const std::string fuzzed = "<?xmarkerml version=\"1.0\"?>\n<svg><defs><circle r=\"3\"/></defs><rect x=\"1\" y=\"2\" "
+                             "width=\"3e300\" height=\"8\" r" + std::string(120, '\xa0') + "x=\"1\"/></svg>\n";
+  for (const std::string& text : {fuzzed, std::string(R"(<svg><rect x="1" y="2" width="3e300" height="8"/></svg>)")}) {
+    std::string message;
+    try {
+      const Outline outline = parse_outline_svg(text, "big.svg");
+      (void)make_boundary(outline);
+    } catch (const Error& error) {
+      message = error.what();
+    }
+    EXPECT_NE(message.find("big.svg: the outline is too large for double precision"), std::string::npos) << message;
+  }
+  // large but representable: read
+  const auto wide = make_boundary(parse_outline_svg(R"(<svg><rect x="1" y="2" width="3e100" height="8"/></svg>)", "w.svg"));
+  EXPECT_DOUBLE_EQ(wide->perimeter(), 2.0 * (3e100 + 8.0));
+  EXPECT_TRUE(wide->centroid().allFinite());
+}
+
 TEST(Outline, SvgPathsCurvesAndShapes) {
   // Two circular arcs (A commands, relative): an exact circle of radius 1 about (1, 0).
   const Outline circle = parse_outline_svg(R"(<svg xmlns="http://www.w3.org/2000/svg"><g><path d="M0,0 a1 1 0 1 0 2 0 a1 1 0 1 0 -2 0z"/></g></svg>)", "c.svg");
