@@ -113,10 +113,7 @@ class Standard_output {
   }
   /// a bad input (an exception on its way out) leaves standard output as it was.
   ~Standard_output() {
-    if (m_kept || !m_truncate) return;
-    std::fflush(stdout);
-    if (::ftruncate(STDOUT_FILENO, m_start) == 0) ::lseek(STDOUT_FILENO, m_start, SEEK_SET);
-    keep_standard_output_on_signal();
+    if (!m_kept) cut_back();
   }
   Standard_output(const Standard_output&) = delete;
   Standard_output& operator=(const Standard_output&) = delete;
@@ -129,15 +126,25 @@ class Standard_output {
     std::fwrite(output.data(), 1, output.size(), stdout);
     output.clear();
   }
-  /// writes the rest of the output; what was written stays (main checks that writing succeeded).
+  /// writes the rest of the output; what was written stays, unless writing failed (a full
+  /// disk: the file is cut back, and main reports the failure, which stdout's error flag keeps).
   void finish(const std::string& output) {
     std::fwrite(output.data(), 1, output.size(), stdout);
     std::fflush(stdout);
     m_kept = true;
-    if (m_truncate) keep_standard_output_on_signal();
+    if (std::ferror(stdout)) cut_back();
+    else if (m_truncate) keep_standard_output_on_signal();
   }
 
  private:
+  void cut_back() {
+    if (!m_truncate) return;
+    std::fflush(stdout);
+    if (::ftruncate(STDOUT_FILENO, m_start) == 0) ::lseek(STDOUT_FILENO, m_start, SEEK_SET);
+    keep_standard_output_on_signal();
+    m_truncate = false;
+  }
+
   bool m_streaming = false, m_truncate = false, m_kept = false;
   off_t m_start = 0;
 };

@@ -8,8 +8,10 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "POINSOT_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
 endif()
 
-set(poinsot_fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-    -fno-omit-frame-pointer -g)
+# -O1 and line tables only: what libFuzzer's documentation suggests, and quicker to build than
+# -O2 -g (scripts/fuzz.sh configures the build type "Fuzz", which adds no flags of its own).
+set(poinsot_fuzz_flags -O1 -gline-tables-only -fsanitize=fuzzer-no-link,address,undefined
+    -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 set(reader_sources
   io/src/grasp_json.cpp io/src/grasp_json_fast.cpp io/src/json_reading.cpp
   io/src/outline.cpp io/src/outline_chain.cpp io/src/outline_dxf.cpp io/src/outline_svg.cpp

@@ -16,7 +16,7 @@ targets=("$@")
 build_dir="${POINSOT_FUZZ_BUILD_DIR:-build/fuzz}"
 jobs="${POINSOT_JOBS:-$(nproc)}"
 
-cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Fuzz -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_C_COMPILER=clang -DPOINSOT_FUZZ=ON -DPOINSOT_BUILD_TESTS=OFF >/dev/null
 cmake --build "$build_dir" -j "$jobs" --target $(printf 'fuzz_%s ' "${targets[@]}")
 
