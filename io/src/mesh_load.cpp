@@ -99,7 +99,9 @@ void check_declared_counts(const std::string& path, std::uintmax_t file_size) {
       too_many(faces, "faces");
       break;
     }
-  } else if (first == "ply") {
+  } else if (first.rfind("ply", 0) == 0) {  // assimp takes any file starting so for PLY
+    // "ply" then bytes up to the line end made assimp 5.2 read past its buffer (fuzz_mesh_assimp)
+    if (first != "ply") throw Error(path + ": PLY header line 1 is not 'ply'");
     std::string line;
     bool ended = false;
     for (std::size_t number = 2; !ended && std::getline(in, line); ++number) {

@@ -183,6 +183,19 @@ TEST(MeshIo, MalformedPlyHeadersAreRefusedBeforeAssimpReadsThem) {
   const std::string well_formed = temporary_path("well_formed.ply");
   write_text(well_formed, fixed + body);
   expect_one_line_error(well_formed, "index out of range");
+  // Found next by fuzz_mesh_assimp: a first line of "ply" and bytes after it (no end_header
+  // either) also made assimp read past its buffer. A file of the same shape, in hexadecimal:
+  const std::string hex =
+      "706c79ffffffffffffffffffffffffffffffffff0a666f726d61742062696e6172795f6c6974746c655f656e646961"
+      "6e20312e300a656c656d656e7420766572746578200a340a70726f706572747920666c6f617420780a70726f7065"
+      "72747920666c6f617420790a70726f706572747920666c6f6174207a0a656c656d656e74206661636520340a7072"
+      "6f706572746c79206973742075636861722069006e74207665727465785f696e64666c6f617420780a656e645f68"
+      "65616465720a0000000000000000000000000000803f0302000000010000000300000000";
+  std::string bytes;
+  for (std::size_t i = 0; i + 1 < hex.size(); i += 2) bytes += static_cast<char>(std::stoi(hex.substr(i, 2), nullptr, 16));
+  const std::string magic = temporary_path("magic.ply");
+  write_text(magic, bytes);
+  expect_one_line_error(magic, "PLY header line 1 is not 'ply'");
   // other malformed headers, and none at its end
   for (const auto& [text, fragment] : std::vector<std::pair<std::string, std::string>>{
            {"ply\nformat ascii 1.0\nelement vertex\nend_header\n", "line 3 is malformed"},
