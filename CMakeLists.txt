@@ -21,6 +21,7 @@ endif()
 
 option(POINSOT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(POINSOT_BUILD_PYTHON "Build the poinsot Python module (pybind11, python/)" ON)
+option(POINSOT_FUZZ "Build the libFuzzer targets of the readers (clang; scripts/fuzz.sh)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)
@@ -36,6 +37,9 @@ add_subdirectory(closure)
 add_subdirectory(synthesis)
 add_subdirectory(io)
 add_subdirectory(apps)
+if(POINSOT_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 # The installed package: `cmake --install build/release --prefix PREFIX` puts the libraries,
 # their headers, the `poinsot` executable and lib/cmake/poinsot/ (config, version, targets,

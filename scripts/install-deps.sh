@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   chromium libjs-three  # the --html viewer: three.js embedded at build time, Chromium for its browser test
   pybind11-dev python3-dev python3-numpy python3-pytest python3-distributed python3-matplotlib  # the Python module, its tests, poinsot.label on Dask, examples/ (issue 14)
+  clang libclang-rt-14-dev  # libFuzzer, ASan and UBSan for the reader fuzz targets (scripts/fuzz.sh)
 )
 
 sudo_cmd=()

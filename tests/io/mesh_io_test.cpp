@@ -13,6 +13,9 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace poinsot {
 namespace {
@@ -157,6 +160,61 @@ TEST(MeshIo, MissingUnknownAndTrianglelessFilesAreOneLineErrors) {
     load_mesh(nan_file);
   } catch (const Error& e) {
     EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
+  }
+}
+
+TEST(MeshIo, MalformedPlyHeadersAreRefusedBeforeAssimpReadsThem) {
+  // Found by fuzz_mesh_assimp (issue 11): a control character instead of the line end before
+  // end_header made assimp 5.2 read past its buffer (SIGSEGV in `poinsot contacts`).
+  const std::string header =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 4\nproperty list uchar int vertex_indices\x0f" "end_header\n";
+  static const char body_bytes[] =
+      "\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x80?\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x80?\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x80?"
+      "\x03\0\0\0\0\x02\0\0\0\x01\0\0\0\x03\0\0\0\0\x01\0\0\0\x03\xff\xff\xff\xff\xff\xff\xff\xff\x02\0\0\0"
+      "\x03\0\0\0\x03\0\0\0\0\x03\0\0\0\x02\0\0\0";
+  const std::string body(body_bytes, sizeof body_bytes - 1);
+  const std::string fuzzed = temporary_path("fuzzed.ply");
+  write_text(fuzzed, header + body);
+  expect_one_line_error(fuzzed, "PLY header line 8 is malformed: 'property list uchar int vertex_indices?end_header'");
+  // the same file with its line end: assimp reads it, and the loader finds the bad index
+  std::string fixed = header;
+  fixed[fixed.find('\x0f')] = '\n';
+  const std::string well_formed = temporary_path("well_formed.ply");
+  write_text(well_formed, fixed + body);
+  expect_one_line_error(well_formed, "index out of range");
+  // Found next by fuzz_mesh_assimp: a first line of "ply" and bytes after it (no end_header
+  // either) also made assimp read past its buffer. A file of the same shape, in hexadecimal:
+  const std::string hex =
+      "706c79ffffffffffffffffffffffffffffffffff0a666f726d61742062696e6172795f6c6974746c655f656e646961"
+      "6e20312e300a656c656d656e7420766572746578200a340a70726f706572747920666c6f617420780a70726f7065"
+      "72747920666c6f617420790a70726f706572747920666c6f6174207a0a656c656d656e74206661636520340a7072"
+      "6f706572746c79206973742075636861722069006e74207665727465785f696e64666c6f617420780a656e645f68"
+      "65616465720a0000000000000000000000000000803f0302000000010000000300000000";
+  std::string bytes;
+  for (std::size_t i = 0; i + 1 < hex.size(); i += 2) bytes += static_cast<char>(std::stoi(hex.substr(i, 2), nullptr, 16));
+  const std::string magic = temporary_path("magic.ply");
+  write_text(magic, bytes);
+  expect_one_line_error(magic, "PLY header line 1 is not 'ply'");
+  // other malformed headers, and none at its end
+  for (const auto& [text, fragment] : std::vector<std::pair<std::string, std::string>>{
+           {"ply\nformat ascii 1.0\nelement vertex\nend_header\n", "line 3 is malformed"},
+           {"ply\nformat ascii 1.0\nelement vertex 3 extra\nend_header\n", "line 3 is malformed"},
+           {"ply\nformat ascii 1.0\nproperty list uchar vertex_indices\nend_header\n", "line 3 is malformed"},
+           {"ply\nformat ascii 1.0\ncomment made \x01" "by a tool\nend_header\n", "line 3 is malformed: 'comment made ?by a tool'"},
+           {"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n", "no end_header"}}) {
+    const std::string file = temporary_path("header.ply");
+    write_text(file, text);
+    expect_one_line_error(file, fragment);
+  }
+  // every PLY file assimp ships passes the header check (any error is assimp's or the mesh's),
+  // Wuson.ply with its line of free text among the declarations too
+  for (const auto& entry : std::filesystem::directory_iterator(models + "/PLY")) {
+    try {
+      (void)load_mesh(entry.path().string());
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()).find("PLY header"), std::string::npos) << e.what();
+    }
   }
 }
 
