@@ -1,0 +1,82 @@
+// `poinsot fixture lattice` end to end (runs POINSOT_BINARY): the L-shape's fixtures, every
+// `problem` accepted unchanged by check2d as force closure, --top, the SVG, and bad input:
+// exit status 2, one line, nothing printed or written. And `bench lattice` runs.
+
+#include "support/cli_test.h"
+
+#include <gmock/gmock.h>
+
+#include <filesystem>
+#include <string>
+
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+using Json = nlohmann::json;
+using poinsot::testing::Cli_run;
+
+const std::string data = std::string(POINSOT_DATA_DIR) + "/";
+
+class FixtureLatticeCli : public poinsot::testing::Cli_test {
+ protected:
+  void expect_bad_input(const Cli_run& run, const std::string& message) {
+    EXPECT_EQ(run.status, 2) << run.err;
+    EXPECT_TRUE(run.out.empty()) << run.out;
+    EXPECT_THAT(run.err, StartsWith("poinsot: error: "));
+    EXPECT_THAT(run.err, HasSubstr(message));
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+  }
+};
+
+TEST_F(FixtureLatticeCli, LShapeFixturesAreFormClosureForCheck2d) {
+  const std::string svg = file("best.svg", "");
+  std::filesystem::remove(svg);
+  const Cli_run result =
+      run("fixture lattice '" + data + "synthesis/l_shape.json' --pitch 0.5 --radius 0.1 --plate 12,12 --svg '" + svg + "'");
+  ASSERT_EQ(result.status, 0) << result.err;
+  const Json report = result.json_lines().at(0);
+  ASSERT_GT(report["count"].get<int>(), 0);
+  EXPECT_EQ(report["fixtures"].size(), report["count"].get<std::size_t>());
+  const Json& best = report["fixtures"][0];
+  EXPECT_EQ(best["locators"].size(), 3u);
+  EXPECT_EQ(best["contacts"].size(), 4u);
+  EXPECT_EQ(best["contacts"][3]["role"], "clamp");
+  EXPECT_GE(best["placements"].get<long long>(), 1);
+  for (std::size_t k = 0; k < std::min<std::size_t>(5, report["fixtures"].size()); ++k) {
+    const std::string path = file("problem.json", report["fixtures"][k]["problem"].dump());
+    const Cli_run check = run("check2d '" + path + "'");
+    ASSERT_EQ(check.status, 0) << check.err;
+    EXPECT_EQ(check.json_lines().at(0)["force_closure"], true);
+  }
+  EXPECT_THAT(poinsot::testing::read_text(svg), HasSubstr("<svg"));
+
+  const Cli_run top = run("fixture lattice '" + data + "synthesis/l_shape.json' --pitch 0.5 --radius 0.1 --plate 12,12 --top 2");
+  ASSERT_EQ(top.status, 0) << top.err;
+  const Json top_report = top.json_lines().at(0);
+  EXPECT_EQ(top_report["count"], report["count"]);
+  ASSERT_EQ(top_report["fixtures"].size(), 2u);
+  EXPECT_EQ(top_report["fixtures"][0]["quality"], best["quality"]);
+}
+
+TEST_F(FixtureLatticeCli, BadInputExitsTwoWithOneLine) {
+  const std::string shape = data + "synthesis/l_shape.json";
+  expect_bad_input(run("fixture lattice '" + shape + "' --pitch 0 --radius 0.1"), "--pitch");
+  expect_bad_input(run("fixture lattice '" + shape + "' --pitch 1 --radius -1"), "--radius");
+  expect_bad_input(run("fixture lattice '" + shape + "' --pitch 1 --radius 0.1 --plate 3"), "--plate");
+  expect_bad_input(run("fixture lattice '" + shape + "' --pitch 1 --radius 0.1 --plate 3.5,4"), "--plate");
+  expect_bad_input(run("fixture lattice '" + data + "synthesis/stadium.dxf' --pitch 1 --radius 0.1"), "polygon");
+  expect_bad_input(run("fixture lattice '" + file("bad.json", "{\"polygon\": [[0,0],[1,1],[1,0],[0,1]]}") +
+                       "' --pitch 1 --radius 0.1"),
+                   "bad.json");
+  const std::string svg = (std::filesystem::path(file("x", "")).parent_path() / "missing" / "out.svg").string();
+  expect_bad_input(run("fixture lattice '" + shape + "' --pitch 1 --radius 0.1 --svg '" + svg + "'"), "out.svg");
+}
+
+TEST_F(FixtureLatticeCli, BenchRuns) {
+  const Cli_run result = run("bench lattice --data '" + data + "' --plate 6");
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_THAT(result.out, HasSubstr("l_shape.json"));
+}
+
+}  // namespace
