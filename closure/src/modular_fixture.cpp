@@ -10,6 +10,7 @@
 #include <poinsot/geometry/polygon.h>
 
 #include <CGAL/CORE_Expr.h>
+#include <gmpxx.h>
 
 #include <algorithm>
 #include <limits>
@@ -32,6 +33,30 @@ struct Exact_point {
 Exact exact(double value) { return Exact(value); }
 int sign_of(const Exact& value) { return CGAL::sign(value); }
 
+/// returns the square root of `value` >= 0, as the rounded double when that is exact (an
+/// axis-aligned edge's length, a perfect-square discriminant): CORE then keeps a rational
+/// expression, whose exact zeros are cheap to prove, instead of a radical.
+Exact exact_sqrt(const Exact& value) {
+  const double root = std::sqrt(CGAL::to_double(value));
+  if (std::isfinite(root) && sign_of(Exact(root) * Exact(root) - value) == 0) return Exact(root);
+  return CGAL::sqrt(value);
+}
+
+using Rational = mpq_class;
+
+/// returns the rational as a CORE leaf (a shallow expression: its zeros are cheap to prove).
+Exact leaf(const Rational& value) { return Exact(CORE::BigRat(value.get_mpq_t())); }
+
+/// returns the square root of a rational when it is the rounded double exactly.
+std::optional<Rational> rational_sqrt(const Rational& value) {
+  if (sgn(value) < 0) return std::nullopt;
+  const double root = std::sqrt(value.get_d());
+  if (!std::isfinite(root)) return std::nullopt;
+  const Rational q(root);
+  if (q * q == value) return q;
+  return std::nullopt;
+}
+
 /// The part's edges with everything the enumeration needs, in floating point and exactly.
 struct Part_edge {
   Vector2 start, end;        ///< vertices k, k+1 (counter-clockwise polygon)
@@ -41,6 +66,8 @@ struct Part_edge {
   Vector2 grown_start, grown_end;  ///< the edge grown outwards by r
   Exact_point exact_start, exact_end, exact_normal;
   Exact exact_length, exact_offset;
+  Rational rational_normal_x, rational_normal_y;  ///< the normal, exactly
+  std::optional<Rational> rational_length, rational_offset;  ///< when |normal| is rational
 };
 
 double segment_distance_to_point(const Vector2& a, const Vector2& b, const Vector2& p) {
@@ -112,10 +139,20 @@ class Lattice_enumerator {
       edge.grown_end = edge.end + shift;
       edge.exact_start = {exact(edge.start.x()), exact(edge.start.y())};
       edge.exact_end = {exact(edge.end.x()), exact(edge.end.y())};
-      edge.exact_normal = {edge.exact_end.y - edge.exact_start.y, edge.exact_start.x - edge.exact_end.x};
-      edge.exact_length = CGAL::sqrt(edge.exact_normal.x * edge.exact_normal.x + edge.exact_normal.y * edge.exact_normal.y);
-      edge.exact_offset = edge.exact_normal.x * edge.exact_start.x + edge.exact_normal.y * edge.exact_start.y +
-                          m_exact_radius * edge.exact_length;
+      edge.rational_normal_x = Rational(edge.end.y()) - Rational(edge.start.y());
+      edge.rational_normal_y = Rational(edge.start.x()) - Rational(edge.end.x());
+      edge.exact_normal = {leaf(edge.rational_normal_x), leaf(edge.rational_normal_y)};
+      const Rational length2 = edge.rational_normal_x * edge.rational_normal_x + edge.rational_normal_y * edge.rational_normal_y;
+      edge.rational_length = rational_sqrt(length2);
+      const Rational along_start = edge.rational_normal_x * Rational(edge.start.x()) + edge.rational_normal_y * Rational(edge.start.y());
+      if (edge.rational_length) {
+        edge.rational_offset = along_start + Rational(m_radius) * *edge.rational_length;
+        edge.exact_length = leaf(*edge.rational_length);
+        edge.exact_offset = leaf(*edge.rational_offset);
+      } else {
+        edge.exact_length = CGAL::sqrt(leaf(length2));
+        edge.exact_offset = leaf(along_start) + m_exact_radius * edge.exact_length;
+      }
       m_edges.push_back(edge);
     }
   }
@@ -221,29 +258,81 @@ class Lattice_enumerator {
       pose.translation = Vector2((ba * mb.y() - bb * ma.y()) / det, (ma.x() * bb - mb.x() * ba) / det);
       ++m_statistics.poses;
       if (!locators_pass_filter(edges, holes, pose)) continue;
-      // exact
-      Exact eA, eB, eC;
-      exact_coefficients(edges, holes, lambda, eA, eB, eC);
-      const Exact erho2 = eA * eA + eB * eB;
-      const Exact eD2 = erho2 - eC * eC;
-      const int d_sign = sign_of(eD2);
-      if (d_sign < 0 || sign_of(erho2) == 0) continue;
-      if (d_sign == 0 && root_sign == -1) continue;  // a double root, counted once
-      ++m_statistics.exact_poses;
-      const Exact eD = d_sign == 0 ? Exact(0) : CGAL::sqrt(eD2);
+      // exact: rationally when the three edges have rational lengths and the discriminant is a
+      // square (axis-aligned parts), else with CORE radicals
       Exact_pose exact_pose;
-      exact_pose.cosine = (eA * eC - Exact(root_sign) * eB * eD) / erho2;
-      exact_pose.sine = (eB * eC + Exact(root_sign) * eA * eD) / erho2;
-      const Exact_point ema = rotate(exact_pose, ea.exact_normal), emb = rotate(exact_pose, eb.exact_normal);
-      const Exact_point ha = exact_hole(holes[first]), hb = exact_hole(holes[second]);
-      const Exact eba = ema.x * ha.x + ema.y * ha.y - ea.exact_offset;
-      const Exact ebb = emb.x * hb.x + emb.y * hb.y - eb.exact_offset;
-      const Exact edet = ea.exact_normal.x * eb.exact_normal.y - ea.exact_normal.y * eb.exact_normal.x;
-      exact_pose.translation = {(eba * emb.y - ebb * ema.y) / edet, (ema.x * ebb - emb.x * eba) / edet};
+      const Part_edge& e1 = m_edges[edges[0]];
+      const Part_edge& e2 = m_edges[edges[1]];
+      const Part_edge& e3 = m_edges[edges[2]];
+      if (e1.rational_length && e2.rational_length && e3.rational_length) {
+        const std::array<const Part_edge*, 3> used = {&e1, &e2, &e3};
+        const std::array<Rational, 3> q_lambda = {
+            e2.rational_normal_x * e3.rational_normal_y - e2.rational_normal_y * e3.rational_normal_x,
+            e3.rational_normal_x * e1.rational_normal_y - e3.rational_normal_y * e1.rational_normal_x,
+            e1.rational_normal_x * e2.rational_normal_y - e1.rational_normal_y * e2.rational_normal_x};
+        Rational qA = 0, qB = 0, qC = 0;
+        for (int k = 0; k < 3; ++k) {
+          const Rational Lx = Rational(m_pitch) * holes[k].i, Ly = Rational(m_pitch) * holes[k].j;
+          qA += q_lambda[k] * (used[k]->rational_normal_x * Lx + used[k]->rational_normal_y * Ly);
+          qB += q_lambda[k] * (used[k]->rational_normal_x * Ly - used[k]->rational_normal_y * Lx);
+          qC += q_lambda[k] * *used[k]->rational_offset;
+        }
+        const Rational q_rho2 = qA * qA + qB * qB, qD2 = q_rho2 - qC * qC;
+        if (sgn(qD2) < 0 || sgn(q_rho2) == 0) continue;
+        if (sgn(qD2) == 0 && root_sign == -1) continue;  // a double root, counted once
+        const std::optional<Rational> qD = rational_sqrt(qD2);
+        if (qD) {
+          ++m_statistics.exact_poses;
+          const Rational cosine = (qA * qC - root_sign * qB * *qD) / q_rho2;
+          const Rational sine = (qB * qC + root_sign * qA * *qD) / q_rho2;
+          auto rotated = [&](const Part_edge& e) {
+            return std::pair<Rational, Rational>(cosine * e.rational_normal_x - sine * e.rational_normal_y,
+                                                 sine * e.rational_normal_x + cosine * e.rational_normal_y);
+          };
+          const auto [max_, may_] = rotated(ea);
+          const auto [mbx_, mby_] = rotated(eb);
+          const Rational ba_ = max_ * Rational(m_pitch) * holes[first].i + may_ * Rational(m_pitch) * holes[first].j - *ea.rational_offset;
+          const Rational bb_ = mbx_ * Rational(m_pitch) * holes[second].i + mby_ * Rational(m_pitch) * holes[second].j - *eb.rational_offset;
+          const Rational det_ = ea.rational_normal_x * eb.rational_normal_y - ea.rational_normal_y * eb.rational_normal_x;
+          exact_pose.cosine = leaf(cosine);
+          exact_pose.sine = leaf(sine);
+          exact_pose.translation = {leaf((ba_ * mby_ - bb_ * may_) / det_), leaf((max_ * bb_ - mbx_ * ba_) / det_)};
+        } else if (!radical_pose(edges, holes, lambda, first, second, root_sign, exact_pose)) {
+          continue;
+        }
+      } else if (!radical_pose(edges, holes, lambda, first, second, root_sign, exact_pose)) {
+        continue;
+      }
       if (!locators_exact(edges, holes, exact_pose)) continue;
       ++m_statistics.located_poses;
       for (int e4 = 0; e4 < static_cast<int>(m_edges.size()); ++e4) clamps(edges, holes, e4, pose, exact_pose);
     }
+  }
+
+  /// builds the exact pose with CORE radicals; false when it does not exist (or is the
+  /// second copy of a double root).
+  bool radical_pose(const Triple& edges, const std::array<Lattice_point, 3>& holes, const std::array<Exact, 3>& lambda,
+                    int first, int second, int root_sign, Exact_pose& exact_pose) {
+    Exact eA, eB, eC;
+    exact_coefficients(edges, holes, lambda, eA, eB, eC);
+    const Exact erho2 = eA * eA + eB * eB;
+    const Exact eD2 = erho2 - eC * eC;
+    const int d_sign = sign_of(eD2);
+    if (d_sign < 0 || sign_of(erho2) == 0) return false;
+    if (d_sign == 0 && root_sign == -1) return false;  // a double root, counted once
+    ++m_statistics.exact_poses;
+    const Exact eD = d_sign == 0 ? Exact(0) : exact_sqrt(eD2);
+    exact_pose.cosine = (eA * eC - Exact(root_sign) * eB * eD) / erho2;
+    exact_pose.sine = (eB * eC + Exact(root_sign) * eA * eD) / erho2;
+    const Part_edge& ea = m_edges[edges[first]];
+    const Part_edge& eb = m_edges[edges[second]];
+    const Exact_point ema = rotate(exact_pose, ea.exact_normal), emb = rotate(exact_pose, eb.exact_normal);
+    const Exact_point ha = exact_hole(holes[first]), hb = exact_hole(holes[second]);
+    const Exact eba = ema.x * ha.x + ema.y * ha.y - ea.exact_offset;
+    const Exact ebb = emb.x * hb.x + emb.y * hb.y - eb.exact_offset;
+    const Exact edet = ea.exact_normal.x * eb.exact_normal.y - ea.exact_normal.y * eb.exact_normal.x;
+    exact_pose.translation = {(eba * emb.y - ebb * ema.y) / edet, (ema.x * ebb - emb.x * eba) / edet};
+    return true;
   }
 
   void exact_coefficients(const Triple& edges, const std::array<Lattice_point, 3>& holes, const std::array<Exact, 3>& lambda,
@@ -313,9 +402,13 @@ class Lattice_enumerator {
       const Exact projection = (centre.x - e.exact_start.x) * ax + (centre.y - e.exact_start.y) * ay;
       if (sign_of(projection) <= 0 || sign_of(projection - (ax * ax + ay * ay)) >= 0) return false;
     }
+    // The centre is on the touched edge's grown line (distance exactly r, by construction):
+    // that edge is skipped rather than an exact zero proved (CORE's costly case).
     const Exact r2 = m_exact_radius * m_exact_radius;
-    bool on_boundary = false;
-    for (const Part_edge& e : m_edges) {
+    bool on_boundary = edge >= 0 && m_radius == 0.0;
+    for (int k = 0; k < static_cast<int>(m_edges.size()); ++k) {
+      if (k == edge) continue;
+      const Part_edge& e = m_edges[k];
       const Exact ax = e.exact_end.x - e.exact_start.x, ay = e.exact_end.y - e.exact_start.y;
       const Exact px = centre.x - e.exact_start.x, py = centre.y - e.exact_start.y;
       const Exact projection = px * ax + py * ay;
@@ -332,6 +425,9 @@ class Lattice_enumerator {
       if (comparison < 0) return false;
       if (comparison == 0 && m_radius == 0.0) on_boundary = true;
     }
+    // A disc touching `edge` strictly inside it, at distance >= r from every other edge, is
+    // outside: the segment from its foot to its centre (length r) crosses no other edge.
+    if (edge >= 0 && m_radius > 0.0) return true;
     if (on_boundary) return true;
     // exact crossing number (the point is off the boundary)
     bool inside = false;

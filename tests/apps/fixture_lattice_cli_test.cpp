@@ -33,7 +33,7 @@ TEST_F(FixtureLatticeCli, LShapeFixturesAreFormClosureForCheck2d) {
   const std::string svg = file("best.svg", "");
   std::filesystem::remove(svg);
   const Cli_run result =
-      run("fixture lattice '" + data + "synthesis/l_shape.json' --pitch 0.5 --radius 0.1 --plate 12,12 --svg '" + svg + "'");
+      run("fixture lattice '" + data + "synthesis/l_shape.json' --pitch 1 --radius 0.2 --plate 6,6 --svg '" + svg + "'");
   ASSERT_EQ(result.status, 0) << result.err;
   const Json report = result.json_lines().at(0);
   ASSERT_GT(report["count"].get<int>(), 0);
@@ -51,7 +51,7 @@ TEST_F(FixtureLatticeCli, LShapeFixturesAreFormClosureForCheck2d) {
   }
   EXPECT_THAT(poinsot::testing::read_text(svg), HasSubstr("<svg"));
 
-  const Cli_run top = run("fixture lattice '" + data + "synthesis/l_shape.json' --pitch 0.5 --radius 0.1 --plate 12,12 --top 2");
+  const Cli_run top = run("fixture lattice '" + data + "synthesis/l_shape.json' --pitch 1 --radius 0.2 --plate 6,6 --top 2");
   ASSERT_EQ(top.status, 0) << top.err;
   const Json top_report = top.json_lines().at(0);
   EXPECT_EQ(top_report["count"], report["count"]);

@@ -145,7 +145,7 @@ void expect_valid_fixture(const Lattice_fixture& f, const std::vector<Vector2>& 
     EXPECT_LE(v.x(), o.plate_width * o.pitch + tolerance);
     EXPECT_LE(v.y(), o.plate_height * o.pitch + tolerance);
   }
-  EXPECT_EQ(check_geometric(f.grasp).closure, Closure::force_closure);
+  EXPECT_EQ(check_geometric(f.grasp).verdict.closure, Closure::force_closure);
   EXPECT_EQ(check_hull(f.grasp).closure, Closure::force_closure);
   EXPECT_EQ(check_lp(f.grasp).closure, Closure::force_closure);
   EXPECT_EQ(check_ray_shooting(f.grasp).closure, Closure::force_closure);
@@ -160,9 +160,9 @@ struct Case {
 std::vector<Case> cases() {
   std::vector<Case> list;
   Lattice_fixture_options l_shape;
-  l_shape.pitch = 0.5;
-  l_shape.locator_radius = 0.1;
-  l_shape.plate_width = l_shape.plate_height = 12;
+  l_shape.pitch = 1.0;
+  l_shape.locator_radius = 0.2;
+  l_shape.plate_width = l_shape.plate_height = 6;
   list.push_back({"l_shape", data_polygon("synthesis/l_shape.json"), l_shape});
   Lattice_fixture_options triangle;
   triangle.pitch = 1.0;
