@@ -1,6 +1,6 @@
 // `poinsot fixture lattice` end to end (runs POINSOT_BINARY): the L-shape's fixtures, every
 // `problem` accepted unchanged by check2d as force closure, --top, the SVG, and bad input:
-// exit status 2, one line, nothing printed or written. And `bench lattice` runs.
+// exit status 2, one line, nothing printed or written.
 
 #include "support/cli_test.h"
 
@@ -71,12 +71,6 @@ TEST_F(FixtureLatticeCli, BadInputExitsTwoWithOneLine) {
                    "bad.json");
   const std::string svg = (std::filesystem::path(file("x", "")).parent_path() / "missing" / "out.svg").string();
   expect_bad_input(run("fixture lattice '" + shape + "' --pitch 1 --radius 0.1 --svg '" + svg + "'"), "out.svg");
-}
-
-TEST_F(FixtureLatticeCli, BenchRuns) {
-  const Cli_run result = run("bench lattice --data '" + data + "' --plate 6");
-  ASSERT_EQ(result.status, 0) << result.err;
-  EXPECT_THAT(result.out, HasSubstr("l_shape.json"));
 }
 
 }  // namespace

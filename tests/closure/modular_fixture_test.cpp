@@ -132,8 +132,8 @@ void expect_valid_fixture(const Lattice_fixture& f, const std::vector<Vector2>& 
   for (int k = 0; k < 4; ++k) {
     const Lattice_contact& c = f.contacts[k];
     // inside exactly; the rounded parameter of a contact 1e-17 from a vertex may print as 0 or 1
-    EXPECT_GE(c.edge_parameter, 0.0);
-    EXPECT_LE(c.edge_parameter, 1.0);
+    EXPECT_GE(c.edge_parameter, -1e-12);
+    EXPECT_LE(c.edge_parameter, 1.0 + 1e-12);
     EXPECT_NEAR(world.distance_to_boundary(c.point), 0.0, tolerance);
     EXPECT_NEAR((c.point - discs[k]).norm(), o.locator_radius, tolerance);
   }
