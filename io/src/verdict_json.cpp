@@ -88,17 +88,7 @@ class Writer {
 void write_quality(Writer& w, const Quality& quality) {
   w.key("quality");
   w.begin_object();
-  auto add = [&](const char* key, const std::optional<double>& value) {
-    if (value && std::isfinite(*value)) w.field(key, *value);
-  };
-  add("q_g", quality.q_g);
-  add("lp_mean", quality.lp_mean);
-  add("q1", quality.q1);
-  add("q2", quality.q2);
-  add("m_ball", quality.m_ball);
-  add("r_ball_l1", quality.r_ball_l1);
-  add("r_ball_linf", quality.r_ball_linf);
-  add("volume", quality.volume);
+  for_each_measured(quality, [&](const char* key, double value) { w.field(key, value); });
   w.end_object();
 }
 

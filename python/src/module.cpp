@@ -73,17 +73,7 @@ py::object certificate_object(const Certificate& certificate) {
 
 py::dict quality_dict(const Quality& quality) {
   py::dict result;
-  auto put = [&](const char* key, const std::optional<double>& value) {
-    if (value && std::isfinite(*value)) result[key] = *value;
-  };
-  put("q_g", quality.q_g);
-  put("lp_mean", quality.lp_mean);
-  put("q1", quality.q1);
-  put("q2", quality.q2);
-  put("m_ball", quality.m_ball);
-  put("r_ball_l1", quality.r_ball_l1);
-  put("r_ball_linf", quality.r_ball_linf);
-  put("volume", quality.volume);
+  for_each_measured(quality, [&](const char* key, double value) { result[key] = value; });
   return result;
 }
 

@@ -6,9 +6,11 @@
 
 #include <poinsot/geometry/types.h>
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -51,6 +53,19 @@ struct Quality {
   std::optional<double> r_ball_linf;  ///< Ferrari-Canny epsilon, Linf (hull of the Minkowski sum)
   std::optional<double> volume;       ///< volume of the L1 grasp wrench space hull (GraspIt)
 };
+
+/// calls `visit(name, value)` for each measured field of `quality` (present and finite), in
+/// the order and under the names the JSON output and the Python module use: `q_g`,
+/// `lp_mean`, `q1`, `q2`, `m_ball`, `r_ball_l1`, `r_ball_linf`, `volume`.
+template <class Visit>
+void for_each_measured(const Quality& quality, Visit&& visit) {
+  const std::pair<const char*, const std::optional<double>*> fields[] = {
+      {"q_g", &quality.q_g},       {"lp_mean", &quality.lp_mean},         {"q1", &quality.q1},
+      {"q2", &quality.q2},         {"m_ball", &quality.m_ball},           {"r_ball_l1", &quality.r_ball_l1},
+      {"r_ball_linf", &quality.r_ball_linf}, {"volume", &quality.volume}};
+  for (const auto& [name, value] : fields)
+    if (*value && std::isfinite(**value)) visit(name, **value);
+}
 
 /// The geometric test's certificate (SPEC 1, 2; Propositions 3.2/3.3): forces through `o`.
 /// Grasp units: forces with the thesis's magnitudes, torques about `o`, not scaled by r_max.
