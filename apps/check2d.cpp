@@ -174,12 +174,7 @@ const Command_registration registration(
                          "one file per problem, OUT-<line>.svg with <line> the problem's input line")
           ->check(non_empty_path());
       command.add_flag("--exact", arguments->exact, "lp and rayshoot: re-solve with GLPK's exact rational simplex");
-      command.add_flag("--brief", arguments->brief,
-                       "one short line per problem, for labelling many grasps: line, closure and quality only "
-                       "(no name, no certificate; with --method all also agree)");
-      command.add_flag("--skip-bad", arguments->skip_bad,
-                       "JSON Lines: report a bad problem as {\"line\": N, \"error\": \"...\"} in its place and go on "
-                       "(exit status 2 after all lines when any was bad)");
+      add_labelling_flags(command, arguments->brief, arguments->skip_bad);
       command.add_option("--w1", arguments->w1, "weight of the polygon area in Q_G (default 1)");
       command.add_option("--w2", arguments->w2, "weight of the squared centroid distance in Q_G (default 1)");
       command.footer(

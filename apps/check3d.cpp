@@ -152,12 +152,7 @@ const Command_registration registration(
       command.add_flag("--float", arguments->floating_point,
                        "floating-point verdicts with a tolerance (the thesis's tests as stated) instead of the "
                        "default exact ones; for comparison");
-      command.add_flag("--brief", arguments->brief,
-                       "one short line per problem, for labelling many grasps: line, closure and quality only "
-                       "(no name, no certificate; with --method all also agree)");
-      command.add_flag("--skip-bad", arguments->skip_bad,
-                       "JSON Lines: report a bad problem as {\"line\": N, \"error\": \"...\"} in its place and go on "
-                       "(exit status 2 after all lines when any was bad)");
+      add_labelling_flags(command, arguments->brief, arguments->skip_bad);
       add_html_option(command, arguments->html, "each decided problem's contacts and friction cones, its verdict and qualities");
       command.footer(
           "Verdicts are exact by default: each LP's floating-point basis is certified in exact arithmetic, "

@@ -11,6 +11,8 @@
 #include <poinsot/io/grasp_json.h>
 #include <poinsot/io/json_text.h>
 
+#include <CLI/CLI.hpp>
+
 #include <cstdint>
 #include <cstdio>
 #include <exception>
@@ -39,6 +41,16 @@ namespace poinsot::apps {
 
 /// returns the name of an input in messages: "<stdin>" for "-".
 inline std::string source_name(const std::string& file) { return file == "-" ? std::string("<stdin>") : file; }
+
+/// adds check2d's and check3d's `--brief` and `--skip-bad` flags to `command`.
+inline void add_labelling_flags(CLI::App& command, bool& brief, bool& skip_bad) {
+  command.add_flag("--brief", brief,
+                   "one short line per problem, for labelling many grasps: line, closure and quality only "
+                   "(no name, no certificate; with --method all also agree)");
+  command.add_flag("--skip-bad", skip_bad,
+                   "JSON Lines: report a bad problem as {\"line\": N, \"error\": \"...\"} in its place and go on "
+                   "(exit status 2 after all lines when any was bad)");
+}
 
 /// The bad problems of a file read with `--skip-bad`: each is reported in the output, in input
 /// order, as {"line": N, "error": "the one-line message"}, and the file goes on.
