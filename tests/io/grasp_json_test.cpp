@@ -5,6 +5,8 @@
 #include <poinsot/geometry/error.h>
 #include <poinsot/io/grasp_json.h>
 
+#include "support/error_message.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -18,14 +20,7 @@ using ::testing::HasSubstr;
 
 const std::string data = std::string(POINSOT_DATA_DIR) + "/";
 
-std::string error_of(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const Error& error) {
-    return error.what();
-  }
-  return "no error";
-}
+using poinsot::testing::error_of;
 
 std::string parse_error(const std::string& text, const std::string& source = "test.json") {
   return error_of([&] { parse_grasp_problems(text, source); });

@@ -6,6 +6,8 @@
 #include <poinsot/geometry/error.h>
 #include <poinsot/io/hand_json.h>
 
+#include "support/error_message.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -30,14 +32,7 @@ namespace fs = std::filesystem;
 
 constexpr double degree = std::numbers::pi / 180.0;
 
-std::string error_of(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const Error& error) {
-    return error.what();
-  }
-  return "no error";
-}
+using poinsot::testing::error_of;
 
 /// A small valid hand in mm and degrees: a palm box, one revolute DH finger (base rotated by
 /// a list of rotations) with a coupled distal joint, and one prismatic URDF finger.

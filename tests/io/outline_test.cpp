@@ -5,6 +5,8 @@
 #include <poinsot/geometry/polygon_boundary.h>
 #include <poinsot/io/outline.h>
 
+#include "support/error_message.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -31,14 +33,7 @@ std::string write_temp(const std::string& name, const std::string& content) {
   return path.string();
 }
 
-std::string error_of(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const Error& error) {
-    return error.what();
-  }
-  return "no error";
-}
+using poinsot::testing::error_of;
 
 std::string dxf(const std::string& entities) { return "0\nSECTION\n2\nENTITIES\n" + entities + "0\nENDSEC\n0\nEOF\n"; }
 
