@@ -10,26 +10,35 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <regex>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <tuple>
 
 namespace poinsot {
 namespace {
 
-/// reads `{"polygon": [[x, y], ...]}` from data/ (the numbers in order, paired).
+/// reads the `"polygon": [[x, y], ...]` of a file in data/ (the numbers of that array, paired).
 std::vector<Vector2> data_polygon(const std::string& name) {
   std::ifstream file(std::string(POINSOT_DATA_DIR) + "/" + name);
   std::stringstream text;
   text << file.rdbuf();
   const std::string content = text.str();
+  const std::size_t start = content.find("\"polygon\"");
+  const std::size_t stop = content.find("]]", start);
+  if (start == std::string::npos || stop == std::string::npos) throw std::runtime_error("no polygon in " + name);
+  const std::string array = content.substr(start, stop - start);
   const std::regex number(R"(-?[0-9]+(\.[0-9]+)?([eE][-+]?[0-9]+)?)");
   std::vector<double> values;
-  for (auto it = std::sregex_iterator(content.begin(), content.end(), number); it != std::sregex_iterator(); ++it)
+  for (auto it = std::sregex_iterator(array.begin(), array.end(), number); it != std::sregex_iterator(); ++it)
     values.push_back(std::stod(it->str()));
   std::vector<Vector2> polygon;
   for (std::size_t k = 0; k + 1 < values.size(); k += 2) polygon.emplace_back(values[k], values[k + 1]);
@@ -101,6 +110,71 @@ TEST(Modular_fixture, neighbour_square_decides_touching_discs_exactly) {
     EXPECT_EQ(result.statistics.located_poses, r == below ? 16u : 0u) << "r = " << r;
     EXPECT_EQ(result.count, 0u);
   }
+}
+
+// A 3.5 x 2.5 rectangle, locators of radius 1/4 on a unit lattice, a 4 x 3 plate: 48 fixtures.
+// Grown by r the rectangle is 4 x 3. Only the poses at 0 and 180 degrees exist: the part must
+// fit the plate (3.5 |cos| + 2.5 |sin| <= 4, 3.5 |sin| + 2.5 |cos| <= 3, so |theta| < 8.7
+// degrees about 0 or 180), and three of four edges always hold an opposite pair, whose holes
+// differ by a lattice vector (s, t) on the plate (|s| <= 4, |t| <= 3) with projection 3 (top /
+// bottom) or 4 (left / right) on the pair's normal. For the top / bottom pair |s sin| < 0.61
+// forces |t| = 3 and then |s| = 3 |tan(theta / 2)| < 0.23, so s = 0 and theta = 0 (mod 180); the
+// left / right pair likewise. At theta = 0 the grown box's lines are lattice lines (the pair and
+// the perpendicular locator fix y0 and x0 to integers) and the box is the plate [0, 4] x [0, 3]:
+// one placement. Contacts strictly inside the edges put the bottom and top holes at x = i_b, i_t in
+// {1, 2, 3} (0.25 < i < 3.75) and the left and right ones at y = j_l, j_r in {1, 2}. Form closure
+// needs all four sides pushed (else nothing pushes one way), so the clamp takes the fourth side;
+// its plunger is on a lattice row (or column) and on the grown line, so at a hole, with
+// extension 0. About the centre the wrenches are (0, 1, i_b - 2), (0, -1, 2 - i_t), (1, 0, 1.5 - j_l),
+// (-1, 0, j_r - 1.5); the null combination (a, a, b, b) has a (i_b - i_t) + b (j_r - j_l) = 0, so form
+// closure iff (i_b - i_t)(j_r - j_l) < 0: 2 ordered (j_l, j_r) times 3 (i_b, i_t) = 6 layouts. Any
+// of the 4 discs may be the clamp (24), and the symmetric part sits in each at 0 and 180 degrees
+// (its edges relabelled, so a distinct fixture): 48.
+TEST(Modular_fixture, rectangle_on_a_small_plate_has_the_hand_counted_48_fixtures) {
+  Lattice_fixture_options options;
+  options.pitch = 1.0;
+  options.locator_radius = 0.25;
+  options.plate_width = 4;
+  options.plate_height = 3;
+  const Lattice_fixture_result result = enumerate_lattice_fixtures({{0, 0}, {3.5, 0}, {3.5, 2.5}, {0, 2.5}}, options);
+  EXPECT_EQ(result.count, 48u);
+  std::set<long long> rotations;
+  for (const Lattice_fixture& f : result.fixtures) {
+    rotations.insert(std::llround(f.rotation / M_PI * 2) & 3);  // quarter turns
+    EXPECT_EQ(f.placements, 1);
+    EXPECT_DOUBLE_EQ(f.clamp.extension, 0.0);
+  }
+  EXPECT_EQ(rotations, (std::set<long long>{0, 2}));
+}
+
+// The right isosceles triangle (0, 0), (3, 0), (0, 3) with point locators (r = 0) on a unit
+// lattice and a 3 x 3 plate: 32 fixtures. The triangle fits the 3 x 3 plate only at rotations of
+// 0, 90, 180 and 270 degrees (at any other angle its bounding box is 3 (|cos| + |sin|) > 3 wide),
+// filling half the plate (one translation); the plate's symmetry makes the four alike, so count
+// at 0 degrees and multiply by 4. The contacts are lattice points strictly inside the edges:
+// bottom (b, 0), left (0, l), hypotenuse (h, 3 - h), b, l, h in {1, 2}. With inward normals
+// (0, 1), (1, 0), (-1, -1) the wrenches are (0, 1, b), (1, 0, -l), (-1, -1, 3 - 2h), and their sum is
+// (0, 0, T), T = b - l + 3 - 2h. A fourth (clamp) contact at c on the bottom needs a positive null
+// combination: gamma T + delta (c - b) = 0 with gamma > delta > 0, i.e. 0 < T / (b - c) < 1, impossible
+// for integers with |b - c| = 1; the left edge likewise. On the hypotenuse at c = 3 - h the
+// combination is gamma T + delta (T + 2 (h - c)) = 0: form closure iff T (T + 2 (h - c)) < 0, i.e.
+// T = 1 for h = 1 and T = -1 for h = 2, both meaning b = l: 2 x 2 = 4 layouts. The plunger at the
+// hole (c, 3 - c) may ride the row (pushing -x) or the column (pushing -y), extension 0: 8 fixtures
+// per rotation, 32 in all.
+TEST(Modular_fixture, triangle_on_a_small_plate_has_the_hand_counted_32_fixtures) {
+  Lattice_fixture_options options;
+  options.pitch = 1.0;
+  options.locator_radius = 0.0;
+  options.plate_width = options.plate_height = 3;
+  const Lattice_fixture_result result = enumerate_lattice_fixtures({{0, 0}, {3, 0}, {0, 3}}, options);
+  EXPECT_EQ(result.count, 32u);
+  std::map<long long, int> per_rotation;
+  for (const Lattice_fixture& f : result.fixtures) {
+    ++per_rotation[std::llround(f.rotation / M_PI * 2) & 3];  // quarter turns
+    EXPECT_EQ(f.placements, 1);
+    EXPECT_EQ(f.contacts[3].edge, 1);  // the clamp on the hypotenuse, from vertex 1 to vertex 2
+  }
+  EXPECT_EQ(per_rotation, (std::map<long long, int>{{0, 8}, {1, 8}, {2, 8}, {3, 8}}));
 }
 
 /// checks one reported fixture independently, in floating point with a tolerance: contacts
@@ -177,6 +251,23 @@ std::vector<Case> cases() {
   return list;
 }
 
+/// polygons from data/ (and the irrational triangle) on plates small enough for the brute force
+std::vector<Case> brute_force_cases() {
+  std::vector<Case> list;
+  auto add = [&](const std::string& name, std::vector<Vector2> polygon, double pitch, double radius, int plate) {
+    Lattice_fixture_options options;
+    options.pitch = pitch;
+    options.locator_radius = radius;
+    options.plate_width = options.plate_height = plate;
+    list.push_back({name, std::move(polygon), options});
+  };
+  add("l_shape", data_polygon("synthesis/l_shape.json"), 1.0, 0.2, 5);
+  add("bracket", data_polygon("three_finger_bracket.json"), 1.0, 0.2, 5);
+  add("lattice_part_10", data_polygon("synthesis/lattice_part_10.json"), 1.25, 0.25, 5);
+  add("triangle", {{0, 0}, {3.3, 0.2}, {1.1, 2.7}}, 1.0, 0.2, 5);
+  return list;
+}
+
 TEST(Modular_fixture, every_reported_fixture_is_valid_by_independent_checks_and_every_method) {
   for (const Case& c : cases()) {
     SCOPED_TRACE(c.name);
@@ -230,17 +321,26 @@ TEST(Modular_fixture, rotating_the_part_by_90_degrees_gives_the_same_fixtures_on
   }
 }
 
-/// An independent brute force: for every triple of edges, the part's rotation on a grid of
-/// 0.5 degrees and the first locator's position along its grown edge on a grid, with that
-/// point at hole (0, 0); every hole near the other two grown edges gives a candidate, refined
-/// by Newton's method on (rotation, position) (once per 10-degree bucket) until the two holes lie on their grown edge
-/// lines; then every clamp position on every row and column, all validity conditions in
-/// floating point with a margin (robustly valid fixtures only) and form closure by the hull
-/// test with r_ball above 1e-6. Each must be among the enumerated fixtures.
+/// An independent brute force (it shares no code with the enumeration): for every triple of
+/// edges e1 < e2 < e3, the part's rotation on a grid of 0.5 degrees and the first locator's
+/// foot on a grid along grown e1 (steps of at most 1/20 pitch), with that locator at hole
+/// (0, 0) (a lattice translation moves any fixture there). At each grid pose every part point
+/// is within `reach` (half a step of each grid times the lever arm) of where it is at the
+/// nearest fixture pose, so every hole within `reach` of grown e2 and of grown e3 is a
+/// candidate; Newton's method on (rotation, foot) puts the two holes on their grown edge lines.
+/// Each converged pose is tested with the test's own floating-point checks, keeping only
+/// robustly valid fixtures (every condition by a margin of 1e-6): contacts strictly inside
+/// their edges, discs clear of the part (distance to every other edge, winding number) and of
+/// each other, then every plunger position on every lattice row and column crossing every
+/// grown edge (push along the rail with `d . n > 0`, base hole behind it within the stroke,
+/// base disc clear), form closure by the hull test with `r_ball_l1` above 1e-6, and a lattice
+/// shift that puts every hole and vertex on the plate.
 struct Brute_fixture {
   double rotation;
-  Vector2 translation;
-  std::array<Lattice_point, 3> holes;
+  Vector2 translation;                  ///< with the first locator at hole (0, 0)
+  std::array<Lattice_point, 3> holes;   ///< holes[0] = (0, 0)
+  int clamp_edge;
+  Vector2 clamp_center;
   Lattice_point base, direction;
 };
 
@@ -249,214 +349,204 @@ std::vector<Brute_fixture> brute_force(const std::vector<Vector2>& input, const 
   const auto& v = part.vertices();
   const int n = static_cast<int>(v.size());
   const double h = o.pitch, r = o.locator_radius, stroke = o.clamp_stroke < 0 ? h : o.clamp_stroke;
-  const double margin = 1e-6;
+  const double margin = 1e-6 * std::max(part.size_scale(), h);
   auto rot = [](double t, const Vector2& p) {
     return Vector2(std::cos(t) * p.x() - std::sin(t) * p.y(), std::sin(t) * p.x() + std::cos(t) * p.y());
   };
+  auto end = [&](int k) { return v[(k + 1) % n]; };
   auto outward = [&](int k) {
-    const Vector2 e = v[(k + 1) % n] - v[k];
+    const Vector2 e = end(k) - v[k];
     return Vector2(e.y(), -e.x()).normalized();
   };
-  auto grown = [&](int k, double u) { return v[k] + u * (v[(k + 1) % n] - v[k]) + r * outward(k); };
-  // signed distance of a world point from grown edge k's line under pose (t, T)
-  auto line_residual = [&](int k, double t, const Vector2& T, const Vector2& world) {
-    return rot(t, outward(k)).dot(world - T) - outward(k).dot(v[k]) - r;
+  auto grown = [&](int k, double u) -> Vector2 { return v[k] + u * (end(k) - v[k]) + r * outward(k); };
+  auto hole = [&](const Lattice_point& p) { return Vector2(h * p.i, h * p.j); };
+  auto segment_distance = [](const Vector2& a, const Vector2& b, const Vector2& p) {
+    const double s = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+    return (a + s * (b - a) - p).norm();
   };
-  auto disc_clear = [&](const Vector2& part_point) {
-    const double d = part.distance_to_boundary(part_point);
-    if (d < r + margin && d > r - margin) return false;  // too close to call: not robust
-    if (d < r) return false;
+  auto edge_parameter = [&](int k, const Vector2& p) { return (p - v[k]).dot(end(k) - v[k]) / (end(k) - v[k]).squaredNorm(); };
+  auto outside = [&](const Vector2& p) {
     bool inside = false;
     for (int k = 0; k < n; ++k) {
-      const Vector2 a = v[k], b = v[(k + 1) % n];
-      if ((a.y() > part_point.y()) != (b.y() > part_point.y()) &&
-          a.x() + (part_point.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()) > part_point.x())
+      const Vector2 a = v[k], b = end(k);
+      if ((a.y() > p.y()) != (b.y() > p.y()) && a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()) > p.x())
         inside = !inside;
     }
     return !inside;
   };
-  auto inside_edge = [&](int k, const Vector2& part_point) {
-    const Vector2 e = v[(k + 1) % n] - v[k];
-    const double u = (part_point - v[k]).dot(e) / e.squaredNorm();
-    return u > margin && u < 1 - margin;
+  // a disc at part point p touching edge `touched` (or none: -1) robustly: inside the edge, clear
+  // of every other edge by the margin, outside the part
+  auto disc_robust = [&](const Vector2& p, int touched) {
+    if (touched >= 0) {
+      const double u = edge_parameter(touched, p);
+      const double slack = margin / (end(touched) - v[touched]).norm();
+      if (!(u > slack && u < 1 - slack)) return false;
+    }
+    for (int k = 0; k < n; ++k)
+      if (k != touched && segment_distance(v[k], end(k), p) < r + margin) return false;
+    return outside(p);
   };
+  double diameter = 0;
+  for (const Vector2& a : v)
+    for (const Vector2& b : v) diameter = std::max(diameter, (a - b).norm());
+  diameter += 2 * r;
+  const int rotations = 720;
+  const double rotation_step = 2 * M_PI / rotations;
   std::vector<Brute_fixture> found;
-  const int rotations = 720, positions = 16;
-  std::set<std::tuple<int, int, int, int, int, int, int, int>> refined;  // (edges, holes, 10-degree bucket) converged once
+  std::set<std::tuple<int, int, int, int, int, int, int, long long>> poses;  // converged once
   for (int e1 = 0; e1 < n; ++e1)
     for (int e2 = e1 + 1; e2 < n; ++e2)
-      for (int e3 = e2 + 1; e3 < n; ++e3)
+      for (int e3 = e2 + 1; e3 < n; ++e3) {
+        const std::array<int, 3> edges = {e1, e2, e3};
+        const double length1 = (end(e1) - v[e1]).norm();
+        const int positions = static_cast<int>(std::ceil(length1 / (0.05 * h)));
+        const double reach = 0.5 * rotation_step * diameter + 0.5 * length1 / positions + margin;
         for (int a = 0; a < rotations; ++a)
           for (int b = 0; b < positions; ++b) {
-            const double t0 = 2 * M_PI * a / rotations, u0 = (b + 0.5) / positions;
+            const double t0 = a * rotation_step, u0 = (b + 0.5) / positions;
             const Vector2 T0 = -rot(t0, grown(e1, u0));
-            // holes near the other two grown edges
-            std::vector<Lattice_point> near2, near3;
-            for (int which : {e2, e3}) {
-              const Vector2 p = rot(t0, grown(which, 0)) + T0, q = rot(t0, grown(which, 1)) + T0;
-              const double reach = 0.05 * (part.size_scale() + h);
+            std::array<std::vector<Lattice_point>, 2> near;
+            for (int k = 1; k < 3; ++k) {
+              const Vector2 p = rot(t0, grown(edges[k], 0)) + T0, q = rot(t0, grown(edges[k], 1)) + T0;
               for (int i = static_cast<int>(std::floor((std::min(p.x(), q.x()) - reach) / h));
                    i <= static_cast<int>(std::ceil((std::max(p.x(), q.x()) + reach) / h)); ++i)
                 for (int j = static_cast<int>(std::floor((std::min(p.y(), q.y()) - reach) / h));
                      j <= static_cast<int>(std::ceil((std::max(p.y(), q.y()) + reach) / h)); ++j)
-                  if (std::abs(line_residual(which, t0, T0, h * Vector2(i, j))) < reach && !(i == 0 && j == 0))
-                    (which == e2 ? near2 : near3).push_back({i, j});
+                  if (!(i == 0 && j == 0) && segment_distance(p, q, hole({i, j})) <= reach) near[k - 1].push_back({i, j});
             }
-            for (const Lattice_point& L2 : near2)
-              for (const Lattice_point& L3 : near3) {
+            for (const Lattice_point& L2 : near[0])
+              for (const Lattice_point& L3 : near[1]) {
                 if (L2 == L3) continue;
-                const auto memo = std::make_tuple(e1, e2, e3, L2.i, L2.j, L3.i, L3.j, a * 36 / rotations);
-                if (refined.count(memo)) continue;
+                const std::array<Lattice_point, 3> holes = {Lattice_point{0, 0}, L2, L3};
+                // residual of locator k (1, 2) off its grown line: (R n_k) . L_k + n_k . (g1(u) - v_k) - r
                 double t = t0, u = u0;
                 bool converged = false;
-                for (int it = 0; it < 30; ++it) {
-                  auto residual = [&](double tt, double uu) {
-                    const Vector2 T = -rot(tt, grown(e1, uu));
-                    return Vector2(line_residual(e2, tt, T, h * Vector2(L2.i, L2.j)),
-                                   line_residual(e3, tt, T, h * Vector2(L3.i, L3.j)));
-                  };
-                  const Vector2 f = residual(t, u);
-                  if (f.norm() < 1e-13) {
-                    converged = true;
-                    break;
+                for (int iteration = 0; iteration < 20 && !converged; ++iteration) {
+                  Vector2 f = Vector2::Zero(), dt = Vector2::Zero(), du = Vector2::Zero();
+                  for (int k = 1; k < 3; ++k) {
+                    const Vector2 normal = outward(edges[k]), m = rot(t, normal);
+                    f[k - 1] = m.dot(hole(holes[k])) + normal.dot(grown(e1, u) - v[edges[k]]) - r;
+                    dt[k - 1] = Vector2(-m.y(), m.x()).dot(hole(holes[k]));
+                    du[k - 1] = normal.dot(end(e1) - v[e1]);
                   }
-                  const double d = 1e-7;
-                  Eigen::Matrix2d J;
-                  J.col(0) = (residual(t + d, u) - residual(t - d, u)) / (2 * d);
-                  J.col(1) = (residual(t, u + d) - residual(t, u - d)) / (2 * d);
-                  if (std::abs(J.determinant()) < 1e-14) break;
-                  const Vector2 step = J.inverse() * f;
-                  t -= step.x(), u -= step.y();
+                  if (f.norm() < 1e-12 * (diameter + h)) converged = true;
+                  const double det = dt.x() * du.y() - dt.y() * du.x();
+                  if (converged || std::abs(det) < 1e-12) break;
+                  t -= (f.x() * du.y() - f.y() * du.x()) / det;
+                  u -= (dt.x() * f.y() - dt.y() * f.x()) / det;
                 }
                 if (!converged) continue;
-                refined.insert(memo);
+                t = std::remainder(t, 2 * M_PI);
+                if (!poses.insert({e1, e2, e3, L2.i, L2.j, L3.i, L3.j, std::llround(t * 1e7)}).second) continue;
                 const Vector2 T = -rot(t, grown(e1, u));
                 auto to_part = [&](const Vector2& w) { return rot(-t, w - T); };
-                const std::array<Lattice_point, 3> holes = {Lattice_point{0, 0}, L2, L3};
-                const std::array<int, 3> edges = {e1, e2, e3};
-                // each locator touches its edge strictly inside and keeps r + margin from the others
-                // (its centre is then outside: the segment to its foot crosses no edge)
-                bool ok = true;
-                  for (int k = 0; k < 3 && ok; ++k) {
-                    const Vector2 c = to_part(h * Vector2(holes[k].i, holes[k].j));
-                    if (!inside_edge(edges[k], c)) ok = false;
-                    for (int e = 0; e < n && ok; ++e) {
-                      if (e == edges[k]) continue;
-                      const Vector2 a0 = v[e], a1 = v[(e + 1) % n];
-                      const double s = std::clamp((c - a0).dot(a1 - a0) / (a1 - a0).squaredNorm(), 0.0, 1.0);
-                      const double d = (a0 + s * (a1 - a0) - c).norm();
-                      if (d < r + margin) ok = false;
-                    }
-                  }
-                for (int p = 0; p < 3 && ok; ++p)
-                  for (int q = p + 1; q < 3 && ok; ++q)
-                    ok = (h * Vector2(holes[p].i - holes[q].i, holes[p].j - holes[q].j)).norm() > 2 * r + margin;
-                if (!ok) continue;
-                // clamps
-                for (int e4 = 0; e4 < n; ++e4)
-                  for (int axis = 0; axis < 2; ++axis) {
-                    const Vector2 p0 = rot(t, grown(e4, 0)) + T, p1 = rot(t, grown(e4, 1)) + T;
-                    const int across = axis == 0 ? 1 : 0, along = 1 - across;
-                    for (int line = static_cast<int>(std::ceil(std::min(p0[across], p1[across]) / h));
-                         line <= static_cast<int>(std::floor(std::max(p0[across], p1[across]) / h)); ++line) {
+                bool located = true;
+                for (int k = 0; k < 3 && located; ++k) located = disc_robust(to_part(hole(holes[k])), edges[k]);
+                for (int p = 0; p < 3 && located; ++p)
+                  for (int q = p + 1; q < 3 && located; ++q) located = (hole(holes[p]) - hole(holes[q])).norm() > 2 * r + margin;
+                if (!located) continue;
+                for (int e4 = 0; e4 < n; ++e4) {
+                  const Vector2 p0 = rot(t, grown(e4, 0)) + T, p1 = rot(t, grown(e4, 1)) + T;
+                  const Vector2 inward = -rot(t, outward(e4));
+                  for (int along = 0; along < 2; ++along) {
+                    const int across = 1 - along;  // rail along x: a row y = line h
+                    if (std::abs(inward[along]) < margin) continue;
+                    const int direction = inward[along] > 0 ? 1 : -1;
+                    if (std::abs(p1[across] - p0[across]) < margin) continue;
+                    for (int line = static_cast<int>(std::floor(std::min(p0[across], p1[across]) / h));
+                         line <= static_cast<int>(std::ceil(std::max(p0[across], p1[across]) / h)); ++line) {
                       const double w = (line * h - p0[across]) / (p1[across] - p0[across]);
-                      if (!(w > margin && w < 1 - margin)) continue;
+                      if (!(w >= 0 && w <= 1)) continue;
                       const Vector2 centre = p0 + w * (p1 - p0);
-                      const Vector2 inward = -rot(t, outward(e4));
-                      if (std::abs(inward[along]) < 1e-6) continue;
-                      const int direction = inward[along] > 0 ? 1 : -1;
+                      // the nearest hole behind the plunger (a plunger within the margin of a hole is at it)
+                      const double behind = direction > 0 ? std::floor((centre[along] + margin) / h) : std::ceil((centre[along] - margin) / h);
                       Vector2 base = centre;
-                      base[along] = h * (direction > 0 ? std::floor(centre[along] / h) : std::ceil(centre[along] / h));
+                      base[along] = behind * h;
                       const double extension = std::abs(centre[along] - base[along]);
                       if (extension > stroke - margin) continue;
-                      if (!disc_clear(to_part(base)) && (base - centre).norm() > margin) continue;
-                      // the plunger touches e4 at distance r: check it against the other edges
-                      const Vector2 cp = to_part(centre);
-                      bool clear = inside_edge(e4, cp);
-                      for (int e = 0; e < n && clear; ++e) {
-                        if (e == e4) continue;
-                        const Vector2 a0 = v[e], a1 = v[(e + 1) % n];
-                        const double s = std::clamp((cp - a0).dot(a1 - a0) / (a1 - a0).squaredNorm(), 0.0, 1.0);
-                        if ((a0 + s * (a1 - a0) - cp).norm() < r + margin) clear = false;
-                      }
-                      if (!clear) continue;
-                      if ((base - centre).norm() <= margin) {
-                        // base disc is the plunger disc
-                      } else if (!disc_clear(to_part(base))) continue;
-                      const Lattice_point base_hole = {static_cast<int>(std::llround(base.x() / h)),
-                                                       static_cast<int>(std::llround(base.y() / h))};
+                      if (!disc_robust(to_part(centre), e4)) continue;
+                      if (extension > margin && !disc_robust(to_part(base), -1)) continue;
+                      const Lattice_point base_hole{static_cast<int>(std::llround(base.x() / h)), static_cast<int>(std::llround(base.y() / h))};
                       bool apart = true;
-                      for (const Lattice_point& L : holes) {
-                        const Vector2 Lw = h * Vector2(L.i, L.j);
-                        if ((Lw - centre).norm() < 2 * r + margin || (Lw - base).norm() < 2 * r + margin) apart = false;
-                      }
+                      for (const Lattice_point& L : holes)
+                        apart = apart && !(L == base_hole) && (hole(L) - centre).norm() > 2 * r + margin &&
+                                (hole(L) - base).norm() > 2 * r + margin;
                       if (!apart) continue;
                       Grasp_2 grasp;
                       for (int k = 0; k < 4; ++k) {
                         const int e = k < 3 ? edges[k] : e4;
                         const Vector2 normal = -rot(t, outward(e));
-                        const Vector2 disc = k < 3 ? h * Vector2(holes[k].i, holes[k].j) : centre;
+                        const Vector2 disc = k < 3 ? hole(holes[k]) : centre;
                         grasp.contacts.push_back({disc + r * normal, normal, 0.0});
                       }
                       grasp.origin = rot(t, part.centroid()) + T;
                       grasp.r_max = part.max_distance_from(part.centroid());
                       const Verdict verdict = check_hull(grasp);
                       if (verdict.closure != Closure::force_closure || verdict.quality.r_ball_l1.value_or(0) < 1e-6) continue;
-                      // on the plate for some lattice shift
-                      double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
-                      for (const Vector2& vertex : v) {
-                        const Vector2 wv = rot(t, vertex) + T;
-                        xmin = std::min(xmin, wv.x()), xmax = std::max(xmax, wv.x());
-                        ymin = std::min(ymin, wv.y()), ymax = std::max(ymax, wv.y());
+                      // a lattice shift (a, b) puts every hole and vertex on the plate, robustly
+                      double a_low = -1e9, a_high = 1e9, b_low = -1e9, b_high = 1e9;
+                      for (const Lattice_point& L : {holes[0], holes[1], holes[2], base_hole}) {
+                        a_low = std::max<double>(a_low, -L.i), a_high = std::min<double>(a_high, o.plate_width - L.i);
+                        b_low = std::max<double>(b_low, -L.j), b_high = std::min<double>(b_high, o.plate_height - L.j);
                       }
-                      int imin = base_hole.i, imax = base_hole.i, jmin = base_hole.j, jmax = base_hole.j;
-                      for (const Lattice_point& L : holes)
-                        imin = std::min(imin, L.i), imax = std::max(imax, L.i), jmin = std::min(jmin, L.j), jmax = std::max(jmax, L.j);
-                      const double a_low = std::max<double>(-imin, std::ceil((-xmin + margin) / h));
-                      const double a_high = std::min<double>(o.plate_width - imax, std::floor((o.plate_width * h - xmax - margin) / h));
-                      const double b_low = std::max<double>(-jmin, std::ceil((-ymin + margin) / h));
-                      const double b_high = std::min<double>(o.plate_height - jmax, std::floor((o.plate_height * h - ymax - margin) / h));
+                      for (const Vector2& vertex : v) {
+                        const Vector2 world = rot(t, vertex) + T;
+                        a_low = std::max(a_low, std::ceil((margin - world.x()) / h));
+                        a_high = std::min(a_high, std::floor((o.plate_width * h - world.x() - margin) / h));
+                        b_low = std::max(b_low, std::ceil((margin - world.y()) / h));
+                        b_high = std::min(b_high, std::floor((o.plate_height * h - world.y() - margin) / h));
+                      }
                       if (a_low > a_high || b_low > b_high) continue;
-                      const Lattice_point dir = axis == 0 ? Lattice_point{direction, 0} : Lattice_point{0, direction};
-                      found.push_back({t, T, holes, base_hole, dir});
+                      const Lattice_point push = along == 0 ? Lattice_point{direction, 0} : Lattice_point{0, direction};
+                      found.push_back({t, T, holes, e4, centre, base_hole, push});
                     }
                   }
+                }
               }
           }
+      }
   return found;
 }
 
-// DISABLED: the brute force locates poses but its clamp stage accepts none yet (a bug in
-// the test's own clamp search, not diagnosed before the deadline); see the branch report.
-TEST(Modular_fixture, DISABLED_an_independent_brute_force_finds_no_fixture_the_enumeration_misses) {
-  for (const Case& c : cases()) {
+TEST(Modular_fixture, an_independent_brute_force_finds_no_fixture_the_enumeration_misses) {
+  for (const Case& c : brute_force_cases()) {
     SCOPED_TRACE(c.name);
     const Lattice_fixture_result result = enumerate_lattice_fixtures(c.polygon, c.options);
     const std::vector<Brute_fixture> brute = brute_force(c.polygon, c.options);
-    EXPECT_GT(brute.size(), 0u);
-    std::size_t matched = 0;
+    // every robust fixture is found by the brute force more than once in general; count distinct
+    std::set<std::size_t> matched;
+    std::size_t missed = 0;
     for (const Brute_fixture& b : brute) {
-      bool found = false;
-      for (const Lattice_fixture& f : result.fixtures) {
-        // same fixture up to a lattice translation: locators relative to the first, clamp, pose
+      std::optional<std::size_t> match;
+      for (std::size_t index = 0; index < result.fixtures.size() && !match; ++index) {
+        const Lattice_fixture& f = result.fixtures[index];
+        // the same fixture up to a lattice translation: holes, clamp, pose
         const Lattice_point shift{f.locators[0].i - b.holes[0].i, f.locators[0].j - b.holes[0].j};
-        bool same = f.clamp.base.i - shift.i == b.base.i && f.clamp.base.j - shift.j == b.base.j &&
-                    f.clamp.direction == b.direction;
-        for (int k = 1; k < 3 && same; ++k)
-          same = f.locators[k].i - shift.i == b.holes[k].i && f.locators[k].j - shift.j == b.holes[k].j;
-        same = same && std::abs(std::remainder(f.rotation - b.rotation, 2 * M_PI)) < 1e-6 &&
-               (f.translation - c.options.pitch * Vector2(shift.i, shift.j) - b.translation).norm() < 1e-6;
-        if (same) {
-          found = true;
-          break;
-        }
+        const Vector2 offset = c.options.pitch * Vector2(shift.i, shift.j);
+        bool same = f.contacts[3].edge == b.clamp_edge && f.clamp.direction == b.direction &&
+                    f.clamp.base == Lattice_point{b.base.i + shift.i, b.base.j + shift.j} &&
+                    (f.clamp.center - offset - b.clamp_center).norm() < 1e-6 &&
+                    std::abs(std::remainder(f.rotation - b.rotation, 2 * M_PI)) < 1e-6 &&
+                    (f.translation - offset - b.translation).norm() < 1e-6;
+        for (int k = 1; k < 3 && same; ++k) same = f.locators[k] == Lattice_point{b.holes[k].i + shift.i, b.holes[k].j + shift.j};
+        if (same) match = index;
       }
-      EXPECT_TRUE(found) << "missed: rotation " << b.rotation << " holes (" << b.holes[1].i << "," << b.holes[1].j
-                         << ") (" << b.holes[2].i << "," << b.holes[2].j << ") clamp (" << b.base.i << "," << b.base.j
-                         << ") dir (" << b.direction.i << "," << b.direction.j << ")";
-      matched += found;
+      if (match) {
+        matched.insert(*match);
+        continue;
+      }
+      ++missed;
+      ADD_FAILURE() << "missed: rotation " << b.rotation << " translation (" << b.translation.x() << ", " << b.translation.y()
+                    << ") holes (" << b.holes[1].i << "," << b.holes[1].j << ") (" << b.holes[2].i << "," << b.holes[2].j
+                    << ") clamp edge " << b.clamp_edge << " base (" << b.base.i << "," << b.base.j << ") direction ("
+                    << b.direction.i << "," << b.direction.j << ")";
     }
-    EXPECT_EQ(matched, brute.size());
+    EXPECT_EQ(missed, 0u);
+    // the brute force is a real search: it finds most of the enumerated fixtures (the rest lie
+    // within its margin of an edge of validity)
+    EXPECT_GT(matched.size(), 0u);
+    std::printf("[ brute    ] %s: %zu enumerated, %zu found by the brute force (%zu robust hits)\n", c.name.c_str(),
+                result.count, matched.size(), brute.size());
   }
 }
 
