@@ -153,7 +153,8 @@ int run_fixture_lattice(const Lattice_arguments& arguments) {
       {"reported", result.fixtures.size()},
       {"statistics",
        {{"edge_triples", s.edge_triples}, {"locator_triples", s.locator_triples}, {"poses", s.poses},
-        {"exact_poses", s.exact_poses}, {"located_poses", s.located_poses}, {"clamp_candidates", s.clamp_candidates},
+        {"interval_poses", s.interval_poses}, {"exact_poses", s.exact_poses}, {"located_poses", s.located_poses},
+        {"clamp_candidates", s.clamp_candidates},
         {"degenerate_families", s.degenerate_families}, {"off_plate", s.off_plate}}},
       {"fixtures", fixtures}};
   if (!arguments.svg.empty()) write_file_atomically(arguments.svg, lattice_svg(polygon, result, options, arguments.drawn));

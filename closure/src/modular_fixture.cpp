@@ -1,7 +1,8 @@
 /// \file modular_fixture.cpp
 /// Modular fixtures on a lattice (SPEC 11; Brost & Goldberg 1996). See modular_fixture.h
 /// for the model, the enumeration and the exactness: floating-point pose solving and a
-/// conservative pre-filter, then every decision made exactly with CORE expressions.
+/// conservative pre-filter, then every decision certified with interval arithmetic, and only
+/// the poses where an interval cannot decide a sign redone exactly (GMP, CORE expressions).
 
 #include <poinsot/closure/modular_fixture.h>
 
@@ -10,6 +11,8 @@
 #include <poinsot/geometry/polygon.h>
 
 #include <CGAL/CORE_Expr.h>
+#include <CGAL/Interval_nt.h>
+#include <CGAL/Uncertain.h>
 #include <gmpxx.h>
 
 #include <algorithm>
@@ -20,18 +23,35 @@
 #include <set>
 #include <string>
 #include <tuple>
+#include <type_traits>
 
 namespace poinsot {
 namespace {
 
 using Exact = CORE::Expr;
+/// Intervals that set the rounding mode themselves, so the floating-point code around them
+/// runs in the default mode.
+using Interval = CGAL::Interval_nt<true>;
 
-struct Exact_point {
-  Exact x, y;
+/// A point of the plane in number type `NT` (`Exact` or `Interval`).
+template <class NT>
+struct Point_of {
+  NT x, y;
 };
+using Exact_point = Point_of<Exact>;
 
 Exact exact(double value) { return Exact(value); }
 int sign_of(const Exact& value) { return CGAL::sign(value); }
+/// the sign of an interval; throws `CGAL::Uncertain_conversion_exception` when it contains 0
+/// (the interval cannot decide: the caller redoes the pose exactly).
+int sign_of(const Interval& value) { return CGAL::sign(value).make_certain(); }
+
+/// The exact numbers of one edge in number type `NT`.
+template <class NT>
+struct Edge_numbers {
+  Point_of<NT> start, end, normal;  ///< the vertices and the outward normal end - start rotated by -90 degrees
+  NT length, offset;                ///< |normal| and the grown line's offset: normal . x = offset
+};
 
 /// returns the square root of `value` >= 0, as the rounded double when that is exact (an
 /// axis-aligned edge's length, a perfect-square discriminant): CORE then keeps a rational
@@ -64,8 +84,8 @@ struct Part_edge {
   double length = 0.0;       ///< |normal|
   double offset = 0.0;       ///< normal . start + r |normal|: the grown line is normal . x = offset
   Vector2 grown_start, grown_end;  ///< the edge grown outwards by r
-  Exact_point exact_start, exact_end, exact_normal;
-  Exact exact_length, exact_offset;
+  Edge_numbers<Exact> exact;
+  Edge_numbers<Interval> interval;  ///< enclosures of the exact numbers
   Rational rational_normal_x, rational_normal_y;  ///< the normal, exactly
   std::optional<Rational> rational_length, rational_offset;  ///< when |normal| is rational
 };
@@ -93,23 +113,26 @@ std::pair<double, double> distance_range(const Part_edge& first, const Part_edge
   return {low, high};
 }
 
-/// A part pose `world = R p + t`, floating point or exact.
+/// A part pose `world = R p + t`, floating point or in number type `NT`.
 struct Pose {
   double cosine = 1.0, sine = 0.0;
   Vector2 translation = Vector2::Zero();
 };
-struct Exact_pose {
-  Exact cosine, sine;
-  Exact_point translation;
+template <class NT>
+struct Pose_of {
+  NT cosine, sine;
+  Point_of<NT> translation;
 };
+using Exact_pose = Pose_of<Exact>;
 
 /// returns the part-frame position of the world point (x, y): R^T (x - t).
 Vector2 to_part(const Pose& pose, const Vector2& world) {
   const Vector2 d = world - pose.translation;
   return {pose.cosine * d.x() + pose.sine * d.y(), -pose.sine * d.x() + pose.cosine * d.y()};
 }
-Exact_point to_part(const Exact_pose& pose, const Exact_point& world) {
-  const Exact dx = world.x - pose.translation.x, dy = world.y - pose.translation.y;
+template <class NT>
+Point_of<NT> to_part(const Pose_of<NT>& pose, const Point_of<NT>& world) {
+  const NT dx = world.x - pose.translation.x, dy = world.y - pose.translation.y;
   return {pose.cosine * dx + pose.sine * dy, -pose.sine * dx + pose.cosine * dy};
 }
 
@@ -124,6 +147,9 @@ class Lattice_enumerator {
     m_exact_pitch = exact(m_pitch);
     m_exact_radius = exact(m_radius);
     m_exact_stroke = exact(m_stroke);
+    m_interval_pitch = Interval(m_pitch);
+    m_interval_radius = Interval(m_radius);
+    m_interval_stroke = Interval(m_stroke);
     m_margin = 1e-7 * std::max(polygon.size_scale(), m_pitch);
     const std::size_t n = polygon.size();
     for (std::size_t k = 0; k < n; ++k) {
@@ -137,22 +163,29 @@ class Lattice_enumerator {
       const Vector2 shift = m_radius * edge.normal / edge.length;
       edge.grown_start = edge.start + shift;
       edge.grown_end = edge.end + shift;
-      edge.exact_start = {exact(edge.start.x()), exact(edge.start.y())};
-      edge.exact_end = {exact(edge.end.x()), exact(edge.end.y())};
+      edge.exact.start = {exact(edge.start.x()), exact(edge.start.y())};
+      edge.exact.end = {exact(edge.end.x()), exact(edge.end.y())};
       edge.rational_normal_x = Rational(edge.end.y()) - Rational(edge.start.y());
       edge.rational_normal_y = Rational(edge.start.x()) - Rational(edge.end.x());
-      edge.exact_normal = {leaf(edge.rational_normal_x), leaf(edge.rational_normal_y)};
+      edge.exact.normal = {leaf(edge.rational_normal_x), leaf(edge.rational_normal_y)};
       const Rational length2 = edge.rational_normal_x * edge.rational_normal_x + edge.rational_normal_y * edge.rational_normal_y;
       edge.rational_length = rational_sqrt(length2);
       const Rational along_start = edge.rational_normal_x * Rational(edge.start.x()) + edge.rational_normal_y * Rational(edge.start.y());
       if (edge.rational_length) {
         edge.rational_offset = along_start + Rational(m_radius) * *edge.rational_length;
-        edge.exact_length = leaf(*edge.rational_length);
-        edge.exact_offset = leaf(*edge.rational_offset);
+        edge.exact.length = leaf(*edge.rational_length);
+        edge.exact.offset = leaf(*edge.rational_offset);
       } else {
-        edge.exact_length = CGAL::sqrt(leaf(length2));
-        edge.exact_offset = leaf(along_start) + m_exact_radius * edge.exact_length;
+        edge.exact.length = CGAL::sqrt(leaf(length2));
+        edge.exact.offset = leaf(along_start) + m_exact_radius * edge.exact.length;
       }
+      // enclosures: the vertices are doubles, the rest is computed in interval arithmetic
+      Edge_numbers<Interval>& in = edge.interval;
+      in.start = {Interval(edge.start.x()), Interval(edge.start.y())};
+      in.end = {Interval(edge.end.x()), Interval(edge.end.y())};
+      in.normal = {in.end.y - in.start.y, in.start.x - in.end.x};
+      in.length = CGAL::sqrt(in.normal.x * in.normal.x + in.normal.y * in.normal.y);
+      in.offset = in.normal.x * in.start.x + in.normal.y * in.start.y + Interval(m_radius) * in.length;
       m_edges.push_back(edge);
     }
   }
@@ -183,9 +216,9 @@ class Lattice_enumerator {
     const Part_edge& c = m_edges[edges[2]];
     // lambda_k: the combination of the normals that vanishes (exactly).
     const std::array<Exact, 3> lambda = {
-        b.exact_normal.x * c.exact_normal.y - b.exact_normal.y * c.exact_normal.x,
-        c.exact_normal.x * a.exact_normal.y - c.exact_normal.y * a.exact_normal.x,
-        a.exact_normal.x * b.exact_normal.y - a.exact_normal.y * b.exact_normal.x};
+        b.exact.normal.x * c.exact.normal.y - b.exact.normal.y * c.exact.normal.x,
+        c.exact.normal.x * a.exact.normal.y - c.exact.normal.y * a.exact.normal.x,
+        a.exact.normal.x * b.exact.normal.y - a.exact.normal.y * b.exact.normal.x};
     if (sign_of(lambda[0]) == 0 && sign_of(lambda[1]) == 0 && sign_of(lambda[2]) == 0) return;  // three parallel normals: never form closure
     // the pair of non-parallel normals that gives the translation
     int first = 0, second = 1;
@@ -219,7 +252,30 @@ class Lattice_enumerator {
   }
 
   Vector2 hole(const Lattice_point& p) const { return m_pitch * Vector2(p.i, p.j); }
-  Exact_point exact_hole(const Lattice_point& p) const { return {m_exact_pitch * p.i, m_exact_pitch * p.j}; }
+  /// the numbers of one kind (`Exact` or `Interval`) of an edge and of the options
+  template <class NT>
+  static const Edge_numbers<NT>& numbers(const Part_edge& edge) {
+    if constexpr (std::is_same_v<NT, Exact>) return edge.exact;
+    else return edge.interval;
+  }
+  template <class NT>
+  const NT& pitch_as() const {
+    if constexpr (std::is_same_v<NT, Exact>) return m_exact_pitch;
+    else return m_interval_pitch;
+  }
+  template <class NT>
+  const NT& radius_as() const {
+    if constexpr (std::is_same_v<NT, Exact>) return m_exact_radius;
+    else return m_interval_radius;
+  }
+  template <class NT>
+  const NT& stroke_as() const {
+    if constexpr (std::is_same_v<NT, Exact>) return m_exact_stroke;
+    else return m_interval_stroke;
+  }
+  template <class NT>
+  Point_of<NT> hole_as(const Lattice_point& p) const { return {pitch_as<NT>() * NT(p.i), pitch_as<NT>() * NT(p.j)}; }
+  Exact_point exact_hole(const Lattice_point& p) const { return hole_as<Exact>(p); }
 
   void solve_poses(const Triple& edges, const std::array<Lattice_point, 3>& holes, const std::array<Exact, 3>& lambda,
                    int first, int second) {
@@ -258,55 +314,165 @@ class Lattice_enumerator {
       pose.translation = Vector2((ba * mb.y() - bb * ma.y()) / det, (ma.x() * bb - mb.x() * ba) / det);
       ++m_statistics.poses;
       if (!locators_pass_filter(edges, holes, pose)) continue;
-      // exact: rationally when the three edges have rational lengths and the discriminant is a
-      // square (axis-aligned parts), else with CORE radicals
-      Exact_pose exact_pose;
-      const Part_edge& e1 = m_edges[edges[0]];
-      const Part_edge& e2 = m_edges[edges[1]];
-      const Part_edge& e3 = m_edges[edges[2]];
-      if (e1.rational_length && e2.rational_length && e3.rational_length) {
-        const std::array<const Part_edge*, 3> used = {&e1, &e2, &e3};
-        const std::array<Rational, 3> q_lambda = {
-            e2.rational_normal_x * e3.rational_normal_y - e2.rational_normal_y * e3.rational_normal_x,
-            e3.rational_normal_x * e1.rational_normal_y - e3.rational_normal_y * e1.rational_normal_x,
-            e1.rational_normal_x * e2.rational_normal_y - e1.rational_normal_y * e2.rational_normal_x};
-        Rational qA = 0, qB = 0, qC = 0;
-        for (int k = 0; k < 3; ++k) {
-          const Rational Lx = Rational(m_pitch) * holes[k].i, Ly = Rational(m_pitch) * holes[k].j;
-          qA += q_lambda[k] * (used[k]->rational_normal_x * Lx + used[k]->rational_normal_y * Ly);
-          qB += q_lambda[k] * (used[k]->rational_normal_x * Ly - used[k]->rational_normal_y * Lx);
-          qC += q_lambda[k] * *used[k]->rational_offset;
-        }
-        const Rational q_rho2 = qA * qA + qB * qB, qD2 = q_rho2 - qC * qC;
-        if (sgn(qD2) < 0 || sgn(q_rho2) == 0) continue;
-        if (sgn(qD2) == 0 && root_sign == -1) continue;  // a double root, counted once
-        const std::optional<Rational> qD = rational_sqrt(qD2);
-        if (qD) {
-          ++m_statistics.exact_poses;
-          const Rational cosine = (qA * qC - root_sign * qB * *qD) / q_rho2;
-          const Rational sine = (qB * qC + root_sign * qA * *qD) / q_rho2;
-          auto rotated = [&](const Part_edge& e) {
-            return std::pair<Rational, Rational>(cosine * e.rational_normal_x - sine * e.rational_normal_y,
-                                                 sine * e.rational_normal_x + cosine * e.rational_normal_y);
-          };
-          const auto [max_, may_] = rotated(ea);
-          const auto [mbx_, mby_] = rotated(eb);
-          const Rational ba_ = max_ * Rational(m_pitch) * holes[first].i + may_ * Rational(m_pitch) * holes[first].j - *ea.rational_offset;
-          const Rational bb_ = mbx_ * Rational(m_pitch) * holes[second].i + mby_ * Rational(m_pitch) * holes[second].j - *eb.rational_offset;
-          const Rational det_ = ea.rational_normal_x * eb.rational_normal_y - ea.rational_normal_y * eb.rational_normal_x;
-          exact_pose.cosine = leaf(cosine);
-          exact_pose.sine = leaf(sine);
-          exact_pose.translation = {leaf((ba_ * mby_ - bb_ * may_) / det_), leaf((max_ * bb_ - mbx_ * ba_) / det_)};
-        } else if (!radical_pose(edges, holes, lambda, first, second, root_sign, exact_pose)) {
-          continue;
-        }
-      } else if (!radical_pose(edges, holes, lambda, first, second, root_sign, exact_pose)) {
-        continue;
-      }
-      if (!locators_exact(edges, holes, exact_pose)) continue;
-      ++m_statistics.located_poses;
-      for (int e4 = 0; e4 < static_cast<int>(m_edges.size()); ++e4) clamps(edges, holes, e4, pose, exact_pose);
+      Lazy_exact_pose exact{this, &edges, &holes, &lambda, first, second, root_sign};
+      if (decide_with_intervals(edges, holes, first, second, root_sign, pose, exact)) continue;
+      if (const Exact_pose* exact_pose = exact.get()) decide(edges, holes, pose, *exact_pose, &exact);
     }
+  }
+
+  /// The exact pose of one candidate, built on first use: the interval stage needs it only
+  /// where an interval cannot decide a sign.
+  struct Lazy_exact_pose {
+    Lattice_enumerator* owner;
+    const Triple* edges;
+    const std::array<Lattice_point, 3>* holes;
+    const std::array<Exact, 3>* lambda;
+    int first, second, root_sign;
+    bool built = false, exists = false;
+    Exact_pose pose;
+    /// returns the exact pose, or null when it does not exist (or is a double root's second copy).
+    const Exact_pose* get() {
+      if (!built) {
+        built = true;
+        ++owner->m_statistics.exact_poses;
+        exists = owner->exact_pose_of(*edges, *holes, *lambda, first, second, root_sign, pose);
+      }
+      return exists ? &pose : nullptr;
+    }
+  };
+
+  /// runs `attempt` (interval numbers); when an interval cannot decide a sign, restores the
+  /// counters and runs `fallback` (exact numbers) instead.
+  template <class Attempt, class Fallback>
+  auto certified_or_exact(Attempt attempt, Fallback fallback) {
+    const Lattice_fixture_statistics saved = m_statistics;
+    try {
+      return attempt();
+    } catch (const CGAL::Uncertain_conversion_exception&) {
+      m_statistics = saved;
+      return fallback();
+    }
+  }
+
+  /// builds the exact pose: rationally when the three edges have rational lengths and the
+  /// discriminant is a square (axis-aligned parts), else with CORE radicals; false when it does
+  /// not exist (or is the second copy of a double root).
+  bool exact_pose_of(const Triple& edges, const std::array<Lattice_point, 3>& holes, const std::array<Exact, 3>& lambda,
+                     int first, int second, int root_sign, Exact_pose& exact_pose) {
+    const Part_edge& ea = m_edges[edges[first]];
+    const Part_edge& eb = m_edges[edges[second]];
+    // exact: rationally when the three edges have rational lengths and the discriminant is a
+    // square (axis-aligned parts), else with CORE radicals
+    const Part_edge& e1 = m_edges[edges[0]];
+    const Part_edge& e2 = m_edges[edges[1]];
+    const Part_edge& e3 = m_edges[edges[2]];
+    if (e1.rational_length && e2.rational_length && e3.rational_length) {
+      const std::array<const Part_edge*, 3> used = {&e1, &e2, &e3};
+      const std::array<Rational, 3> q_lambda = {
+          e2.rational_normal_x * e3.rational_normal_y - e2.rational_normal_y * e3.rational_normal_x,
+          e3.rational_normal_x * e1.rational_normal_y - e3.rational_normal_y * e1.rational_normal_x,
+          e1.rational_normal_x * e2.rational_normal_y - e1.rational_normal_y * e2.rational_normal_x};
+      Rational qA = 0, qB = 0, qC = 0;
+      for (int k = 0; k < 3; ++k) {
+        const Rational Lx = Rational(m_pitch) * holes[k].i, Ly = Rational(m_pitch) * holes[k].j;
+        qA += q_lambda[k] * (used[k]->rational_normal_x * Lx + used[k]->rational_normal_y * Ly);
+        qB += q_lambda[k] * (used[k]->rational_normal_x * Ly - used[k]->rational_normal_y * Lx);
+        qC += q_lambda[k] * *used[k]->rational_offset;
+      }
+      const Rational q_rho2 = qA * qA + qB * qB, qD2 = q_rho2 - qC * qC;
+      if (sgn(qD2) < 0 || sgn(q_rho2) == 0) return false;
+      if (sgn(qD2) == 0 && root_sign == -1) return false;  // a double root, counted once
+      const std::optional<Rational> qD = rational_sqrt(qD2);
+      if (qD) {
+        const Rational cosine = (qA * qC - root_sign * qB * *qD) / q_rho2;
+        const Rational sine = (qB * qC + root_sign * qA * *qD) / q_rho2;
+        auto rotated = [&](const Part_edge& e) {
+          return std::pair<Rational, Rational>(cosine * e.rational_normal_x - sine * e.rational_normal_y,
+                                               sine * e.rational_normal_x + cosine * e.rational_normal_y);
+        };
+        const auto [max_, may_] = rotated(ea);
+        const auto [mbx_, mby_] = rotated(eb);
+        const Rational ba_ = max_ * Rational(m_pitch) * holes[first].i + may_ * Rational(m_pitch) * holes[first].j - *ea.rational_offset;
+        const Rational bb_ = mbx_ * Rational(m_pitch) * holes[second].i + mby_ * Rational(m_pitch) * holes[second].j - *eb.rational_offset;
+        const Rational det_ = ea.rational_normal_x * eb.rational_normal_y - ea.rational_normal_y * eb.rational_normal_x;
+        exact_pose.cosine = leaf(cosine);
+        exact_pose.sine = leaf(sine);
+        exact_pose.translation = {leaf((ba_ * mby_ - bb_ * may_) / det_), leaf((max_ * bb_ - mbx_ * ba_) / det_)};
+      } else if (!radical_pose(edges, holes, lambda, first, second, root_sign, exact_pose)) {
+        return false;
+      }
+    } else if (!radical_pose(edges, holes, lambda, first, second, root_sign, exact_pose)) {
+      return false;
+    }
+    return true;
+  }
+
+  /// decides the locators and every clamp of one pose whose numbers are in `NT`.
+  /// With intervals, each undecided check (the locators, one clamp candidate) is redone
+  /// with the exact pose.
+  template <class NT>
+  void decide(const Triple& edges, const std::array<Lattice_point, 3>& holes, const Pose& pose, const Pose_of<NT>& exact_pose,
+              Lazy_exact_pose* exact) {
+    bool located = false;
+    if constexpr (std::is_same_v<NT, Interval>)
+      located = certified_or_exact([&] { return locators_exact(edges, holes, exact_pose); },
+                                   [&] {
+                                     const Exact_pose* e = exact->get();
+                                     return e != nullptr && locators_exact(edges, holes, *e);
+                                   });
+    else
+      located = locators_exact(edges, holes, exact_pose);
+    if (!located) return;
+    ++m_statistics.located_poses;
+    for (int e4 = 0; e4 < static_cast<int>(m_edges.size()); ++e4) clamps(edges, holes, e4, pose, exact_pose, exact);
+  }
+
+  /// decides the pose with interval arithmetic (every sign certified, each undecided check
+  /// redone exactly); returns false, with the counters as before, when the pose's existence is
+  /// undecided (a discriminant near 0): the caller then decides the pose exactly.
+  bool decide_with_intervals(const Triple& edges, const std::array<Lattice_point, 3>& holes, int first, int second,
+                             int root_sign, const Pose& pose, Lazy_exact_pose& exact) {
+    const Lattice_fixture_statistics saved = m_statistics;
+    try {
+      std::array<Interval, 3> interval_lambda;
+      for (int k = 0; k < 3; ++k) interval_lambda[k] = lambda_interval(edges, k);
+      Interval A(0), B(0), C(0);
+      for (int k = 0; k < 3; ++k) {
+        const Edge_numbers<Interval>& e = m_edges[edges[k]].interval;
+        const Point_of<Interval> L = hole_as<Interval>(holes[k]);
+        A += interval_lambda[k] * (e.normal.x * L.x + e.normal.y * L.y);
+        B += interval_lambda[k] * (e.normal.x * L.y - e.normal.y * L.x);
+        C += interval_lambda[k] * e.offset;
+      }
+      const Interval rho2 = A * A + B * B, D2 = rho2 - C * C;
+      if (sign_of(rho2) <= 0) throw CGAL::Uncertain_conversion_exception("no rotation");
+      if (sign_of(D2) > 0) {  // two distinct roots (a double root is left to the exact stage)
+        const Interval D = CGAL::sqrt(D2);
+        Pose_of<Interval> p;
+        p.cosine = (A * C - Interval(root_sign) * B * D) / rho2;
+        p.sine = (B * C + Interval(root_sign) * A * D) / rho2;
+        const Edge_numbers<Interval>& ea = m_edges[edges[first]].interval;
+        const Edge_numbers<Interval>& eb = m_edges[edges[second]].interval;
+        const Point_of<Interval> ma = rotate(p, ea.normal), mb = rotate(p, eb.normal);
+        const Point_of<Interval> ha = hole_as<Interval>(holes[first]), hb = hole_as<Interval>(holes[second]);
+        const Interval ba = ma.x * ha.x + ma.y * ha.y - ea.offset, bb = mb.x * hb.x + mb.y * hb.y - eb.offset;
+        const Interval det = ea.normal.x * eb.normal.y - ea.normal.y * eb.normal.x;
+        p.translation = {(ba * mb.y - bb * ma.y) / det, (ma.x * bb - mb.x * ba) / det};
+        ++m_statistics.interval_poses;
+        decide(edges, holes, pose, p, &exact);
+      }
+      return true;
+    } catch (const CGAL::Uncertain_conversion_exception&) {
+      m_statistics = saved;
+      return false;
+    }
+  }
+
+  /// lambda_k of `enumerate_triple` as an interval.
+  Interval lambda_interval(const Triple& edges, int k) const {
+    const Point_of<Interval>& b = m_edges[edges[(k + 1) % 3]].interval.normal;
+    const Point_of<Interval>& c = m_edges[edges[(k + 2) % 3]].interval.normal;
+    return b.x * c.y - b.y * c.x;
   }
 
   /// builds the exact pose with CORE radicals; false when it does not exist (or is the
@@ -320,17 +486,16 @@ class Lattice_enumerator {
     const int d_sign = sign_of(eD2);
     if (d_sign < 0 || sign_of(erho2) == 0) return false;
     if (d_sign == 0 && root_sign == -1) return false;  // a double root, counted once
-    ++m_statistics.exact_poses;
     const Exact eD = d_sign == 0 ? Exact(0) : exact_sqrt(eD2);
     exact_pose.cosine = (eA * eC - Exact(root_sign) * eB * eD) / erho2;
     exact_pose.sine = (eB * eC + Exact(root_sign) * eA * eD) / erho2;
     const Part_edge& ea = m_edges[edges[first]];
     const Part_edge& eb = m_edges[edges[second]];
-    const Exact_point ema = rotate(exact_pose, ea.exact_normal), emb = rotate(exact_pose, eb.exact_normal);
+    const Exact_point ema = rotate(exact_pose, ea.exact.normal), emb = rotate(exact_pose, eb.exact.normal);
     const Exact_point ha = exact_hole(holes[first]), hb = exact_hole(holes[second]);
-    const Exact eba = ema.x * ha.x + ema.y * ha.y - ea.exact_offset;
-    const Exact ebb = emb.x * hb.x + emb.y * hb.y - eb.exact_offset;
-    const Exact edet = ea.exact_normal.x * eb.exact_normal.y - ea.exact_normal.y * eb.exact_normal.x;
+    const Exact eba = ema.x * ha.x + ema.y * ha.y - ea.exact.offset;
+    const Exact ebb = emb.x * hb.x + emb.y * hb.y - eb.exact.offset;
+    const Exact edet = ea.exact.normal.x * eb.exact.normal.y - ea.exact.normal.y * eb.exact.normal.x;
     exact_pose.translation = {(eba * emb.y - ebb * ema.y) / edet, (ema.x * ebb - emb.x * eba) / edet};
     return true;
   }
@@ -341,16 +506,17 @@ class Lattice_enumerator {
     for (int k = 0; k < 3; ++k) {
       const Part_edge& e = m_edges[edges[k]];
       const Exact_point L = exact_hole(holes[k]);
-      A += lambda[k] * (e.exact_normal.x * L.x + e.exact_normal.y * L.y);
-      B += lambda[k] * (e.exact_normal.x * L.y - e.exact_normal.y * L.x);
-      C += lambda[k] * e.exact_offset;
+      A += lambda[k] * (e.exact.normal.x * L.x + e.exact.normal.y * L.y);
+      B += lambda[k] * (e.exact.normal.x * L.y - e.exact.normal.y * L.x);
+      C += lambda[k] * e.exact.offset;
     }
   }
 
   static Vector2 rotate(const Pose& pose, const Vector2& v) {
     return {pose.cosine * v.x() - pose.sine * v.y(), pose.sine * v.x() + pose.cosine * v.y()};
   }
-  static Exact_point rotate(const Exact_pose& pose, const Exact_point& v) {
+  template <class NT>
+  static Point_of<NT> rotate(const Pose_of<NT>& pose, const Point_of<NT>& v) {
     return {pose.cosine * v.x - pose.sine * v.y, pose.sine * v.x + pose.cosine * v.y};
   }
   Vector2 to_world(const Pose& pose, const Vector2& p) const { return rotate(pose, p) + pose.translation; }
@@ -395,31 +561,32 @@ class Lattice_enumerator {
   /// decides exactly whether the disc of radius r centred at the part-frame point `centre`
   /// stays out of the part's interior and, for `edge >= 0`, touches that edge strictly
   /// inside it (the centre is on the grown edge line by construction).
-  bool disc_exact(const Exact_point& centre, int edge) const {
+  template <class NT>
+  bool disc_exact(const Point_of<NT>& centre, int edge) const {
     if (edge >= 0) {
       const Part_edge& e = m_edges[edge];
-      const Exact ax = e.exact_end.x - e.exact_start.x, ay = e.exact_end.y - e.exact_start.y;
-      const Exact projection = (centre.x - e.exact_start.x) * ax + (centre.y - e.exact_start.y) * ay;
+      const NT ax = numbers<NT>(e).end.x - numbers<NT>(e).start.x, ay = numbers<NT>(e).end.y - numbers<NT>(e).start.y;
+      const NT projection = (centre.x - numbers<NT>(e).start.x) * ax + (centre.y - numbers<NT>(e).start.y) * ay;
       if (sign_of(projection) <= 0 || sign_of(projection - (ax * ax + ay * ay)) >= 0) return false;
     }
     // The centre is on the touched edge's grown line (distance exactly r, by construction):
     // that edge is skipped rather than an exact zero proved (CORE's costly case).
-    const Exact r2 = m_exact_radius * m_exact_radius;
+    const NT r2 = radius_as<NT>() * radius_as<NT>();
     bool on_boundary = edge >= 0 && m_radius == 0.0;
     for (int k = 0; k < static_cast<int>(m_edges.size()); ++k) {
       if (k == edge) continue;
       const Part_edge& e = m_edges[k];
-      const Exact ax = e.exact_end.x - e.exact_start.x, ay = e.exact_end.y - e.exact_start.y;
-      const Exact px = centre.x - e.exact_start.x, py = centre.y - e.exact_start.y;
-      const Exact projection = px * ax + py * ay;
-      const Exact length2 = ax * ax + ay * ay;
+      const NT ax = numbers<NT>(e).end.x - numbers<NT>(e).start.x, ay = numbers<NT>(e).end.y - numbers<NT>(e).start.y;
+      const NT px = centre.x - numbers<NT>(e).start.x, py = centre.y - numbers<NT>(e).start.y;
+      const NT projection = px * ax + py * ay;
+      const NT length2 = ax * ax + ay * ay;
       int comparison;  // sign of (squared distance - r^2)
       if (sign_of(projection) <= 0) comparison = sign_of(px * px + py * py - r2);
       else if (sign_of(projection - length2) >= 0) {
-        const Exact qx = centre.x - e.exact_end.x, qy = centre.y - e.exact_end.y;
+        const NT qx = centre.x - numbers<NT>(e).end.x, qy = centre.y - numbers<NT>(e).end.y;
         comparison = sign_of(qx * qx + qy * qy - r2);
       } else {
-        const Exact area = ax * py - ay * px;  // |area| / |a| is the distance
+        const NT area = ax * py - ay * px;  // |area| / |a| is the distance
         comparison = sign_of(area * area - r2 * length2);
       }
       if (comparison < 0) return false;
@@ -432,47 +599,51 @@ class Lattice_enumerator {
     // exact crossing number (the point is off the boundary)
     bool inside = false;
     for (const Part_edge& e : m_edges) {
-      const bool start_above = sign_of(e.exact_start.y - centre.y) > 0;
-      const bool end_above = sign_of(e.exact_end.y - centre.y) > 0;
+      const bool start_above = sign_of(numbers<NT>(e).start.y - centre.y) > 0;
+      const bool end_above = sign_of(numbers<NT>(e).end.y - centre.y) > 0;
       if (start_above == end_above) continue;
       // crossing to the right of the point: orientation of (start, end, centre) against the edge's direction
-      const Exact orientation = (e.exact_end.x - e.exact_start.x) * (centre.y - e.exact_start.y) -
-                                (e.exact_end.y - e.exact_start.y) * (centre.x - e.exact_start.x);
+      const NT orientation = (numbers<NT>(e).end.x - numbers<NT>(e).start.x) * (centre.y - numbers<NT>(e).start.y) -
+                                (numbers<NT>(e).end.y - numbers<NT>(e).start.y) * (centre.x - numbers<NT>(e).start.x);
       const int o = sign_of(orientation);
       if ((end_above && o > 0) || (!end_above && o < 0)) inside = !inside;
     }
     return !inside;
   }
 
-  bool locators_exact(const Triple& edges, const std::array<Lattice_point, 3>& holes, const Exact_pose& pose) const {
+  template <class NT>
+  bool locators_exact(const Triple& edges, const std::array<Lattice_point, 3>& holes, const Pose_of<NT>& pose) const {
     for (int k = 0; k < 3; ++k)
-      if (!disc_exact(to_part(pose, exact_hole(holes[k])), edges[k])) return false;
-    const Exact four_r2 = 4 * m_exact_radius * m_exact_radius;
+      if (!disc_exact(to_part(pose, hole_as<NT>(holes[k])), edges[k])) return false;
+    const NT four_r2 = NT(4) * radius_as<NT>() * radius_as<NT>();
     for (int a = 0; a < 3; ++a)
       for (int b = a + 1; b < 3; ++b) {
-        const Exact dx = m_exact_pitch * (holes[a].i - holes[b].i), dy = m_exact_pitch * (holes[a].j - holes[b].j);
+        const NT dx = pitch_as<NT>() * (holes[a].i - holes[b].i), dy = pitch_as<NT>() * (holes[a].j - holes[b].j);
         if (sign_of(dx * dx + dy * dy - four_r2) < 0) return false;
       }
     return true;
   }
 
   /// returns the smallest integer k with k h >= value (exact), starting from a floating guess.
-  long long exact_ceil_over_pitch(const Exact& value) const {
+  template <class NT>
+  long long exact_ceil_over_pitch(const NT& value) const {
     long long k = static_cast<long long>(std::ceil(CGAL::to_double(value) / m_pitch));
-    while (sign_of(m_exact_pitch * Exact(static_cast<double>(k - 1)) - value) >= 0) --k;
-    while (sign_of(m_exact_pitch * Exact(static_cast<double>(k)) - value) < 0) ++k;
+    while (sign_of(pitch_as<NT>() * NT(static_cast<double>(k - 1)) - value) >= 0) --k;
+    while (sign_of(pitch_as<NT>() * NT(static_cast<double>(k)) - value) < 0) ++k;
     return k;
   }
   /// returns the largest integer k with k h <= value (exact).
-  long long exact_floor_over_pitch(const Exact& value) const {
+  template <class NT>
+  long long exact_floor_over_pitch(const NT& value) const {
     long long k = static_cast<long long>(std::floor(CGAL::to_double(value) / m_pitch));
-    while (sign_of(m_exact_pitch * Exact(static_cast<double>(k + 1)) - value) <= 0) ++k;
-    while (sign_of(m_exact_pitch * Exact(static_cast<double>(k)) - value) > 0) --k;
+    while (sign_of(pitch_as<NT>() * NT(static_cast<double>(k + 1)) - value) <= 0) ++k;
+    while (sign_of(pitch_as<NT>() * NT(static_cast<double>(k)) - value) > 0) --k;
     return k;
   }
 
+  template <class NT>
   void clamps(const Triple& edges, const std::array<Lattice_point, 3>& holes, int e4, const Pose& pose,
-              const Exact_pose& exact_pose) {
+              const Pose_of<NT>& exact_pose, Lazy_exact_pose* exact) {
     const Part_edge& edge = m_edges[e4];
     const Vector2 p0 = to_world(pose, edge.grown_start), p1 = to_world(pose, edge.grown_end);
     const Vector2 m = rotate(pose, edge.normal);  // outward, world
@@ -490,13 +661,21 @@ class Lattice_enumerator {
         centre[across] = fixed;
         centre[along] = free;
         const int direction = m[along] < 0 ? 1 : -1;  // push along the inward normal's component
-        try_clamp(edges, holes, e4, axis, line, direction, centre, pose, exact_pose);
+        if constexpr (std::is_same_v<NT, Interval>)
+          certified_or_exact([&] { try_clamp(edges, holes, e4, axis, line, direction, centre, pose, exact_pose); },
+                             [&] {
+                               if (const Exact_pose* e = exact->get())
+                                 try_clamp(edges, holes, e4, axis, line, direction, centre, pose, *e);
+                             });
+        else
+          try_clamp(edges, holes, e4, axis, line, direction, centre, pose, exact_pose);
       }
     }
   }
 
+  template <class NT>
   void try_clamp(const Triple& edges, const std::array<Lattice_point, 3>& holes, int e4, int axis, long long line,
-                 int direction, const Vector2& centre, const Pose& pose, const Exact_pose& exact_pose) {
+                 int direction, const Vector2& centre, const Pose& pose, const Pose_of<NT>& exact_pose) {
     const int along = axis == 0 ? 0 : 1;
     // filter
     if (!std::isfinite(centre[along])) return;
@@ -512,50 +691,65 @@ class Lattice_enumerator {
         return;
     // exact
     ++m_statistics.clamp_candidates;
-    const Exact_point m = rotate(exact_pose, m_edges[e4].exact_normal);
-    const Exact right = m.x * exact_pose.translation.x + m.y * exact_pose.translation.y + m_edges[e4].exact_offset;
-    const Exact fixed = m_exact_pitch * Exact(static_cast<double>(line));
-    const Exact m_along = axis == 0 ? m.x : m.y, m_across = axis == 0 ? m.y : m.x;
+    const Point_of<NT> m = rotate(exact_pose, numbers<NT>(m_edges[e4]).normal);
+    const NT right = m.x * exact_pose.translation.x + m.y * exact_pose.translation.y + numbers<NT>(m_edges[e4]).offset;
+    const NT fixed = pitch_as<NT>() * NT(static_cast<double>(line));
+    const NT m_along = axis == 0 ? m.x : m.y, m_across = axis == 0 ? m.y : m.x;
     if (sign_of(m_along) == 0) return;
     if (-sign_of(m_along) != direction) return;  // the push needs d . n > 0
-    const Exact free = (right - m_across * fixed) / m_along;
-    const Exact_point exact_centre = axis == 0 ? Exact_point{free, fixed} : Exact_point{fixed, free};
+    const NT free = (right - m_across * fixed) / m_along;
+    const Point_of<NT> exact_centre = axis == 0 ? Point_of<NT>{free, fixed} : Point_of<NT>{fixed, free};
     if (!disc_exact(to_part(exact_pose, exact_centre), e4)) return;
     const long long base_index = direction > 0 ? exact_floor_over_pitch(free) : exact_ceil_over_pitch(free);
-    const Exact extension =
-        direction > 0 ? free - m_exact_pitch * Exact(static_cast<double>(base_index)) : m_exact_pitch * Exact(static_cast<double>(base_index)) - free;
-    if (sign_of(extension - m_exact_stroke) > 0) return;
+    const NT extension =
+        direction > 0 ? free - pitch_as<NT>() * NT(static_cast<double>(base_index)) : pitch_as<NT>() * NT(static_cast<double>(base_index)) - free;
+    if (sign_of(extension - stroke_as<NT>()) > 0) return;
     const Lattice_point base = axis == 0 ? Lattice_point{static_cast<int>(base_index), static_cast<int>(line)}
                                          : Lattice_point{static_cast<int>(line), static_cast<int>(base_index)};
-    if (!disc_exact(to_part(exact_pose, exact_hole(base)), -1)) return;
-    const Exact four_r2 = 4 * m_exact_radius * m_exact_radius;
+    if (!disc_exact(to_part(exact_pose, hole_as<NT>(base)), -1)) return;
+    const NT four_r2 = NT(4) * radius_as<NT>() * radius_as<NT>();
     for (int k = 0; k < 3; ++k) {
-      const Exact_point L = exact_hole(holes[k]);
-      const Exact dx = L.x - exact_centre.x, dy = L.y - exact_centre.y;
+      const Point_of<NT> L = hole_as<NT>(holes[k]);
+      const NT dx = L.x - exact_centre.x, dy = L.y - exact_centre.y;
       if (sign_of(dx * dx + dy * dy - four_r2) < 0) return;
       if (holes[k] == base) return;
-      const Exact bx = m_exact_pitch * (holes[k].i - base.i), by = m_exact_pitch * (holes[k].j - base.j);
+      const NT bx = pitch_as<NT>() * (holes[k].i - base.i), by = pitch_as<NT>() * (holes[k].j - base.j);
       if (sign_of(bx * bx + by * by - four_r2) < 0) return;
     }
     // exact form closure of the four frictionless wrenches (force -R N through the disc centre)
-    std::array<std::array<Exact, 3>, 4> wrench;
+    std::array<std::array<NT, 3>, 4> wrench;
     for (int k = 0; k < 4; ++k) {
       const int e = k < 3 ? edges[k] : e4;
-      const Exact_point f0 = rotate(exact_pose, m_edges[e].exact_normal);
-      const Exact_point point = k < 3 ? exact_hole(holes[k]) : exact_centre;
-      const Exact fx = -f0.x, fy = -f0.y;
+      const Point_of<NT> f0 = rotate(exact_pose, numbers<NT>(m_edges[e]).normal);
+      const Point_of<NT> point = k < 3 ? hole_as<NT>(holes[k]) : exact_centre;
+      const NT fx = -f0.x, fy = -f0.y;
       wrench[k] = {fx, fy, point.x * fy - point.y * fx};
     }
     if (!form_closure_exact(wrench)) return;
     record(edges, holes, e4, axis, direction, base, centre, pose, exact_pose, exact_centre, extension);
   }
 
-  static Exact det3(const std::array<Exact, 3>& a, const std::array<Exact, 3>& b, const std::array<Exact, 3>& c) {
+  template <class NT>
+  static NT det3(const std::array<NT, 3>& a, const std::array<NT, 3>& b, const std::array<NT, 3>& c) {
     return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
   }
   /// four vectors of R^3 positively span it iff the signed minors of the null combination
   /// are all non-zero and of one sign.
-  static bool form_closure_exact(const std::array<std::array<Exact, 3>, 4>& w) {
+  /// (with intervals: false as soon as two decided signs differ, so a zero minor needs no
+  /// exact proof when another pair of minors already disagrees)
+  static bool form_closure_exact(const std::array<std::array<Interval, 3>, 4>& w) {
+    const std::array<CGAL::Uncertain<CGAL::Sign>, 4> signs = {
+        CGAL::sign(det3(w[1], w[2], w[3])), -CGAL::sign(det3(w[0], w[2], w[3])), CGAL::sign(det3(w[0], w[1], w[3])),
+        -CGAL::sign(det3(w[0], w[1], w[2]))};
+    for (const auto& a : signs)
+      for (const auto& b : signs)
+        if (a.is_certain() && b.is_certain() && (a.make_certain() != b.make_certain() || a.make_certain() == CGAL::ZERO))
+          return false;
+    for (const auto& a : signs) (void)a.make_certain();  // throws when one is undecided
+    return true;
+  }
+  template <class NT>
+  static bool form_closure_exact(const std::array<std::array<NT, 3>, 4>& w) {
     const int s0 = sign_of(det3(w[1], w[2], w[3]));
     const int s1 = -sign_of(det3(w[0], w[2], w[3]));
     const int s2 = sign_of(det3(w[0], w[1], w[3]));
@@ -563,9 +757,10 @@ class Lattice_enumerator {
     return s0 != 0 && s0 == s1 && s1 == s2 && s2 == s3;
   }
 
+  template <class NT>
   void record(const Triple& edges, const std::array<Lattice_point, 3>& holes, int e4, int axis, int direction,
-              const Lattice_point& base, const Vector2& centre, const Pose& pose, const Exact_pose& exact_pose,
-              const Exact_point& exact_centre, const Exact& extension) {
+              const Lattice_point& base, const Vector2& centre, const Pose& pose, const Pose_of<NT>& exact_pose,
+              const Point_of<NT>& exact_centre, const NT& extension) {
     // placements on the plate: shifts (a, b) keeping every hole and vertex on the plate (exact)
     std::array<Lattice_point, 4> used = {holes[0], holes[1], holes[2], base};
     long long a_low = 0, a_high = m_options.plate_width, b_low = 0, b_high = m_options.plate_height;
@@ -576,10 +771,10 @@ class Lattice_enumerator {
     }
     a_low = -lowest_i, a_high = m_options.plate_width - highest_i;
     b_low = -lowest_j, b_high = m_options.plate_height - highest_j;
-    const Exact plate_x = m_exact_pitch * m_options.plate_width, plate_y = m_exact_pitch * m_options.plate_height;
+    const NT plate_x = pitch_as<NT>() * m_options.plate_width, plate_y = pitch_as<NT>() * m_options.plate_height;
     for (const Part_edge& e : m_edges) {
-      const Exact_point v = rotate(exact_pose, e.exact_start);
-      const Exact x = v.x + exact_pose.translation.x, y = v.y + exact_pose.translation.y;
+      const Point_of<NT> v = rotate(exact_pose, numbers<NT>(e).start);
+      const NT x = v.x + exact_pose.translation.x, y = v.y + exact_pose.translation.y;
       a_low = std::max(a_low, exact_ceil_over_pitch(-x));
       a_high = std::min(a_high, exact_floor_over_pitch(plate_x - x));
       b_low = std::max(b_low, exact_ceil_over_pitch(-y));
@@ -650,6 +845,7 @@ class Lattice_enumerator {
   Lattice_fixture_options m_options;
   double m_pitch = 1.0, m_radius = 0.0, m_stroke = 1.0, m_margin = 0.0;
   Exact m_exact_pitch, m_exact_radius, m_exact_stroke;
+  Interval m_interval_pitch, m_interval_radius, m_interval_stroke;
   std::vector<Part_edge> m_edges;
   std::map<Key, Lattice_fixture> m_found;
   Lattice_fixture_statistics m_statistics;
