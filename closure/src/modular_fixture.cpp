@@ -234,12 +234,16 @@ class Lattice_enumerator {
     const int reach12 = static_cast<int>(std::ceil((high12 + m_margin) / m_pitch));
     const int reach13 = static_cast<int>(std::ceil((high13 + m_margin) / m_pitch));
     const int reach23 = static_cast<int>(std::ceil((high23 + m_margin) / m_pitch));
-    for (int i2 = -reach12; i2 <= reach12; ++i2)
-      for (int j2 = -reach12; j2 <= reach12; ++j2) {
+    // the holes of one fixture span at most the plate: |i| <= W, |j| <= H between any two
+    const int width = m_options.plate_width, height = m_options.plate_height;
+    for (int i2 = std::max(-reach12, -width); i2 <= std::min(reach12, width); ++i2)
+      for (int j2 = std::max(-reach12, -height); j2 <= std::min(reach12, height); ++j2) {
         if (i2 == 0 && j2 == 0) continue;
         if (!within(m_pitch * std::hypot(i2, j2), low12, high12)) continue;
-        const int i_low = std::max(-reach13, i2 - reach23), i_high = std::min(reach13, i2 + reach23);
-        const int j_low = std::max(-reach13, j2 - reach23), j_high = std::min(reach13, j2 + reach23);
+        const int i_low = std::max({-reach13, i2 - reach23, std::max(0, i2) - width});
+        const int i_high = std::min({reach13, i2 + reach23, std::min(0, i2) + width});
+        const int j_low = std::max({-reach13, j2 - reach23, std::max(0, j2) - height});
+        const int j_high = std::min({reach13, j2 + reach23, std::min(0, j2) + height});
         for (int i3 = i_low; i3 <= i_high; ++i3)
           for (int j3 = j_low; j3 <= j_high; ++j3) {
             if ((i3 == 0 && j3 == 0) || (i3 == i2 && j3 == j2)) continue;
@@ -313,7 +317,7 @@ class Lattice_enumerator {
       const double det = cross(ea.normal, eb.normal);
       pose.translation = Vector2((ba * mb.y() - bb * ma.y()) / det, (ma.x() * bb - mb.x() * ba) / det);
       ++m_statistics.poses;
-      if (!locators_pass_filter(edges, holes, pose)) continue;
+      if (!fits_plate(pose) || !locators_pass_filter(edges, holes, pose)) continue;
       Lazy_exact_pose exact{this, &edges, &holes, &lambda, first, second, root_sign};
       if (decide_with_intervals(edges, holes, first, second, root_sign, pose, exact)) continue;
       if (const Exact_pose* exact_pose = exact.get()) decide(edges, holes, pose, *exact_pose, &exact);
@@ -548,6 +552,19 @@ class Lattice_enumerator {
     return inside;
   }
 
+  /// the floating-point pre-filter of the plate: false only when the rotated part is wider or
+  /// taller than the plate by more than the margin (no lattice translation puts it on).
+  bool fits_plate(const Pose& pose) const {
+    double low_x = std::numeric_limits<double>::infinity(), high_x = -low_x, low_y = low_x, high_y = -low_x;
+    for (const Part_edge& e : m_edges) {
+      const Vector2 v = rotate(pose, e.start);
+      low_x = std::min(low_x, v.x()), high_x = std::max(high_x, v.x());
+      low_y = std::min(low_y, v.y()), high_y = std::max(high_y, v.y());
+    }
+    return high_x - low_x <= m_pitch * m_options.plate_width + m_margin &&
+           high_y - low_y <= m_pitch * m_options.plate_height + m_margin;
+  }
+
   bool locators_pass_filter(const Triple& edges, const std::array<Lattice_point, 3>& holes, const Pose& pose) const {
     if (!std::isfinite(pose.cosine) || !std::isfinite(pose.sine) || !pose.translation.allFinite()) return false;
     for (int k = 0; k < 3; ++k)
@@ -716,14 +733,18 @@ class Lattice_enumerator {
       const NT bx = pitch_as<NT>() * (holes[k].i - base.i), by = pitch_as<NT>() * (holes[k].j - base.j);
       if (sign_of(bx * bx + by * by - four_r2) < 0) return;
     }
-    // exact form closure of the four frictionless wrenches (force -R N through the disc centre)
+    // exact form closure of the four frictionless wrenches (force f = -R N through the disc
+    // centre, torque p x f). Rows (N, p x f) instead of (f, p x f): the 3x3 minors are the same,
+    // as each expands into torques times f_b x f_c = N_b x N_c (rotations keep cross products),
+    // and the exact expressions are of lower degree (no products of the rotation's terms).
     std::array<std::array<NT, 3>, 4> wrench;
     for (int k = 0; k < 4; ++k) {
       const int e = k < 3 ? edges[k] : e4;
-      const Point_of<NT> f0 = rotate(exact_pose, numbers<NT>(m_edges[e]).normal);
+      const Point_of<NT>& normal = numbers<NT>(m_edges[e]).normal;
+      const Point_of<NT> f0 = rotate(exact_pose, normal);
       const Point_of<NT> point = k < 3 ? hole_as<NT>(holes[k]) : exact_centre;
       const NT fx = -f0.x, fy = -f0.y;
-      wrench[k] = {fx, fy, point.x * fy - point.y * fx};
+      wrench[k] = {normal.x, normal.y, point.x * fy - point.y * fx};
     }
     if (!form_closure_exact(wrench)) return;
     record(edges, holes, e4, axis, direction, base, centre, pose, exact_pose, exact_centre, extension);
