@@ -1,7 +1,8 @@
 /// `poinsot bench lattice`: the complete enumeration of modular fixtures on a lattice (SPEC
 /// 11; closure/modular_fixture.h) for the polygons bundled in data/, each at two pitches
 /// (the part's larger extent over 4 and over 8) with locators of radius 0.2 pitch, on a
-/// 20 x 20 plate: fixtures found, the enumeration's counters and the CPU time of one thread.
+/// 20 x 20 plate: fixtures found, the enumeration's counters (poses decided by intervals alone
+/// and poses whose exact pose was needed) and the CPU time of one thread.
 
 #include "command_registry.h"
 #include "cpu_time.h"
@@ -31,8 +32,9 @@ int run_bench_lattice(const Bench_lattice_arguments& arguments) {
   std::printf("bench lattice: %d x %d plate, locator radius 0.2 pitch, stroke = pitch, one thread, CPU seconds "
               "(best of %d)\n",
               arguments.plate, arguments.plate, arguments.repeats);
-  std::printf("%-34s %5s %8s %9s %12s %10s %10s %9s\n", "polygon", "edges", "pitch", "fixtures", "hole_triples",
-              "poses", "exact", "seconds");
+  std::printf("%-34s %5s %8s %9s %12s %10s %9s %7s %9s\n", "polygon", "edges", "pitch", "fixtures", "hole_triples",
+              "poses", "interval", "exact", "seconds");
+  std::fflush(stdout);
   for (const char* name : files) {
     const std::string path = (std::filesystem::path(arguments.data) / name).string();
     const Outline outline = read_outline(path);
@@ -49,8 +51,10 @@ int run_bench_lattice(const Bench_lattice_arguments& arguments) {
         result = enumerate_lattice_fixtures(polygon.vertices(), options);
         best = std::min(best, thread_cpu_seconds() - start);
       }
-      std::printf("%-34s %5zu %8.4g %9zu %12zu %10zu %10zu %9.3f\n", name, polygon.size(), options.pitch, result.count,
-                  result.statistics.locator_triples, result.statistics.poses, result.statistics.exact_poses, best);
+      std::printf("%-34s %5zu %8.4g %9zu %12zu %10zu %9zu %7zu %9.3f\n", name, polygon.size(), options.pitch, result.count,
+                  result.statistics.locator_triples, result.statistics.poses, result.statistics.interval_poses,
+                  result.statistics.exact_poses, best);
+      std::fflush(stdout);
     }
   }
   return 0;

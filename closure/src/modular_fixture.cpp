@@ -32,6 +32,9 @@ using Exact = CORE::Expr;
 /// Intervals that set the rounding mode themselves, so the floating-point code around them
 /// runs in the default mode.
 using Interval = CGAL::Interval_nt<true>;
+/// Intervals that assume the rounding mode set upwards (`CGAL::Protect_FPU_rounding`): the
+/// disc tests, the hot loop, run in that mode without switching it per operation.
+using Fast_interval = CGAL::Interval_nt<false>;
 
 /// A point of the plane in number type `NT` (`Exact` or `Interval`).
 template <class NT>
@@ -45,6 +48,8 @@ int sign_of(const Exact& value) { return CGAL::sign(value); }
 /// the sign of an interval; throws `CGAL::Uncertain_conversion_exception` when it contains 0
 /// (the interval cannot decide: the caller redoes the pose exactly).
 int sign_of(const Interval& value) { return CGAL::sign(value).make_certain(); }
+int sign_of(const Fast_interval& value) { return CGAL::sign(value).make_certain(); }
+Fast_interval fast(const Interval& value) { return Fast_interval(value.inf(), value.sup()); }
 
 /// The exact numbers of one edge in number type `NT`.
 template <class NT>
@@ -86,6 +91,7 @@ struct Part_edge {
   Vector2 grown_start, grown_end;  ///< the edge grown outwards by r
   Edge_numbers<Exact> exact;
   Edge_numbers<Interval> interval;  ///< enclosures of the exact numbers
+  Edge_numbers<Fast_interval> fast;  ///< the same enclosures
   Rational rational_normal_x, rational_normal_y;  ///< the normal, exactly
   std::optional<Rational> rational_length, rational_offset;  ///< when |normal| is rational
 };
@@ -150,6 +156,7 @@ class Lattice_enumerator {
     m_interval_pitch = Interval(m_pitch);
     m_interval_radius = Interval(m_radius);
     m_interval_stroke = Interval(m_stroke);
+    m_fast_radius = fast(m_interval_radius);
     m_margin = 1e-7 * std::max(polygon.size_scale(), m_pitch);
     const std::size_t n = polygon.size();
     for (std::size_t k = 0; k < n; ++k) {
@@ -186,6 +193,8 @@ class Lattice_enumerator {
       in.normal = {in.end.y - in.start.y, in.start.x - in.end.x};
       in.length = CGAL::sqrt(in.normal.x * in.normal.x + in.normal.y * in.normal.y);
       in.offset = in.normal.x * in.start.x + in.normal.y * in.start.y + Interval(m_radius) * in.length;
+      auto fast_point = [](const Point_of<Interval>& p) { return Point_of<Fast_interval>{fast(p.x), fast(p.y)}; };
+      edge.fast = {fast_point(in.start), fast_point(in.end), fast_point(in.normal), fast(in.length), fast(in.offset)};
       m_edges.push_back(edge);
     }
   }
@@ -260,7 +269,8 @@ class Lattice_enumerator {
   template <class NT>
   static const Edge_numbers<NT>& numbers(const Part_edge& edge) {
     if constexpr (std::is_same_v<NT, Exact>) return edge.exact;
-    else return edge.interval;
+    else if constexpr (std::is_same_v<NT, Interval>) return edge.interval;
+    else return edge.fast;
   }
   template <class NT>
   const NT& pitch_as() const {
@@ -270,7 +280,8 @@ class Lattice_enumerator {
   template <class NT>
   const NT& radius_as() const {
     if constexpr (std::is_same_v<NT, Exact>) return m_exact_radius;
-    else return m_interval_radius;
+    else if constexpr (std::is_same_v<NT, Interval>) return m_interval_radius;
+    else return m_fast_radius;
   }
   template <class NT>
   const NT& stroke_as() const {
@@ -575,6 +586,19 @@ class Lattice_enumerator {
     return true;
   }
 
+  /// `disc_exact` of the world point `world` under `pose`; intervals run with the rounding
+  /// mode set once.
+  template <class NT>
+  bool disc_at(const Pose_of<NT>& pose, const Point_of<NT>& world, int edge) const {
+    if constexpr (std::is_same_v<NT, Interval>) {
+      CGAL::Protect_FPU_rounding<true> upwards;
+      const Pose_of<Fast_interval> p{fast(pose.cosine), fast(pose.sine), {fast(pose.translation.x), fast(pose.translation.y)}};
+      return disc_exact(to_part(p, Point_of<Fast_interval>{fast(world.x), fast(world.y)}), edge);
+    } else {
+      return disc_exact(to_part(pose, world), edge);
+    }
+  }
+
   /// decides exactly whether the disc of radius r centred at the part-frame point `centre`
   /// stays out of the part's interior and, for `edge >= 0`, touches that edge strictly
   /// inside it (the centre is on the grown edge line by construction).
@@ -631,7 +655,7 @@ class Lattice_enumerator {
   template <class NT>
   bool locators_exact(const Triple& edges, const std::array<Lattice_point, 3>& holes, const Pose_of<NT>& pose) const {
     for (int k = 0; k < 3; ++k)
-      if (!disc_exact(to_part(pose, hole_as<NT>(holes[k])), edges[k])) return false;
+      if (!disc_at(pose, hole_as<NT>(holes[k]), edges[k])) return false;
     const NT four_r2 = NT(4) * radius_as<NT>() * radius_as<NT>();
     for (int a = 0; a < 3; ++a)
       for (int b = a + 1; b < 3; ++b) {
@@ -716,14 +740,14 @@ class Lattice_enumerator {
     if (-sign_of(m_along) != direction) return;  // the push needs d . n > 0
     const NT free = (right - m_across * fixed) / m_along;
     const Point_of<NT> exact_centre = axis == 0 ? Point_of<NT>{free, fixed} : Point_of<NT>{fixed, free};
-    if (!disc_exact(to_part(exact_pose, exact_centre), e4)) return;
+    if (!disc_at(exact_pose, exact_centre, e4)) return;
     const long long base_index = direction > 0 ? exact_floor_over_pitch(free) : exact_ceil_over_pitch(free);
     const NT extension =
         direction > 0 ? free - pitch_as<NT>() * NT(static_cast<double>(base_index)) : pitch_as<NT>() * NT(static_cast<double>(base_index)) - free;
     if (sign_of(extension - stroke_as<NT>()) > 0) return;
     const Lattice_point base = axis == 0 ? Lattice_point{static_cast<int>(base_index), static_cast<int>(line)}
                                          : Lattice_point{static_cast<int>(line), static_cast<int>(base_index)};
-    if (!disc_exact(to_part(exact_pose, hole_as<NT>(base)), -1)) return;
+    if (!disc_at(exact_pose, hole_as<NT>(base), -1)) return;
     const NT four_r2 = NT(4) * radius_as<NT>() * radius_as<NT>();
     for (int k = 0; k < 3; ++k) {
       const Point_of<NT> L = hole_as<NT>(holes[k]);
@@ -867,6 +891,7 @@ class Lattice_enumerator {
   double m_pitch = 1.0, m_radius = 0.0, m_stroke = 1.0, m_margin = 0.0;
   Exact m_exact_pitch, m_exact_radius, m_exact_stroke;
   Interval m_interval_pitch, m_interval_radius, m_interval_stroke;
+  Fast_interval m_fast_radius;
   std::vector<Part_edge> m_edges;
   std::map<Key, Lattice_fixture> m_found;
   Lattice_fixture_statistics m_statistics;

@@ -13,7 +13,9 @@
 ///   edge `e` when its centre lies on `e` grown outwards by `r` and the foot of the
 ///   perpendicular lies strictly inside the edge (contacts at vertices are excluded).
 ///   The three locators touch three distinct edges (two locators on one edge, as in 3-2-1
-///   layouts, are not enumerated).
+///   layouts, are out of scope: issue 16 and Brost-Goldberg's algorithm take three locators on
+///   three edges; a pair on one edge fixes the edge's line through two holes, a different
+///   enumeration with its own completeness argument).
 /// * Clamp: a plunger disc of radius `r` on a rail along a lattice row or column. It is
 ///   mounted in a hole `B` and its centre sits at `B + s d`, `d` one of the four axis
 ///   directions, `0 <= s <= stroke`; it pushes along `d`, so `d . n > 0` for the part's
@@ -38,19 +40,31 @@
 /// edge gives the plunger's position. Each fixture is reported once (translations of a
 /// fixture on the lattice are one fixture, with `placements` counting those on the plate).
 ///
+/// Pruning (Brost-Goldberg): the second and third holes range only over lattice points
+/// whose distances from the first (and from each other) lie within the distance range of the
+/// grown edges' points (the part's diameter bounds them all), and within the plate's extent
+/// (`|i| <= W`, `|j| <= H` between any two holes); a pose whose rotated part is wider or taller
+/// than the plate is dropped before any exact work.
+///
 /// Exactness: the poses are solved in floating point and a floating-point pre-filter
 /// rejects a candidate only when a condition fails by more than a relative 1e-7 of the
 /// part's size (rounding in the solve is ~1e-15 relative, so no valid fixture is rejected
-/// for well-conditioned input). Every surviving candidate is then decided exactly: the pose
-/// is rebuilt with CORE expressions (`cos`, `sin` and the translation are exact algebraic
-/// numbers: square roots of the edge lengths and of the pose equation's discriminant), and
-/// every decision — the pose's existence (the discriminant's sign, a double root counted
-/// once), the contacts strictly inside their edges, the non-overlap of every disc (squared
-/// distances), the stroke, the plate and form closure (the signs of the four 3x3 minors of
-/// the contact wrenches) — is an exact sign. A fixture exactly at the edge of validity (a
-/// locator exactly at an edge's end, a disc exactly touching another edge, a marginal
-/// form closure) is classified exactly. The reported doubles (pose, contacts, quality) are
-/// roundings of the exact values.
+/// for well-conditioned input). Every surviving candidate is then decided with certified
+/// interval arithmetic (CGAL `Interval_nt`: the pose, the contacts, the discs, the stroke,
+/// the plate and the form-closure minors as enclosures of their exact values; a sign is taken
+/// only when the interval excludes 0). Where an interval contains 0 (a decision close to or
+/// exactly at the edge of validity), that check (the locators of the pose, or one clamp
+/// candidate) is redone exactly: the pose is rebuilt rationally (GMP) when the edges' lengths
+/// and the discriminant are rational, else with CORE expressions (`cos`, `sin` and the
+/// translation are exact algebraic numbers: square roots of the edge lengths and of the pose
+/// equation's discriminant), and every decision — the pose's existence (the discriminant's
+/// sign, a double root counted once), the contacts strictly inside their edges, the
+/// non-overlap of every disc (squared distances), the stroke, the plate and form closure (the
+/// signs of the four 3x3 minors of the contact wrenches) — is an exact sign. So every decision
+/// is exact, and a fixture exactly at the edge of validity (a locator exactly at an edge's end,
+/// a disc exactly touching another edge, a marginal form closure) is classified exactly. The
+/// reported doubles (pose, contacts, quality) are roundings of the exact values (to within an
+/// interval's width, ~1e-15 relative).
 ///
 /// Completeness: every fixture of the model above is found, except along continua: when the
 /// three locator lines admit a one-parameter family of poses (`A = B = C = 0`, counted in
