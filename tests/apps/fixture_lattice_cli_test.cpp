@@ -6,7 +6,9 @@
 
 #include <gmock/gmock.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <sstream>
 #include <string>
 
 namespace {
@@ -71,6 +73,37 @@ TEST_F(FixtureLatticeCli, BadInputExitsTwoWithOneLine) {
                    "bad.json");
   const std::string svg = (std::filesystem::path(file("x", "")).parent_path() / "missing" / "out.svg").string();
   expect_bad_input(run("fixture lattice '" + shape + "' --pitch 1 --radius 0.1 --svg '" + svg + "'"), "out.svg");
+}
+
+}  // namespace
+
+namespace {
+
+// `poinsot bench lattice` on a 6 x 6 plate (seconds; the README's table is the 20 x 20 run): one
+// row per bundled polygon and pitch, and its count for the L-shape at pitch 1 is the one
+// `fixture lattice` reports for the same options (the bench's r = 0.2 pitch, stroke = pitch).
+TEST_F(FixtureLatticeCli, BenchRunsEveryPolygonAndAgreesWithTheCommand) {
+  const Cli_run bench = run("bench lattice --data '" + data + "' --plate 6");
+  ASSERT_EQ(bench.status, 0) << bench.err;
+  EXPECT_EQ(std::count(bench.out.begin(), bench.out.end(), '\n'), 12) << bench.out;  // title, header, 10 rows
+  const Cli_run command = run("fixture lattice '" + data + "synthesis/l_shape.json' --pitch 1 --radius 0.2 --plate 6,6 --top 1");
+  ASSERT_EQ(command.status, 0) << command.err;
+  const int count = command.json_lines().at(0)["count"].get<int>();
+  std::istringstream rows(bench.out);
+  std::string line;
+  bool seen = false;
+  while (std::getline(rows, line)) {
+    std::istringstream fields(line);
+    std::string name;
+    double edges = 0, pitch = 0;
+    int fixtures = -1;
+    if (!(fields >> name >> edges >> pitch >> fixtures)) continue;
+    if (name == "synthesis/l_shape.json" && pitch == 1.0) {
+      EXPECT_EQ(fixtures, count);
+      seen = true;
+    }
+  }
+  EXPECT_TRUE(seen) << bench.out;
 }
 
 }  // namespace

@@ -132,8 +132,8 @@ struct Lattice_fixture_statistics {
   std::size_t edge_triples = 0;         ///< triples e1 < e2 < e3 of edges examined
   std::size_t locator_triples = 0;      ///< hole triples within the distance ranges
   std::size_t poses = 0;                ///< poses solved (floating point)
-  std::size_t interval_poses = 0;       ///< poses that passed the pre-filter, decided by certified intervals alone
-  std::size_t exact_poses = 0;          ///< poses that passed the pre-filter and were redone exactly (an interval could not decide)
+  std::size_t interval_poses = 0;       ///< poses that passed the pre-filter and were decided in certified intervals
+  std::size_t exact_poses = 0;          ///< poses whose exact pose was built (an interval could not decide the pose or one of its checks)
   std::size_t located_poses = 0;        ///< poses whose three locators are exactly valid
   std::size_t clamp_candidates = 0;     ///< plunger positions decided exactly
   std::size_t degenerate_families = 0;  ///< one-parameter pose families skipped (see the file comment)
