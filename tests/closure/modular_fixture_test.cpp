@@ -269,7 +269,10 @@ std::vector<Case> brute_force_cases() {
 }
 
 TEST(Modular_fixture, every_reported_fixture_is_valid_by_independent_checks_and_every_method) {
-  for (const Case& c : cases()) {
+  std::vector<Case> all = cases();
+  for (const Case& c : brute_force_cases())
+    if (c.name == "bracket" || c.name == "lattice_part_10") all.push_back(c);  // the sloped parts from data/
+  for (const Case& c : all) {
     SCOPED_TRACE(c.name);
     const Lattice_fixture_result result = enumerate_lattice_fixtures(c.polygon, c.options);
     EXPECT_GT(result.count, 0u);
