@@ -402,6 +402,7 @@ void complete_floating_edges(const std::vector<CGAL::Sign>& moment_signs, const 
     return;
   }
   for (std::size_t i = 0; i < edges.size(); ++i) {
+    if (edges[i].unit != Vector2::Zero()) continue;  // (set by `analyse_few`: the same doubles)
     const Cone_edges_2 unit = unit_cone_edges(grasp.contacts[edges[i].contact]);  // (both edges of a contact at once)
     for (int side = 0; side < unit.count; ++side) edges[i + side].unit = unit.edges[side];
     i += unit.count - 1;
@@ -1478,7 +1479,116 @@ struct Polygon_work {
   std::vector<bool> both_signs;                         // by bundle
   std::vector<int> sector;                              // the negative edges' sectors, in angular order
   std::vector<double> gap;                              // bounds over the sectors between them (see the walks)
+  std::vector<Tip> listed, listed_hull;                 // every pair's tip, and their hull (`list_polygon_tips`)
 };
+
+/// Grasps with at most this many pairs of cone edges with opposite moments (8 frictional
+/// contacts), none through o and none possibly parallel, have Q_G's polygon built from the
+/// list of every pair's tip: cheaper than `add_polygon_tips`'s windows for so few. (Listing
+/// the pairs beyond, even with the ones whose |u_p + u_n| stays inside a first polygon's disc
+/// skipped, measured slower from 16 contacts on.)
+constexpr std::size_t listed_polygon_pairs = 128;
+
+/// lists in `work.listed` the tip of every pair of cone edges with opposite moments (as
+/// `add_polygon_tips` computes them: `concurrent_tip`) when there are at most
+/// `listed_polygon_pairs`, no edge through o and every pair is certainly not parallel (b, by
+/// the static bound); returns false, for `add_polygon_tips` to build the polygon, otherwise.
+/// The deciding forces are such pairs, their tips the same doubles. Floating point (the
+/// configurations are exact).
+bool list_polygon_tips(const Floating_grasp& floating, Polygon_work& work) {
+  if (!floating.bounds) return false;
+  const std::vector<Floating_edge>& edges = floating.edges;
+  work.positive.clear();
+  work.negative.clear();
+  for (int i = 0; i < static_cast<int>(edges.size()); ++i) {
+    const CGAL::Sign sign = edges[i].moment_sign;
+    if (sign == CGAL::ZERO) return false;
+    (sign == CGAL::POSITIVE ? work.positive : work.negative).push_back(i);
+  }
+  if (work.positive.size() * work.negative.size() > listed_polygon_pairs) return false;
+  const double not_parallel = (*floating.bounds)[static_cast<int>(Quantity::direction_product)];
+  work.listed.clear();
+  for (const int p : work.positive)
+    for (const int n : work.negative) {
+      if (!(std::abs(cross(edges[p].direction, edges[n].direction)) > not_parallel)) return false;
+      work.listed.push_back(
+          {concurrent_tip(floating, p, n), {std::min(p, n), std::max(p, n), Pair_configuration::b_concurrent_origin_between}});
+    }
+  return true;
+}
+
+/// returns the convex hull of the listed tips (`work.listed`, reordered), counterclockwise from
+/// the lexicographically smallest, without collinear points: the vertices `Tip_hull` gives
+/// for the same tips. Andrew's monotone chain with exact orientations, after dropping the tips
+/// certainly strictly inside the quadrilateral of the extreme ones in x and y (Akl and
+/// Toussaint). Exact for these doubles.
+const std::vector<Tip>& listed_polygon(Polygon_work& work) {
+  std::vector<Tip>& points = work.listed;
+  std::vector<Tip>& hull = work.listed_hull;
+  hull.clear();
+  const std::size_t n = points.size();
+  if (n == 0) return hull;
+  // The octagon of the extreme tips along the directions -x, -x-y, -y, x-y, x, x+y, y, -x+y
+  // (counterclockwise on the hull), and the tips strictly inside each of its edges' lines by
+  // more than the orientation's rounding (the bound of `Orientation_2` for coordinates at
+  // most 2 + 2^-30) dropped. (An edge between two equal corners is no constraint.)
+  constexpr int directions = 8;
+  const auto supports = [](const Vector2& q) {
+    const double x = q.x(), y = q.y();
+    return std::array<double, directions>{-x, -x - y, -y, x - y, x, x + y, y, y - x};
+  };
+  std::array<std::size_t, directions> extreme{};
+  std::array<double, directions> most = supports(points[0].point);
+  for (std::size_t i = 1; i < n; ++i) {
+    const std::array<double, directions> value = supports(points[i].point);
+    for (int d = 0; d < directions; ++d) {  // (branch-free)
+      const bool further = value[d] > most[d];
+      most[d] = further ? value[d] : most[d];
+      extreme[d] = further ? i : extreme[d];
+    }
+  }
+  std::array<Vector2, directions> corner, side;
+  int sides = 0;
+  for (int d = 0; d < directions; ++d) {
+    const std::size_t from = extreme[d], to = extreme[(d + 1) % directions];
+    if (from == to) continue;
+    corner[sides] = points[from].point;
+    side[sides++] = points[to].point - points[from].point;
+  }
+  constexpr double bound = 34.0 * 0x1p-53 * (2.0 + 0x1p-30) * (2.0 + 0x1p-30);
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vector2& q = points[i].point;
+    bool inside = sides >= 3;
+    for (int e = 0; e < sides; ++e) inside &= cross(side[e], q - corner[e]) > bound;
+    if (!inside) points[kept++] = points[i];
+  }
+  points.resize(kept);
+  const auto before = [](const Tip& a, const Tip& b) {
+    return a.point.x() < b.point.x() || (a.point.x() == b.point.x() && a.point.y() < b.point.y());
+  };
+  if (kept <= 32) {
+    for (std::size_t i = 1; i < kept; ++i) {
+      const Tip moving = points[i];
+      std::size_t j = i;
+      for (; j > 0 && before(moving, points[j - 1]); --j) points[j] = points[j - 1];
+      points[j] = moving;
+    }
+  } else {
+    std::sort(points.begin(), points.end(), before);
+  }
+  const Orientation_2 orientation{2.0 + 0x1p-30};
+  hull.resize(2 * kept);
+  std::size_t top = 0;
+  const auto push = [&](const Tip& tip, std::size_t floor) {
+    while (top >= floor && orientation(hull[top - 2].point, hull[top - 1].point, tip.point) != CGAL::LEFT_TURN) --top;
+    hull[top++] = tip;
+  };
+  for (std::size_t i = 0; i < kept; ++i) push(points[i], 2);  // the lower chain
+  for (std::size_t i = kept - 1, lower = top + 1; i-- > 0;) push(points[i], lower);  // the upper chain
+  hull.resize(top > 1 ? top - 1 : top);  // (the first point again at the end)
+  return hull;
+}
 
 /// adds to `hull` the tips of every force through o that can be a vertex of Q_G's polygon
 /// (SPEC 2 table, thesis magnitudes); `hull` already holds the deciding forces' tips, which
@@ -1841,17 +1951,19 @@ const Geometric_result& Geometric_checker::check(const Grasp_2& grasp) {
   if (impl.floating.grasp != &grasp) floating_edges(grasp, bounds, false, impl.floating);
   complete_floating_edges(outcome.moment_signs, outcome.deciding, polygon_wanted, impl.floating);
 
-  // The deciding forces with the thesis's magnitudes: the FC certificate, and Q_G's first tips.
+  // The deciding forces with the thesis's magnitudes: the FC certificate, and Q_G's first tips
+  // (unless every pair's tip is listed: they are among them).
+  const bool listed = polygon_wanted && list_polygon_tips(impl.floating, impl.polygon_work);
   impl.hull.clear();
   for (const Force_record& record : outcome.deciding) {
     if (!record.present()) continue;
     const Tip tip{thesis_force(impl.floating, record), record};
     if (options.compute_certificate) result.forces.push_back(reported(tip));
-    if (polygon_wanted) impl.hull.add(tip);
+    if (polygon_wanted && !listed) impl.hull.add(tip);
   }
   if (polygon_wanted) {
-    add_polygon_tips(impl.floating, impl.polygon_work, impl.hull);
-    const std::vector<Tip>& polygon = impl.hull.vertices();
+    if (!listed) add_polygon_tips(impl.floating, impl.polygon_work, impl.hull);
+    const std::vector<Tip>& polygon = listed ? listed_polygon(impl.polygon_work) : impl.hull.vertices();
     if (options.compute_quality) verdict.quality.q_g = quality_q_g(polygon, options);
     if (options.keep_polygon)
       for (const Tip& tip : polygon) result.polygon.push_back(reported(tip));
