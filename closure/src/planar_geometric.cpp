@@ -22,6 +22,9 @@
 /// where no tip of a further pair can reach beyond it, skipping by the bounds, without a
 /// division, the pairs whose tips are certainly inside, and the tips the hull does not
 /// certainly contain give the final hull (`add_polygon_tips`, `Tip_hull`).
+/// Small grasps (at most 128 such pairs, none through o or possibly parallel) instead list
+/// every pair's tip and take their hull by a monotone chain (`list_polygon_tips`,
+/// `listed_polygon`): the same hull of the same doubles, so the same Q_G to the last bit.
 
 #include "planar_grasp_validation.h"
 
