@@ -4,8 +4,10 @@
 // joint before it in its chain; a rigid DOF stops with any of its joints, a breakaway DOF lets
 // its other joints go on; limits stop joints and DOFs. The first contact of each moving link is
 // found by ray casts along the motion (or, for the baseline, by conservative advancement with
-// FCL distances); self-contacts always by conservative advancement. The final pose is validated
-// by distance queries and offending joints are bisected back.
+// FCL distances); self-contacts always by conservative advancement, each self pair searched
+// ahead along the current motion (not cutting the other links' intervals) until its first
+// contact or the interval's end. The final pose is validated by distance queries and offending
+// joints are bisected back.
 
 #include "posture_steps.h"
 
@@ -55,7 +57,12 @@ namespace {
 constexpr double infinity = std::numeric_limits<double>::infinity();
 constexpr int max_events = 4000;       // fail-safe on the number of intervals of one closing
 constexpr int max_ca_steps = 500;      // GraspIt's moveDOFToContacts fail-safe, per link search
-constexpr int chords_per_chunk = 8;    // chords cast together between two broad-phase checks
+constexpr int max_pair_steps = 200;    // distance queries of one self pair per search call (it resumes next interval)
+constexpr int chords_per_chunk = 2;    // chords cast together between two broad-phase checks
+/// chords of this fraction of `max_chord_angle`: a cluster casts rays once its distance to a surface
+/// is below its speed times a chord, so shorter chords cast fewer rays (and bound fewer feature
+/// points) near the surface; the chord deviation bound only shrinks
+constexpr double chord_fraction = 0.25;
 constexpr double simultaneous = 1e-9;  // events closer than this in `s` are simultaneous
 constexpr double back_facing = 0.05;   // a sample moving against its normal by more than this is culled
 /// conservative advancement aims at a gap of this many contact tolerances and stops below 1/2
@@ -93,6 +100,20 @@ struct Link_search {
   }
 };
 
+/// What a self pair's conservative advancement found, valid while the motions of both its links
+/// are unchanged; values relative to the current state.
+struct Pair_search {
+  bool valid = false;
+  double clear_until = 0.0;  ///< no contact before this
+  double event = infinity;   ///< the first contact (approaching, within `contact_tolerance / 2`), once found
+
+  void shift(double ds) {
+    if (!valid) return;
+    clear_until = std::max(0.0, clear_until - ds);
+    event -= ds;
+  }
+};
+
 class Closing {
  public:
   /// `verify` (per link; empty: none): check those links at every interval's end by distance
@@ -105,6 +126,7 @@ class Closing {
     m_dof_active.assign(h.dofs.size(), false);
     m_anchor.assign(h.dofs.size(), -1);
     m_searches.resize(h.links.size());
+    m_pairs.resize(hand.self_pairs.size());
     for (std::size_t d = 0; d < h.dofs.size(); ++d) {
       if (!hand.closing_dof[d]) continue;
       const Hand_dof& dof = h.dofs[d];
@@ -144,13 +166,6 @@ class Closing {
         apply_limits(simultaneous);
         continue;
       }
-      // self-contacts: conservative advancement on the self pairs
-      std::vector<int> self_stops;
-      ds_cap = std::min(ds_cap, self_step(frames, ds_cap, self_stops));
-      if (!self_stops.empty()) {
-        for (int l : self_stops) stop_link(l);
-        continue;
-      }
       // the scene: the first contact of every moving link
       std::vector<double> events(m_hand.links.size(), infinity);
       double ds = ds_cap;
@@ -159,11 +174,13 @@ class Closing {
         events[l] = search(static_cast<int>(l), ds + simultaneous);
         ds = std::min(ds, events[l]);
       }
+      // self-contacts: each self pair's conservative advancement, as far as this interval goes
+      ds = std::min(ds, self_events(frames, ds, events));
       ds = std::max(ds, 0.0);
       if (!m_verify.empty()) ds = verify_interval(events, ds);
       m_state = advance(m_state, m_rates, ds);
       for (Link_search& search : m_searches) search.shift(ds);
-      for (double& safe : m_pair_safe) safe -= ds;
+      for (Pair_search& pair : m_pairs) pair.shift(ds);
       for (std::size_t l = 0; l < m_hand.links.size(); ++l)
         if (events[l] <= ds + simultaneous) stop_link(static_cast<int>(l));
       apply_limits(simultaneous);
@@ -280,16 +297,14 @@ class Closing {
     const Hand& h = m_hand.hand;
     const bool first = m_previous_rates.joints.empty();
     const bool palm_changed = first || m_previous_rates.palm != m_rates.palm;
-    bool any_faster = palm_changed;
-    for (std::size_t j = 0; j < h.joints.size() && !any_faster && !first; ++j)
-      any_faster = std::abs(m_rates.joints[j]) > std::abs(m_previous_rates.joints[j]);
-    if (any_faster) m_pair_safe.clear();
+    std::vector<bool> link_changed(h.links.size(), false);
     for (std::size_t l = 0; l < h.links.size(); ++l) {
       bool changed = palm_changed, slower = !palm_changed;
       for (int j : m_hand.links[l].chain) {
         changed = changed || m_previous_rates.joints[j] != m_rates.joints[j];
         slower = slower && std::abs(m_rates.joints[j]) <= std::abs(m_previous_rates.joints[j]);
       }
+      link_changed[l] = changed;
       if (!changed) continue;
       Link_search& search = m_searches[l];
       const bool mixed = m_motions[l].angular > 0.0 && m_motions[l].linear > 0.0;
@@ -299,6 +314,11 @@ class Closing {
       } else {
         search = Link_search{};
       }
+    }
+    // a self pair's search follows the motion of both its links along their paths
+    for (std::size_t p = 0; p < m_pairs.size(); ++p) {
+      const auto [a, b] = m_hand.self_pairs[p];
+      if (link_changed[m_hand.shapes[a].link] || link_changed[m_hand.shapes[b].link]) m_pairs[p] = Pair_search{};
     }
     m_previous_rates = m_rates;
   }
@@ -350,75 +370,90 @@ class Closing {
     return std::min(t, cap);
   }
 
-  /// returns a step in `s` within which no self pair comes closer than the target gap; fills
-  /// `stops` with the links of pairs already in contact and approaching. Pairs are taken in the
-  /// order of the step their bounding spheres allow; a pair whose spheres allow more than the step
-  /// found so far needs no distance query (that bound is kept for the next intervals, while no
-  /// speed grows)
-  double self_step(const std::vector<Transform3>& frames, double cap, std::vector<int>& stops) {
-    const double tolerance = m_options.contact_tolerance;
-    double step = cap;
-    m_pair_safe.resize(m_hand.self_pairs.size(), -infinity);
-    struct Candidate {
-      double bound;
-      std::size_t pair;
-      double speed;
-    };
-    std::vector<Candidate> candidates;
+  /// returns the earliest self-contact event (at most `cap`; +infinity when none) and sets
+  /// `events` of the links of the pairs that touch then (the moving ones). Each pair with a moving
+  /// link is searched from where its last search ended, by conservative advancement along the
+  /// current motion (`pair_search`), so that a self pair bounds only its own links' motion, not the
+  /// length of every link's search.
+  double self_events(const std::vector<Transform3>& frames, double cap, std::vector<double>& events) {
+    double first = infinity;
     for (std::size_t p = 0; p < m_hand.self_pairs.size(); ++p) {
       const auto [a, b] = m_hand.self_pairs[p];
-      const Prepared_shape& sa = m_hand.shapes[a];
-      const Prepared_shape& sb = m_hand.shapes[b];
-      if (!m_motions[sa.link].moving && !m_motions[sb.link].moving) continue;
-      if (m_pair_safe[p] > simultaneous) {  // (a bound run down to rounding is queried again)
-        step = std::min(step, m_pair_safe[p]);
+      const int la = m_hand.shapes[a].link, lb = m_hand.shapes[b].link;
+      if (!m_motions[la].moving && !m_motions[lb].moving) continue;
+      Pair_search& pair = m_pairs[p];
+      if (!pair.valid) pair = Pair_search{true, 0.0, infinity};
+      const double limit = std::min(cap, first) + simultaneous;
+      if (pair.event == infinity && pair.clear_until < limit) pair_search(p, frames, limit);
+      if (pair.event > limit) {
+        first = std::min(first, pair.clear_until);  // (a fail-safe may end the search early)
         continue;
       }
-      const double speed = link_speed(sa.link, sa, cap) + link_speed(sb.link, sb, cap);
-      if (!(speed > 0.0)) continue;
-      const double gap = (frames[sa.link] * sa.centre - frames[sb.link] * sb.centre).norm() - sa.radius - sb.radius;
-      candidates.push_back({(gap - target_gap * tolerance) / speed, p, speed});
+      first = std::min(first, pair.event);
     }
-    std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
-      return x.bound < y.bound || (x.bound == y.bound && x.pair < y.pair);
-    });
-    for (const Candidate& c : candidates) {
-      if (c.bound >= step) {
-        m_pair_safe[c.pair] = c.bound;
-        continue;
+    if (first == infinity) return infinity;
+    for (std::size_t p = 0; p < m_hand.self_pairs.size(); ++p) {
+      const Pair_search& pair = m_pairs[p];
+      if (!pair.valid || pair.event > first + simultaneous) continue;
+      const auto [a, b] = m_hand.self_pairs[p];
+      for (int shape : {a, b}) {
+        const int l = m_hand.shapes[shape].link;
+        if (m_motions[l].moving) events[l] = std::min(events[l], pair.event);
       }
-      const auto [a, b] = m_hand.self_pairs[c.pair];
-      const Prepared_shape& sa = m_hand.shapes[a];
-      const Prepared_shape& sb = m_hand.shapes[b];
-      const std::optional<Separation> sep = m_hand.self_separation(c.pair, frames, infinity, m_counters);
+    }
+    return first;
+  }
+
+  /// conservative advancement of self pair `p` from its `clear_until` towards `to` along the
+  /// current motion: steps `(dist - target_gap tolerance) / (speed_a + speed_b)` (or the longer
+  /// `relative_step` of two chains turning together) until `dist < contact_tolerance / 2` while
+  /// approaching (the event); a pair within that gap but sliding along or leaving steps by
+  /// `contact_tolerance / 2` over its speed. Bounding spheres first: no distance query while they
+  /// allow the rest of the window.
+  void pair_search(std::size_t p, const std::vector<Transform3>& frames, double to) {
+    Pair_search& pair = m_pairs[p];
+    const auto [a, b] = m_hand.self_pairs[p];
+    const Prepared_shape& sa = m_hand.shapes[a];
+    const Prepared_shape& sb = m_hand.shapes[b];
+    const double tolerance = m_options.contact_tolerance;
+    const double window = std::max(to, pair.clear_until + simultaneous);
+    const double speed = link_speed(sa.link, sa, window) + link_speed(sb.link, sb, window);
+    if (!(speed > 0.0)) {
+      pair.clear_until = infinity;
+      return;
+    }
+    double s = pair.clear_until;
+    std::vector<Transform3> at;
+    for (int step = 0; step < max_pair_steps && s < to; ++step) {
+      const std::vector<Transform3>& posed = s == 0.0 ? frames : (at = link_frames(m_hand, advance(m_state, m_rates, s)));
+      const double gap = (posed[sa.link] * sa.centre - posed[sb.link] * sb.centre).norm() - sa.radius - sb.radius;
+      const double sphere_step = (gap - target_gap * tolerance) / speed;
+      if (sphere_step >= to - s) {
+        s = to;
+        break;
+      }
+      const std::optional<Separation> sep = m_hand.self_separation(p, posed, infinity, m_counters);
       if (sep->distance < 0.5 * tolerance) {
-        m_pair_safe[c.pair] = -infinity;
         bool approaching = !sep->has_points || sep->distance <= 0.0;
         if (!approaching) {
           const Vector3 normal = sep->on_other - sep->on_shape;
-          const Vector3 relative = point_velocity(m_hand, frames, m_rates, sa.link, sep->on_shape) -
-                                   point_velocity(m_hand, frames, m_rates, sb.link, sep->on_other);
+          const Vector3 relative = point_velocity(m_hand, posed, m_rates, sa.link, sep->on_shape) -
+                                   point_velocity(m_hand, posed, m_rates, sb.link, sep->on_other);
           approaching = relative.dot(normal) > 1e-6 * relative.norm() * normal.norm();
         }
         if (approaching) {
-          if (m_motions[sa.link].moving) stops.push_back(sa.link);
-          if (m_motions[sb.link].moving) stops.push_back(sb.link);
+          pair.clear_until = s;
+          pair.event = s;
+          return;
         }
+        s += 0.5 * tolerance / speed;  // sliding along or leaving
         continue;
       }
       const double room = sep->distance - target_gap * tolerance;
-      m_pair_safe[c.pair] = room / c.speed;
-      const double relative = relative_step(sa, sb, frames, room, cap);
-      if (relative > m_pair_safe[c.pair]) {
-        // the relative bound holds only for these rates (a finger that stops can speed the pair
-        // up): used for this interval, not kept
-        step = std::min(step, relative);
-        m_pair_safe[c.pair] = -infinity;
-      } else {
-        step = std::min(step, m_pair_safe[c.pair]);
-      }
+      s += std::max(room / speed, relative_step(sa, sb, posed, room, to - s));
     }
-    return step;
+    pair.clear_until = std::min(s, to);  // the fail-safe: searched again from here next interval
+    if (s >= to) pair.clear_until = to;
   }
 
   // ---- the first contact of a link with the scene --------------------------------------------
@@ -493,7 +528,7 @@ class Closing {
     const Link_motion& motion = m_motions[link];
     if (!(to > from)) return infinity;
     const double tolerance = m_options.contact_tolerance;
-    const double h = motion.angular > 0.0 ? m_options.max_chord_angle / motion.angular : to - from;
+    const double h = motion.angular > 0.0 ? chord_fraction * m_options.max_chord_angle / motion.angular : to - from;
     const int per_chunk = motion.angular > 0.0 ? chords_per_chunk : 1;
     const std::vector<int>& link_shapes = m_hand.links[link].shapes;
     const Grasp_scene::Impl& scene = m_hand.scene;
@@ -505,14 +540,15 @@ class Closing {
 
     struct Active_cluster {
       const Sample_cluster* cluster;
-      int first_chord;
+      double* skip;  // in the search's cache
     };
     struct Active_shape {
       const Prepared_shape* shape;
       std::vector<Active_cluster> clusters;
       std::vector<std::uint32_t> points;  // feature points near its sweep
-      std::vector<int> point_first_chord; // per point: the first chord that may reach it
+      std::vector<double*> point_skip;    // per point: its skip in the search's cache
       std::vector<Transform3> inverse;    // object frame to shape frame, per node
+      double speed = 0.0;                 // bound on the speed of the shape's points
     };
     // the buffers live on with the thread (a closing calls this per link and event, a posture
     // closes some twenty times): no allocation, and no page faults on the large ray arrays
@@ -543,10 +579,20 @@ class Closing {
       };
       const int chords = static_cast<int>(nodes.size()) - 1;
       const double chunk_end = nodes.back();
-      auto first_chord_after = [&](double skip) {
-        int k = 0;
-        while (k < chords && nodes[k + 1] <= skip) ++k;
-        return k;
+      // the parameter before which `cluster` cannot touch, from the pose at node `k`: its sweep
+      // against the meshes' bounding boxes (free), else, inside a mesh's box, the exact distance to
+      // the scene within the chunk's reach (a miss: it cannot get there before the chunk's end)
+      auto cluster_skip = [&](const Sample_cluster& cluster, int k) {
+        const double at = nodes[k];
+        const double speed = speed_bound(motion, cluster.centre, cluster.radius, chunk_end - s);
+        const Vector3 centre = poses[k] * cluster.centre;
+        const double gap = box_gap(centre) - cluster.radius - margin;
+        if (gap > 0.0) return at + gap / speed;
+        const double travel = speed * (chunk_end - at);
+        ++m_counters.closest_point_queries;
+        const std::optional<Closest_point> nearest = scene.rays.closest_point(centre, cluster.radius + margin + travel);
+        const double clear = nearest ? nearest->distance - cluster.radius - margin : travel;
+        return clear > 0.0 ? std::min(chunk_end, at + clear / speed) : at;
       };
       double best = infinity;
       std::size_t used = 0;
@@ -581,33 +627,17 @@ class Closing {
         a.shape = &shape;
         a.clusters.clear();
         a.points.clear();
-        a.point_first_chord.clear();
+        a.point_skip.clear();
         a.inverse.clear();
         for (std::size_t c = 0; c < shape.clusters.size(); ++c) {
           const Sample_cluster& cluster = shape.clusters[c];
           double& skip = cache.cluster_skip[i][c];
           if (skip >= chunk_end) continue;
           if (skip <= s) {
-            // the cluster's sweep against the meshes' bounding boxes (free; rays are cheaper than a
-            // closest-point query per cluster): skipped until its travel could bring it there
-            const double speed = speed_bound(motion, cluster.centre, cluster.radius, chunk_end - s);
-            const Vector3 centre = poses[0] * cluster.centre;
-            const double gap = box_gap(centre) - cluster.radius - margin;
-            if (gap > 0.0) {
-              skip = s + gap / speed;
-            } else {
-              // inside a mesh's box: the exact distance to the scene, within the chunk's reach
-              // (a miss means the cluster cannot get there before the chunk's end)
-              const double travel = speed * (chunk_end - s);
-              ++m_counters.closest_point_queries;
-              const std::optional<Closest_point> nearest =
-                  scene.rays.closest_point(centre, cluster.radius + margin + travel);
-              const double clear = nearest ? nearest->distance - cluster.radius - margin : travel;
-              skip = clear > 0.0 ? std::min(chunk_end, s + clear / speed) : s;
-            }
+            skip = cluster_skip(cluster, 0);
             if (skip >= chunk_end) continue;
           }
-          a.clusters.push_back({&cluster, first_chord_after(skip)});
+          a.clusters.push_back({&cluster, &skip});
         }
         // the scene's feature points that the shape's sweep may reach: their grid cells listed once
         // for the rest of the window, each cell and each point skipped until the shape's travel
@@ -638,6 +668,7 @@ class Closing {
           return shape.mesh_rays ? 0.0 : point_distance(shape.shape->geometry, nullptr, to_shape * p, unused);
         };
         auto skip_after = [&](double d) { return d > margin ? s + (d - margin) / speed : s; };
+        a.speed = speed;
         for (std::size_t ci = 0; ci < cache.cells[i].size(); ++ci) {
           double& cell_skip = cache.cell_skip[i][ci];
           if (cell_skip >= chunk_end) continue;
@@ -655,7 +686,7 @@ class Closing {
               if (skip >= chunk_end) continue;
             }
             a.points.push_back(point);
-            a.point_first_chord.push_back(first_chord_after(skip));
+            a.point_skip.push_back(&skip);
           }
         }
         if (!a.points.empty())
@@ -675,8 +706,11 @@ class Closing {
         double found = infinity;
         for (const Active_shape& a : active) {
           const Prepared_shape& shape = *a.shape;
+          // a cluster or point whose bound ran out before this chord is bounded again from this
+          // chord's start: only those near a surface cast rays
           for (const Active_cluster& ac : a.clusters) {
-            if (ac.first_chord > k) continue;
+            if (*ac.skip >= nodes[k + 1]) continue;
+            if (k > 0 && *ac.skip <= nodes[k] && (*ac.skip = cluster_skip(*ac.cluster, k)) >= nodes[k + 1]) continue;
             for (std::size_t n = ac.cluster->begin; n < ac.cluster->end; ++n) {
               const Shape_sample& sample = shape.samples[n];
               const Vector3 here = poses[k] * sample.point;
@@ -691,10 +725,17 @@ class Closing {
           }
           // reverse rays: the feature points along the inverse motion, against the shape
           for (std::size_t q = 0; q < a.points.size(); ++q) {
-            if (a.point_first_chord[q] > k) continue;
+            double& skip = *a.point_skip[q];
+            if (skip >= nodes[k + 1]) continue;
             const std::uint32_t point = a.points[q];
             const Vector3& p = scene.feature_points[point];
             const Vector3 here = a.inverse[k] * p;
+            if (k > 0 && skip <= nodes[k]) {
+              Vector3 unused;
+              const double d = shape.mesh_rays ? 0.0 : point_distance(shape.shape->geometry, nullptr, here, unused);
+              skip = d > margin ? nodes[k] + (d - margin) / a.speed : nodes[k];
+              if (skip >= nodes[k + 1]) continue;
+            }
             const Vector3 there = a.inverse[k + 1] * p;
             ++m_counters.rays;
             if (const std::optional<double> lambda = segment_entry(shape.shape->geometry, shape.mesh_rays.get(), here, there)) {
@@ -843,7 +884,7 @@ class Closing {
   Hand_rates m_previous_rates;
   std::vector<Link_motion> m_motions;
   std::vector<Link_search> m_searches;
-  std::vector<double> m_pair_safe;  // per self pair: no contact before this (relative to the state)
+  std::vector<Pair_search> m_pairs;  // per self pair
 };
 
 // ---- validation ------------------------------------------------------------------------------
