@@ -567,6 +567,13 @@ class Closing {
     std::vector<std::pair<double, double>>& ray_chord = scratch.ray_chord;
     std::vector<std::optional<Ray_hit>>& hits = scratch.hits;
     for (double s = from; s < to;) {
+      // conservative advancement: no shape can touch before the earliest of their broad-phase
+      // bounds, so the chunk starts there (the table is checked node by node, so not with a table)
+      if (!scene.table_z) {
+        const double clear = *std::min_element(cache.shape_skip.begin(), cache.shape_skip.end());
+        if (clear >= to) break;
+        s = std::max(s, clear);
+      }
       nodes.clear();
       poses.clear();
       nodes.push_back(s);
