@@ -56,8 +56,10 @@ Link_motion link_motion(const Prepared_hand& hand, const std::vector<Transform3>
     if (i > 0) tail += (origins[i] - origins[i - 1]).norm();
   }
   // keep only revolute joints' reaches meaningful; prismatic ones are not used
+  motion.rates.assign(chain.size(), 0.0);
   for (std::size_t i = 0; i < chain.size(); ++i) {
     if (hand.hand.joints[chain[i]].type != Joint_type::revolute || rates.joints[chain[i]] == 0.0) motion.reach[i] = -1.0;
+    else motion.rates[i] = std::abs(rates.joints[chain[i]]);
   }
   return motion;
 }
@@ -65,12 +67,9 @@ Link_motion link_motion(const Prepared_hand& hand, const std::vector<Transform3>
 double speed_bound(const Link_motion& motion, const Vector3& centre, double radius, double window) {
   double speed = motion.linear;
   if (motion.angular > 0.0) {
-    double rotation = 0.0;
     // sum over revolute joints of |rate| (reach + |centre| + radius + V window); the rates sum to W
-    double largest_reach = 0.0;
-    for (double reach : motion.reach) largest_reach = std::max(largest_reach, reach);
-    rotation = motion.angular * (largest_reach + centre.norm() + radius + motion.linear * window);
-    speed += rotation;
+    speed += motion.angular * (centre.norm() + radius + motion.linear * window);
+    for (std::size_t i = 0; i < motion.rates.size(); ++i) speed += motion.rates[i] * std::max(motion.reach[i], 0.0);
   }
   return speed;
 }

@@ -43,14 +43,16 @@ struct Link_motion {
   double angular = 0.0;    ///< W: sum of |rate| of the revolute joints of the chain (rad per unit s)
   double linear = 0.0;     ///< V: sum of |rate| of the prismatic joints of the chain plus |palm rate| (mm per unit s)
   std::vector<double> reach;  ///< per chain joint: bound on the distance from its axis point to the link frame's origin
+  std::vector<double> rates;  ///< per chain joint: |rate| of a revolute joint (0 for the others)
 };
 
 /// returns the motion bounds of `link` (`frames`: the current link frames).
 Link_motion link_motion(const Prepared_hand& hand, const std::vector<Transform3>& frames, const Hand_rates& rates, int link);
 
 /// returns a bound on the speed (mm per unit s) of every point within `radius` of `centre` (link
-/// frame of `link`) during a window of length `window`: sum over revolute joints of
-/// |rate| (reach + |centre| + radius + V window) plus V.
+/// frame of `link`) during a window of length `window`: sum over revolute joints `j` of
+/// |rate_j| (reach_j + |centre| + radius + V window) plus V (a point's distance from joint j's
+/// axis is at most its distance from the axis point, the chain's rotations keep reach_j).
 double speed_bound(const Link_motion& motion, const Vector3& centre, double radius, double window);
 
 /// returns a bound on how far the straight chord between two nodes `h` apart in `s` leaves the
