@@ -25,6 +25,15 @@
 ///   by `rho (1 - cos(a / 2)) <= rho a^2 / 8` (0.031 mm at `rho` = 100 mm for the default
 ///   0.05 rad, 0.005 mm for 0.02 rad); for a chain of revolute joints of summed angle `a` the
 ///   bound is `rho_max a^2 / 8`. Prismatic and palm motions are straight rays (no chord error).
+/// * Before any ray, conservative advancement: a link's search starts where the earliest of its
+///   shapes can first come within `contact_tolerance` plus the chord bound of a surface (the
+///   distance from its bounding sphere to the scene over a bound on its points' speed, the sum
+///   over the chain's revolute joints of `|rate| (reach + |centre| + radius)`), and within a
+///   chunk every cluster of samples and every feature point is bounded again at each chord; rays
+///   are cast (chords of a quarter of `max_chord_angle`) only by those that may touch in it.
+/// * Self-contacts (pairs of non-adjacent links) by conservative advancement with FCL distances,
+///   each pair searched ahead along the current motion until its first contact, so that a pair
+///   bounds only its own links' motion.
 /// * The table `z = table_z` is handled analytically (the exact lowest point of each posed
 ///   box, capsule, sphere, cylinder or mesh), not sampled.
 /// * Each contact stops the moving point where its gap along the surface normal at the hit is
