@@ -25,6 +25,18 @@ poinsot_add_test_suite(synthesis poinsot::synthesis poinsot::io poinsot::closure
 poinsot_add_test_suite(io poinsot::io poinsot::closure poinsot::geometry nlohmann_json::nlohmann_json)
 poinsot_add_test_suite(apps nlohmann_json::nlohmann_json)
 
+# The fuzz targets (fuzz/, issue 11) replay the committed corpus fuzz/corpus/<target>/ (the
+# seeds and every input that once crashed or leaked) in this build, without libFuzzer or the
+# sanitizers: tests/fuzz/fuzz_replay_main.cpp calls each target on every file.
+foreach(target grasp_json outline_dxf outline_svg mesh_assimp mesh_binary_stl)
+  add_executable(fuzz_replay_${target} ${PROJECT_SOURCE_DIR}/fuzz/${target}_fuzz.cpp fuzz/fuzz_replay_main.cpp)
+  target_link_libraries(fuzz_replay_${target} PRIVATE poinsot::io poinsot::geometry)
+  target_include_directories(fuzz_replay_${target} PRIVATE ${PROJECT_SOURCE_DIR}/fuzz ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_features(fuzz_replay_${target} PRIVATE cxx_std_20)
+  add_test(NAME fuzz_corpus_${target} COMMAND fuzz_replay_${target} ${PROJECT_SOURCE_DIR}/fuzz/corpus/${target})
+  set_tests_properties(fuzz_corpus_${target} PROPERTIES TIMEOUT 300)
+endforeach()
+
 # The HTML viewer in a real browser (issue 15): headless Chromium opens each kind of --html
 # page (tests/viewer/check_viewer_pages.py, Python standard library only); skipped (exit 77)
 # only when Chromium is not installed.

@@ -4,6 +4,8 @@
 #include <poinsot/geometry/huge_pages.h>
 #include <poinsot/io/mesh_io.h>
 
+#include "off_check.h"
+
 #include <assimp/commonMetaData.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -21,6 +23,7 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <string_view>
 #include <tuple>
 #include <vector>
 
@@ -600,11 +603,36 @@ bool read_binary_stl(const std::string& path, std::uintmax_t size, const Mesh_lo
   return true;
 }
 
-/// returns whether `path` ends in ".stl", in any case.
-bool has_stl_extension(const std::string& path) {
+/// returns the extension of `path` in lower case (".stl").
+std::string lower_extension(const std::string& path) {
   std::string extension = std::filesystem::path(path).extension().string();
   for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return extension == ".stl";
+  return extension;
+}
+
+/// returns whether `path` ends in ".stl", in any case.
+bool has_stl_extension(const std::string& path) { return lower_extension(path) == ".stl"; }
+
+/// returns whether assimp reads `path` with its OFF importer: an ".off" extension (in any
+/// case), or an extension no importer claims and "off" as the first three bytes in any case
+/// (assimp 5.2 chooses by extension first, then by its importers' signature tests).
+bool is_read_as_off(const std::string& path) {
+  const std::string extension = lower_extension(path);
+  if (extension == ".off") return true;
+  std::ifstream in(path, std::ios::binary);
+  char first[3] = {};
+  if (!in.read(first, 3)) return false;
+  for (char& c : first) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return std::string_view(first, 3) == "off" && !Assimp::Importer().IsExtensionSupported(extension);
+}
+
+/// throws `Error` unless the OFF file `path` is one assimp reads as written (off_check.h).
+void check_off_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in && !in.eof()) throw Error(path + ": cannot read");
+  check_off_text(path, text.view());
 }
 
 }  // namespace
@@ -621,6 +649,7 @@ Loaded_mesh load_mesh(const std::string& path, const Mesh_load_options& options)
   }
   const std::uintmax_t size = std::filesystem::file_size(path, code);
   check_declared_counts(path, size);
+  if (is_read_as_off(path)) check_off_file(path);
   Read_mesh read;
   if (!(has_stl_extension(path) && read_binary_stl(path, size, options, read))) {
     read = Read_mesh{};

@@ -218,6 +218,89 @@ TEST(MeshIo, MalformedPlyHeadersAreRefusedBeforeAssimpReadsThem) {
   }
 }
 
+std::string bytes_of_hex(const std::string& hex) {
+  std::string bytes;
+  for (std::size_t i = 0; i + 1 < hex.size(); i += 2) bytes += static_cast<char>(std::stoi(hex.substr(i, 2), nullptr, 16));
+  return bytes;
+}
+
+/// The OFF file found by fuzz_mesh_assimp (issue 11; fuzz/corpus/mesh_assimp/found-off-face-line
+/// without its first byte, the fuzz target's format selector): a cube's header and vertices,
+/// then face lines starting with non-digit bytes and text from an STL file. assimp 5.2's OFF
+/// importer died of SIGSEGV on it (it ran past its face array).
+const std::string fuzzed_off = bytes_of_hex(
+    "4f46460a38203620300a30203020300a31203020300a31203120300a30203120300a30203020310a31203020310a31"
+    "203120310a30203120310ac3df3020332032203120370a342030203120203120300a7665727465782031203020300a65"
+    "6e646c6f6f700a656e6466616365740a6661636574206e6f726d616c2030203020300a6f757465b172206c6f6f700a76"
+    "65616c2030203020300a6f75746572206c6f6f700a7665727465782030203020300a7665727465782030203020310a76"
+    "65727465782030203120300a656e646c6f6f700a656e6466616365740a656e64736f6c6964203520340a3420313b3220"
+    "3620350a3420322033203620360a3420132030203420370a");
+
+TEST(MeshIo, MalformedOffBodiesAreRefusedBeforeAssimpReadsThem) {
+  const std::string fuzzed = temporary_path("fuzzed.off");
+  write_text(fuzzed, fuzzed_off);
+  expect_one_line_error(fuzzed, "OFF line 11: face 0 does not start with its number of corners: '??0 3 2 1 7'");
+  // the same cube with good faces loads: a closed box of 12 triangles
+  const std::string cube_head = "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n";
+  const std::string cube_faces = "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n";
+  const std::string cube = temporary_path("cube.off");
+  write_text(cube, "# a unit cube\n" + cube_head + cube_faces + "# end\n");
+  const Loaded_mesh loaded = load_mesh(cube);
+  EXPECT_EQ(loaded.mesh.size(), 12u);
+  EXPECT_EQ(loaded.report.boundary_edges, 0u);
+  EXPECT_NEAR(loaded.volume, 1.0, 1e-12);
+  // every other way an OFF body lies, each with its line (a comment line and the header count)
+  const std::string five_faces = cube_faces.substr(0, cube_faces.rfind("4 3"));
+  for (const auto& [text, fragment] : std::vector<std::pair<std::string, std::string>>{
+           {"# only a comment\n", "OFF file has no header"},
+           {"8 6 0\n0 0 0\n", "OFF line 1: no OFF header"},
+           {"4OFF\n8 6 0\n", "OFF line 1: header '4OFF' is not read"},
+           {"OFF\n8 6\n", "OFF line 2: expected the vertex, face and edge counts"},
+           {"OFF\n8 6 0 9\n", "OFF line 2: expected the vertex, face and edge counts"},
+           {"OFF\n4294967304 6 0\n", "4294967304"},  // 2^32 + 8: assimp would read 8
+           {"OFF\n0 6 0\n", "OFF line 2: the header declares no vertices"},
+           {"OFF\n8 0 0\n", "OFF line 2: the header declares no faces"},
+           {cube_head + five_faces, "OFF line 15: the file ends after 5 of the 6 faces the header declares (line 2)"},
+           {"OFF\n9 6 0\n" + cube_head.substr(10) + cube_faces, "OFF line 16: the file ends after 5 of the 6 faces"},
+           {"OFF\n9 6 0\n0 0 0\n", "OFF line 3: the file ends after 1 of the 9 vertices the header declares (line 2)"},
+           {cube_head.substr(0, 16) + "\n1 0 0 \n" + cube_head.substr(22) + cube_faces, ""},  // a trailing space is fine
+           {cube_head.substr(0, 16) + "1 x 0\n" + cube_head.substr(22) + cube_faces,
+            "OFF line 4: vertex 1 does not start with three decimal coordinates: '1 x 0'"},
+           {cube_head.substr(0, 16) + "1,5 0 0\n" + cube_head.substr(22) + cube_faces, "vertex 1 does not start"},
+           {cube_head.substr(0, 16) + "   \n" + cube_head.substr(16) + cube_faces, "OFF line 4: vertex 1 does not"},
+           {cube_head + "# a comment among the faces\n" + cube_faces, "OFF line 11: face 0 does not start"},
+           {cube_head + "0\n" + cube_faces, "OFF line 11: face 0 has 0 corners"},
+           {cube_head + "10 0 1 2 3 4 5 6 7 0 1\n" + cube_faces, "face 0 has 10 corners (assimp 5.2 reads faces of 1 to 9"},
+           {cube_head + "4 0 3 2\n" + cube_faces, "OFF line 11: face 0 declares 4 corners but lists 3 words"},
+           {cube_head + "4 0 3 2 8\n" + cube_faces, "face 0 corner 4 is vertex 8 but the header declares 8 vertices"},
+           {cube_head + "4 0 +3 2 1\n" + cube_faces, "face 0 corner 2 '+3' is not a vertex index"},
+           {cube_head + "4 0 3 2 1 red\n" + cube_faces, "face 0 has 'red' after its 4 corners"},
+           {cube_head + "4 0 3 2 1 0.5 0.5 0.5 # grey\n" + cube_faces.substr(10), ""},  // a colour and a comment
+           {cube_head + cube_faces + "3 0 1 2\n", "OFF line 17: more lines than the 8 vertices and 6 faces"},
+           {cube_head + cube_faces.substr(0, 10) + "4 4 5 \x01" "6 7\n", "OFF line 12: control character (byte 1) at byte 7"},
+           {"OFF\r\n8 6 0\r\n" + cube_head.substr(10) + "4 0 3 2 1\r" + cube_faces.substr(10, 19) +
+                "\r\n3 9 1 2\n3 0 1 2\n3 0 1 2\n",
+            "OFF line 14: face 3 corner 1 is vertex 9"},
+           {cube_head + std::string(4096, ' ') + "\n" + cube_faces, "OFF line 11 is 4096 bytes long"}}) {
+    const std::string file = temporary_path("body.off");
+    write_text(file, text);
+    if (fragment.empty()) {
+      EXPECT_EQ(load_mesh(file).mesh.size(), 12u) << text;
+    } else {
+      expect_one_line_error(file, fragment);
+    }
+  }
+  // an OFF file under another name is checked when assimp would read it as OFF: an extension
+  // no importer claims and "off" as the first three bytes
+  const std::string other_name = temporary_path("fuzzed.mesh_of_unknown_kind");
+  write_text(other_name, fuzzed_off);
+  expect_one_line_error(other_name, "OFF line 11: face 0 does not start");
+  // every OFF file assimp ships passes the check or fails it with a line (invalid.off: its
+  // counts line has two counts)
+  for (const std::string file : {"OFF/Cube.off", "OFF/Wuson.off"}) EXPECT_GT(load_mesh(models + "/" + file).mesh.size(), 0u);
+  expect_one_line_error(models + "/OFF/invalid.off", "OFF line 2: expected the vertex, face and edge counts");
+}
+
 bool warns(const Loaded_mesh& loaded, const std::string& fragment) {
   for (const std::string& w : loaded.report.warnings)
     if (w.find(fragment) != std::string::npos) return true;
@@ -519,6 +602,15 @@ TEST(ContactsCommand, BadInputExitsTwoWithOneLineAndNoFile) {
     EXPECT_TRUE(r.out.empty());
     EXPECT_FALSE(std::filesystem::exists(out));
   }
+  // the OFF file fuzz_mesh_assimp found (a SIGSEGV inside assimp before the OFF check)
+  const std::string fuzzed = temporary_path("fuzzed_face_line.off");
+  write_text(fuzzed, fuzzed_off);
+  const Command_result off = run_poinsot("contacts " + fuzzed + " --count 10 --out " + out);
+  EXPECT_EQ(off.status, 2);
+  EXPECT_EQ(off.err, "poinsot: error: " + fuzzed +
+                         ": OFF line 11: face 0 does not start with its number of corners: '??0 3 2 1 7'\n");
+  EXPECT_TRUE(off.out.empty());
+  EXPECT_FALSE(std::filesystem::exists(out));
   const Command_result bad_kind = run_poinsot("contacts " + models + "/OFF/Cube.off --kind five-ray");
   EXPECT_EQ(bad_kind.status, 2);
   const Command_result bad_out = run_poinsot("contacts " + models + "/OFF/Cube.off --out " + temporary_path("x.obj"));

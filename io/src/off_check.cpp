@@ -1,0 +1,222 @@
+/// The check of an OFF file before assimp reads it (off_check.h).
+
+#include "off_check.h"
+
+#include <poinsot/geometry/error.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace poinsot {
+namespace {
+
+/// One line of the file without its line end, with its number (1-based, as an editor counts:
+/// "\r\n", "\n" and a lone "\r" each end a line).
+struct Off_line {
+  std::string_view text;
+  std::size_t number;
+};
+
+/// sets `words` to the words of `text` (separated by spaces and tabs, as assimp's SkipSpaces
+/// does); one vector for every line, so that a big file costs no allocation per line.
+void split_words(std::string_view text, std::vector<std::string_view>& words) {
+  words.clear();
+  std::size_t i = 0;
+  while (i < text.size()) {
+    while (i < text.size() && (text[i] == ' ' || text[i] == '\t')) ++i;
+    const std::size_t start = i;
+    while (i < text.size() && text[i] != ' ' && text[i] != '\t') ++i;
+    if (i > start) words.push_back(text.substr(start, i - start));
+  }
+}
+
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+/// returns whether `word` is a decimal number `[+-]digits[.digits][e[+-]digits]` (or `.5`,
+/// `5.`): what assimp's fast_atoreal_move reads whole.
+bool is_decimal(std::string_view word) {
+  std::size_t i = 0;
+  if (i < word.size() && (word[i] == '+' || word[i] == '-')) ++i;
+  std::size_t digits = 0;
+  for (; i < word.size() && is_digit(word[i]); ++i) ++digits;
+  if (i < word.size() && word[i] == '.')
+    for (++i; i < word.size() && is_digit(word[i]); ++i) ++digits;
+  if (digits == 0) return false;
+  if (i < word.size() && (word[i] == 'e' || word[i] == 'E')) {
+    ++i;
+    if (i < word.size() && (word[i] == '+' || word[i] == '-')) ++i;
+    std::size_t exponent_digits = 0;
+    for (; i < word.size() && is_digit(word[i]); ++i) ++exponent_digits;
+    if (exponent_digits == 0) return false;
+  }
+  return i == word.size();
+}
+
+/// returns the value of `word` when it is digits only and below 2^32 (assimp's strtoul10
+/// reads digits only and wraps around above), or -1.
+std::int64_t count_of(std::string_view word) {
+  if (word.empty() || word.size() > 10) return -1;
+  std::int64_t value = 0;
+  for (const char c : word) {
+    if (!is_digit(c)) return -1;
+    value = 10 * value + (c - '0');
+  }
+  return value <= UINT32_MAX ? value : -1;
+}
+
+bool is_comment(std::string_view word) { return !word.empty() && word[0] == '#'; }
+
+/// returns whether `line` holds nothing but spaces, tabs and a comment.
+bool is_blank_or_comment(std::string_view line) {
+  const std::size_t first = line.find_first_not_of(" \t");
+  return first == std::string_view::npos || line[first] == '#';
+}
+
+/// returns the start of `line` for a message: at most 60 bytes, bytes outside printable
+/// ASCII as '?'.
+std::string shown(std::string_view line) {
+  std::string text;
+  for (const char c : line.substr(0, 60)) {
+    const auto byte = static_cast<unsigned char>(c);
+    text += byte < 0x20 || byte >= 0x7f ? '?' : c;
+  }
+  return text + (line.size() > 60 ? "..." : "");
+}
+
+/// returns the lines of `text`, empty ones left out (assimp's GetNextLine skips runs of line
+/// ends).
+std::vector<Off_line> lines_of(std::string_view text) {
+  std::vector<Off_line> lines;
+  std::size_t number = 1;
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t start = i;
+    while (i < text.size() && text[i] != '\n' && text[i] != '\r') ++i;
+    if (i > start) lines.push_back({text.substr(start, i - start), number});
+    if (i < text.size()) {
+      if (text[i] == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
+      ++i;
+      ++number;
+    }
+  }
+  return lines;
+}
+
+/// throws `Error` when `line` holds a control character other than tab, or is too long for
+/// assimp's line buffer.
+void check_bytes(const std::string& path, const Off_line& line) {
+  for (std::size_t i = 0; i < line.text.size(); ++i) {
+    const auto byte = static_cast<unsigned char>(line.text[i]);
+    if ((byte < 0x20 && byte != '\t') || byte == 0x7f)
+      throw Error(path + ": OFF line " + std::to_string(line.number) + ": control character (byte " +
+                  std::to_string(byte) + ") at byte " + std::to_string(i + 1) + " of the line");
+  }
+  if (line.text.size() >= 4096)
+    throw Error(path + ": OFF line " + std::to_string(line.number) + " is " + std::to_string(line.text.size()) +
+                " bytes long (at most 4095: assimp's line buffer)");
+}
+
+/// returns whether `word` is an OFF header assimp reads as a plain surface: [ST][C][N]OFF.
+bool is_surface_header(std::string_view word) {
+  if (word.substr(0, 2) == "ST") word.remove_prefix(2);
+  if (word.substr(0, 1) == "C") word.remove_prefix(1);
+  if (word.substr(0, 1) == "N") word.remove_prefix(1);
+  return word == "OFF";
+}
+
+}  // namespace
+
+void check_off_text(const std::string& path, std::string_view text) {
+  const std::vector<Off_line> lines = lines_of(text);
+  auto fail = [&](std::size_t number, const std::string& what) {
+    throw Error(path + ": OFF line " + std::to_string(number) + ": " + what);
+  };
+  // every line is looked at once, in order, so the first problem in the file is the one named
+  std::size_t next = 0;
+  auto visit = [&](std::size_t index) -> const Off_line& {
+    check_bytes(path, lines[index]);
+    return lines[index];
+  };
+  auto skip_blank_and_comments = [&] {
+    while (next < lines.size() && is_blank_or_comment(visit(next).text)) ++next;
+  };
+  const std::size_t last_line = lines.empty() ? 1 : lines.back().number;
+  // the header, then the counts on its line or on the next line with words
+  skip_blank_and_comments();
+  if (next == lines.size()) throw Error(path + ": OFF file has no header (only blank or comment lines)");
+  std::vector<std::string_view> words;
+  split_words(visit(next).text, words);
+  const std::string_view header = words[0];
+  if (!is_surface_header(header)) {
+    if (header.find("OFF") != std::string_view::npos)
+      fail(lines[next].number, "header '" + shown(header) + "' is not read (4OFF and nOFF are not supported)");
+    fail(lines[next].number, "no OFF header (OFF, COFF, NOFF, CNOFF, STOFF...): '" + shown(lines[next].text) + "'");
+  }
+  words.erase(words.begin());
+  std::size_t counts_line = lines[next].number;
+  ++next;
+  if (words.empty() || is_comment(words[0])) {
+    skip_blank_and_comments();
+    if (next == lines.size()) fail(counts_line, "no vertex, face and edge counts after the header");
+    split_words(visit(next).text, words);
+    counts_line = lines[next].number;
+    ++next;
+  }
+  const bool three_counts = (words.size() == 3 || (words.size() > 3 && is_comment(words[3]))) &&
+                            count_of(words[0]) >= 0 && count_of(words[1]) >= 0 && count_of(words[2]) >= 0;
+  if (!three_counts)
+    fail(counts_line, "expected the vertex, face and edge counts (three whole numbers below 2^32): '" +
+                          shown(lines[next - 1].text) + "'");
+  const std::int64_t vertices = count_of(words[0]);
+  const std::int64_t faces = count_of(words[1]);
+  if (vertices == 0) fail(counts_line, "the header declares no vertices");
+  if (faces == 0) fail(counts_line, "the header declares no faces");
+  // assimp reads the vertices from the first line after the counts that has words and is not
+  // a comment, then one line per vertex and per face whatever they hold
+  skip_blank_and_comments();
+  for (std::int64_t v = 0; v < vertices; ++v, ++next) {
+    if (next == lines.size())
+      fail(last_line, "the file ends after " + std::to_string(v) + " of the " + std::to_string(vertices) +
+                          " vertices the header declares (line " + std::to_string(counts_line) + ")");
+    const Off_line& line = visit(next);
+    split_words(line.text, words);
+    if (words.size() < 3 || !is_decimal(words[0]) || !is_decimal(words[1]) || !is_decimal(words[2]))
+      fail(line.number, "vertex " + std::to_string(v) + " does not start with three decimal coordinates: '" +
+                            shown(line.text) + "'");
+  }
+  for (std::int64_t f = 0; f < faces; ++f, ++next) {
+    if (next == lines.size())
+      fail(last_line, "the file ends after " + std::to_string(f) + " of the " + std::to_string(faces) +
+                          " faces the header declares (line " + std::to_string(counts_line) + ")");
+    const Off_line& line = visit(next);
+    split_words(line.text, words);
+    const std::string face = "face " + std::to_string(f);
+    const std::int64_t corners = words.empty() ? -1 : count_of(words[0]);
+    if (corners < 0)
+      fail(line.number, face + " does not start with its number of corners: '" + shown(line.text) + "'");
+    if (corners == 0 || corners > 9)
+      fail(line.number, face + " has " + std::to_string(corners) +
+                            " corners (assimp 5.2 reads faces of 1 to 9 corners and drops others)");
+    if (words.size() < static_cast<std::size_t>(corners) + 1)
+      fail(line.number, face + " declares " + std::to_string(corners) + " corners but lists " +
+                            std::to_string(words.size() - 1) + " words: '" + shown(line.text) + "'");
+    for (std::int64_t k = 1; k <= corners; ++k) {
+      const std::int64_t index = count_of(words[k]);
+      if (index < 0) fail(line.number, face + " corner " + std::to_string(k) + " '" + shown(words[k]) +
+                                           "' is not a vertex index (digits only)");
+      if (index >= vertices)
+        fail(line.number, face + " corner " + std::to_string(k) + " is vertex " + std::to_string(index) +
+                              " but the header declares " + std::to_string(vertices) + " vertices");
+    }
+    for (std::size_t k = corners + 1; k < words.size() && !is_comment(words[k]); ++k)
+      if (!is_decimal(words[k]))
+        fail(line.number, face + " has '" + shown(words[k]) + "' after its " + std::to_string(corners) +
+                              " corners (only numbers, a colour, or a # comment may follow)");
+  }
+  for (; next < lines.size(); ++next)
+    if (!is_blank_or_comment(visit(next).text))
+      fail(lines[next].number, "more lines than the " + std::to_string(vertices) + " vertices and " +
+                                   std::to_string(faces) + " faces the header declares (line " +
+                                   std::to_string(counts_line) + "): '" + shown(lines[next].text) + "'");
+}
+
+}  // namespace poinsot
