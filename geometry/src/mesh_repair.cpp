@@ -11,6 +11,7 @@
 #include <poinsot/geometry/mesh_repair.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/exceptions.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Surface_mesh.h>
@@ -373,14 +374,22 @@ bool same_cycle(const Surface_mesh& sm, Surface_mesh::Face_index face, const Mes
 /// turns the whole closed, consistently oriented mesh so that it bounds a volume (CGAL's
 /// `orient_to_bound_a_volume`, exact predicates: nested shells bound the volume between
 /// them). Returns false, changing nothing, when the mesh is not a polygon mesh (a
-/// non-manifold vertex).
+/// non-manifold vertex) or breaks CGAL's preconditions: zero-area triangles, a surface that
+/// intersects itself (two flat shells wound both ways tripped CGAL's coplanarity assertion
+/// in `is_outward_oriented`: found by fuzz_mesh_binary_stl, issue 11), or a CGAL assertion
+/// (a mesh too big for the self-intersection test).
 bool orient_mesh_to_bound_a_volume(Triangle_mesh& mesh, const Edge_adjacency& edges, Mesh_report& report) {
+  if (report.degenerate_triangles > 0 || report.self_intersecting.value_or(false)) return false;
   if (has_non_manifold_vertex(mesh, edges)) return false;
   const std::vector<Point_3> points = points_of(mesh);
   Surface_mesh sm;
   PMP::polygon_soup_to_polygon_mesh(points, polygons_of(mesh), sm);
   if (sm.number_of_faces() != mesh.triangles.size()) return false;
-  PMP::orient_to_bound_a_volume(sm);
+  try {
+    PMP::orient_to_bound_a_volume(sm);
+  } catch (const CGAL::Failure_exception&) {
+    return false;
+  }
   for (std::uint32_t i = 0; i < mesh.triangles.size(); ++i)
     if (!same_cycle(sm, Surface_mesh::Face_index(i), mesh.triangles[i], points)) flip(mesh.triangles[i], report);
   return true;
@@ -648,14 +657,15 @@ Loaded_mesh prepare_mesh(Triangle_mesh mesh, const Mesh_repair_options& options,
   Components components = find_components(edges, report);
   seconds.edges = seconds_since(start);
 
+  // the self-intersection test first: orienting a closed mesh as a whole needs its answer
+  start = Clock::now();
+  check_self_intersections(mesh, options, report);
+  seconds.self_intersection = seconds_since(start);
+
   start = Clock::now();
   orient_consistently(mesh, edges, options.fix_orientation, components, report);
   orient_outward(mesh, edges, components, options.fix_orientation, report);
   seconds.orientation = seconds_since(start);
-
-  start = Clock::now();
-  check_self_intersections(mesh, options, report);
-  seconds.self_intersection = seconds_since(start);
   warn_about_counted_defects(options.fix_orientation, report);
 
   start = Clock::now();

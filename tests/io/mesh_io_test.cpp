@@ -301,6 +301,33 @@ TEST(MeshIo, MalformedOffBodiesAreRefusedBeforeAssimpReadsThem) {
   expect_one_line_error(models + "/OFF/invalid.off", "OFF line 2: expected the vertex, face and edge counts");
 }
 
+bool warns(const Loaded_mesh& loaded, const std::string& fragment);
+
+TEST(MeshIo, FlatClosedShellsThatIntersectAreOrientedPartByPart) {
+  // Found by fuzz_mesh_binary_stl (issue 11; fuzz/corpus/mesh_binary_stl/
+  // found-flat-shells-cgal-assertion): a binary STL of 6 records, coordinates about 1e-19,
+  // that is two flat closed shells (each two triangles back to back) after the 2 triangles
+  // with a repeated vertex go. Orienting the whole closed mesh with CGAL's
+  // orient_to_bound_a_volume broke its precondition (no self-intersection) and tripped its
+  // coplanarity assertion (an abort where CGAL's assertions are on); such a mesh is now
+  // oriented part by part.
+  const std::string body = bytes_of_hex(
+      "2020202020202020202020202020202020202020202020202020202020202020202020202020202020202020202020202027"
+      "202020202020202020202020202020020000000000000000000000000000002000c07f00000000000000000000803f000000"
+      "0000000000000000000000803f00000020202020202020202020202020202020200000000000000000000000000000000000"
+      "0000000000202020202020202020202020202020202020202020202020202020202020202020202020202020202020202027"
+      "202020202020202020202020202020020000000000000000000000000000002000c07f00000000000000000000803f000000"
+      "0000000000000000000000803f00000020202020202020202020202020202020200000000000000000000000000000000000");
+  const std::string file = temporary_path("flat_shells.stl");
+  write_text(file, std::string(80, ' ') + bytes_of_hex("06000000") + body);
+  const Loaded_mesh loaded = load_mesh(file);
+  EXPECT_EQ(loaded.mesh.size(), 4u);
+  EXPECT_TRUE(loaded.report.closed);
+  EXPECT_EQ(loaded.report.self_intersecting, std::optional<bool>(true));
+  EXPECT_TRUE(warns(loaded, "surface intersects itself"));
+  EXPECT_EQ(loaded.volume, 0.0);
+}
+
 bool warns(const Loaded_mesh& loaded, const std::string& fragment) {
   for (const std::string& w : loaded.report.warnings)
     if (w.find(fragment) != std::string::npos) return true;
