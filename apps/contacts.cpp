@@ -362,10 +362,8 @@ const Command_registration registration{
       auto args = std::make_shared<Contacts_arguments>();
       command.add_option("mesh", args->mesh, "mesh file (OBJ, STL, PLY, OFF, glTF/GLB, ...)")->required();
       command.footer(
-          "Meshes: closed parts are turned outward. An open mesh, or an open part of one, keeps its file's "
-          "winding: its inward side, where the contact normals point, is the side from which its triangles' "
-          "corners turn clockwise (a warning says when parts are wound against each other). Output "
-          "\"triangle\" numbers are the file's own faces (a polygon's triangles share its number).");
+          std::string(open_mesh_winding_note) +
+          " Output \"triangle\" numbers are the file's own faces (a polygon's triangles share its number).");
       command.add_option("--kind", args->kind, "three-ray, four-ray or antipodal")->capture_default_str();
       command.add_option("--count", args->count, "trials (candidates proposed), 1 to 1e9")->check(integer_range<long long>(1, 1000000000))->capture_default_str();
       command.add_option("--mu", args->mu, "Coulomb friction coefficient")->capture_default_str();

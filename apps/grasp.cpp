@@ -317,6 +317,7 @@ const Command_registration registration{
       command.add_option("--closing", args->closing, "rays (Embree) or advancement (FCL conservative advancement, the baseline)")
           ->capture_default_str();
       command.add_flag("--no-self-intersection-check", args->no_self_check, "skip the meshes' self-intersection test");
+      command.footer(open_mesh_winding_note);
       return [args] { return run_grasp(*args); };
     }};
 

@@ -24,6 +24,13 @@ namespace poinsot::apps {
 /// The most worker threads a command starts (more would only exhaust memory: TBB arenas).
 inline constexpr int max_threads = 256;
 
+/// The --help note of every command that reads meshes on which side of an open mesh is its
+/// inside (issue 11; io/mesh_io.h, README "Meshes").
+inline constexpr const char* open_mesh_winding_note =
+    "Meshes: closed parts are turned outward. An open mesh, or an open part of one, keeps its file's "
+    "winding: its inward side, where the contact normals point, is the side from which its triangles' "
+    "corners turn clockwise (a warning says when parts are wound against each other).";
+
 /// returns a validator accepting decimal integers of type `T` in [low, high].
 template <class T>
 CLI::Validator integer_range(T low, T high) {

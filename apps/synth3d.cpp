@@ -509,7 +509,8 @@ const Command_registration registration{
           "the canonical order that Q1 is computed in). Contact \"triangle\" numbers are the file's own faces; "
           "\"barycentric\" are the weights of the corners of the loaded triangle \"mesh_triangle\". A fixture whose "
           "surface leaves a motion free for every frictionless contact (a sphere, a surface of revolution) is "
-          "answered with exit 3 and the motion, before any search.");
+          "answered with exit 3 and the motion, before any search. " +
+          std::string(open_mesh_winding_note));
       return [args] { return run_synth3d(*args); };
     }};
 

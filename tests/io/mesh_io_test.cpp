@@ -615,6 +615,18 @@ TEST(BenchMeshCommand, PrintsTheStagesAndComparesWholeProcesses) {
   EXPECT_NE(r.out.find("| Wuson.off | this |"), std::string::npos) << r.out;
 }
 
+TEST(MeshCommands, HelpSaysWhichSideOfAnOpenMeshIsInside) {
+  // issue 11: the inward side of an open mesh is its file's winding, said in every mesh
+  // command's --help
+  for (const std::string command : {"contacts", "synth3d", "grasp"}) {
+    const Command_result help = run_poinsot(command + " --help");
+    EXPECT_EQ(help.status, 0) << command;
+    EXPECT_NE(help.out.find("An open mesh, or an open part of one, keeps its file's winding"), std::string::npos)
+        << command << ": " << help.out;
+    EXPECT_NE(help.out.find("corners turn clockwise"), std::string::npos) << command;
+  }
+}
+
 TEST(ContactsCommand, BadInputExitsTwoWithOneLineAndNoFile) {
   const std::string out = temporary_path("never.glb");
   std::filesystem::remove(out);
