@@ -627,12 +627,11 @@ bool is_read_as_off(const std::string& path) {
 }
 
 /// throws `Error` unless the OFF file `path` is one assimp reads as written (off_check.h).
-void check_off_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in && !in.eof()) throw Error(path + ": cannot read");
-  check_off_text(path, text.view());
+void check_off_file(const std::string& path, std::uintmax_t size) {
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
+  std::string text(size, '\0');
+  if (!file || std::fread(text.data(), 1, size, file.get()) != size) throw Error(path + ": cannot read the file");
+  check_off_text(path, text);
 }
 
 }  // namespace
@@ -648,8 +647,10 @@ Loaded_mesh load_mesh(const std::string& path, const Mesh_load_options& options)
     if (probe.peek() == std::ifstream::traits_type::eof()) throw Error(path + ": empty file");
   }
   const std::uintmax_t size = std::filesystem::file_size(path, code);
+  const auto checks_start = Clock::now();  // the text checks are part of the import time
   check_declared_counts(path, size);
-  if (is_read_as_off(path)) check_off_file(path);
+  if (is_read_as_off(path)) check_off_file(path, size);
+  const double checks_seconds = seconds_since(checks_start);
   Read_mesh read;
   if (!(has_stl_extension(path) && read_binary_stl(path, size, options, read))) {
     read = Read_mesh{};
@@ -669,7 +670,7 @@ Loaded_mesh load_mesh(const std::string& path, const Mesh_load_options& options)
     for (const std::uint32_t index : loaded.source_triangle) loaded.triangle_part.push_back(read.triangle_part[index]);
   }
   for (std::uint32_t& index : loaded.source_triangle) index = read.source_face[index];
-  loaded.seconds.import = read.seconds.import;
+  loaded.seconds.import = checks_seconds + read.seconds.import;
   loaded.seconds.weld = read.seconds.weld;
   loaded.report.ignored_primitives = read.ignored;
   if (read.ignored > 0)

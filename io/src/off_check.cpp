@@ -83,37 +83,65 @@ std::string shown(std::string_view line) {
   return text + (line.size() > 60 ? "..." : "");
 }
 
-/// returns the lines of `text`, empty ones left out (assimp's GetNextLine skips runs of line
-/// ends).
-std::vector<Off_line> lines_of(std::string_view text) {
-  std::vector<Off_line> lines;
-  std::size_t number = 1;
-  for (std::size_t i = 0; i < text.size();) {
-    const std::size_t start = i;
-    while (i < text.size() && text[i] != '\n' && text[i] != '\r') ++i;
-    if (i > start) lines.push_back({text.substr(start, i - start), number});
-    if (i < text.size()) {
-      if (text[i] == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
-      ++i;
-      ++number;
-    }
-  }
-  return lines;
-}
+/// The lines of an OFF file, one at a time and checked as they come (so that the first
+/// problem in the file is the one named), empty ones left out: assimp's GetNextLine skips runs
+/// of line ends.
+class Off_lines {
+ public:
+  Off_lines(const std::string& path, std::string_view text) : m_path(path), m_text(text) {}
 
-/// throws `Error` when `line` holds a control character other than tab, or is too long for
-/// assimp's line buffer.
-void check_bytes(const std::string& path, const Off_line& line) {
-  for (std::size_t i = 0; i < line.text.size(); ++i) {
-    const auto byte = static_cast<unsigned char>(line.text[i]);
-    if ((byte < 0x20 && byte != '\t') || byte == 0x7f)
-      throw Error(path + ": OFF line " + std::to_string(line.number) + ": control character (byte " +
-                  std::to_string(byte) + ") at byte " + std::to_string(i + 1) + " of the line");
+  /// moves to the next line that is not empty; returns false at the end of the file.
+  bool next() {
+    while (m_position < m_text.size()) {
+      const std::size_t start = m_position;
+      while (m_position < m_text.size() && m_text[m_position] != '\n' && m_text[m_position] != '\r') ++m_position;
+      const std::size_t end = m_position;
+      const std::size_t number = m_number;
+      if (m_position < m_text.size()) {
+        if (m_text[m_position] == '\r' && m_position + 1 < m_text.size() && m_text[m_position + 1] == '\n') ++m_position;
+        ++m_position;
+        ++m_number;
+      }
+      if (end > start) {
+        m_line = {m_text.substr(start, end - start), number};
+        check_bytes();
+        return true;
+      }
+    }
+    return false;
   }
-  if (line.text.size() >= 4096)
-    throw Error(path + ": OFF line " + std::to_string(line.number) + " is " + std::to_string(line.text.size()) +
-                " bytes long (at most 4095: assimp's line buffer)");
-}
+
+  /// moves to the next line that has words and is not a comment; returns false at the end.
+  bool next_with_words() {
+    while (next())
+      if (!is_blank_or_comment(m_line.text)) return true;
+    return false;
+  }
+
+  /// the line moved to last.
+  const Off_line& line() const { return m_line; }
+
+ private:
+  /// throws `Error` when the line holds a control character other than tab, or is too long
+  /// for assimp's line buffer.
+  void check_bytes() const {
+    for (std::size_t i = 0; i < m_line.text.size(); ++i) {
+      const auto byte = static_cast<unsigned char>(m_line.text[i]);
+      if ((byte < 0x20 && byte != '\t') || byte == 0x7f)
+        throw Error(m_path + ": OFF line " + std::to_string(m_line.number) + ": control character (byte " +
+                    std::to_string(byte) + ") at byte " + std::to_string(i + 1) + " of the line");
+    }
+    if (m_line.text.size() >= 4096)
+      throw Error(m_path + ": OFF line " + std::to_string(m_line.number) + " is " +
+                  std::to_string(m_line.text.size()) + " bytes long (at most 4095: assimp's line buffer)");
+  }
+
+  const std::string& m_path;
+  std::string_view m_text;
+  std::size_t m_position = 0;
+  std::size_t m_number = 1;
+  Off_line m_line{{}, 0};
+};
 
 /// returns whether `word` is an OFF header assimp reads as a plain surface: [ST][C][N]OFF.
 bool is_surface_header(std::string_view word) {
@@ -126,97 +154,81 @@ bool is_surface_header(std::string_view word) {
 }  // namespace
 
 void check_off_text(const std::string& path, std::string_view text) {
-  const std::vector<Off_line> lines = lines_of(text);
   auto fail = [&](std::size_t number, const std::string& what) {
     throw Error(path + ": OFF line " + std::to_string(number) + ": " + what);
   };
-  // every line is looked at once, in order, so the first problem in the file is the one named
-  std::size_t next = 0;
-  auto visit = [&](std::size_t index) -> const Off_line& {
-    check_bytes(path, lines[index]);
-    return lines[index];
-  };
-  auto skip_blank_and_comments = [&] {
-    while (next < lines.size() && is_blank_or_comment(visit(next).text)) ++next;
-  };
-  const std::size_t last_line = lines.empty() ? 1 : lines.back().number;
-  // the header, then the counts on its line or on the next line with words
-  skip_blank_and_comments();
-  if (next == lines.size()) throw Error(path + ": OFF file has no header (only blank or comment lines)");
+  Off_lines lines(path, text);
   std::vector<std::string_view> words;
-  split_words(visit(next).text, words);
+  // the header, then the counts on its line or on the next line with words
+  if (!lines.next_with_words()) throw Error(path + ": OFF file has no header (only blank or comment lines)");
+  split_words(lines.line().text, words);
   const std::string_view header = words[0];
   if (!is_surface_header(header)) {
     if (header.find("OFF") != std::string_view::npos)
-      fail(lines[next].number, "header '" + shown(header) + "' is not read (4OFF and nOFF are not supported)");
-    fail(lines[next].number, "no OFF header (OFF, COFF, NOFF, CNOFF, STOFF...): '" + shown(lines[next].text) + "'");
+      fail(lines.line().number, "header '" + shown(header) + "' is not read (4OFF and nOFF are not supported)");
+    fail(lines.line().number, "no OFF header (OFF, COFF, NOFF, CNOFF, STOFF...): '" + shown(lines.line().text) + "'");
   }
   words.erase(words.begin());
-  std::size_t counts_line = lines[next].number;
-  ++next;
   if (words.empty() || is_comment(words[0])) {
-    skip_blank_and_comments();
-    if (next == lines.size()) fail(counts_line, "no vertex, face and edge counts after the header");
-    split_words(visit(next).text, words);
-    counts_line = lines[next].number;
-    ++next;
+    const std::size_t header_line = lines.line().number;
+    if (!lines.next_with_words()) fail(header_line, "no vertex, face and edge counts after the header");
+    split_words(lines.line().text, words);
   }
+  const std::size_t counts_line = lines.line().number;
   const bool three_counts = (words.size() == 3 || (words.size() > 3 && is_comment(words[3]))) &&
                             count_of(words[0]) >= 0 && count_of(words[1]) >= 0 && count_of(words[2]) >= 0;
   if (!three_counts)
     fail(counts_line, "expected the vertex, face and edge counts (three whole numbers below 2^32): '" +
-                          shown(lines[next - 1].text) + "'");
+                          shown(lines.line().text) + "'");
   const std::int64_t vertices = count_of(words[0]);
   const std::int64_t faces = count_of(words[1]);
   if (vertices == 0) fail(counts_line, "the header declares no vertices");
   if (faces == 0) fail(counts_line, "the header declares no faces");
   // assimp reads the vertices from the first line after the counts that has words and is not
   // a comment, then one line per vertex and per face whatever they hold
-  skip_blank_and_comments();
-  for (std::int64_t v = 0; v < vertices; ++v, ++next) {
-    if (next == lines.size())
-      fail(last_line, "the file ends after " + std::to_string(v) + " of the " + std::to_string(vertices) +
-                          " vertices the header declares (line " + std::to_string(counts_line) + ")");
-    const Off_line& line = visit(next);
+  const std::string declared = " the header declares (line " + std::to_string(counts_line) + ")";
+  for (std::int64_t v = 0; v < vertices; ++v) {
+    if (!(v == 0 ? lines.next_with_words() : lines.next()))
+      fail(lines.line().number,
+           "the file ends after " + std::to_string(v) + " of the " + std::to_string(vertices) + " vertices" + declared);
+    const Off_line& line = lines.line();
     split_words(line.text, words);
     if (words.size() < 3 || !is_decimal(words[0]) || !is_decimal(words[1]) || !is_decimal(words[2]))
       fail(line.number, "vertex " + std::to_string(v) + " does not start with three decimal coordinates: '" +
                             shown(line.text) + "'");
   }
-  for (std::int64_t f = 0; f < faces; ++f, ++next) {
-    if (next == lines.size())
-      fail(last_line, "the file ends after " + std::to_string(f) + " of the " + std::to_string(faces) +
-                          " faces the header declares (line " + std::to_string(counts_line) + ")");
-    const Off_line& line = visit(next);
+  for (std::int64_t f = 0; f < faces; ++f) {
+    if (!lines.next())
+      fail(lines.line().number,
+           "the file ends after " + std::to_string(f) + " of the " + std::to_string(faces) + " faces" + declared);
+    const Off_line& line = lines.line();
     split_words(line.text, words);
-    const std::string face = "face " + std::to_string(f);
+    const auto face = [f] { return "face " + std::to_string(f); };
     const std::int64_t corners = words.empty() ? -1 : count_of(words[0]);
     if (corners < 0)
-      fail(line.number, face + " does not start with its number of corners: '" + shown(line.text) + "'");
+      fail(line.number, face() + " does not start with its number of corners: '" + shown(line.text) + "'");
     if (corners == 0 || corners > 9)
-      fail(line.number, face + " has " + std::to_string(corners) +
+      fail(line.number, face() + " has " + std::to_string(corners) +
                             " corners (assimp 5.2 reads faces of 1 to 9 corners and drops others)");
     if (words.size() < static_cast<std::size_t>(corners) + 1)
-      fail(line.number, face + " declares " + std::to_string(corners) + " corners but lists " +
+      fail(line.number, face() + " declares " + std::to_string(corners) + " corners but lists " +
                             std::to_string(words.size() - 1) + " words: '" + shown(line.text) + "'");
     for (std::int64_t k = 1; k <= corners; ++k) {
       const std::int64_t index = count_of(words[k]);
-      if (index < 0) fail(line.number, face + " corner " + std::to_string(k) + " '" + shown(words[k]) +
+      if (index < 0) fail(line.number, face() + " corner " + std::to_string(k) + " '" + shown(words[k]) +
                                            "' is not a vertex index (digits only)");
       if (index >= vertices)
-        fail(line.number, face + " corner " + std::to_string(k) + " is vertex " + std::to_string(index) +
+        fail(line.number, face() + " corner " + std::to_string(k) + " is vertex " + std::to_string(index) +
                               " but the header declares " + std::to_string(vertices) + " vertices");
     }
     for (std::size_t k = corners + 1; k < words.size() && !is_comment(words[k]); ++k)
       if (!is_decimal(words[k]))
-        fail(line.number, face + " has '" + shown(words[k]) + "' after its " + std::to_string(corners) +
+        fail(line.number, face() + " has '" + shown(words[k]) + "' after its " + std::to_string(corners) +
                               " corners (only numbers, a colour, or a # comment may follow)");
   }
-  for (; next < lines.size(); ++next)
-    if (!is_blank_or_comment(visit(next).text))
-      fail(lines[next].number, "more lines than the " + std::to_string(vertices) + " vertices and " +
-                                   std::to_string(faces) + " faces the header declares (line " +
-                                   std::to_string(counts_line) + "): '" + shown(lines[next].text) + "'");
+  if (lines.next_with_words())
+    fail(lines.line().number, "more lines than the " + std::to_string(vertices) + " vertices and " +
+                                  std::to_string(faces) + " faces" + declared + ": '" + shown(lines.line().text) + "'");
 }
 
 }  // namespace poinsot
