@@ -15,7 +15,7 @@ set(poinsot_fuzz_flags -O1 -gline-tables-only -fsanitize=fuzzer-no-link,address,
 set(reader_sources
   io/src/grasp_json.cpp io/src/grasp_json_fast.cpp io/src/json_reading.cpp
   io/src/outline.cpp io/src/outline_chain.cpp io/src/outline_dxf.cpp io/src/outline_svg.cpp
-  io/src/mesh_load.cpp io/src/off_check.cpp
+  io/src/mesh_load.cpp io/src/mesh_text_check.cpp
   geometry/src/contact.cpp geometry/src/curve_boundary.cpp geometry/src/friction_cone.cpp
   geometry/src/grasp.cpp geometry/src/mesh.cpp geometry/src/mesh_repair.cpp
   geometry/src/mesh_repair_self_intersection.cpp geometry/src/number_text.cpp

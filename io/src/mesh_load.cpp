@@ -4,7 +4,7 @@
 #include <poinsot/geometry/huge_pages.h>
 #include <poinsot/io/mesh_io.h>
 
-#include "off_check.h"
+#include "mesh_text_check.h"
 
 #include <assimp/commonMetaData.h>
 #include <assimp/postprocess.h>
@@ -613,25 +613,35 @@ std::string lower_extension(const std::string& path) {
 /// returns whether `path` ends in ".stl", in any case.
 bool has_stl_extension(const std::string& path) { return lower_extension(path) == ".stl"; }
 
-/// returns whether assimp reads `path` with its OFF importer: an ".off" extension (in any
-/// case), or an extension no importer claims and "off" as the first three bytes in any case
-/// (assimp 5.2 chooses by extension first, then by its importers' signature tests).
-bool is_read_as_off(const std::string& path) {
+/// returns whether assimp reads `path` with its importer of `format` ("off", "ply"): the
+/// extension "." + `format` (in any case), or an extension no importer claims and `format`
+/// as the first three bytes in any case (assimp 5.2 chooses by extension first, then by its
+/// importers' signature tests).
+bool is_read_as(const std::string& path, std::string_view format) {
   const std::string extension = lower_extension(path);
-  if (extension == ".off") return true;
+  if (extension.size() == 4 && extension.substr(1) == format) return true;
   std::ifstream in(path, std::ios::binary);
   char first[3] = {};
   if (!in.read(first, 3)) return false;
   for (char& c : first) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return std::string_view(first, 3) == "off" && !Assimp::Importer().IsExtensionSupported(extension);
+  return std::string_view(first, 3) == format && !Assimp::Importer().IsExtensionSupported(extension);
 }
 
-/// throws `Error` unless the OFF file `path` is one assimp reads as written (off_check.h).
-void check_off_file(const std::string& path, std::uintmax_t size) {
+/// throws `Error` unless the OFF or ASCII PLY file `path` is one assimp reads as written
+/// (mesh_text_check.h); other files are left alone.
+void check_text_mesh_file(const std::string& path, std::uintmax_t size) {
+  const bool off = is_read_as(path, "off");
+  if (!off && !is_read_as(path, "ply")) return;
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
-  std::string text(size, '\0');
-  if (!file || std::fread(text.data(), 1, size, file.get()) != size) throw Error(path + ": cannot read the file");
-  check_off_text(path, text);
+  if (!file) throw Error(path + ": cannot open for reading");
+  std::string text(std::min<std::uintmax_t>(size, 4096), '\0');
+  if (std::fread(text.data(), 1, text.size(), file.get()) != text.size()) throw Error(path + ": cannot read the file");
+  if (!off && text.find("format ascii") == std::string::npos) return;  // a binary PLY: only its header is text
+  text.resize(size);
+  const std::size_t rest = size - std::min<std::uintmax_t>(size, 4096);
+  if (rest > 0 && std::fread(text.data() + 4096, 1, rest, file.get()) != rest) throw Error(path + ": cannot read the file");
+  if (off) check_off_text(path, text);
+  else check_ply_ascii_body(path, text);
 }
 
 }  // namespace
@@ -649,7 +659,7 @@ Loaded_mesh load_mesh(const std::string& path, const Mesh_load_options& options)
   const std::uintmax_t size = std::filesystem::file_size(path, code);
   const auto checks_start = Clock::now();  // the text checks are part of the import time
   check_declared_counts(path, size);
-  if (is_read_as_off(path)) check_off_file(path, size);
+  check_text_mesh_file(path, size);
   const double checks_seconds = seconds_since(checks_start);
   Read_mesh read;
   if (!(has_stl_extension(path) && read_binary_stl(path, size, options, read))) {

@@ -214,6 +214,7 @@ TEST(MeshIo, MalformedPlyHeadersAreRefusedBeforeAssimpReadsThem) {
       (void)load_mesh(entry.path().string());
     } catch (const Error& e) {
       EXPECT_EQ(std::string(e.what()).find("PLY header"), std::string::npos) << e.what();
+      EXPECT_EQ(std::string(e.what()).find("PLY line"), std::string::npos) << e.what();
     }
   }
 }
@@ -299,6 +300,34 @@ TEST(MeshIo, MalformedOffBodiesAreRefusedBeforeAssimpReadsThem) {
   // counts line has two counts)
   for (const std::string file : {"OFF/Cube.off", "OFF/Wuson.off"}) EXPECT_GT(load_mesh(models + "/" + file).mesh.size(), 0u);
   expect_one_line_error(models + "/OFF/invalid.off", "OFF line 2: expected the vertex, face and edge counts");
+}
+
+TEST(MeshIo, AsciiPlyBodiesThatDoNotMatchTheirHeaderAreRefused) {
+  // assimp 5.2 reads a line per element and takes whatever it finds there: these files gave
+  // meshes unlike what they say (a 255-corner face from three values, zeros for words)
+  const std::string header =
+      "ply\nformat ascii 1.0\ncomment a tetrahedron\nelement vertex 4\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n";
+  const std::string vertices = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
+  const std::string faces = "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  const std::string good = temporary_path("tetra.ply");
+  write_text(good, header + vertices + "\n" + faces + "\n");  // empty lines are skipped, as assimp does
+  const Loaded_mesh tetra = load_mesh(good);
+  EXPECT_EQ(tetra.mesh.size(), 4u);
+  EXPECT_NEAR(tetra.volume, 1.0 / 6.0, 1e-12);
+  for (const auto& [text, fragment] : std::vector<std::pair<std::string, std::string>>{
+           {header + vertices + "255 0 2 1\n" + faces.substr(8), "PLY line 15: 'face' 0 property 0 declares 255 values"},
+           {header + vertices + "3 x y z\n" + faces.substr(8), "PLY line 15: 'face' 0 value 'x' is not a decimal number"},
+           {header + vertices + "3 0 2 1 7\n" + faces.substr(8), "'face' 0 has more values than its 1 properties"},
+           {header + "0 0\n" + vertices.substr(6) + faces, "PLY line 11: 'vertex' 0 has 2 values, fewer than its properties"},
+           {header + vertices + "x 0 2 1\n" + faces.substr(8), "'face' 0 property 0 does not start with its number"},
+           {header + vertices + faces.substr(0, 16), "PLY line 16: the file ends after 2 of the 4 'face' elements"},
+           {header + vertices + faces + "3 0 1 2\n", "PLY line 19: more lines than the elements the header declares"},
+           {header + vertices + faces.substr(0, 8) + "3 0 1\x01 3\n" + faces.substr(16), "PLY line 16: control character"}}) {
+    const std::string file = temporary_path("body.ply");
+    write_text(file, text);
+    expect_one_line_error(file, fragment);
+  }
 }
 
 bool warns(const Loaded_mesh& loaded, const std::string& fragment);

@@ -1,6 +1,6 @@
-/// The check of an OFF file before assimp reads it (off_check.h).
+/// The checks of OFF and ASCII PLY files before assimp reads them (mesh_text_check.h).
 
-#include "off_check.h"
+#include "mesh_text_check.h"
 
 #include <poinsot/geometry/error.h>
 
@@ -12,7 +12,7 @@ namespace {
 
 /// One line of the file without its line end, with its number (1-based, as an editor counts:
 /// "\r\n", "\n" and a lone "\r" each end a line).
-struct Off_line {
+struct Text_line {
   std::string_view text;
   std::size_t number;
 };
@@ -83,12 +83,15 @@ std::string shown(std::string_view line) {
   return text + (line.size() > 60 ? "..." : "");
 }
 
-/// The lines of an OFF file, one at a time and checked as they come (so that the first
+/// The lines of a text mesh file (OFF, or the body of an ASCII PLY), one at a time and checked as they come (so that the first
 /// problem in the file is the one named), empty ones left out: assimp's GetNextLine skips runs
 /// of line ends.
-class Off_lines {
+class Text_lines {
  public:
-  Off_lines(const std::string& path, std::string_view text) : m_path(path), m_text(text) {}
+  /// reads `text` of file `path` in format `format` ("OFF", "PLY"), refusing lines of
+  /// `longest` bytes or more.
+  Text_lines(const std::string& path, const char* format, std::string_view text, std::size_t longest)
+      : m_path(path), m_format(format), m_text(text), m_longest(longest) {}
 
   /// moves to the next line that is not empty; returns false at the end of the file.
   bool next() {
@@ -119,7 +122,7 @@ class Off_lines {
   }
 
   /// the line moved to last.
-  const Off_line& line() const { return m_line; }
+  const Text_line& line() const { return m_line; }
 
  private:
   /// throws `Error` when the line holds a control character other than tab, or is too long
@@ -128,19 +131,22 @@ class Off_lines {
     for (std::size_t i = 0; i < m_line.text.size(); ++i) {
       const auto byte = static_cast<unsigned char>(m_line.text[i]);
       if ((byte < 0x20 && byte != '\t') || byte == 0x7f)
-        throw Error(m_path + ": OFF line " + std::to_string(m_line.number) + ": control character (byte " +
+        throw Error(m_path + ": " + m_format + " line " + std::to_string(m_line.number) + ": control character (byte " +
                     std::to_string(byte) + ") at byte " + std::to_string(i + 1) + " of the line");
     }
-    if (m_line.text.size() >= 4096)
-      throw Error(m_path + ": OFF line " + std::to_string(m_line.number) + " is " +
-                  std::to_string(m_line.text.size()) + " bytes long (at most 4095: assimp's line buffer)");
+    if (m_line.text.size() >= m_longest)
+      throw Error(m_path + ": " + m_format + " line " + std::to_string(m_line.number) + " is " +
+                  std::to_string(m_line.text.size()) + " bytes long (at most " + std::to_string(m_longest - 1) +
+                  ": assimp's line buffer)");
   }
 
   const std::string& m_path;
+  const char* m_format;
   std::string_view m_text;
+  std::size_t m_longest;
   std::size_t m_position = 0;
   std::size_t m_number = 1;
-  Off_line m_line{{}, 0};
+  Text_line m_line{{}, 0};
 };
 
 /// returns whether `word` is an OFF header assimp reads as a plain surface: [ST][C][N]OFF.
@@ -157,7 +163,7 @@ void check_off_text(const std::string& path, std::string_view text) {
   auto fail = [&](std::size_t number, const std::string& what) {
     throw Error(path + ": OFF line " + std::to_string(number) + ": " + what);
   };
-  Off_lines lines(path, text);
+  Text_lines lines(path, "OFF", text, 4096);
   std::vector<std::string_view> words;
   // the header, then the counts on its line or on the next line with words
   if (!lines.next_with_words()) throw Error(path + ": OFF file has no header (only blank or comment lines)");
@@ -191,7 +197,7 @@ void check_off_text(const std::string& path, std::string_view text) {
     if (!(v == 0 ? lines.next_with_words() : lines.next()))
       fail(lines.line().number,
            "the file ends after " + std::to_string(v) + " of the " + std::to_string(vertices) + " vertices" + declared);
-    const Off_line& line = lines.line();
+    const Text_line& line = lines.line();
     split_words(line.text, words);
     if (words.size() < 3 || !is_decimal(words[0]) || !is_decimal(words[1]) || !is_decimal(words[2]))
       fail(line.number, "vertex " + std::to_string(v) + " does not start with three decimal coordinates: '" +
@@ -201,7 +207,7 @@ void check_off_text(const std::string& path, std::string_view text) {
     if (!lines.next())
       fail(lines.line().number,
            "the file ends after " + std::to_string(f) + " of the " + std::to_string(faces) + " faces" + declared);
-    const Off_line& line = lines.line();
+    const Text_line& line = lines.line();
     split_words(line.text, words);
     const auto face = [f] { return "face " + std::to_string(f); };
     const std::int64_t corners = words.empty() ? -1 : count_of(words[0]);
@@ -229,6 +235,76 @@ void check_off_text(const std::string& path, std::string_view text) {
   if (lines.next_with_words())
     fail(lines.line().number, "more lines than the " + std::to_string(vertices) + " vertices and " +
                                   std::to_string(faces) + " faces" + declared + ": '" + shown(lines.line().text) + "'");
+}
+
+/// One element of a PLY header: its name, count and whether each property is a list.
+struct Ply_element {
+  std::string name;
+  std::int64_t count = 0;
+  std::vector<bool> list;
+};
+
+void check_ply_ascii_body(const std::string& path, std::string_view text) {
+  Text_lines lines(path, "PLY", text, std::string_view::npos);
+  std::vector<std::string_view> words;
+  if (!lines.next() || lines.line().text.substr(0, 3) != "ply") return;  // not PLY: assimp says so
+  // the header (its lines' shapes were checked before: check_ply_header_line)
+  std::vector<Ply_element> elements;
+  bool ascii = false;
+  bool ended = false;
+  while (!ended && lines.next()) {
+    split_words(lines.line().text, words);
+    if (words.empty()) continue;
+    if (words[0] == "end_header") ended = true;
+    else if (words[0] == "format" && words.size() > 1) ascii = words[1] == "ascii";
+    else if (words[0] == "element" && words.size() == 3) elements.push_back({std::string(words[1]), count_of(words[2]), {}});
+    else if (words[0] == "property" && !elements.empty()) elements.back().list.push_back(words.size() == 5 && words[1] == "list");
+  }
+  if (!ended || !ascii) return;
+  auto fail = [&](const std::string& what) {
+    throw Error(path + ": PLY line " + std::to_string(lines.line().number) + ": " + what);
+  };
+  // one line per element, in the header's order: assimp reads a line for each
+  for (const Ply_element& element : elements) {
+    if (element.count < 0) fail("element '" + shown(element.name) + "' has a count assimp cannot read");
+    for (std::int64_t i = 0; i < element.count; ++i) {
+      const std::string which = "'" + shown(element.name) + "' " + std::to_string(i);
+      if (!lines.next())
+        fail("the file ends after " + std::to_string(i) + " of the " + std::to_string(element.count) + " '" +
+             shown(element.name) + "' elements the header declares");
+      if (element.list.empty()) continue;  // no property: assimp skips the line
+      split_words(lines.line().text, words);
+      std::size_t w = 0;
+      for (std::size_t p = 0; p < element.list.size(); ++p) {
+        // a list missing at the line's end is read as empty (assimp-testmodels' issue623.ply
+        // has vertex lines without the list its header gives them)
+        if (w == words.size() && element.list[p]) continue;
+        if (w == words.size())
+          fail(which + " has " + std::to_string(words.size()) + " values, fewer than its properties: '" +
+               shown(lines.line().text) + "'");
+        std::int64_t values = 1;
+        if (element.list[p]) {
+          values = count_of(words[w]);
+          if (values < 0)
+            fail(which + " property " + std::to_string(p) + " does not start with its number of values: '" +
+                 shown(lines.line().text) + "'");
+          ++w;
+        }
+        for (std::int64_t v = 0; v < values; ++v, ++w) {
+          if (w == words.size())
+            fail(which + " property " + std::to_string(p) + " declares " + std::to_string(values) +
+                 " values, the line has fewer: '" + shown(lines.line().text) + "'");
+          if (!is_decimal(words[w]))
+            fail(which + " value '" + shown(words[w]) + "' is not a decimal number");
+        }
+      }
+      if (w < words.size())
+        fail(which + " has more values than its " + std::to_string(element.list.size()) + " properties: '" +
+             shown(lines.line().text) + "'");
+    }
+  }
+  if (lines.next_with_words())
+    fail("more lines than the elements the header declares: '" + shown(lines.line().text) + "'");
 }
 
 }  // namespace poinsot
