@@ -76,7 +76,9 @@ def test_bad_mesh_is_reported_and_the_others_labelled(serial):
     assert len(records) == len(MODELS)
     failed = {name: r for name, r in records.items() if r["status"] == "failed"}
     assert list(failed) == ["OFF_invalid.off"]
-    assert failed["OFF_invalid.off"]["error"].endswith("OFF_invalid.off: no triangles with three distinct vertices")
+    # its counts line has two counts: refused by the OFF check before assimp reads it (issue 11)
+    assert failed["OFF_invalid.off"]["error"].endswith(
+        "OFF_invalid.off: OFF line 2: expected the vertex, face and edge counts (three whole numbers below 2^32): '3 4'")
     assert len(arrays) == len(MODELS) - 1
     cube = arrays["OFF_Cube.off"]
     assert cube["points"].shape[1:] == (3, 3) and len(cube["closure"]) == records["OFF_Cube.off"]["candidates"]
