@@ -5,6 +5,7 @@
 #include <simdjson.h>
 
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <optional>
@@ -48,6 +49,15 @@ struct Raw_problem {
 /// non-finite value, and a negative zero (nlohmann reads the token "-0" as +0 and "-0.0" as
 /// -0: the reference reader decides those).
 bool read_number(ondemand::value value, double& result) {
+  // more than 19 significant digits: Debian's simdjson rounds some such literals wrongly (the
+  // 73-digit mu 0.36397023426620237...74 came back as 3.6e-55: found by fuzz_grasp_json); the
+  // reference reader decides them
+  std::size_t digits = 0;
+  for (const char c : value.raw_json_token()) {
+    if (c == 'e' || c == 'E' || !(std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+')) break;
+    if (std::isdigit(static_cast<unsigned char>(c)) && (digits > 0 || c != '0')) ++digits;  // leading zeros do not count
+  }
+  if (digits > 19) return false;
   if (value.get_double().get(result)) return false;
   return std::isfinite(result) && !(result == 0.0 && std::signbit(result));
 }

@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -166,6 +167,23 @@ TEST(GraspJsonFast, GeneratedLinesInEveryFormReadTheSameAndBySimdjson) {
   // Most lines are valid (an integer token may make a zero normal or a negative mu: bad lines).
   const Outcome fast = read_each(text, Json_parser::fast);
   EXPECT_GT(std::count(fast.errors.begin(), fast.errors.end(), std::string()), 1200);
+}
+
+TEST(GraspJsonFast, NumbersOfMoreThanNineteenDigitsReadAsTheReferenceReaderReadsThem) {
+  // Found by fuzz_grasp_json (issue 11; fuzz/corpus/grasp_json/found-simdjson-long-number.jsonl):
+  // Debian's simdjson read this 73-digit mu as 3.6e-55; such numbers go to the reference
+  // reader, which rounds them correctly (0.3639702342662024, as strtod)
+  const std::string mu = "0.3639702342662023777777777777777777777777777777777777777777777777777777774";
+  const std::string line = R"({"dimension": 2, "mu": )" + mu +
+                           R"(, "contacts": [{"point": [0, 1], "normal": [1, 0]}, {"point": [2, 1], "normal": [-1, 0]}]})";
+  EXPECT_EQ(expect_same(line + "\n" + line + "\n", "long mu"), 2u);
+  const Outcome fast = read_each(line, Json_parser::fast);
+  ASSERT_EQ(fast.errors, std::vector<std::string>{""});
+  EXPECT_EQ(fast.problems[0].planar().grasp.contacts[0].mu, std::strtod(mu.c_str(), nullptr));
+  // 19 digits stay on the fast path, and read the same
+  EXPECT_EQ(expect_same(R"({"dimension": 2, "mu": 0.3639702342662023777, "contacts": [{"point": [0, 1], "normal": [1, 0]}, {"point": [2, 1], "normal": [-1, 0]}]})",
+                        "19 digits"),
+            0u);
 }
 
 TEST(GraspJsonFast, EscapedKeysGoToTheReferenceReaderAndReadTheSame) {
