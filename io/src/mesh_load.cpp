@@ -4,6 +4,8 @@
 #include <poinsot/geometry/huge_pages.h>
 #include <poinsot/io/mesh_io.h>
 
+#include "mesh_text_check.h"
+
 #include <assimp/commonMetaData.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -21,6 +23,7 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <string_view>
 #include <tuple>
 #include <vector>
 
@@ -600,11 +603,45 @@ bool read_binary_stl(const std::string& path, std::uintmax_t size, const Mesh_lo
   return true;
 }
 
-/// returns whether `path` ends in ".stl", in any case.
-bool has_stl_extension(const std::string& path) {
+/// returns the extension of `path` in lower case (".stl").
+std::string lower_extension(const std::string& path) {
   std::string extension = std::filesystem::path(path).extension().string();
   for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return extension == ".stl";
+  return extension;
+}
+
+/// returns whether `path` ends in ".stl", in any case.
+bool has_stl_extension(const std::string& path) { return lower_extension(path) == ".stl"; }
+
+/// returns whether assimp reads `path` with its importer of `format` ("off", "ply"): the
+/// extension "." + `format` (in any case), or an extension no importer claims and `format`
+/// as the first three bytes in any case (assimp 5.2 chooses by extension first, then by its
+/// importers' signature tests).
+bool is_read_as(const std::string& path, std::string_view format) {
+  const std::string extension = lower_extension(path);
+  if (extension.size() == 4 && extension.substr(1) == format) return true;
+  std::ifstream in(path, std::ios::binary);
+  char first[3] = {};
+  if (!in.read(first, 3)) return false;
+  for (char& c : first) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return std::string_view(first, 3) == format && !Assimp::Importer().IsExtensionSupported(extension);
+}
+
+/// throws `Error` unless the OFF or ASCII PLY file `path` is one assimp reads as written
+/// (mesh_text_check.h); other files are left alone.
+void check_text_mesh_file(const std::string& path, std::uintmax_t size) {
+  const bool off = is_read_as(path, "off");
+  if (!off && !is_read_as(path, "ply")) return;
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
+  if (!file) throw Error(path + ": cannot open for reading");
+  std::string text(std::min<std::uintmax_t>(size, 4096), '\0');
+  if (std::fread(text.data(), 1, text.size(), file.get()) != text.size()) throw Error(path + ": cannot read the file");
+  if (!off && text.find("format ascii") == std::string::npos) return;  // a binary PLY: only its header is text
+  text.resize(size);
+  const std::size_t rest = size - std::min<std::uintmax_t>(size, 4096);
+  if (rest > 0 && std::fread(text.data() + 4096, 1, rest, file.get()) != rest) throw Error(path + ": cannot read the file");
+  if (off) check_off_text(path, text);
+  else check_ply_ascii_body(path, text);
 }
 
 }  // namespace
@@ -620,7 +657,10 @@ Loaded_mesh load_mesh(const std::string& path, const Mesh_load_options& options)
     if (probe.peek() == std::ifstream::traits_type::eof()) throw Error(path + ": empty file");
   }
   const std::uintmax_t size = std::filesystem::file_size(path, code);
+  const auto checks_start = Clock::now();  // the text checks are part of the import time
   check_declared_counts(path, size);
+  check_text_mesh_file(path, size);
+  const double checks_seconds = seconds_since(checks_start);
   Read_mesh read;
   if (!(has_stl_extension(path) && read_binary_stl(path, size, options, read))) {
     read = Read_mesh{};
@@ -640,7 +680,7 @@ Loaded_mesh load_mesh(const std::string& path, const Mesh_load_options& options)
     for (const std::uint32_t index : loaded.source_triangle) loaded.triangle_part.push_back(read.triangle_part[index]);
   }
   for (std::uint32_t& index : loaded.source_triangle) index = read.source_face[index];
-  loaded.seconds.import = read.seconds.import;
+  loaded.seconds.import = checks_seconds + read.seconds.import;
   loaded.seconds.weld = read.seconds.weld;
   loaded.report.ignored_primitives = read.ignored;
   if (read.ignored > 0)
