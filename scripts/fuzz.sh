@@ -5,7 +5,9 @@
 # fuzz/corpus/<target> plus the bundled files of data/; what a run finds is kept in
 # build/fuzz/corpus/<target> for the next run. Exits non-zero when a target crashes, leaks,
 # hits a sanitizer, exceeds 2 GB or takes more than 10 s on one input; the input that did it
-# is left in build/fuzz/crashes/.
+# is left in build/fuzz/crashes/. Runs are seeded with POINSOT_FUZZ_SEED (default 1: a run is
+# the start of one fixed sequence of inputs, so that CI fails on the commit that breaks a
+# reader, not on a later one by chance; 0 asks libFuzzer for a random seed, for long runs).
 #   scripts/fuzz.sh [SECONDS] [TARGET...]     e.g. scripts/fuzz.sh 600 grasp_json
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -36,7 +38,7 @@ for target in "${targets[@]}"; do
   mkdir -p "$corpus"
   cp -n fuzz/corpus/"$target"/* "$corpus"/ 2>/dev/null || true
   for seed in $(seeds_of "$target"); do cp -n "$seed" "$corpus/data-$(basename "$seed")"; done
-  limit=(-max_total_time="$seconds")
+  limit=(-max_total_time="$seconds" -seed="${POINSOT_FUZZ_SEED:-1}")
   [[ -z "${POINSOT_FUZZ_RUNS:-}" ]] || limit+=(-runs="$POINSOT_FUZZ_RUNS")
   log="$build_dir/$target.log"
   echo "fuzz_$target: ${limit[*]}"

@@ -627,20 +627,30 @@ bool is_read_as(const std::string& path, std::string_view format) {
   return std::string_view(first, 3) == format && !Assimp::Importer().IsExtensionSupported(extension);
 }
 
-/// throws `Error` unless the OFF or ASCII PLY file `path` is one assimp reads as written
-/// (mesh_text_check.h); other files are left alone.
+/// returns whether assimp reads `path` with its Collada importer: the extension ".dae", or
+/// "<collada" (in any case) among its first 4096 bytes `head` (assimp 5.2's signature test).
+bool is_read_as_collada(const std::string& path, std::string_view head) {
+  if (lower_extension(path) == ".dae") return true;
+  std::string lower(head);
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return lower.find("<collada") != std::string::npos;
+}
+
+/// throws `Error` unless the OFF, ASCII PLY or Collada file `path` is one assimp reads as
+/// written (mesh_text_check.h); other files are left alone.
 void check_text_mesh_file(const std::string& path, std::uintmax_t size) {
-  const bool off = is_read_as(path, "off");
-  if (!off && !is_read_as(path, "ply")) return;
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!file) throw Error(path + ": cannot open for reading");
   std::string text(std::min<std::uintmax_t>(size, 4096), '\0');
   if (std::fread(text.data(), 1, text.size(), file.get()) != text.size()) throw Error(path + ": cannot read the file");
-  if (!off && text.find("format ascii") == std::string::npos) return;  // a binary PLY: only its header is text
+  const bool off = is_read_as(path, "off"), collada = !off && is_read_as_collada(path, text);
+  if (!off && !collada && !(is_read_as(path, "ply") && text.find("format ascii") != std::string::npos))
+    return;  // not a text format checked here (a binary PLY: only its header is text)
   text.resize(size);
   const std::size_t rest = size - std::min<std::uintmax_t>(size, 4096);
   if (rest > 0 && std::fread(text.data() + 4096, 1, rest, file.get()) != rest) throw Error(path + ": cannot read the file");
   if (off) check_off_text(path, text);
+  else if (collada) check_collada_index_lists(path, text);
   else check_ply_ascii_body(path, text);
 }
 

@@ -4,6 +4,7 @@
 
 #include <poinsot/geometry/error.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -305,6 +306,57 @@ void check_ply_ascii_body(const std::string& path, std::string_view text) {
   }
   if (lines.next_with_words())
     fail("more lines than the elements the header declares: '" + shown(lines.line().text) + "'");
+}
+
+}  // namespace poinsot
+
+namespace poinsot {
+
+void check_collada_index_lists(const std::string& path, std::string_view text) {
+  auto line_of = [&](std::size_t offset) {
+    std::size_t line = 1;
+    for (std::size_t i = 0; i < offset; ++i) line += text[i] == '\n';
+    return line;
+  };
+  auto is_index_text = [](char c) {
+    return is_digit(c) || c == '+' || c == '-' || c == ' ' || c == '\t' || c == '\n' || c == '\r';
+  };
+  constexpr std::string_view cdata_open = "<![CDATA[", cdata_close = "]]>";
+  // Only lists inside <mesh> and <vertex_weights> are assimp's indices: a <p> of an <extra>
+  // technique is someone else's text.
+  int inside = 0;
+  for (std::size_t open = text.find('<'); open != std::string_view::npos; open = text.find('<', open + 1)) {
+    if (text.substr(open, 4) == "<!--") {  // a comment: skipped whole
+      open = text.find("-->", open + 4);
+      if (open == std::string_view::npos) return;
+      continue;
+    }
+    const bool closing = open + 1 < text.size() && text[open + 1] == '/';
+    std::size_t end = open + 1 + closing;
+    while (end < text.size() && text[end] != '>' && text[end] != '/' && text[end] != ' ' && text[end] != '\t' &&
+           text[end] != '\n' && text[end] != '\r')
+      ++end;
+    const std::string_view name = text.substr(open + 1 + closing, end - open - 1 - closing);
+    if (name == "mesh" || name == "vertex_weights") {
+      const bool empty = text.find('>', end) != std::string_view::npos && text[text.find('>', end) - 1] == '/';
+      if (!empty) inside += closing ? -1 : 1;
+      continue;
+    }
+    if (closing || inside <= 0 || (name != "p" && name != "h" && name != "v" && name != "vcount")) continue;
+    const std::size_t close = text.find('>', end);
+    if (close == std::string_view::npos || text[close - 1] == '/') continue;  // cut off, or <p/>
+    std::size_t first = close + 1, last = text.find('<', first);
+    if (last == std::string_view::npos) last = text.size();
+    if (text.substr(first, cdata_open.size()) == cdata_open) {
+      first += cdata_open.size();
+      last = std::min(text.find(cdata_close, first), text.size());
+    }
+    for (std::size_t i = first; i < last; ++i) {
+      if (is_index_text(text[i])) continue;
+      throw Error(path + ": Collada line " + std::to_string(line_of(i)) + ": <" + std::string(name) +
+                  "> holds '" + shown(text.substr(i, 1)) + "' where only integers belong");
+    }
+  }
 }
 
 }  // namespace poinsot

@@ -34,4 +34,13 @@ void check_off_text(const std::string& path, std::string_view text);
 /// header's lines are checked before (mesh_load.cpp).
 void check_ply_ascii_body(const std::string& path, std::string_view text);
 
+/// throws `Error` ("PATH: Collada line L: what is wrong") unless every index list of the
+/// Collada file `path` (whole `text`) — the text of each `<p>`, `<h>`, `<v>` and `<vcount>`
+/// element, or of a CDATA section opening it — holds only integers: digits, signs and
+/// whitespace. assimp 5.2 reads a `<p>` list with `strtol10` until the text ends, and a
+/// character that is neither a digit, a sign nor a space stops it without moving on: it then
+/// appends zeros for ever (found by fuzz_mesh_assimp, issue 11: `<p>0 2 1 y 1 3</p>` took all
+/// the memory). A list written with XML character references (`&#32;`) is refused too.
+void check_collada_index_lists(const std::string& path, std::string_view text);
+
 }  // namespace poinsot

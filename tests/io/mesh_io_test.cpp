@@ -237,6 +237,48 @@ const std::string fuzzed_off = bytes_of_hex(
     "65727465782030203120300a656e646c6f6f700a656e6466616365740a656e64736f6c6964203520340a3420313b3220"
     "3620350a3420322033203620360a3420132030203420370a");
 
+/// A tetrahedron in Collada (fuzz/corpus/mesh_assimp/found-collada-p-letter without the fuzz
+/// target's format byte) whose <p> index list holds a letter: assimp 5.2's Collada importer
+/// appended zeros for ever on it (all the memory, then a libFuzzer timeout; issue 11).
+const std::string collada_tetrahedron =
+    "<?xml version=\"1.0\"?>\n"
+    "<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" version=\"1.4.1\">\n"
+    "<asset><unit name=\"centimeter\" meter=\"0.01\"/><up_axis>Z_UP</up_axis></asset>\n"
+    "<library_geometries><geometry id=\"g\"><mesh>\n"
+    "<source id=\"p\"><float_array id=\"pa\" count=\"12\">0 0 0 1 0 0 0 1 0 0 0 1</float_array>\n"
+    "<technique_common><accessor source=\"#pa\" count=\"4\" stride=\"3\"><param name=\"X\" type=\"float\"/><param name=\"Y\" type=\"float\"/><param name=\"Z\" type=\"float\"/></accessor></technique_common></source>\n"
+    "<vertices id=\"v\"><input semantic=\"POSITION\" source=\"#p\"/></vertices>\n"
+    "<triangles count=\"4\"><input semantic=\"VERTEX\" source=\"#v\" offset=\"0\"/><p>0 2 1 y 1 3 1 2 3 0 3 2</p></triangles>\n"
+    "</mesh></geometry></library_geometries>\n"
+    "<library_visual_scenes><visual_scene id=\"s\"><node id=\"n\"><instance_geometry url=\"#g\"/></node></visual_scene></library_visual_scenes>\n"
+    "<scene><instance_visual_scene url=\"#s\"/></scene></COLLADA>\n";
+
+TEST(MeshIo, ColladaIndexListsWithWordsAreRefusedBeforeAssimpReadsThem) {
+  const std::string fuzzed = temporary_path("fuzzed.dae");
+  write_text(fuzzed, collada_tetrahedron);
+  expect_one_line_error(fuzzed, "Collada line 8: <p> holds 'y' where only integers belong");
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string text = collada_tetrahedron;
+    text.replace(text.find(from), from.size(), to);
+    return text;
+  };
+  // the same list with an index where the letter was: the tetrahedron loads
+  const std::string good = temporary_path("tetrahedron.dae");
+  write_text(good, with("0 2 1 y 1 3", "0 2 1 0 1 3"));
+  EXPECT_EQ(load_mesh(good).mesh.size(), 4u);
+  // a CDATA section is the element's text too
+  const std::string cdata = temporary_path("cdata.dae");
+  write_text(cdata, with("<p>0 2 1 y 1 3 1 2 3 0 3 2</p>", "<p><![CDATA[0 2 1 0 x 3 1 2 3 0 3 2]]></p>"));
+  expect_one_line_error(cdata, "Collada line 8: <p> holds 'x'");
+  // a paragraph of an <extra> technique outside <mesh>, and a comment inside it, are not indices
+  const std::string extra = temporary_path("extra.dae");
+  write_text(extra, with("0 2 1 y 1 3", "0 2 1 0 1 3")
+                        .replace(collada_tetrahedron.find("<library_visual_scenes>"), 0,
+                                 "<extra><technique profile=\"notes\"><p>a paragraph</p></technique></extra>\n")
+                        .replace(collada_tetrahedron.find("<vertices"), 0, "<!-- <p>not a list</p> -->"));
+  EXPECT_EQ(load_mesh(extra).mesh.size(), 4u);
+}
+
 TEST(MeshIo, MalformedOffBodiesAreRefusedBeforeAssimpReadsThem) {
   const std::string fuzzed = temporary_path("fuzzed.off");
   write_text(fuzzed, fuzzed_off);
