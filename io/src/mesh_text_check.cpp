@@ -337,14 +337,14 @@ void check_collada_index_lists(const std::string& path, std::string_view text) {
            text[end] != '\n' && text[end] != '\r')
       ++end;
     const std::string_view name = text.substr(open + 1 + closing, end - open - 1 - closing);
+    const std::size_t close = text.find('>', end);
+    if (close == std::string_view::npos) return;  // cut off: assimp's XML parser refuses it
+    const bool empty = text[close - 1] == '/';  // <p/>, <mesh/>
     if (name == "mesh" || name == "vertex_weights") {
-      const bool empty = text.find('>', end) != std::string_view::npos && text[text.find('>', end) - 1] == '/';
       if (!empty) inside += closing ? -1 : 1;
       continue;
     }
-    if (closing || inside <= 0 || (name != "p" && name != "h" && name != "v" && name != "vcount")) continue;
-    const std::size_t close = text.find('>', end);
-    if (close == std::string_view::npos || text[close - 1] == '/') continue;  // cut off, or <p/>
+    if (closing || empty || inside <= 0 || (name != "p" && name != "h" && name != "v" && name != "vcount")) continue;
     std::size_t first = close + 1, last = text.find('<', first);
     if (last == std::string_view::npos) last = text.size();
     if (text.substr(first, cdata_open.size()) == cdata_open) {
