@@ -33,6 +33,7 @@ struct Lattice_arguments {
   std::size_t top = 0;
   std::size_t drawn = 4;
   std::string svg;
+  int threads = 0;
 };
 
 nlohmann::json point_json(const Lattice_point& p) { return nlohmann::json::array({p.i, p.j}); }
@@ -116,6 +117,7 @@ int run_fixture_lattice(const Lattice_arguments& arguments) {
   options.plate_height = static_cast<int>(plate[1]);
   options.clamp_stroke = arguments.stroke;
   options.top = arguments.top;
+  options.threads = arguments.threads;
   const Lattice_fixture_result result = enumerate_lattice_fixtures(polygon, options);
 
   nlohmann::json fixtures = nlohmann::json::array();
@@ -177,6 +179,7 @@ const Command_registration registration(
       add_integer_option(command, "--draw", arguments->drawn, std::size_t{0}, std::size_t{64},
                          "how many of the best fixtures the SVG shows (default 4)");
       command.add_option("--svg", arguments->svg, "draw the best fixtures on the plate to OUT.svg")->check(non_empty_path());
+      add_threads_option(command, arguments->threads);
       command.footer(
           "Output: one JSON object: count, statistics, and fixtures best first, each with its locator holes (lattice "
           "coordinates), clamp (base hole, push direction, extension, plunger centre), part pose, contacts, placements "

@@ -6,35 +6,43 @@
 
 #include <poinsot/closure/modular_fixture.h>
 
-#include <poinsot/closure/planar_baselines.h>
 #include <poinsot/geometry/error.h>
 #include <poinsot/geometry/polygon.h>
+#include <poinsot/geometry/wrench.h>
 
 #include <CGAL/CORE_Expr.h>
 #include <CGAL/Interval_nt.h>
 #include <CGAL/Uncertain.h>
 #include <gmpxx.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
-#include <limits>
 #include <cmath>
-#include <map>
+#include <deque>
+#include <limits>
 #include <optional>
-#include <set>
 #include <string>
 #include <tuple>
 #include <type_traits>
+#include <unordered_map>
+#include <utility>
 
 namespace poinsot {
 namespace {
 
 using Exact = CORE::Expr;
-/// Intervals that set the rounding mode themselves, so the floating-point code around them
-/// runs in the default mode.
-using Interval = CGAL::Interval_nt<true>;
-/// Intervals that assume the rounding mode set upwards (`CGAL::Protect_FPU_rounding`): the
-/// disc tests, the hot loop, run in that mode without switching it per operation.
-using Fast_interval = CGAL::Interval_nt<false>;
+/// Intervals that assume the rounding mode set upwards: each interval stage (the edges'
+/// enclosures, one pose with its locators and clamps) sets it once
+/// (`CGAL::Protect_FPU_rounding`, an `Upward_rounding`) instead of switching it per
+/// operation, and the exact fallbacks and the output inside a stage switch back to
+/// round-to-nearest (`Nearest_rounding`: CORE's filters and the reported doubles assume it).
+using Interval = CGAL::Interval_nt<false>;
+using Upward_rounding = CGAL::Protect_FPU_rounding<true>;
+/// restores round-to-nearest for its scope (and the caller's mode after it).
+struct Nearest_rounding {
+  CGAL::Protect_FPU_rounding<true> guard{CGAL_FE_TONEAREST};
+};
 
 /// A point of the plane in number type `NT` (`Exact` or `Interval`).
 template <class NT>
@@ -48,8 +56,6 @@ int sign_of(const Exact& value) { return CGAL::sign(value); }
 /// the sign of an interval; throws `CGAL::Uncertain_conversion_exception` when it contains 0
 /// (the interval cannot decide: the caller redoes the pose exactly).
 int sign_of(const Interval& value) { return CGAL::sign(value).make_certain(); }
-int sign_of(const Fast_interval& value) { return CGAL::sign(value).make_certain(); }
-Fast_interval fast(const Interval& value) { return Fast_interval(value.inf(), value.sup()); }
 
 /// The exact numbers of one edge in number type `NT`.
 template <class NT>
@@ -91,7 +97,6 @@ struct Part_edge {
   Vector2 grown_start, grown_end;  ///< the edge grown outwards by r
   Edge_numbers<Exact> exact;
   Edge_numbers<Interval> interval;  ///< enclosures of the exact numbers
-  Edge_numbers<Fast_interval> fast;  ///< the same enclosures
   Rational rational_normal_x, rational_normal_y;  ///< the normal, exactly
   std::optional<Rational> rational_length, rational_offset;  ///< when |normal| is rational
 };
@@ -156,8 +161,8 @@ class Lattice_enumerator {
     m_interval_pitch = Interval(m_pitch);
     m_interval_radius = Interval(m_radius);
     m_interval_stroke = Interval(m_stroke);
-    m_fast_radius = fast(m_interval_radius);
     m_margin = 1e-7 * std::max(polygon.size_scale(), m_pitch);
+    m_r_max = polygon.max_distance_from(polygon.centroid());
     const std::size_t n = polygon.size();
     for (std::size_t k = 0; k < n; ++k) {
       Part_edge edge;
@@ -187,47 +192,168 @@ class Lattice_enumerator {
         edge.exact.offset = leaf(along_start) + m_exact_radius * edge.exact.length;
       }
       // enclosures: the vertices are doubles, the rest is computed in interval arithmetic
+      const Upward_rounding upward;
       Edge_numbers<Interval>& in = edge.interval;
       in.start = {Interval(edge.start.x()), Interval(edge.start.y())};
       in.end = {Interval(edge.end.x()), Interval(edge.end.y())};
       in.normal = {in.end.y - in.start.y, in.start.x - in.end.x};
       in.length = CGAL::sqrt(in.normal.x * in.normal.x + in.normal.y * in.normal.y);
       in.offset = in.normal.x * in.start.x + in.normal.y * in.start.y + Interval(m_radius) * in.length;
-      auto fast_point = [](const Point_of<Interval>& p) { return Point_of<Fast_interval>{fast(p.x), fast(p.y)}; };
-      edge.fast = {fast_point(in.start), fast_point(in.end), fast_point(in.normal), fast(in.length), fast(in.offset)};
       m_edges.push_back(edge);
     }
   }
 
-  Lattice_fixture_result run() {
+  using Triple = std::array<int, 3>;
+  /// The sorted locator holes and the clamp base relative to the lowest locator hole, the
+  /// rail's axis and the push direction: the integer part of a fixture's identity.
+  using Cells = std::array<int, 10>;
+
+  struct Cells_hash {
+    std::size_t operator()(const Cells& cells) const {
+      std::size_t hash = 0;
+      for (int c : cells) hash = hash * 1000003u + static_cast<std::size_t>(static_cast<unsigned>(c));
+      return hash;
+    }
+  };
+
+  /// What rebuilds one recorded fixture's pose and plunger exactly (`exact_identity`).
+  struct Recipe {
+    Triple edges{};
+    std::array<Lattice_point, 3> holes{};
+    int first = 0, second = 1, root_sign = 1, clamp_edge = 0, axis = 0;
+    long long line = 0;
+    Lattice_point anchor;
+  };
+
+  /// One fixture as recorded (before the duplicates are dropped).
+  struct Found_fixture {
+    Lattice_fixture fixture;
+    Cells cells{};
+    /// enclosures of the exact cos, sin, translation minus the anchor hole (x, y) and the
+    /// plunger centre's coordinate along the rail minus the anchor's
+    std::array<std::pair<double, double>, 5> identity{};
+    Recipe recipe;
+  };
+
+  /// The fixtures recorded for one triple of edges, in the order found, and the counters.
+  struct Triple_result {
+    std::deque<Found_fixture> found;
+    Lattice_fixture_statistics statistics;
+  };
+
+  /// returns the triples e1 < e2 < e3 of edges, in lexicographic order.
+  std::vector<Triple> edge_triples() const {
+    std::vector<Triple> triples;
     const int n = static_cast<int>(m_edges.size());
     for (int e1 = 0; e1 < n; ++e1)
       for (int e2 = e1 + 1; e2 < n; ++e2)
-        for (int e3 = e2 + 1; e3 < n; ++e3) enumerate_triple({e1, e2, e3});
+        for (int e3 = e2 + 1; e3 < n; ++e3) triples.push_back({e1, e2, e3});
+    return triples;
+  }
+
+  /// enumerates the fixtures whose locators touch the triple `edges` (see the file comment).
+  Triple_result enumerate(const Triple& edges) {
+    m_found.clear();
+    m_statistics = {};
+    enumerate_triple(edges);
+    return {std::move(m_found), m_statistics};
+  }
+
+  /// merges the triples' fixtures in the given order, dropping every fixture equal to one
+  /// kept before (exactly: the same cells and, where the enclosures of the pose and the
+  /// plunger overlap, the same exact pose and plunger), and ranks them by quality (ties:
+  /// by cells, then pose). The result does not depend on how the triples were scheduled.
+  Lattice_fixture_result merge(std::vector<Triple_result>& results) {
     Lattice_fixture_result result;
-    result.count = m_found.size();
-    for (auto& [key, fixture] : m_found) result.fixtures.push_back(std::move(fixture));
-    std::stable_sort(result.fixtures.begin(), result.fixtures.end(),
-                     [](const Lattice_fixture& a, const Lattice_fixture& b) { return a.quality > b.quality; });
-    if (m_options.top > 0 && result.fixtures.size() > m_options.top) result.fixtures.resize(m_options.top);
-    result.statistics = m_statistics;
+    std::unordered_map<Cells, std::vector<const Found_fixture*>, Cells_hash> by_cells;
+    std::vector<Found_fixture*> kept;
+    for (Triple_result& triple : results) {
+      add_statistics(result.statistics, triple.statistics);
+      for (Found_fixture& found : triple.found) {
+        std::vector<const Found_fixture*>& same_cells = by_cells[found.cells];
+        const bool duplicate = std::any_of(same_cells.begin(), same_cells.end(),
+                                           [&](const Found_fixture* k) { return same_fixture(*k, found); });
+        if (duplicate) continue;
+        same_cells.push_back(&found);
+        kept.push_back(&found);
+      }
+    }
+    auto midpoint = [](const std::pair<double, double>& p) { return 0.5 * (p.first + p.second); };
+    std::vector<std::size_t> order(kept.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      const Found_fixture &x = *kept[a], &y = *kept[b];
+      if (x.fixture.quality != y.fixture.quality) return x.fixture.quality > y.fixture.quality;
+      if (x.cells != y.cells) return x.cells < y.cells;
+      for (int k = 0; k < 5; ++k)
+        if (midpoint(x.identity[k]) != midpoint(y.identity[k])) return midpoint(x.identity[k]) < midpoint(y.identity[k]);
+      return false;
+    });
+    result.count = kept.size();
+    const std::size_t reported = m_options.top > 0 ? std::min(m_options.top, kept.size()) : kept.size();
+    result.fixtures.reserve(reported);
+    for (std::size_t k = 0; k < reported; ++k) result.fixtures.push_back(std::move(kept[order[k]]->fixture));
     return result;
   }
 
  private:
-  using Triple = std::array<int, 3>;
-  using Key = std::tuple<std::array<int, 10>, long long, long long, long long, long long>;
+  static void add_statistics(Lattice_fixture_statistics& total, const Lattice_fixture_statistics& part) {
+    total.edge_triples += part.edge_triples;
+    total.locator_triples += part.locator_triples;
+    total.poses += part.poses;
+    total.interval_poses += part.interval_poses;
+    total.exact_poses += part.exact_poses;
+    total.located_poses += part.located_poses;
+    total.clamp_candidates += part.clamp_candidates;
+    total.degenerate_families += part.degenerate_families;
+    total.off_plate += part.off_plate;
+  }
+
+  /// true when the two recorded fixtures are the same fixture (up to the lattice's
+  /// translations), decided exactly: the cells equal and the exact pose and plunger equal
+  /// (certified different as soon as one pair of enclosures is disjoint).
+  bool same_fixture(const Found_fixture& a, const Found_fixture& b) const {
+    if (a.cells != b.cells) return false;
+    for (int k = 0; k < 5; ++k)
+      if (a.identity[k].second < b.identity[k].first || b.identity[k].second < a.identity[k].first) return false;
+    const std::array<Exact, 5> x = exact_identity(a.recipe), y = exact_identity(b.recipe);
+    for (int k = 0; k < 5; ++k)
+      if (sign_of(x[k] - y[k]) != 0) return false;
+    return true;
+  }
+
+  /// the exact values enclosed by `Found_fixture::identity`, rebuilt from the recipe.
+  std::array<Exact, 5> exact_identity(const Recipe& recipe) const {
+    Exact_pose pose;
+    if (!exact_pose_of(recipe.edges, recipe.holes, exact_lambda(recipe.edges), recipe.first, recipe.second,
+                       recipe.root_sign, pose))
+      throw Error("lattice fixture: internal error: a recorded pose has no exact counterpart");
+    const Edge_numbers<Exact>& edge = m_edges[recipe.clamp_edge].exact;
+    const Exact_point m = rotate(pose, edge.normal);
+    const Exact right = m.x * pose.translation.x + m.y * pose.translation.y + edge.offset;
+    const Exact fixed = m_exact_pitch * Exact(static_cast<double>(recipe.line));
+    const Exact m_along = recipe.axis == 0 ? m.x : m.y, m_across = recipe.axis == 0 ? m.y : m.x;
+    const Exact free = (right - m_across * fixed) / m_along;
+    const Exact_point anchor = exact_hole(recipe.anchor);
+    return {pose.cosine, pose.sine, pose.translation.x - anchor.x, pose.translation.y - anchor.y,
+            free - (recipe.axis == 0 ? anchor.x : anchor.y)};
+  }
+
+  /// lambda_k: the combination of the triple's normals that vanishes (exactly).
+  std::array<Exact, 3> exact_lambda(const Triple& edges) const {
+    const Edge_numbers<Exact>& a = m_edges[edges[0]].exact;
+    const Edge_numbers<Exact>& b = m_edges[edges[1]].exact;
+    const Edge_numbers<Exact>& c = m_edges[edges[2]].exact;
+    return {b.normal.x * c.normal.y - b.normal.y * c.normal.x, c.normal.x * a.normal.y - c.normal.y * a.normal.x,
+            a.normal.x * b.normal.y - a.normal.y * b.normal.x};
+  }
 
   void enumerate_triple(const Triple& edges) {
     ++m_statistics.edge_triples;
     const Part_edge& a = m_edges[edges[0]];
     const Part_edge& b = m_edges[edges[1]];
     const Part_edge& c = m_edges[edges[2]];
-    // lambda_k: the combination of the normals that vanishes (exactly).
-    const std::array<Exact, 3> lambda = {
-        b.exact.normal.x * c.exact.normal.y - b.exact.normal.y * c.exact.normal.x,
-        c.exact.normal.x * a.exact.normal.y - c.exact.normal.y * a.exact.normal.x,
-        a.exact.normal.x * b.exact.normal.y - a.exact.normal.y * b.exact.normal.x};
+    const std::array<Exact, 3> lambda = exact_lambda(edges);
     if (sign_of(lambda[0]) == 0 && sign_of(lambda[1]) == 0 && sign_of(lambda[2]) == 0) return;  // three parallel normals: never form closure
     // the pair of non-parallel normals that gives the translation
     int first = 0, second = 1;
@@ -269,8 +395,7 @@ class Lattice_enumerator {
   template <class NT>
   static const Edge_numbers<NT>& numbers(const Part_edge& edge) {
     if constexpr (std::is_same_v<NT, Exact>) return edge.exact;
-    else if constexpr (std::is_same_v<NT, Interval>) return edge.interval;
-    else return edge.fast;
+    else return edge.interval;
   }
   template <class NT>
   const NT& pitch_as() const {
@@ -280,8 +405,7 @@ class Lattice_enumerator {
   template <class NT>
   const NT& radius_as() const {
     if constexpr (std::is_same_v<NT, Exact>) return m_exact_radius;
-    else if constexpr (std::is_same_v<NT, Interval>) return m_interval_radius;
-    else return m_fast_radius;
+    else return m_interval_radius;
   }
   template <class NT>
   const NT& stroke_as() const {
@@ -345,6 +469,8 @@ class Lattice_enumerator {
     int first, second, root_sign;
     bool built = false, exists = false;
     Exact_pose pose;
+    /// the lattice shifts keeping the part's vertices on the plate (`vertex_shifts`), once decided
+    std::optional<std::array<long long, 4>> vertex_shifts;
     /// returns the exact pose, or null when it does not exist (or is a double root's second copy).
     const Exact_pose* get() {
       if (!built) {
@@ -365,6 +491,7 @@ class Lattice_enumerator {
       return attempt();
     } catch (const CGAL::Uncertain_conversion_exception&) {
       m_statistics = saved;
+      const Nearest_rounding nearest;
       return fallback();
     }
   }
@@ -373,7 +500,7 @@ class Lattice_enumerator {
   /// discriminant is a square (axis-aligned parts), else with CORE radicals; false when it does
   /// not exist (or is the second copy of a double root).
   bool exact_pose_of(const Triple& edges, const std::array<Lattice_point, 3>& holes, const std::array<Exact, 3>& lambda,
-                     int first, int second, int root_sign, Exact_pose& exact_pose) {
+                     int first, int second, int root_sign, Exact_pose& exact_pose) const {
     const Part_edge& ea = m_edges[edges[first]];
     const Part_edge& eb = m_edges[edges[second]];
     // exact: rationally when the three edges have rational lengths and the discriminant is a
@@ -439,6 +566,9 @@ class Lattice_enumerator {
       located = locators_exact(edges, holes, exact_pose);
     if (!located) return;
     ++m_statistics.located_poses;
+    // the clamps' floating-point pre-filter runs in round-to-nearest, each candidate it passes
+    // in intervals under the upward mode (`try_clamp`)
+    const Nearest_rounding nearest;
     for (int e4 = 0; e4 < static_cast<int>(m_edges.size()); ++e4) clamps(edges, holes, e4, pose, exact_pose, exact);
   }
 
@@ -449,6 +579,7 @@ class Lattice_enumerator {
                              int root_sign, const Pose& pose, Lazy_exact_pose& exact) {
     const Lattice_fixture_statistics saved = m_statistics;
     try {
+      const Upward_rounding upward;
       std::array<Interval, 3> interval_lambda;
       for (int k = 0; k < 3; ++k) interval_lambda[k] = lambda_interval(edges, k);
       Interval A(0), B(0), C(0);
@@ -493,7 +624,7 @@ class Lattice_enumerator {
   /// builds the exact pose with CORE radicals; false when it does not exist (or is the
   /// second copy of a double root).
   bool radical_pose(const Triple& edges, const std::array<Lattice_point, 3>& holes, const std::array<Exact, 3>& lambda,
-                    int first, int second, int root_sign, Exact_pose& exact_pose) {
+                    int first, int second, int root_sign, Exact_pose& exact_pose) const {
     Exact eA, eB, eC;
     exact_coefficients(edges, holes, lambda, eA, eB, eC);
     const Exact erho2 = eA * eA + eB * eB;
@@ -586,17 +717,10 @@ class Lattice_enumerator {
     return true;
   }
 
-  /// `disc_exact` of the world point `world` under `pose`; intervals run with the rounding
-  /// mode set once.
+  /// `disc_exact` of the world point `world` under `pose`.
   template <class NT>
   bool disc_at(const Pose_of<NT>& pose, const Point_of<NT>& world, int edge) const {
-    if constexpr (std::is_same_v<NT, Interval>) {
-      CGAL::Protect_FPU_rounding<true> upwards;
-      const Pose_of<Fast_interval> p{fast(pose.cosine), fast(pose.sine), {fast(pose.translation.x), fast(pose.translation.y)}};
-      return disc_exact(to_part(p, Point_of<Fast_interval>{fast(world.x), fast(world.y)}), edge);
-    } else {
-      return disc_exact(to_part(pose, world), edge);
-    }
+    return disc_exact(to_part(pose, world), edge);
   }
 
   /// decides exactly whether the disc of radius r centred at the part-frame point `centre`
@@ -703,20 +827,21 @@ class Lattice_enumerator {
         centre[along] = free;
         const int direction = m[along] < 0 ? 1 : -1;  // push along the inward normal's component
         if constexpr (std::is_same_v<NT, Interval>)
-          certified_or_exact([&] { try_clamp(edges, holes, e4, axis, line, direction, centre, pose, exact_pose); },
+          certified_or_exact([&] { try_clamp(edges, holes, e4, axis, line, direction, centre, pose, exact_pose, exact); },
                              [&] {
                                if (const Exact_pose* e = exact->get())
-                                 try_clamp(edges, holes, e4, axis, line, direction, centre, pose, *e);
+                                 try_clamp(edges, holes, e4, axis, line, direction, centre, pose, *e, exact);
                              });
         else
-          try_clamp(edges, holes, e4, axis, line, direction, centre, pose, exact_pose);
+          try_clamp(edges, holes, e4, axis, line, direction, centre, pose, exact_pose, exact);
       }
     }
   }
 
   template <class NT>
   void try_clamp(const Triple& edges, const std::array<Lattice_point, 3>& holes, int e4, int axis, long long line,
-                 int direction, const Vector2& centre, const Pose& pose, const Pose_of<NT>& exact_pose) {
+                 int direction, const Vector2& centre, const Pose& pose, const Pose_of<NT>& exact_pose,
+                 Lazy_exact_pose* cache) {
     const int along = axis == 0 ? 0 : 1;
     // filter
     if (!std::isfinite(centre[along])) return;
@@ -730,7 +855,9 @@ class Lattice_enumerator {
       if ((hole(holes[k]) - centre).norm() < 2 * m_radius - m_margin ||
           (hole(holes[k]) - base_point).norm() < 2 * m_radius - m_margin)
         return;
-    // exact
+    // exact (intervals: the upward rounding mode, once per candidate)
+    std::optional<Upward_rounding> upward;
+    if constexpr (std::is_same_v<NT, Interval>) upward.emplace();
     ++m_statistics.clamp_candidates;
     const Point_of<NT> m = rotate(exact_pose, numbers<NT>(m_edges[e4]).normal);
     const NT right = m.x * exact_pose.translation.x + m.y * exact_pose.translation.y + numbers<NT>(m_edges[e4]).offset;
@@ -771,7 +898,25 @@ class Lattice_enumerator {
       wrench[k] = {normal.x, normal.y, point.x * fy - point.y * fx};
     }
     if (!form_closure_exact(wrench)) return;
-    record(edges, holes, e4, axis, direction, base, centre, pose, exact_pose, exact_centre, extension);
+    record(edges, holes, e4, axis, line, direction, base, exact_pose, exact_centre, extension, cache);
+  }
+
+  /// returns `check_hull`'s `r_ball_l1` of four wrenches in form closure (decided exactly
+  /// before): their hull is a tetrahedron around the origin, and the measure is the smallest
+  /// distance from the origin to its four facet planes. Floating point (agrees with
+  /// `check_hull` to rounding, without building a hull).
+  static double tetrahedron_r_ball(const Wrenches_2& wrenches) {
+    double distance = std::numeric_limits<double>::infinity();
+    for (int skipped = 0; skipped < 4; ++skipped) {
+      std::array<Eigen::Vector3d, 3> facet;
+      for (int k = 0, m = 0; k < 4; ++k)
+        if (k != skipped) facet[m++] = wrenches.col(k);
+      Eigen::Vector3d normal = (facet[1] - facet[0]).cross(facet[2] - facet[0]);
+      if (normal.dot(Eigen::Vector3d(wrenches.col(skipped)) - facet[0]) > 0.0) normal = -normal;  // outward
+      const double length = normal.norm();
+      distance = std::min(distance, length > 0.0 ? normal.dot(facet[0]) / length : 0.0);
+    }
+    return std::max(0.0, distance);
   }
 
   template <class NT>
@@ -802,55 +947,85 @@ class Lattice_enumerator {
     return s0 != 0 && s0 == s1 && s1 == s2 && s2 == s3;
   }
 
+  /// returns the lattice shifts (a, b), `a_low <= a <= a_high`, `b_low <= b <= b_high`, that
+  /// keep every vertex of the part placed by `pose` on the plate, decided exactly.
   template <class NT>
-  void record(const Triple& edges, const std::array<Lattice_point, 3>& holes, int e4, int axis, int direction,
-              const Lattice_point& base, const Vector2& centre, const Pose& pose, const Pose_of<NT>& exact_pose,
-              const Point_of<NT>& exact_centre, const NT& extension) {
-    // placements on the plate: shifts (a, b) keeping every hole and vertex on the plate (exact)
-    std::array<Lattice_point, 4> used = {holes[0], holes[1], holes[2], base};
-    long long a_low = 0, a_high = m_options.plate_width, b_low = 0, b_high = m_options.plate_height;
-    long long lowest_i = used[0].i, highest_i = used[0].i, lowest_j = used[0].j, highest_j = used[0].j;
-    for (const Lattice_point& p : used) {
-      lowest_i = std::min<long long>(lowest_i, p.i), highest_i = std::max<long long>(highest_i, p.i);
-      lowest_j = std::min<long long>(lowest_j, p.j), highest_j = std::max<long long>(highest_j, p.j);
-    }
-    a_low = -lowest_i, a_high = m_options.plate_width - highest_i;
-    b_low = -lowest_j, b_high = m_options.plate_height - highest_j;
-    const NT plate_x = pitch_as<NT>() * m_options.plate_width, plate_y = pitch_as<NT>() * m_options.plate_height;
+  std::array<long long, 4> vertex_shifts(const Pose_of<NT>& pose) const {
+    std::array<long long, 4> shifts = {std::numeric_limits<long long>::min(), std::numeric_limits<long long>::max(),
+                                       std::numeric_limits<long long>::min(), std::numeric_limits<long long>::max()};
+    const NT plate_x = pitch_as<NT>() * NT(m_options.plate_width), plate_y = pitch_as<NT>() * NT(m_options.plate_height);
     for (const Part_edge& e : m_edges) {
-      const Point_of<NT> v = rotate(exact_pose, numbers<NT>(e).start);
-      const NT x = v.x + exact_pose.translation.x, y = v.y + exact_pose.translation.y;
-      a_low = std::max(a_low, exact_ceil_over_pitch(-x));
-      a_high = std::min(a_high, exact_floor_over_pitch(plate_x - x));
-      b_low = std::max(b_low, exact_ceil_over_pitch(-y));
-      b_high = std::min(b_high, exact_floor_over_pitch(plate_y - y));
+      const Point_of<NT> v = rotate(pose, numbers<NT>(e).start);
+      const NT x = v.x + pose.translation.x, y = v.y + pose.translation.y;
+      shifts[0] = std::max(shifts[0], exact_ceil_over_pitch(-x));
+      shifts[1] = std::min(shifts[1], exact_floor_over_pitch(plate_x - x));
+      shifts[2] = std::max(shifts[2], exact_ceil_over_pitch(-y));
+      shifts[3] = std::min(shifts[3], exact_floor_over_pitch(plate_y - y));
+    }
+    return shifts;
+  }
+
+  /// `vertex_shifts` of the pose, decided once per pose (in intervals, exactly where they
+  /// cannot decide).
+  template <class NT>
+  const std::array<long long, 4>& pose_vertex_shifts(const Pose_of<NT>& pose, Lazy_exact_pose* cache) {
+    if (!cache->vertex_shifts) {
+      if constexpr (std::is_same_v<NT, Interval>)
+        cache->vertex_shifts = certified_or_exact([&] { return vertex_shifts(pose); },
+                                                  [&] {
+                                                    const Exact_pose* e = cache->get();
+                                                    if (e == nullptr)
+                                                      throw Error("lattice fixture: internal error: a certified pose has no exact counterpart");
+                                                    return vertex_shifts(*e);
+                                                  });
+      else
+        cache->vertex_shifts = vertex_shifts(pose);
+    }
+    return *cache->vertex_shifts;
+  }
+
+  /// records a fixture decided valid (every decision exact): its placements on the plate, its
+  /// identity up to translation (see `Found_fixture`) and the reported numbers, rounded from
+  /// the exact ones in round-to-nearest.
+  template <class NT>
+  void record(const Triple& edges, const std::array<Lattice_point, 3>& holes, int e4, int axis, long long line,
+              int direction, const Lattice_point& base, const Pose_of<NT>& exact_pose, const Point_of<NT>& exact_centre,
+              const NT& extension, Lazy_exact_pose* cache) {
+    // placements on the plate: shifts (a, b) keeping every hole and vertex on the plate (exact)
+    const std::array<long long, 4>& vertex = pose_vertex_shifts(exact_pose, cache);
+    long long a_low = vertex[0], a_high = vertex[1], b_low = vertex[2], b_high = vertex[3];
+    for (const Lattice_point& p : {holes[0], holes[1], holes[2], base}) {
+      a_low = std::max<long long>(a_low, -p.i), a_high = std::min<long long>(a_high, m_options.plate_width - p.i);
+      b_low = std::max<long long>(b_low, -p.j), b_high = std::min<long long>(b_high, m_options.plate_height - p.j);
     }
     if (a_low > a_high || b_low > b_high) {
       ++m_statistics.off_plate;
       return;
     }
-    // one key per fixture up to translation: holes relative to the first locator, the clamp, the pose
-    Key key;
-    std::array<int, 10>& cells = std::get<0>(key);
+    // identity up to translation: holes and base relative to the lowest locator hole, the
+    // rail, and enclosures of the pose and the plunger relative to that hole
+    Found_fixture found;
     std::array<Lattice_point, 3> sorted = holes;
     std::sort(sorted.begin(), sorted.end(), [](const Lattice_point& p, const Lattice_point& q) {
       return std::tie(p.i, p.j) < std::tie(q.i, q.j);
     });
     const Lattice_point anchor = sorted[0];
-    for (int k = 0; k < 3; ++k) cells[2 * k] = sorted[k].i - anchor.i, cells[2 * k + 1] = sorted[k].j - anchor.j;
-    cells[6] = base.i - anchor.i, cells[7] = base.j - anchor.j;
-    cells[8] = axis, cells[9] = direction;
-    const Vector2 t = pose.translation - hole(anchor);
-    const double quantum = 1e-9 * std::max(m_polygon.size_scale(), m_pitch);
-    std::get<1>(key) = std::llround(pose.cosine * 1e9);
-    std::get<2>(key) = std::llround(pose.sine * 1e9);
-    std::get<3>(key) = std::llround(t.x() / quantum);
-    std::get<4>(key) = std::llround(t.y() / quantum);
-    if (m_found.count(key)) return;
+    for (int k = 0; k < 3; ++k) found.cells[2 * k] = sorted[k].i - anchor.i, found.cells[2 * k + 1] = sorted[k].j - anchor.j;
+    found.cells[6] = base.i - anchor.i, found.cells[7] = base.j - anchor.j;
+    found.cells[8] = axis, found.cells[9] = direction;
+    found.recipe = {edges, holes, cache->first, cache->second, cache->root_sign, e4, axis, line, anchor};
+    {
+      const Point_of<NT> anchor_point = hole_as<NT>(anchor);
+      const std::array<NT, 5> identity = {exact_pose.cosine, exact_pose.sine, exact_pose.translation.x - anchor_point.x,
+                                          exact_pose.translation.y - anchor_point.y,
+                                          axis == 0 ? exact_centre.x - anchor_point.x : exact_centre.y - anchor_point.y};
+      for (int k = 0; k < 5; ++k) found.identity[k] = CGAL::to_interval(identity[k]);
+    }
 
+    const Nearest_rounding nearest;
     const Lattice_point shift{static_cast<int>(a_low), static_cast<int>(b_low)};
     const Vector2 offset = hole(shift);
-    Lattice_fixture fixture;
+    Lattice_fixture& fixture = found.fixture;
     for (int k = 0; k < 3; ++k) fixture.locators[k] = {holes[k].i + shift.i, holes[k].j + shift.j};
     fixture.clamp.base = {base.i + shift.i, base.j + shift.j};
     fixture.clamp.direction = axis == 0 ? Lattice_point{direction, 0} : Lattice_point{0, direction};
@@ -874,16 +1049,12 @@ class Lattice_enumerator {
       contact.edge_parameter = (to_part(rounded, contact.point) - edge.start).dot(along) / along.squaredNorm();
     }
     fixture.placements = (a_high - a_low + 1) * (b_high - b_low + 1);
-    std::vector<Contact_2> contacts;
-    for (const Lattice_contact& c : fixture.contacts) contacts.push_back({c.point, c.normal, 0.0});
-    fixture.grasp.contacts = contacts;
+    fixture.grasp.contacts.reserve(4);
+    for (const Lattice_contact& c : fixture.contacts) fixture.grasp.contacts.push_back({c.point, c.normal, 0.0});
     fixture.grasp.origin = to_world(rounded, m_polygon.centroid());
-    fixture.grasp.r_max = m_polygon.max_distance_from(m_polygon.centroid());
-    Hull_options hull;
-    hull.compute_linf = false;
-    const Verdict verdict = check_hull(fixture.grasp, hull);
-    fixture.quality = verdict.quality.r_ball_l1.value_or(0.0);
-    m_found.emplace(key, std::move(fixture));
+    fixture.grasp.r_max = m_r_max;
+    fixture.quality = tetrahedron_r_ball(primitive_wrenches(fixture.grasp));
+    m_found.push_back(std::move(found));
   }
 
   const Polygon_2& m_polygon;
@@ -891,9 +1062,9 @@ class Lattice_enumerator {
   double m_pitch = 1.0, m_radius = 0.0, m_stroke = 1.0, m_margin = 0.0;
   Exact m_exact_pitch, m_exact_radius, m_exact_stroke;
   Interval m_interval_pitch, m_interval_radius, m_interval_stroke;
-  Fast_interval m_fast_radius;
+  double m_r_max = 0.0;  ///< the part's largest distance from its centroid
   std::vector<Part_edge> m_edges;
-  std::map<Key, Lattice_fixture> m_found;
+  std::deque<Found_fixture> m_found;  ///< the fixtures of the current triple
   Lattice_fixture_statistics m_statistics;
 };
 
@@ -906,9 +1077,25 @@ Lattice_fixture_result enumerate_lattice_fixtures(const std::vector<Vector2>& po
   if (!std::isfinite(options.clamp_stroke)) throw Error("lattice fixture: clamp stroke must be finite");
   if (options.plate_width < 1 || options.plate_height < 1 || options.plate_width > 100000 || options.plate_height > 100000)
     throw Error("lattice fixture: the plate must be between 1 x 1 and 100000 x 100000 pitches");
+  if (options.threads < 0) throw Error("lattice fixture: threads must be >= 0");
   const Polygon_2 part(polygon);
-  Lattice_enumerator enumerator(part, options);
-  return enumerator.run();
+  Lattice_enumerator main(part, options);
+  const std::vector<Lattice_enumerator::Triple> triples = main.edge_triples();
+  std::vector<Lattice_enumerator::Triple_result> results(triples.size());
+  // Each triple runs in an enumerator of its own (CORE's numbers are not shared between
+  // threads); the merge takes the triples in their lexicographic order whatever the schedule.
+  auto run_triple = [&](std::size_t k) {
+    Lattice_enumerator worker(part, options);
+    results[k] = worker.enumerate(triples[k]);
+  };
+  const int workers = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
+  if (workers == 1) {
+    for (std::size_t k = 0; k < triples.size(); ++k) run_triple(k);
+  } else {
+    tbb::task_arena arena(workers);
+    arena.execute([&] { tbb::parallel_for(std::size_t(0), triples.size(), run_triple); });
+  }
+  return main.merge(results);
 }
 
 }  // namespace poinsot

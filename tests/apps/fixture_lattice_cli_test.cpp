@@ -94,10 +94,11 @@ TEST_F(FixtureLatticeCli, BenchRunsEveryPolygonAndAgreesWithTheCommand) {
   bool seen = false;
   while (std::getline(rows, line)) {
     std::istringstream fields(line);
-    std::string name;
+    std::string name, plate;
     double edges = 0, pitch = 0;
     int fixtures = -1;
-    if (!(fields >> name >> edges >> pitch >> fixtures)) continue;
+    if (!(fields >> name >> edges >> pitch >> plate >> fixtures)) continue;
+    EXPECT_EQ(plate, "6x6p") << line;
     if (name == "synthesis/l_shape.json" && pitch == 1.0) {
       EXPECT_EQ(fixtures, count);
       seen = true;

@@ -220,7 +220,10 @@ void expect_valid_fixture(const Lattice_fixture& f, const std::vector<Vector2>& 
     EXPECT_LE(v.y(), o.plate_height * o.pitch + tolerance);
   }
   EXPECT_EQ(check_geometric(f.grasp).verdict.closure, Closure::force_closure);
-  EXPECT_EQ(check_hull(f.grasp).closure, Closure::force_closure);
+  const Verdict hull = check_hull(f.grasp);
+  EXPECT_EQ(hull.closure, Closure::force_closure);
+  // the quality is check_hull's r_ball_l1 (computed without a hull: the tetrahedron's facets)
+  EXPECT_NEAR(f.quality, hull.quality.r_ball_l1.value_or(-1.0), 1e-12);
   EXPECT_EQ(check_lp(f.grasp).closure, Closure::force_closure);
   EXPECT_EQ(check_ray_shooting(f.grasp).closure, Closure::force_closure);
 }

@@ -95,6 +95,7 @@ struct Lattice_fixture_options {
   int plate_height = 20;        ///< `H`: holes 0..H along y
   double clamp_stroke = -1.0;   ///< plunger stroke `s_max` >= 0; negative means `pitch`
   std::size_t top = 0;          ///< keep the best `top` fixtures (0: all)
+  int threads = 0;              ///< worker threads over the triples of edges (0: all cores); the result is the same for any count
 };
 
 /// One contact of a lattice fixture, in plate coordinates (the reported placement).
