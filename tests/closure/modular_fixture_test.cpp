@@ -569,6 +569,8 @@ TEST(Modular_fixture, bad_input_throws) {
   options.plate_width = 4;
   EXPECT_THROW((void)enumerate_lattice_fixtures({{0, 0}, {1, 0}}, options), Error);
   EXPECT_THROW((void)enumerate_lattice_fixtures({{0, 0}, {1, 1}, {1, 0}, {0, 1}}, options), Error);  // bow tie
+  options.threads = -1;
+  EXPECT_THROW((void)enumerate_lattice_fixtures(square(1.0), options), Error);
 }
 
 TEST(Modular_fixture, top_keeps_the_best_and_the_count) {
@@ -581,6 +583,75 @@ TEST(Modular_fixture, top_keeps_the_best_and_the_count) {
   EXPECT_EQ(best.count, all.count);
   ASSERT_EQ(best.fixtures.size(), 3u);
   for (int k = 0; k < 3; ++k) EXPECT_DOUBLE_EQ(best.fixtures[k].quality, all.fixtures[k].quality);
+}
+
+// A locator in the L's concave corner touches two edges, so one fixture is reached through two
+// triples of edges (the corner locator on either edge): it must be reported once. The physical
+// signature (locator holes as a set, clamp, pose, plunger) is unique among the reported
+// fixtures, and such two-edge locators do occur (the case is exercised).
+TEST(Modular_fixture, a_locator_touching_two_edges_gives_one_fixture_not_two) {
+  const std::vector<Vector2> polygon = data_polygon("synthesis/l_shape.json");
+  std::size_t two_edge_locators = 0;
+  {
+    Lattice_fixture_options options;
+    options.pitch = 1.0;
+    options.locator_radius = 0.2;
+    const double radius = options.locator_radius;
+    options.plate_width = options.plate_height = 6;
+    const Lattice_fixture_result result = enumerate_lattice_fixtures(polygon, options);
+    std::set<std::tuple<std::vector<std::pair<int, int>>, int, int, int, int, long long, long long, long long>> seen;
+    for (const Lattice_fixture& f : result.fixtures) {
+      std::vector<std::pair<int, int>> holes;
+      for (const Lattice_point& p : f.locators) holes.emplace_back(p.i, p.j);
+      std::sort(holes.begin(), holes.end());
+      const std::pair<int, int> anchor = holes[0];
+      for (auto& h : holes) h.first -= anchor.first, h.second -= anchor.second;
+      const Vector2 shift = options.pitch * Vector2(anchor.first, anchor.second);
+      const Vector2 plunger = f.clamp.center - shift;
+      EXPECT_TRUE(seen.insert({holes, f.clamp.base.i - anchor.first, f.clamp.base.j - anchor.second, f.clamp.direction.i,
+                               f.clamp.direction.j, std::llround(std::remainder(f.rotation, 2 * M_PI) * 1e6),
+                               std::llround(plunger.x() * 1e6), std::llround(plunger.y() * 1e6)})
+                      .second);
+      // locators at distance r from two edges of the placed part
+      const double c = std::cos(f.rotation), s = std::sin(f.rotation);
+      for (const Lattice_point& p : f.locators) {
+        const Vector2 world = options.pitch * Vector2(p.i, p.j) - f.translation;
+        const Vector2 local(c * world.x() + s * world.y(), -s * world.x() + c * world.y());
+        int touched = 0;
+        for (std::size_t k = 0; k < polygon.size(); ++k) {
+          const Vector2 a = polygon[k], b = polygon[(k + 1) % polygon.size()];
+          const double t = std::clamp((local - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+          if (std::abs((a + t * (b - a) - local).norm() - radius) < 1e-9) ++touched;
+        }
+        if (touched >= 2) ++two_edge_locators;
+      }
+    }
+  }
+  EXPECT_GT(two_edge_locators, 0u);  // 172 of them
+}
+
+// The enumeration runs in parallel over the triples of edges; the result is the same, in the
+// same order, on one thread and on several.
+TEST(Modular_fixture, the_result_is_the_same_on_any_thread_count) {
+  for (const Case& c : brute_force_cases()) {
+    SCOPED_TRACE(c.name);
+    Lattice_fixture_options one = c.options, two = c.options;
+    one.threads = 1;
+    two.threads = 2;
+    const Lattice_fixture_result a = enumerate_lattice_fixtures(c.polygon, one);
+    const Lattice_fixture_result b = enumerate_lattice_fixtures(c.polygon, two);
+    ASSERT_EQ(a.count, b.count);
+    ASSERT_EQ(a.fixtures.size(), b.fixtures.size());
+    EXPECT_EQ(a.statistics.poses, b.statistics.poses);
+    EXPECT_EQ(a.statistics.clamp_candidates, b.statistics.clamp_candidates);
+    for (std::size_t k = 0; k < a.fixtures.size(); ++k) {
+      EXPECT_EQ(a.fixtures[k].locators, b.fixtures[k].locators);
+      EXPECT_EQ(a.fixtures[k].clamp.base, b.fixtures[k].clamp.base);
+      EXPECT_EQ(a.fixtures[k].rotation, b.fixtures[k].rotation);
+      EXPECT_EQ(a.fixtures[k].translation, b.fixtures[k].translation);
+      EXPECT_EQ(a.fixtures[k].quality, b.fixtures[k].quality);
+    }
+  }
 }
 
 }  // namespace

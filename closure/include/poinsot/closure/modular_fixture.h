@@ -39,6 +39,17 @@
 /// follows linearly. For each pose and clamp edge, every row and column crossing the grown
 /// edge gives the plunger's position. Each fixture is reported once (translations of a
 /// fixture on the lattice are one fixture, with `placements` counting those on the plate).
+/// Duplicates are detected exactly: the same fixture can be reached through two triples of
+/// edges (a locator or the plunger touching two edges, as in a concave corner); two recorded
+/// fixtures are one when their holes (as a set, relative to the lowest), clamp base, rail and
+/// push direction are equal and their exact pose (cos, sin, translation relative to the lowest
+/// hole) and plunger position are equal: certified different as soon as one pair of interval
+/// enclosures is disjoint, else compared exactly (both rebuilt with CORE / GMP). The first
+/// one in the enumeration's order (triples of edges lexicographically) is kept.
+///
+/// Parallelism: the triples of edges run in parallel (TBB, `threads`), each in its own
+/// enumerator; the merge takes them in lexicographic order, so the fixtures, their order and
+/// the counters are the same on any number of threads.
 ///
 /// Pruning (Brost-Goldberg): the second and third holes range only over lattice points
 /// whose distances from the first (and from each other) lie within the distance range of the
@@ -50,7 +61,8 @@
 /// rejects a candidate only when a condition fails by more than a relative 1e-7 of the
 /// part's size (rounding in the solve is ~1e-15 relative, so no valid fixture is rejected
 /// for well-conditioned input). Every surviving candidate is then decided with certified
-/// interval arithmetic (CGAL `Interval_nt`: the pose, the contacts, the discs, the stroke,
+/// interval arithmetic (CGAL `Interval_nt<false>` with the rounding mode set upwards once per
+/// stage, one pose's locators or one clamp candidate, instead of per operation: the pose, the contacts, the discs, the stroke,
 /// the plate and the form-closure minors as enclosures of their exact values; a sign is taken
 /// only when the interval excludes 0). Where an interval contains 0 (a decision close to or
 /// exactly at the edge of validity), that check (the locators of the pose, or one clamp
@@ -123,7 +135,9 @@ struct Lattice_fixture {
   std::array<Lattice_contact, 4> contacts; ///< the three locators' then the clamp's
   long long placements = 0;                ///< lattice translations of this fixture that fit on the plate
   /// quality: Ferrari-Canny `r_ball_l1` of the four unit frictionless wrenches about the
-  /// part's centroid, torques over `r_max` (check_hull; larger is better). Floating point.
+  /// part's centroid, torques over `r_max` (`check_hull`'s measure, computed directly as the
+  /// smallest distance from the origin to a facet of the wrenches' tetrahedron; larger is
+  /// better). Floating point.
   double quality = 0.0;
   Grasp_2 grasp;                           ///< the four contacts (mu 0) with the part's centroid and r_max
 };
@@ -150,10 +164,10 @@ struct Lattice_fixture_result {
 
 /// enumerates every modular fixture of the simple polygon `polygon` (vertices in either
 /// orientation, at least 3, no repeated consecutive vertex) on the lattice; see the file
-/// comment for the model, the exactness and the completeness. Deterministic (single
-/// thread). Throws `Error` with a one-line message for a bad polygon (not simple, fewer
-/// than 3 vertices, not finite) or bad options (pitch not finite and > 0, radius negative,
-/// plate below 1 x 1).
+/// comment for the model, the exactness and the completeness. Deterministic: the same
+/// result on any number of threads. Throws `Error` with a one-line message for a bad polygon
+/// (not simple, fewer than 3 vertices, not finite) or bad options (pitch not finite and > 0,
+/// radius negative, plate below 1 x 1, threads negative).
 [[nodiscard]] Lattice_fixture_result enumerate_lattice_fixtures(const std::vector<Vector2>& polygon,
                                                                 const Lattice_fixture_options& options);
 
