@@ -85,9 +85,8 @@ int run_bench_lattice(const Bench_lattice_arguments& arguments) {
   std::printf("bench lattice: locator radius 0.2 pitch, stroke = pitch, threads %s, process CPU and wall seconds "
               "(best of %d); plate NxNp = N x N pitches = (N+1) x (N+1) holes\n",
               arguments.threads == 0 ? "all cores" : std::to_string(arguments.threads).c_str(), arguments.repeats);
-  print_header();
-  std::fflush(stdout);
   if (!arguments.target) {
+    print_header();
     for (const char* name : files) {
       const Polygon_2 polygon(read_outline((std::filesystem::path(arguments.data) / name).string()).vertices());
       for (int divisions : {4, 8}) {
@@ -99,6 +98,7 @@ int run_bench_lattice(const Bench_lattice_arguments& arguments) {
   }
   // issue 16's target: a 10-edge part on a 20 x 20 plate, read as holes, pitches and units
   std::printf("target (issue 16): a 10-edge part on a 20 x 20 plate: 20 x 20 holes, 20 x 20 pitches, 20 x 20 units\n");
+  print_header();
   const Polygon_2 polygon(read_outline((std::filesystem::path(arguments.data) / target).string()).vertices());
   for (int divisions : {4, 8}) {
     const double pitch = polygon.size_scale() / divisions;
