@@ -1,12 +1,14 @@
 /// \file fixture_lattice.cpp
 /// `poinsot fixture lattice SHAPE --pitch H --radius R`: every modular fixture of a polygonal
 /// part on a lattice plate (SPEC 11, Brost & Goldberg 1996; closure/modular_fixture.h), as
-/// one JSON document on stdout, and an SVG of the best ones on the plate. Bad input (exit 2)
+/// one JSON document on stdout (a progress line on stderr when it is a terminal), and an SVG of
+/// the best ones on the plate. Bad input (exit 2)
 /// prints and writes nothing.
 
 #include "command_registry.h"
 #include "json_output.h"
 #include "options.h"
+#include "progress.h"
 
 #include <poinsot/closure/modular_fixture.h>
 #include <poinsot/geometry/error.h>
@@ -118,7 +120,13 @@ int run_fixture_lattice(const Lattice_arguments& arguments) {
   options.clamp_stroke = arguments.stroke;
   options.top = arguments.top;
   options.threads = arguments.threads;
+  Progress progress("fixture lattice: triples of edges", 0);
+  options.progress = [&](std::size_t done, std::size_t total) {
+    progress.set_total(static_cast<long long>(total));
+    progress.update(static_cast<long long>(done));
+  };
   const Lattice_fixture_result result = enumerate_lattice_fixtures(polygon, options);
+  progress.finish();
 
   nlohmann::json fixtures = nlohmann::json::array();
   for (const Lattice_fixture& fixture : result.fixtures) {

@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <tuple>
@@ -1083,9 +1084,14 @@ Lattice_fixture_result enumerate_lattice_fixtures(const std::vector<Vector2>& po
   std::vector<Lattice_enumerator::Triple_result> results(triples.size());
   // Each triple runs in an enumerator of its own (CORE's numbers are not shared between
   // threads); the merge takes the triples in their lexicographic order whatever the schedule.
+  std::mutex progress_mutex;
+  std::size_t done = 0;
   auto run_triple = [&](std::size_t k) {
     Lattice_enumerator worker(part, options);
     results[k] = worker.enumerate(triples[k]);
+    if (!options.progress) return;
+    const std::lock_guard<std::mutex> lock(progress_mutex);
+    options.progress(++done, triples.size());
   };
   const int workers = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
   if (workers == 1) {

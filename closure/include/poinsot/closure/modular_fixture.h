@@ -88,6 +88,7 @@
 
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 namespace poinsot {
@@ -108,6 +109,9 @@ struct Lattice_fixture_options {
   double clamp_stroke = -1.0;   ///< plunger stroke `s_max` >= 0; negative means `pitch`
   std::size_t top = 0;          ///< keep the best `top` fixtures (0: all)
   int threads = 0;              ///< worker threads over the triples of edges (0: all cores); the result is the same for any count
+  /// called with (triples of edges done, all of them) as the enumeration goes, one call at a
+  /// time (from any worker thread); empty: no report
+  std::function<void(std::size_t, std::size_t)> progress;
 };
 
 /// One contact of a lattice fixture, in plate coordinates (the reported placement).
