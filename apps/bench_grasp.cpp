@@ -182,9 +182,11 @@ void compare_closing(const Bench_object& object, const Bench_grasp_arguments& ar
   for (int method = 0; method < 2; ++method) {
     Closing_options options;
     options.method = method == 0 ? Closing_method::rays : Closing_method::conservative_advancement;
+    // one executor per method, prepared before the clock starts, as the planner does
+    const Posture_executor executor(hand, scene, options);
     const double start = thread_cpu_seconds();
     for (const Hand_posture& posture : postures) {
-      const Posture_execution execution = execute_posture(hand, scene, posture, options);
+      const Posture_execution execution = executor.execute(posture);
       closings[method] += static_cast<long long>(execution.closings.size());
       for (const Closed_hand& closed : execution.closings) contacts[method] += static_cast<long long>(closed.contacts.size());
       queries[method] += execution.distance_queries;

@@ -119,9 +119,21 @@ class Closing {
   /// `verify` (per link; empty: none): check those links at every interval's end by distance
   /// queries and stop one that slipped past a contact where it first touches (bisection in the
   /// interval; the slow path)
-  Closing(const Prepared_hand& hand, const Hand_state& start, Query_counters& counters, std::vector<bool> verify = {})
+  /// `memo` (optional): the self pairs' searches along the initial motion, shared with the other
+  /// closings of the posture (`Self_pair_memo`)
+  Closing(const Prepared_hand& hand, const Hand_state& start, Query_counters& counters, std::vector<bool> verify = {},
+          Self_pair_memo* memo = nullptr)
       : m_hand(hand), m_options(hand.options), m_counters(counters), m_verify(std::move(verify)), m_state(start) {
     const Hand& h = hand.hand;
+    if (memo) {
+      if (memo->joints != start.joints || memo->event.size() != hand.self_pairs.size()) {
+        memo->joints = start.joints;
+        memo->clear_until.assign(hand.self_pairs.size(), 0.0);
+        memo->event.assign(hand.self_pairs.size(), infinity);
+      }
+      m_memo = memo;
+    }
+    m_initial.assign(h.links.size(), true);
     m_joint_moving.assign(h.joints.size(), false);
     m_dof_active.assign(h.dofs.size(), false);
     m_anchor.assign(h.dofs.size(), -1);
@@ -179,6 +191,7 @@ class Closing {
       ds = std::max(ds, 0.0);
       if (!m_verify.empty()) ds = verify_interval(events, ds);
       m_state = advance(m_state, m_rates, ds);
+      m_elapsed += ds;
       for (Link_search& search : m_searches) search.shift(ds);
       for (Pair_search& pair : m_pairs) pair.shift(ds);
       for (std::size_t l = 0; l < m_hand.links.size(); ++l)
@@ -306,6 +319,7 @@ class Closing {
       }
       link_changed[l] = changed;
       if (!changed) continue;
+      if (!first) m_initial[l] = false;
       Link_search& search = m_searches[l];
       const bool mixed = m_motions[l].angular > 0.0 && m_motions[l].linear > 0.0;
       if (slower && !mixed && search.valid) {
@@ -384,7 +398,21 @@ class Closing {
       Pair_search& pair = m_pairs[p];
       if (!pair.valid) pair = Pair_search{true, 0.0, infinity};
       const double limit = std::min(cap, first) + simultaneous;
-      if (pair.event == infinity && pair.clear_until < limit) pair_search(p, frames, limit);
+      if (pair.event == infinity && pair.clear_until < limit) {
+        if (m_memo && m_initial[la] && m_initial[lb]) {
+          // both links on the initial motion: resume from what this posture's closings found
+          const double event = m_memo->event[p] - m_elapsed;
+          if (m_memo->event[p] < infinity) pair.clear_until = pair.event = std::max(event, 0.0);
+          else pair.clear_until = std::max(pair.clear_until, m_memo->clear_until[p] - m_elapsed);
+          if (pair.event == infinity && pair.clear_until < limit) {
+            pair_search(p, frames, limit);
+            m_memo->clear_until[p] = std::max(m_memo->clear_until[p], m_elapsed + pair.clear_until);
+            if (pair.event < infinity) m_memo->event[p] = m_elapsed + pair.event;
+          }
+        } else {
+          pair_search(p, frames, limit);
+        }
+      }
       if (pair.event > limit) {
         first = std::min(first, pair.clear_until);  // (a fail-safe may end the search early)
         continue;
@@ -541,6 +569,9 @@ class Closing {
     struct Active_cluster {
       const Sample_cluster* cluster;
       double* skip;  // in the search's cache
+      /// a lower bound `lower` on the distance from the cluster's centre to the scene at `at`
+      /// (bounded in this chunk; `lower = -infinity`: none), and the speed bound of its points
+      double at = 0.0, lower = -infinity, speed = 0.0;
     };
     struct Active_shape {
       const Prepared_shape* shape;
@@ -589,15 +620,19 @@ class Closing {
       // the parameter before which `cluster` cannot touch, from the pose at node `k`: its sweep
       // against the meshes' bounding boxes (free), else, inside a mesh's box, the exact distance to
       // the scene within the chunk's reach (a miss: it cannot get there before the chunk's end)
-      auto cluster_skip = [&](const Sample_cluster& cluster, int k) {
+      // (`lower`: the lower bound on the centre's distance to the scene that it used)
+      auto cluster_skip = [&](const Sample_cluster& cluster, int k, double& lower) {
         const double at = nodes[k];
         const double speed = speed_bound(motion, cluster.centre, cluster.radius, chunk_end - s);
         const Vector3 centre = poses[k] * cluster.centre;
-        const double gap = box_gap(centre) - cluster.radius - margin;
+        lower = box_gap(centre);
+        const double gap = lower - cluster.radius - margin;
         if (gap > 0.0) return at + gap / speed;
         const double travel = speed * (chunk_end - at);
         ++m_counters.closest_point_queries;
-        const std::optional<Closest_point> nearest = scene.rays.closest_point(centre, cluster.radius + margin + travel);
+        const double within = cluster.radius + margin + travel;
+        const std::optional<Closest_point> nearest = scene.rays.closest_point(centre, within);
+        lower = nearest ? nearest->distance : within;
         const double clear = nearest ? nearest->distance - cluster.radius - margin : travel;
         return clear > 0.0 ? std::min(chunk_end, at + clear / speed) : at;
       };
@@ -640,11 +675,12 @@ class Closing {
           const Sample_cluster& cluster = shape.clusters[c];
           double& skip = cache.cluster_skip[i][c];
           if (skip >= chunk_end) continue;
+          double lower = -infinity;
           if (skip <= s) {
-            skip = cluster_skip(cluster, 0);
+            skip = cluster_skip(cluster, 0, lower);
             if (skip >= chunk_end) continue;
           }
-          a.clusters.push_back({&cluster, &skip});
+          a.clusters.push_back({&cluster, &skip, s, lower, speed_bound(motion, cluster.centre, cluster.radius, chunk_end - s)});
         }
         // the scene's feature points that the shape's sweep may reach: their grid cells listed once
         // for the rest of the window, each cell and each point skipped until the shape's travel
@@ -704,30 +740,49 @@ class Closing {
         s = chunk_end;
         continue;
       }
-      const std::span<const Active_shape> active(scratch.active.data(), used);
+      const std::span<Active_shape> active(scratch.active.data(), used);
       // chord by chord: the first chord with a hit holds the earliest contact
       for (int k = 0; k < chords && nodes[k] < best; ++k) {
         const double step = nodes[k + 1] - nodes[k];
         rays.clear();
         ray_chord.clear();
         double found = infinity;
-        for (const Active_shape& a : active) {
+        // the chord's motion in the link frame at its start: a sample's chord is `relative * p - p`
+        // there, so the back-facing test needs no world coordinates (rotations keep lengths and
+        // angles) and only the samples that cast are posed
+        const Transform3 relative = poses[k].inverse() * poses[k + 1];
+        const Eigen::Matrix3d turn = relative.linear(), rotation = poses[k].linear();
+        const Vector3 shift = relative.translation(), origin = poses[k].translation();
+        for (Active_shape& a : active) {
           const Prepared_shape& shape = *a.shape;
           // a cluster or point whose bound ran out before this chord is bounded again from this
           // chord's start: only those near a surface cast rays
-          for (const Active_cluster& ac : a.clusters) {
+          for (Active_cluster& ac : a.clusters) {
             if (*ac.skip >= nodes[k + 1]) continue;
-            if (k > 0 && *ac.skip <= nodes[k] && (*ac.skip = cluster_skip(*ac.cluster, k)) >= nodes[k + 1]) continue;
+            if (k > 0 && *ac.skip <= nodes[k]) {
+              ac.at = nodes[k];
+              if ((*ac.skip = cluster_skip(*ac.cluster, k, ac.lower)) >= nodes[k + 1]) continue;
+            }
+            // a sample within `inner` of the centre is farther than its chord plus the margin from
+            // every surface (the centre's bound minus its travel since, minus the chord's length
+            // bound): its ray would miss, so it is not cast
+            const double inner = ac.lower - ac.speed * (nodes[k] - ac.at) - margin - ac.speed * step;
+            const double inner_squared = inner > 0.0 ? inner * inner : -1.0;
+            const Vector3& centre = ac.cluster->centre;
             for (std::size_t n = ac.cluster->begin; n < ac.cluster->end; ++n) {
               const Shape_sample& sample = shape.samples[n];
-              const Vector3 here = poses[k] * sample.point;
-              const Vector3 chord = poses[k + 1] * sample.point - here;
-              const double length = chord.norm();
-              if (length > 1e-12 &&
-                  (sample.feature || (poses[k].linear() * sample.normal).dot(chord) >= -back_facing * length)) {
-                rays.push_back(Ray{here, chord, 0.0, 1.0});
-                ray_chord.emplace_back(nodes[k], step);
+              if ((sample.point - centre).squaredNorm() < inner_squared) continue;
+              const Vector3 local = turn * sample.point + shift - sample.point;
+              // squared: a chord longer than 1e-12 and, unless a feature, not moving against the
+              // normal by more than `back_facing` of its length
+              const double squared = local.squaredNorm();
+              if (!(squared > 1e-24)) continue;
+              if (!sample.feature) {
+                const double facing = sample.normal.dot(local);
+                if (facing < 0.0 && facing * facing > back_facing * back_facing * squared) continue;
               }
+              rays.push_back(Ray{rotation * sample.point + origin, rotation * local, 0.0, 1.0});
+              ray_chord.emplace_back(nodes[k], step);
             }
           }
           // reverse rays: the feature points along the inverse motion, against the shape
@@ -892,6 +947,9 @@ class Closing {
   std::vector<Link_motion> m_motions;
   std::vector<Link_search> m_searches;
   std::vector<Pair_search> m_pairs;  // per self pair
+  Self_pair_memo* m_memo = nullptr;
+  std::vector<bool> m_initial;  // per link: its motion has not changed since the closing's start
+  double m_elapsed = 0.0;       // the closing parameter advanced since the start
 };
 
 // ---- validation ------------------------------------------------------------------------------
@@ -972,11 +1030,12 @@ Hand_state validate(const Prepared_hand& hand, const Hand_state& start, Hand_sta
 
 }  // namespace
 
-Closed_state close_fingers(const Prepared_hand& hand, const Hand_state& start, Query_counters& counters) {
+Closed_state close_fingers(const Prepared_hand& hand, const Hand_state& start, Query_counters& counters,
+                           Self_pair_memo* memo) {
   // the fast path: motion by the options' method only, then one validation; a link that slipped
   // past a contact between samples (an edge-edge contact) sends the closing down the slow path
   const Closing_options& options = hand.options;
-  Closed_state closed{Closing(hand, start, counters).run(), {}};
+  Closed_state closed{Closing(hand, start, counters, {}, memo).run(), {}};
   closed.report = hand.report(link_frames(hand, closed.state), options.contact_tolerance, options.penetration_tolerance, counters);
   if (!closed.report.any_offending) return closed;
   // the slow path checks the offending links and every link their chains move
@@ -986,7 +1045,7 @@ Closed_state close_fingers(const Prepared_hand& hand, const Hand_state& start, Q
       if (closed.report.offending[m] && !hand.links[m].chain.empty() && !hand.links[l].chain.empty() &&
           hand.links[l].chain.front() == hand.links[m].chain.front())
         verify[l] = true;
-  closed.state = validate(hand, start, Closing(hand, start, counters, verify).run(), counters);
+  closed.state = validate(hand, start, Closing(hand, start, counters, verify, memo).run(), counters);
   closed.report = hand.report(link_frames(hand, closed.state), options.contact_tolerance, options.penetration_tolerance, counters);
   return closed;
 }

@@ -140,7 +140,9 @@ Posture_execution Posture_executor::execute(const Hand_posture& posture) const {
   detail::Hand_state start = open;
   start.palm.translation() += approached.distance * z;
   const Vector3 approach_position = start.palm.translation();
-  execution.closings.push_back(m_impl->closed_hand(detail::close_fingers(hand, start, counters), 0, counters));
+  // the closings of the back-off loop share their self pairs' searches along the initial motion
+  detail::Self_pair_memo memo;
+  execution.closings.push_back(m_impl->closed_hand(detail::close_fingers(hand, start, counters, &memo), 0, counters));
   const double d_back = options.d_back > 0.0 ? options.d_back : h.search.d_back;
   for (int i = 1; i <= options.max_back_offs; ++i) {
     if (!(execution.closings.back().min_distance <= options.contact_tolerance)) break;  // no longer touches
@@ -151,7 +153,7 @@ Posture_execution Posture_executor::execute(const Hand_posture& posture) const {
     if (i * d_back > approached.distance &&
         hand.collides(detail::link_frames(hand, backed), options.penetration_tolerance, true, counters))
       break;
-    Closed_hand closed = m_impl->closed_hand(detail::close_fingers(hand, backed, counters), i, counters);
+    Closed_hand closed = m_impl->closed_hand(detail::close_fingers(hand, backed, counters, &memo), i, counters);
     if (!(closed.min_distance <= options.contact_tolerance)) break;
     execution.closings.push_back(std::move(closed));
   }

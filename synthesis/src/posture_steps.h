@@ -30,9 +30,24 @@ struct Closed_state {
   Pose_report report;
 };
 
+/// What the self pairs' searches found along a closing's initial motion (every closing DOF
+/// moving from the open joints at its closing rate), shared by the closings of one posture: the
+/// back-off loop's closings start from the same joints with the same rates and differ only by
+/// the palm's position, which the relative motion of two links does not see. Per self pair, in
+/// the closing parameter counted from the closing's start: no contact before `clear_until`, the
+/// first contact at `event` once found. Valid for the closings from `joints` only.
+struct Self_pair_memo {
+  std::vector<double> joints;
+  std::vector<double> clear_until;
+  std::vector<double> event;
+};
+
 /// closes the hand from `start` (GraspIt autoGrasp semantics, hand_closing.h) by the options'
 /// method, validates the final pose and bisects offending joints back; returns the closed state.
-Closed_state close_fingers(const Prepared_hand& hand, const Hand_state& start, Query_counters& counters);
+/// `memo` (optional) carries the self pairs' searches along the initial motion from one closing
+/// of a posture to the next (reset when `start`'s joints differ from the memo's).
+Closed_state close_fingers(const Prepared_hand& hand, const Hand_state& start, Query_counters& counters,
+                           Self_pair_memo* memo = nullptr);
 
 /// returns the contacts of the posed hand (`frames`: link frames; `report`: its pose report with
 /// `near >= contact_tolerance`), ordered by link then shape.
