@@ -68,6 +68,12 @@ constexpr double back_facing = 0.05;   // a sample moving against its normal by 
 /// conservative advancement aims at a gap of this many contact tolerances and stops below 1/2
 constexpr double target_gap = 0.4;
 
+/// A ball that holds no surface of the scene (object frame); `radius = -infinity`: none.
+struct Free_ball {
+  Vector3 centre = Vector3::Zero();
+  double radius = -std::numeric_limits<double>::infinity();
+};
+
 /// What a link's search for its first contact found, valid while its motion is unchanged; all
 /// values relative to the current state.
 struct Link_search {
@@ -76,6 +82,10 @@ struct Link_search {
   double event = infinity;   ///< the stop of the first contact, once found
   std::vector<double> shape_skip;                 ///< per link shape: clear of every surface before this
   std::vector<std::vector<double>> cluster_skip;  ///< per link shape, per cluster
+  /// per link shape, per cluster: a ball of the object frame that holds no surface of the scene
+  /// (about the cluster's centre where it was last bounded; the scene does not move, so it stays
+  /// free while the cluster moves on): a sample whose chord lies inside it cannot hit
+  std::vector<std::vector<Free_ball>> cluster_ball;
   /// per link shape: the feature-point cells its sweep may reach before `points_until`, the
   /// offset of each cell's points in `point_skip`, and per cell and per point the parameter
   /// before which it cannot be reached
@@ -494,13 +504,17 @@ class Closing {
       const std::vector<int>& shapes = m_hand.links[link].shapes;
       cache.shape_skip.assign(shapes.size(), 0.0);
       cache.cluster_skip.resize(shapes.size());
+      cache.cluster_ball.resize(shapes.size());
       cache.cells.resize(shapes.size());
       cache.cell_offset.resize(shapes.size());
       cache.cell_skip.resize(shapes.size());
       cache.point_skip.resize(shapes.size());
       cache.points_until.assign(shapes.size(), -infinity);
       for (std::size_t i = 0; i < shapes.size(); ++i)
+      {
         cache.cluster_skip[i].assign(m_hand.shapes[shapes[i]].clusters.size(), 0.0);
+        cache.cluster_ball[i].assign(m_hand.shapes[shapes[i]].clusters.size(), Free_ball{});
+      }
     }
     if (cache.event < infinity) return cache.event <= cap ? cache.event : infinity;
     if (cache.clear_until >= cap) return infinity;
@@ -568,10 +582,9 @@ class Closing {
 
     struct Active_cluster {
       const Sample_cluster* cluster;
-      double* skip;  // in the search's cache
-      /// a lower bound `lower` on the distance from the cluster's centre to the scene at `at`
-      /// (bounded in this chunk; `lower = -infinity`: none), and the speed bound of its points
-      double at = 0.0, lower = -infinity, speed = 0.0;
+      double* skip;      // in the search's cache
+      Free_ball* ball;   // in the search's cache
+      double speed = 0.0;  // bound on the speed of its points in this chunk
     };
     struct Active_shape {
       const Prepared_shape* shape;
@@ -620,19 +633,28 @@ class Closing {
       // the parameter before which `cluster` cannot touch, from the pose at node `k`: its sweep
       // against the meshes' bounding boxes (free), else, inside a mesh's box, the exact distance to
       // the scene within the chunk's reach (a miss: it cannot get there before the chunk's end)
-      // (`lower`: the lower bound on the centre's distance to the scene that it used)
-      auto cluster_skip = [&](const Sample_cluster& cluster, int k, double& lower) {
+      // (`ball`: the free ball about the centre that the bound found)
+      auto cluster_skip = [&](const Sample_cluster& cluster, int k, Free_ball& ball) {
         const double at = nodes[k];
         const double speed = speed_bound(motion, cluster.centre, cluster.radius, chunk_end - s);
         const Vector3 centre = poses[k] * cluster.centre;
-        lower = box_gap(centre);
-        const double gap = lower - cluster.radius - margin;
+        // the free ball of its last bound first: the cluster moved less than its speed bound
+        // allowed, so the ball often still clears it past this chord, at no query
+        if (ball.radius > -infinity) {
+          const double clear = ball.radius - (centre - ball.centre).norm() - cluster.radius - margin;
+          // (a mixed motion's speed bound holds for this chunk's window only)
+          const bool mixed = motion.angular > 0.0 && motion.linear > 0.0;
+          const double skip = mixed ? std::min(chunk_end, at + clear / speed) : at + clear / speed;
+          if (clear > 0.0 && skip >= nodes[std::min(k + 1, chords)]) return skip;
+        }
+        ball = Free_ball{centre, box_gap(centre)};
+        const double gap = ball.radius - cluster.radius - margin;
         if (gap > 0.0) return at + gap / speed;
         const double travel = speed * (chunk_end - at);
         ++m_counters.closest_point_queries;
         const double within = cluster.radius + margin + travel;
         const std::optional<Closest_point> nearest = scene.rays.closest_point(centre, within);
-        lower = nearest ? nearest->distance : within;
+        ball.radius = nearest ? nearest->distance : within;
         const double clear = nearest ? nearest->distance - cluster.radius - margin : travel;
         return clear > 0.0 ? std::min(chunk_end, at + clear / speed) : at;
       };
@@ -675,12 +697,12 @@ class Closing {
           const Sample_cluster& cluster = shape.clusters[c];
           double& skip = cache.cluster_skip[i][c];
           if (skip >= chunk_end) continue;
-          double lower = -infinity;
+          Free_ball& ball = cache.cluster_ball[i][c];
           if (skip <= s) {
-            skip = cluster_skip(cluster, 0, lower);
+            skip = cluster_skip(cluster, 0, ball);
             if (skip >= chunk_end) continue;
           }
-          a.clusters.push_back({&cluster, &skip, s, lower, speed_bound(motion, cluster.centre, cluster.radius, chunk_end - s)});
+          a.clusters.push_back({&cluster, &skip, &ball, speed_bound(motion, cluster.centre, cluster.radius, chunk_end - s)});
         }
         // the scene's feature points that the shape's sweep may reach: their grid cells listed once
         // for the rest of the window, each cell and each point skipped until the shape's travel
@@ -759,14 +781,16 @@ class Closing {
           // chord's start: only those near a surface cast rays
           for (Active_cluster& ac : a.clusters) {
             if (*ac.skip >= nodes[k + 1]) continue;
-            if (k > 0 && *ac.skip <= nodes[k]) {
-              ac.at = nodes[k];
-              if ((*ac.skip = cluster_skip(*ac.cluster, k, ac.lower)) >= nodes[k + 1]) continue;
-            }
-            // a sample within `inner` of the centre is farther than its chord plus the margin from
-            // every surface (the centre's bound minus its travel since, minus the chord's length
-            // bound): its ray would miss, so it is not cast
-            const double inner = ac.lower - ac.speed * (nodes[k] - ac.at) - margin - ac.speed * step;
+            if (k > 0 && *ac.skip <= nodes[k] && (*ac.skip = cluster_skip(*ac.cluster, k, *ac.ball)) >= nodes[k + 1])
+              continue;
+            // a sample whose chord lies inside the cluster's free ball (shrunk by the margin) has
+            // no surface to hit: not cast. Inside for sure when its distance from the cluster's
+            // centre is below `inner` (the ball's radius, less the centre's distance from the
+            // ball's centre and a bound on the chord's length); else both chord ends are tested.
+            const double free = ac.ball->radius - margin;
+            const double free_squared = free > 0.0 ? free * free : -1.0;
+            const Vector3 centre_now = rotation * ac.cluster->centre + origin;
+            const double inner = free - (centre_now - ac.ball->centre).norm() - ac.speed * step;
             const double inner_squared = inner > 0.0 ? inner * inner : -1.0;
             const Vector3& centre = ac.cluster->centre;
             for (std::size_t n = ac.cluster->begin; n < ac.cluster->end; ++n) {
@@ -781,7 +805,11 @@ class Closing {
                 const double facing = sample.normal.dot(local);
                 if (facing < 0.0 && facing * facing > back_facing * back_facing * squared) continue;
               }
-              rays.push_back(Ray{rotation * sample.point + origin, rotation * local, 0.0, 1.0});
+              const Vector3 start = rotation * sample.point + origin, chord = rotation * local;
+              if ((start - ac.ball->centre).squaredNorm() < free_squared &&
+                  (start + chord - ac.ball->centre).squaredNorm() < free_squared)
+                continue;
+              rays.push_back(Ray{start, chord, 0.0, 1.0});
               ray_chord.emplace_back(nodes[k], step);
             }
           }
