@@ -31,9 +31,15 @@
 ///   over the chain's revolute joints of `|rate| (reach + |centre| + radius)`), and within a
 ///   chunk every cluster of samples and every feature point is bounded again at each chord; rays
 ///   are cast (chords of a quarter of `max_chord_angle`) only by those that may touch in it.
+///   Each cluster's bound leaves a ball free of the scene about where it was taken (the scene
+///   does not move); a sample whose chord lies inside that ball (less the margin) casts no ray,
+///   and an expired bound is renewed from the ball before any new closest-point query. Both
+///   skip only rays that cannot hit, so the contacts found are those of casting every sample.
 /// * Self-contacts (pairs of non-adjacent links) by conservative advancement with FCL distances,
 ///   each pair searched ahead along the current motion until its first contact, so that a pair
-///   bounds only its own links' motion.
+///   bounds only its own links' motion. Along the closing's initial motion (every closing DOF
+///   moving from the open joints) a pair's search does not depend on the palm, so the closings
+///   of one posture's back-off loop share it.
 /// * The table `z = table_z` is handled analytically (the exact lowest point of each posed
 ///   box, capsule, sphere, cylinder or mesh), not sampled.
 /// * Each contact stops the moving point where its gap along the surface normal at the hit is
