@@ -68,6 +68,12 @@ constexpr double back_facing = 0.05;   // a sample moving against its normal by 
 /// conservative advancement aims at a gap of this many contact tolerances and stops below 1/2
 constexpr double target_gap = 0.4;
 
+/// A ball that holds no surface of the scene (object frame); `radius = -infinity`: none.
+struct Free_ball {
+  Vector3 centre = Vector3::Zero();
+  double radius = -std::numeric_limits<double>::infinity();
+};
+
 /// What a link's search for its first contact found, valid while its motion is unchanged; all
 /// values relative to the current state.
 struct Link_search {
@@ -76,6 +82,10 @@ struct Link_search {
   double event = infinity;   ///< the stop of the first contact, once found
   std::vector<double> shape_skip;                 ///< per link shape: clear of every surface before this
   std::vector<std::vector<double>> cluster_skip;  ///< per link shape, per cluster
+  /// per link shape, per cluster: a ball of the object frame that holds no surface of the scene
+  /// (about the cluster's centre where it was last bounded; the scene does not move, so it stays
+  /// free while the cluster moves on): a sample whose chord lies inside it cannot hit
+  std::vector<std::vector<Free_ball>> cluster_ball;
   /// per link shape: the feature-point cells its sweep may reach before `points_until`, the
   /// offset of each cell's points in `point_skip`, and per cell and per point the parameter
   /// before which it cannot be reached
@@ -119,9 +129,21 @@ class Closing {
   /// `verify` (per link; empty: none): check those links at every interval's end by distance
   /// queries and stop one that slipped past a contact where it first touches (bisection in the
   /// interval; the slow path)
-  Closing(const Prepared_hand& hand, const Hand_state& start, Query_counters& counters, std::vector<bool> verify = {})
+  /// `memo` (optional): the self pairs' searches along the initial motion, shared with the other
+  /// closings of the posture (`Self_pair_memo`)
+  Closing(const Prepared_hand& hand, const Hand_state& start, Query_counters& counters, std::vector<bool> verify = {},
+          Self_pair_memo* memo = nullptr)
       : m_hand(hand), m_options(hand.options), m_counters(counters), m_verify(std::move(verify)), m_state(start) {
     const Hand& h = hand.hand;
+    if (memo) {
+      if (memo->joints != start.joints || memo->event.size() != hand.self_pairs.size()) {
+        memo->joints = start.joints;
+        memo->clear_until.assign(hand.self_pairs.size(), 0.0);
+        memo->event.assign(hand.self_pairs.size(), infinity);
+      }
+      m_memo = memo;
+    }
+    m_initial.assign(h.links.size(), true);
     m_joint_moving.assign(h.joints.size(), false);
     m_dof_active.assign(h.dofs.size(), false);
     m_anchor.assign(h.dofs.size(), -1);
@@ -179,6 +201,7 @@ class Closing {
       ds = std::max(ds, 0.0);
       if (!m_verify.empty()) ds = verify_interval(events, ds);
       m_state = advance(m_state, m_rates, ds);
+      m_elapsed += ds;
       for (Link_search& search : m_searches) search.shift(ds);
       for (Pair_search& pair : m_pairs) pair.shift(ds);
       for (std::size_t l = 0; l < m_hand.links.size(); ++l)
@@ -306,6 +329,7 @@ class Closing {
       }
       link_changed[l] = changed;
       if (!changed) continue;
+      if (!first) m_initial[l] = false;
       Link_search& search = m_searches[l];
       const bool mixed = m_motions[l].angular > 0.0 && m_motions[l].linear > 0.0;
       if (slower && !mixed && search.valid) {
@@ -384,7 +408,21 @@ class Closing {
       Pair_search& pair = m_pairs[p];
       if (!pair.valid) pair = Pair_search{true, 0.0, infinity};
       const double limit = std::min(cap, first) + simultaneous;
-      if (pair.event == infinity && pair.clear_until < limit) pair_search(p, frames, limit);
+      if (pair.event == infinity && pair.clear_until < limit) {
+        if (m_memo && m_initial[la] && m_initial[lb]) {
+          // both links on the initial motion: resume from what this posture's closings found
+          const double event = m_memo->event[p] - m_elapsed;
+          if (m_memo->event[p] < infinity) pair.clear_until = pair.event = std::max(event, 0.0);
+          else pair.clear_until = std::max(pair.clear_until, m_memo->clear_until[p] - m_elapsed);
+          if (pair.event == infinity && pair.clear_until < limit) {
+            pair_search(p, frames, limit);
+            m_memo->clear_until[p] = std::max(m_memo->clear_until[p], m_elapsed + pair.clear_until);
+            if (pair.event < infinity) m_memo->event[p] = m_elapsed + pair.event;
+          }
+        } else {
+          pair_search(p, frames, limit);
+        }
+      }
       if (pair.event > limit) {
         first = std::min(first, pair.clear_until);  // (a fail-safe may end the search early)
         continue;
@@ -466,13 +504,17 @@ class Closing {
       const std::vector<int>& shapes = m_hand.links[link].shapes;
       cache.shape_skip.assign(shapes.size(), 0.0);
       cache.cluster_skip.resize(shapes.size());
+      cache.cluster_ball.resize(shapes.size());
       cache.cells.resize(shapes.size());
       cache.cell_offset.resize(shapes.size());
       cache.cell_skip.resize(shapes.size());
       cache.point_skip.resize(shapes.size());
       cache.points_until.assign(shapes.size(), -infinity);
       for (std::size_t i = 0; i < shapes.size(); ++i)
+      {
         cache.cluster_skip[i].assign(m_hand.shapes[shapes[i]].clusters.size(), 0.0);
+        cache.cluster_ball[i].assign(m_hand.shapes[shapes[i]].clusters.size(), Free_ball{});
+      }
     }
     if (cache.event < infinity) return cache.event <= cap ? cache.event : infinity;
     if (cache.clear_until >= cap) return infinity;
@@ -540,7 +582,9 @@ class Closing {
 
     struct Active_cluster {
       const Sample_cluster* cluster;
-      double* skip;  // in the search's cache
+      double* skip;      // in the search's cache
+      Free_ball* ball;   // in the search's cache
+      double speed = 0.0;  // bound on the speed of its points in this chunk
     };
     struct Active_shape {
       const Prepared_shape* shape;
@@ -589,15 +633,28 @@ class Closing {
       // the parameter before which `cluster` cannot touch, from the pose at node `k`: its sweep
       // against the meshes' bounding boxes (free), else, inside a mesh's box, the exact distance to
       // the scene within the chunk's reach (a miss: it cannot get there before the chunk's end)
-      auto cluster_skip = [&](const Sample_cluster& cluster, int k) {
+      // (`ball`: the free ball about the centre that the bound found)
+      auto cluster_skip = [&](const Sample_cluster& cluster, int k, Free_ball& ball) {
         const double at = nodes[k];
         const double speed = speed_bound(motion, cluster.centre, cluster.radius, chunk_end - s);
         const Vector3 centre = poses[k] * cluster.centre;
-        const double gap = box_gap(centre) - cluster.radius - margin;
+        // the free ball of its last bound first: the cluster moved less than its speed bound
+        // allowed, so the ball often still clears it past this chord, at no query
+        if (ball.radius > -infinity) {
+          const double clear = ball.radius - (centre - ball.centre).norm() - cluster.radius - margin;
+          // (a mixed motion's speed bound holds for this chunk's window only)
+          const bool mixed = motion.angular > 0.0 && motion.linear > 0.0;
+          const double skip = mixed ? std::min(chunk_end, at + clear / speed) : at + clear / speed;
+          if (clear > 0.0 && skip >= nodes[std::min(k + 1, chords)]) return skip;
+        }
+        ball = Free_ball{centre, box_gap(centre)};
+        const double gap = ball.radius - cluster.radius - margin;
         if (gap > 0.0) return at + gap / speed;
         const double travel = speed * (chunk_end - at);
         ++m_counters.closest_point_queries;
-        const std::optional<Closest_point> nearest = scene.rays.closest_point(centre, cluster.radius + margin + travel);
+        const double within = cluster.radius + margin + travel;
+        const std::optional<Closest_point> nearest = scene.rays.closest_point(centre, within);
+        ball.radius = nearest ? nearest->distance : within;
         const double clear = nearest ? nearest->distance - cluster.radius - margin : travel;
         return clear > 0.0 ? std::min(chunk_end, at + clear / speed) : at;
       };
@@ -640,11 +697,12 @@ class Closing {
           const Sample_cluster& cluster = shape.clusters[c];
           double& skip = cache.cluster_skip[i][c];
           if (skip >= chunk_end) continue;
+          Free_ball& ball = cache.cluster_ball[i][c];
           if (skip <= s) {
-            skip = cluster_skip(cluster, 0);
+            skip = cluster_skip(cluster, 0, ball);
             if (skip >= chunk_end) continue;
           }
-          a.clusters.push_back({&cluster, &skip});
+          a.clusters.push_back({&cluster, &skip, &ball, speed_bound(motion, cluster.centre, cluster.radius, chunk_end - s)});
         }
         // the scene's feature points that the shape's sweep may reach: their grid cells listed once
         // for the rest of the window, each cell and each point skipped until the shape's travel
@@ -704,30 +762,55 @@ class Closing {
         s = chunk_end;
         continue;
       }
-      const std::span<const Active_shape> active(scratch.active.data(), used);
+      const std::span<Active_shape> active(scratch.active.data(), used);
       // chord by chord: the first chord with a hit holds the earliest contact
       for (int k = 0; k < chords && nodes[k] < best; ++k) {
         const double step = nodes[k + 1] - nodes[k];
         rays.clear();
         ray_chord.clear();
         double found = infinity;
-        for (const Active_shape& a : active) {
+        // the chord's motion in the link frame at its start: a sample's chord is `relative * p - p`
+        // there, so the back-facing test needs no world coordinates (rotations keep lengths and
+        // angles) and only the samples that cast are posed
+        const Transform3 relative = poses[k].inverse() * poses[k + 1];
+        const Eigen::Matrix3d turn = relative.linear(), rotation = poses[k].linear();
+        const Vector3 shift = relative.translation(), origin = poses[k].translation();
+        for (Active_shape& a : active) {
           const Prepared_shape& shape = *a.shape;
           // a cluster or point whose bound ran out before this chord is bounded again from this
           // chord's start: only those near a surface cast rays
-          for (const Active_cluster& ac : a.clusters) {
+          for (Active_cluster& ac : a.clusters) {
             if (*ac.skip >= nodes[k + 1]) continue;
-            if (k > 0 && *ac.skip <= nodes[k] && (*ac.skip = cluster_skip(*ac.cluster, k)) >= nodes[k + 1]) continue;
+            if (k > 0 && *ac.skip <= nodes[k] && (*ac.skip = cluster_skip(*ac.cluster, k, *ac.ball)) >= nodes[k + 1])
+              continue;
+            // a sample whose chord lies inside the cluster's free ball (shrunk by the margin) has
+            // no surface to hit: not cast. Inside for sure when its distance from the cluster's
+            // centre is below `inner` (the ball's radius, less the centre's distance from the
+            // ball's centre and a bound on the chord's length); else both chord ends are tested.
+            const double free = ac.ball->radius - margin;
+            const double free_squared = free > 0.0 ? free * free : -1.0;
+            const Vector3 centre_now = rotation * ac.cluster->centre + origin;
+            const double inner = free - (centre_now - ac.ball->centre).norm() - ac.speed * step;
+            const double inner_squared = inner > 0.0 ? inner * inner : -1.0;
+            const Vector3& centre = ac.cluster->centre;
             for (std::size_t n = ac.cluster->begin; n < ac.cluster->end; ++n) {
               const Shape_sample& sample = shape.samples[n];
-              const Vector3 here = poses[k] * sample.point;
-              const Vector3 chord = poses[k + 1] * sample.point - here;
-              const double length = chord.norm();
-              if (length > 1e-12 &&
-                  (sample.feature || (poses[k].linear() * sample.normal).dot(chord) >= -back_facing * length)) {
-                rays.push_back(Ray{here, chord, 0.0, 1.0});
-                ray_chord.emplace_back(nodes[k], step);
+              if ((sample.point - centre).squaredNorm() < inner_squared) continue;
+              const Vector3 local = turn * sample.point + shift - sample.point;
+              // squared: a chord longer than 1e-12 and, unless a feature, not moving against the
+              // normal by more than `back_facing` of its length
+              const double squared = local.squaredNorm();
+              if (!(squared > 1e-24)) continue;
+              if (!sample.feature) {
+                const double facing = sample.normal.dot(local);
+                if (facing < 0.0 && facing * facing > back_facing * back_facing * squared) continue;
               }
+              const Vector3 start = rotation * sample.point + origin, chord = rotation * local;
+              if ((start - ac.ball->centre).squaredNorm() < free_squared &&
+                  (start + chord - ac.ball->centre).squaredNorm() < free_squared)
+                continue;
+              rays.push_back(Ray{start, chord, 0.0, 1.0});
+              ray_chord.emplace_back(nodes[k], step);
             }
           }
           // reverse rays: the feature points along the inverse motion, against the shape
@@ -892,6 +975,9 @@ class Closing {
   std::vector<Link_motion> m_motions;
   std::vector<Link_search> m_searches;
   std::vector<Pair_search> m_pairs;  // per self pair
+  Self_pair_memo* m_memo = nullptr;
+  std::vector<bool> m_initial;  // per link: its motion has not changed since the closing's start
+  double m_elapsed = 0.0;       // the closing parameter advanced since the start
 };
 
 // ---- validation ------------------------------------------------------------------------------
@@ -972,11 +1058,12 @@ Hand_state validate(const Prepared_hand& hand, const Hand_state& start, Hand_sta
 
 }  // namespace
 
-Closed_state close_fingers(const Prepared_hand& hand, const Hand_state& start, Query_counters& counters) {
+Closed_state close_fingers(const Prepared_hand& hand, const Hand_state& start, Query_counters& counters,
+                           Self_pair_memo* memo) {
   // the fast path: motion by the options' method only, then one validation; a link that slipped
   // past a contact between samples (an edge-edge contact) sends the closing down the slow path
   const Closing_options& options = hand.options;
-  Closed_state closed{Closing(hand, start, counters).run(), {}};
+  Closed_state closed{Closing(hand, start, counters, {}, memo).run(), {}};
   closed.report = hand.report(link_frames(hand, closed.state), options.contact_tolerance, options.penetration_tolerance, counters);
   if (!closed.report.any_offending) return closed;
   // the slow path checks the offending links and every link their chains move
@@ -986,7 +1073,7 @@ Closed_state close_fingers(const Prepared_hand& hand, const Hand_state& start, Q
       if (closed.report.offending[m] && !hand.links[m].chain.empty() && !hand.links[l].chain.empty() &&
           hand.links[l].chain.front() == hand.links[m].chain.front())
         verify[l] = true;
-  closed.state = validate(hand, start, Closing(hand, start, counters, verify).run(), counters);
+  closed.state = validate(hand, start, Closing(hand, start, counters, verify, memo).run(), counters);
   closed.report = hand.report(link_frames(hand, closed.state), options.contact_tolerance, options.penetration_tolerance, counters);
   return closed;
 }
