@@ -61,7 +61,8 @@ void validate_grasp(const Grasp_3& grasp, std::string_view method) { validate_an
 Grasp_2 make_grasp(std::vector<Contact_2> contacts, const Polygon_2* object,
                    std::optional<Vector2> origin, std::optional<double> r_max) {
   if (contacts.empty()) throw Error("grasp has no contacts");
-  for (std::size_t i = 0; i < contacts.size(); ++i) validate_contact(contacts[i], "contact " + std::to_string(i));
+  for (std::size_t i = 0; i < contacts.size(); ++i)  // the message is made only for a bad contact
+    if (!is_valid_contact(contacts[i])) validate_contact(contacts[i], "contact " + std::to_string(i));
   if (origin && !origin->allFinite()) throw Error("origin has a coordinate that is not finite");
   validate_r_max(r_max);
   if (object) {
@@ -85,7 +86,8 @@ Grasp_2 make_grasp(std::vector<Contact_2> contacts, const Polygon_2* object,
 Grasp_3 make_grasp(std::vector<Contact_3> contacts, std::optional<Vector3> origin,
                    std::optional<double> r_max) {
   if (contacts.empty()) throw Error("grasp has no contacts");
-  for (std::size_t i = 0; i < contacts.size(); ++i) validate_contact(contacts[i], "contact " + std::to_string(i));
+  for (std::size_t i = 0; i < contacts.size(); ++i)  // the message is made only for a bad contact
+    if (!is_valid_contact(contacts[i])) validate_contact(contacts[i], "contact " + std::to_string(i));
   if (origin && !origin->allFinite()) throw Error("origin has a coordinate that is not finite");
   validate_r_max(r_max);
   Grasp_3 grasp;

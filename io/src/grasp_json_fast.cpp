@@ -5,7 +5,6 @@
 #include <simdjson.h>
 
 #include <array>
-#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <optional>
@@ -44,6 +43,28 @@ struct Raw_problem {
   std::size_t contact_count = 0;  ///< entries of `contacts` in use (the rest is kept storage)
 };
 
+/// returns whether the JSON number token `token` (as simdjson found it: the number, maybe
+/// followed by white space or by other bytes that make it invalid, which simdjson then
+/// rejects) has at most 19 significant digits (leading zeros do not count). Most tokens are
+/// decided by their length alone: their significant digits are at most the length less a
+/// sign, a leading zero and the point after it; only longer ones are counted digit by digit
+/// (counting every token's digits was about a third of the parse in `check2d --brief`).
+bool has_at_most_19_digits(std::string_view token) {
+  std::size_t bound = token.size(), i = 0;
+  if (i < token.size() && token[i] == '-') --bound, ++i;
+  if (i < token.size() && token[i] == '0') {
+    --bound, ++i;
+    if (i < token.size() && token[i] == '.') --bound;
+  }
+  if (bound <= 19) return true;
+  std::size_t digits = 0;
+  for (const char c : token) {
+    if (c == 'e' || c == 'E' || !((c >= '0' && c <= '9') || c == '.' || c == '-' || c == '+')) break;
+    if (c >= '0' && c <= '9' && (digits > 0 || c != '0')) ++digits;  // leading zeros do not count
+  }
+  return digits <= 19;
+}
+
 /// reads a finite JSON number to the nearest double, as nlohmann::json does (it converts an
 /// integer token from its int64 or uint64, which rounds the same); false for anything else, a
 /// non-finite value, and a negative zero (nlohmann reads the token "-0" as +0 and "-0.0" as
@@ -52,12 +73,7 @@ bool read_number(ondemand::value value, double& result) {
   // more than 19 significant digits: Debian's simdjson rounds some such literals wrongly (the
   // 73-digit mu 0.36397023426620237...74 came back as 3.6e-55: found by fuzz_grasp_json); the
   // reference reader decides them
-  std::size_t digits = 0;
-  for (const char c : value.raw_json_token()) {
-    if (c == 'e' || c == 'E' || !(std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+')) break;
-    if (std::isdigit(static_cast<unsigned char>(c)) && (digits > 0 || c != '0')) ++digits;  // leading zeros do not count
-  }
-  if (digits > 19) return false;
+  if (!has_at_most_19_digits(value.raw_json_token())) return false;
   if (value.get_double().get(result)) return false;
   return std::isfinite(result) && !(result == 0.0 && std::signbit(result));
 }

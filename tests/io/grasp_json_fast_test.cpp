@@ -186,6 +186,34 @@ TEST(GraspJsonFast, NumbersOfMoreThanNineteenDigitsReadAsTheReferenceReaderReads
             0u);
 }
 
+TEST(GraspJsonFast, SignificantDigitsAreBoundedByLengthAndCountedOnlyForLongTokens) {
+  // The fast reader bounds a number's significant digits by its length less a sign, a leading
+  // zero and its point, and counts them only when that bound passes 19: every number below
+  // reads as the reference reader reads it, on the fast path when it has at most 19
+  // significant digits, else on the reference path (one line each).
+  const auto line = [](const std::string& mu) {
+    return R"({"dimension": 2, "mu": )" + mu +
+           R"(, "contacts": [{"point": [0, 1], "normal": [1, 0]}, {"point": [2, 1], "normal": [-1, 0]}]})" + "\n";
+  };
+  // fast: 17 digits in 20 characters, 15 digits behind 19 leading zeros, exponents, 19 digits
+  EXPECT_EQ(expect_same(line("0.17288094687622507") + line("0.000000000000000000172880946876225") +
+                            line("1.2345678901234567e+300") + line("0.0000000000000000000000000000") +
+                            line("1234567890123456789") + line("1.234567890123456789E-3"),
+                        "short numbers"),
+            0u);
+  // reference: 20 significant digits, in the integer part, across the point, after zeros
+  EXPECT_EQ(expect_same(line("12345678901234567890") + line("1234567890.1234567890") +
+                            line("0.00012345678901234567890") + line("12345678901234567890e-10"),
+                        "long numbers"),
+            4u);
+  // and in a point coordinate (negative: the sign is not a digit), twice (one line alone is
+  // one JSON object, read by the reference reader as a whole)
+  const std::string coordinates =
+      R"({"dimension": 2, "mu": 0.5, "contacts": [{"point": [-0.17288094687622507, 1], "normal": [1, 0]}, {"point": [2, -1.0000000000000000001], "normal": [-1, 0]}]})"
+      "\n";
+  EXPECT_EQ(expect_same(coordinates + coordinates, "coordinates"), 2u);
+}
+
 TEST(GraspJsonFast, EscapedKeysGoToTheReferenceReaderAndReadTheSame) {
   // The fast reader compares keys as written: a key spelt with escapes is read by the
   // reference reader (one line each here), to the same problem; a bad one to the same message.
