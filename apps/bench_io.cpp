@@ -5,7 +5,7 @@
 ///    standard output into a regular file of the scratch folder):
 ///    `check2d` default, `check2d --brief`, `check2d --brief --method geometric` and
 ///    `--method rayshoot`, `check3d --brief` (fc1), and with `--baseline BINARY` (an older
-///    `poinsot`) the same commands without `--brief` (which it does not have) for both;
+///    `poinsot`) the same commands, without `--brief` when it does not have it;
 /// 2. in this process, the stages one after the other on the same files, in batches of 1 000
 ///    problems: parse (the reader), decide (the checker alone, set up as for --brief: the
 ///    in-core verdict time) and write (the default and the brief lines into one buffer), per
@@ -133,6 +133,19 @@ std::string own_executable() {
   const std::filesystem::path path = std::filesystem::read_symlink("/proc/self/exe", error);
   if (error) throw Error("bench io: cannot find the poinsot executable (/proc/self/exe)");
   return path.string();
+}
+
+/// returns whether the poinsot binary `program` has `check2d --brief` (builds before issue 11's
+/// `--brief` have not: their rows run the same command with the full lines).
+bool has_brief(const std::string& program) {
+  const std::string command = "'" + program + "' check2d --help 2>/dev/null";
+  std::FILE* help = ::popen(command.c_str(), "r");
+  if (!help) return false;
+  std::string text;
+  char buffer[4096];
+  for (std::size_t read; (read = std::fread(buffer, 1, sizeof buffer, help)) > 0;) text.append(buffer, read);
+  ::pclose(help);
+  return text.find("--brief") != std::string::npos;
 }
 
 /// CPU time of this thread around `work`, in seconds.
@@ -279,21 +292,24 @@ int run_bench_io(const Bench_io_arguments& arguments) {
       {"check2d --brief --method rayshoot", {"check2d", "--brief", "--method", "rayshoot", planar}, true, {}, {}},
       {"check3d --brief (fc1)", {"check3d", "--brief", spatial}, true, {}, {}},
   };
+  const bool baseline_brief = !arguments.baseline.empty() && has_brief(arguments.baseline);
+  auto baseline_arguments = [&](const std::vector<std::string>& command) {
+    std::vector<std::string> theirs = {arguments.baseline};
+    for (const std::string& argument : command)
+      if (baseline_brief || argument != "--brief") theirs.push_back(argument);
+    return theirs;
+  };
   for (Command_row& row : rows) {
     std::vector<std::string> ours = {self};
     ours.insert(ours.end(), row.arguments.begin(), row.arguments.end());
     row.ours = best_of(ours, arguments.runs, output);
     if (!arguments.baseline.empty()) {
-      std::vector<std::string> theirs = {arguments.baseline};
-      for (const std::string& argument : row.arguments)
-        if (argument != "--brief") theirs.push_back(argument);
+      const std::vector<std::string> theirs = baseline_arguments(row.arguments);
       // The baseline's command of an earlier row (the same without --brief) is not run again.
       bool done = false;
       for (const Command_row& earlier : rows) {
         if (&earlier == &row) break;
-        std::vector<std::string> before = {arguments.baseline};
-        for (const std::string& argument : earlier.arguments)
-          if (argument != "--brief") before.push_back(argument);
+        const std::vector<std::string> before = baseline_arguments(earlier.arguments);
         if (before == theirs || (before.size() + 2 == theirs.size() && theirs[theirs.size() - 3] == "--method" &&
                                  theirs[theirs.size() - 2] == "geometric" &&
                                  std::equal(before.begin(), before.end() - 1, theirs.begin()))) {
@@ -315,10 +331,10 @@ int run_bench_io(const Bench_io_arguments& arguments) {
       std::printf("| %s | %s (%s) | %.0f |\n", row.label.c_str(), microseconds(row.ours.cpu, n).c_str(),
                   microseconds(row.ours.wall, n).c_str(), row.ours.max_rss_mb);
   } else {
-    std::printf(
-        "baseline: %s (no --brief there: it runs the same command with the full lines, once for the rows "
-        "that are then the same command)\n\n",
-        arguments.baseline.c_str());
+    std::printf(baseline_brief ? "baseline: %s (the same commands, once for rows that are the same command)\n\n"
+                               : "baseline: %s (no --brief there: it runs the same command with the full lines, once "
+                                 "for the rows that are then the same command)\n\n",
+                arguments.baseline.c_str());
     std::printf("| command | this build | peak MB | baseline | peak MB | baseline / this build (CPU) |\n");
     std::printf("|---|---:|---:|---:|---:|---:|\n");
     for (const Command_row& row : rows)
