@@ -8,21 +8,18 @@
 
 namespace poinsot {
 
-void append_json_number(std::string& out, double value) {
+char* write_json_number(char* p, double value) {
   if (!std::isfinite(value)) {
-    out += "null";
-    return;
+    std::memcpy(p, "null", 4);
+    return p + 4;
   }
-  char buffer[48];
-  char* p = buffer;
   if (std::signbit(value)) {
     *p++ = '-';
     value = -value;
   }
   if (value == 0.0) {
     std::memcpy(p, "0.0", 3);
-    out.append(buffer, static_cast<std::size_t>(p + 3 - buffer));
-    return;
+    return p + 3;
   }
   // The shortest round-trip digits in scientific form, "d.ddde-XX" (or "de+XX").
   char scientific[32];
@@ -79,7 +76,12 @@ void append_json_number(std::string& out, double value) {
       *p++ = static_cast<char>('0' + e % 10);
     }
   }
-  out.append(buffer, static_cast<std::size_t>(p - buffer));
+  return p;
+}
+
+void append_json_number(std::string& out, double value) {
+  char buffer[json_number_size];
+  out.append(buffer, static_cast<std::size_t>(write_json_number(buffer, value) - buffer));
 }
 
 void append_json_string(std::string& out, std::string_view text) {

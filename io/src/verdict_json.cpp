@@ -6,6 +6,7 @@
 #include <poinsot/io/json_text.h>
 
 #include <cmath>
+#include <cstring>
 #include <string_view>
 #include <charconv>
 #include <variant>
@@ -284,17 +285,38 @@ void several(std::string& out, std::span<const Named_verdict> verdicts, const Gr
   w.end_object();
 }
 
+/// writes the brief line (the fields as `Writer` would write them) on the stack and appends it
+/// in one piece: it is the line of every grasp of a labelling run, and the `Writer`'s many
+/// small appends were most of its cost.
 void brief(std::string& out, const Verdict& verdict, std::size_t line, const bool* agree) {
-  Writer w(out);
-  w.begin_object();
+  // {"line":N,"closure":"...","quality":{8 fields at most},"agree":false}: under 512 bytes
+  char buffer[512];
+  char* p = buffer;
+  auto put = [&p](std::string_view text) {
+    std::memcpy(p, text.data(), text.size());
+    p += text.size();
+  };
+  put("{");
   if (line > 0) {
-    w.key("line");
-    w.integer(static_cast<long long>(line));
+    put("\"line\":");
+    p = std::to_chars(p, p + 24, line).ptr;
+    put(",");
   }
-  w.field("closure", closure_name(verdict.closure));
-  write_quality(w, verdict.quality);
-  if (agree) w.field("agree", *agree);
-  w.end_object();
+  put("\"closure\":\"");
+  put(closure_name(verdict.closure));  // an identifier: no escapes
+  put("\",\"quality\":{");
+  bool first = true;
+  for_each_measured(verdict.quality, [&](const char* key, double value) {
+    put(first ? "\"" : ",\"");
+    first = false;
+    put(key);
+    put("\":");
+    p = write_json_number(p, value);
+  });
+  put("}");
+  if (agree) put(*agree ? ",\"agree\":true" : ",\"agree\":false");
+  put("}");
+  out.append(buffer, static_cast<std::size_t>(p - buffer));
 }
 
 bool all_agree(std::span<const Named_verdict> verdicts) {

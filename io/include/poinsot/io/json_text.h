@@ -4,6 +4,7 @@
 /// allocation once the buffer has grown): what the verdict lines of `check2d` and `check3d`
 /// are made of (io/verdict_json.h).
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -17,6 +18,14 @@ namespace poinsot {
 /// A non-finite value is written as `null` (JSON has no NaN). Exact: the text reads back as
 /// `value` bit for bit.
 void append_json_number(std::string& out, double value);
+
+/// The most characters `write_json_number` writes (a sign, 17 digits, a point, an exponent
+/// "e-308": 24, rounded up).
+inline constexpr std::size_t json_number_size = 32;
+
+/// writes `value` as `append_json_number` does to `out` and returns the end of what it wrote
+/// (no terminating NUL). \pre `out` has room for `json_number_size` characters.
+char* write_json_number(char* out, double value);
 
 /// appends `text` as a JSON string (quotes and escapes: `\"`, `\\`, `\n`, `\u001b` ...);
 /// invalid UTF-8 is replaced by U+FFFD, as nlohmann::json's `error_handler_t::replace` does.
