@@ -4,8 +4,9 @@
 # the five), or until POINSOT_FUZZ_RUNS inputs when that is set and comes first. The seed corpus is
 # fuzz/corpus/<target> plus the bundled files of data/; what a run finds is kept in
 # build/fuzz/corpus/<target> for the next run. Exits non-zero when a target crashes, leaks,
-# hits a sanitizer, exceeds 2 GB or takes more than 10 s on one input; the input that did it
-# is left in build/fuzz/crashes/. Runs are seeded with POINSOT_FUZZ_SEED (default 1: a run is
+# hits a sanitizer, exceeds 2 GB or takes more than POINSOT_FUZZ_TIMEOUT seconds (default 10;
+# libFuzzer's timeout is wall time, so a long run at `nice -n 19` on a busy machine wants more)
+# on one input; the input that did it is left in build/fuzz/crashes/. Runs are seeded with POINSOT_FUZZ_SEED (default 1: a run is
 # the start of one fixed sequence of inputs, so that CI fails on the commit that breaks a
 # reader, not on a later one by chance; 0 asks libFuzzer for a random seed, for long runs).
 #   scripts/fuzz.sh [SECONDS] [TARGET...]     e.g. scripts/fuzz.sh 600 grasp_json
@@ -42,7 +43,7 @@ for target in "${targets[@]}"; do
   [[ -z "${POINSOT_FUZZ_RUNS:-}" ]] || limit+=(-runs="$POINSOT_FUZZ_RUNS")
   log="$build_dir/$target.log"
   echo "fuzz_$target: ${limit[*]}"
-  if "$build_dir/fuzz/fuzz_$target" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+  if "$build_dir/fuzz/fuzz_$target" "${limit[@]}" -timeout="${POINSOT_FUZZ_TIMEOUT:-10}" -rss_limit_mb=2048 -max_len=65536 \
       -print_final_stats=1 -artifact_prefix="$build_dir/crashes/$target-" "$corpus" >"$log" 2>&1; then
     grep -E '^stat::number_of_executed_units' "$log" | sed "s/^/  /"
   else
