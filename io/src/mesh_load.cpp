@@ -15,6 +15,7 @@
 #include <cctype>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -654,6 +655,40 @@ void check_text_mesh_file(const std::string& path, std::uintmax_t size) {
   else check_ply_ascii_body(path, text);
 }
 
+/// throws `Error` when the binary glTF (GLB) file `path` of `size` bytes declares a chunk longer
+/// than the file: assimp 5.2 allocates (and clears) a chunk's declared length before reading it,
+/// 4 GB for a 373-byte file (found by fuzz_mesh_assimp). assimp reads a file as GLB when its
+/// extension is ".glb" (glTF 1 and 2: the JSON's length is the 32-bit word at byte 12 of the
+/// 20-byte header; glTF 2 then has a binary chunk, its length in the 8 bytes after the JSON
+/// padded to 4). Other files are left alone.
+void check_glb_chunks(const std::string& path, std::uintmax_t size) {
+  if (lower_extension(path) != ".glb" || size < 20) return;
+  std::ifstream in(path, std::ios::binary);
+  unsigned char header[20] = {};
+  if (!in.read(reinterpret_cast<char*>(header), sizeof header) || std::memcmp(header, "glTF", 4) != 0) return;
+  auto word = [](const unsigned char* bytes) {
+    return std::uint64_t(bytes[0]) | std::uint64_t(bytes[1]) << 8 | std::uint64_t(bytes[2]) << 16 |
+           std::uint64_t(bytes[3]) << 24;
+  };
+  auto too_long = [&](const char* chunk, std::uint64_t declared, std::uint64_t room) {
+    if (declared > room)
+      throw Error(path + ": GLB header declares a " + chunk + " chunk of " + std::to_string(declared) +
+                  " bytes but the file has only " + std::to_string(size) + " bytes");
+  };
+  const std::uint64_t json = word(header + 12);
+  too_long("JSON", json, size - 20);
+  if (word(header + 4) != 2) return;
+  // the JSON padded to 4 bytes as the specification says, or skipped by `json % 4` bytes (a
+  // misaligned file may be read either way): a chunk length at either place is checked
+  for (const std::uint64_t binary_at : {20 + json + (4 - json % 4) % 4, 20 + json + json % 4}) {
+    unsigned char binary[8] = {};
+    if (binary_at + 8 > size) continue;
+    in.clear();
+    in.seekg(static_cast<std::streamoff>(binary_at));
+    if (in.read(reinterpret_cast<char*>(binary), sizeof binary)) too_long("binary", word(binary), size - binary_at - 8);
+  }
+}
+
 }  // namespace
 
 Loaded_mesh load_mesh(const std::string& path, const Mesh_load_options& options) {
@@ -669,6 +704,7 @@ Loaded_mesh load_mesh(const std::string& path, const Mesh_load_options& options)
   const std::uintmax_t size = std::filesystem::file_size(path, code);
   const auto checks_start = Clock::now();  // the text checks are part of the import time
   check_declared_counts(path, size);
+  check_glb_chunks(path, size);
   check_text_mesh_file(path, size);
   const double checks_seconds = seconds_since(checks_start);
   Read_mesh read;

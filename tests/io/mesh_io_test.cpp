@@ -10,8 +10,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -277,6 +279,45 @@ TEST(MeshIo, ColladaIndexListsWithWordsAreRefusedBeforeAssimpReadsThem) {
                                  "<extra><technique profile=\"notes\"><p>a paragraph</p></technique></extra>\n")
                         .replace(collada_tetrahedron.find("<vertices"), 0, "<!-- <p>not a list</p> -->"));
   EXPECT_EQ(load_mesh(extra).mesh.size(), 4u);
+}
+
+TEST(MeshIo, GlbChunksLongerThanTheFileAreRefusedBeforeAssimpReadsThem) {
+  // Found by fuzz_mesh_assimp (fuzz/corpus/mesh_assimp/found-glb-chunk-length): a 373-byte GLB
+  // whose JSON chunk declares 4 127 195 672 bytes made assimp 5.2 allocate and clear 4 GB.
+  const std::string good = temporary_path("box.glb");
+  write_mesh_with_contacts(good, box(1.0, 1.0, 1.0), std::vector<std::vector<Contact_3>>{});
+  EXPECT_EQ(load_mesh(good).mesh.size(), 12u);
+  std::ifstream in(good, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  ASSERT_GT(bytes.size(), 28u);
+  auto with_word = [&](std::size_t at, std::uint32_t value) {
+    std::string text = bytes;
+    for (int i = 0; i < 4; ++i) text[at + static_cast<std::size_t>(i)] = static_cast<char>(value >> (8 * i) & 0xFF);
+    return text;
+  };
+  const std::string json = temporary_path("json.glb");
+  write_text(json, with_word(12, 0xF6000218u));
+  expect_one_line_error(json, "GLB header declares a JSON chunk of 4127195672 bytes but the file has only");
+  // the binary chunk after the JSON (padded to 4 bytes)
+  const std::uint32_t json_length = static_cast<std::uint8_t>(bytes[12]) | static_cast<std::uint8_t>(bytes[13]) << 8 |
+                                    static_cast<std::uint8_t>(bytes[14]) << 16 |
+                                    static_cast<std::uint32_t>(static_cast<std::uint8_t>(bytes[15])) << 24;
+  const std::string binary = temporary_path("binary.glb");
+  write_text(binary, with_word(20 + json_length + (4 - json_length % 4) % 4, 0xFFFFFFF0u));
+  expect_one_line_error(binary, "GLB header declares a binary chunk of 4294967280 bytes");
+  // the same bytes under another extension are not read as GLB, and not checked as one
+  const std::string other = temporary_path("json.obj");
+  write_text(other, with_word(12, 0xF6000218u));
+  EXPECT_THROW(
+      {
+        try {
+          (void)load_mesh(other);
+        } catch (const Error& error) {
+          EXPECT_EQ(std::string(error.what()).find("GLB header"), std::string::npos) << error.what();
+          throw;
+        }
+      },
+      Error);
 }
 
 TEST(MeshIo, MalformedOffBodiesAreRefusedBeforeAssimpReadsThem) {
