@@ -71,9 +71,11 @@ Outline parse_outline_json(std::string_view text, const std::string& source) {
       throw Error(source + ": " + where + "[" + std::to_string(i) + "] must be [x, y] with two numbers");
     vertices.emplace_back(point[0].get<double>(), point[1].get<double>());
   }
-  if (vertices.size() >= 2 && vertices.front() == vertices.back()) vertices.pop_back();
+  const bool closed = vertices.size() >= 2 && vertices.front() == vertices.back();
+  if (closed) vertices.pop_back();
   if (vertices.size() < 3)
-    throw Error(source + ": " + where + " needs at least 3 vertices, has " + std::to_string(vertices.size()));
+    throw Error(source + ": " + where + " needs at least 3 vertices, has " + std::to_string(vertices.size()) +
+                (closed ? " (its last point repeats the first: it closes the outline and is not counted)" : ""));
   Outline outline;
   outline.source = source;
   for (std::size_t i = 0; i < vertices.size(); ++i)

@@ -82,6 +82,20 @@ TEST(Outline, ProblemFilesObjectPolygonIsAccepted) {
   EXPECT_EQ(outline.vertices().size(), 4u);
 }
 
+TEST(Outline, TooFewJsonVerticesAreCountedAsTheOutlineHasThem) {
+  // A last point repeating the first closes the outline and is not counted: the message says so.
+  const std::string closed = write_temp("closed.json", R"({"polygon": [[0, 0], [1, 0], [0, 0]]})");
+  const std::string message = error_of([&] { read_outline(closed); });
+  EXPECT_NE(message.find("polygon needs at least 3 vertices, has 2 (its last point repeats the first"), std::string::npos)
+      << message;
+  const std::string open = write_temp("open.json", R"({"polygon": [[0, 0], [1, 0]]})");
+  const std::string plain = error_of([&] { read_outline(open); });
+  EXPECT_NE(plain.find("polygon needs at least 3 vertices, has 2"), std::string::npos) << plain;
+  EXPECT_EQ(plain.find("repeats"), std::string::npos) << plain;
+  std::filesystem::remove(closed);
+  std::filesystem::remove(open);
+}
+
 TEST(Outline, DxfLinesAndArcsChainIntoOneExactCurve) {
   const auto boundary = read_boundary(data + "stadium.dxf");
   EXPECT_NEAR(boundary->perimeter(), 4.0 + 2.0 * std::numbers::pi, 1e-12);
