@@ -286,7 +286,7 @@ py::dict check2d(const Double_array& points, const Double_array& normals, const 
 }
 
 py::dict check3d(const Double_array& points, const Double_array& normals, const py::object& mu, const std::string& method_text,
-                 int edges, double phase, const std::string& model_text, const py::object& torsion, const py::object& origin,
+                 long long edges, double phase, const std::string& model_text, const py::object& torsion, const py::object& origin,
                  const py::object& r_max, bool certified, bool certificates, bool skip_bad, int threads) {
   const std::optional<Method> method = method_from_name(method_text);
   if (!method || (*method != Method::fc1 && *method != Method::fc2 && *method != Method::rayshoot && *method != Method::hull))
@@ -310,7 +310,7 @@ py::dict check3d(const Double_array& points, const Double_array& normals, const 
   Spatial_options options;
   options.certified = certified;
   options.certificate = certificates;
-  options.cone.edges = edges;
+  options.cone.edges = static_cast<int>(edges);  // (in [3, 1024], checked above)
   options.cone.phase = phase;
   const double* p = points.data();
   const double* n = normals.data();

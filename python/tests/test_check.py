@@ -145,6 +145,8 @@ def test_skip_bad_reports_each_bad_grasp():
     (lambda: poinsot.check2d(np.zeros((2, 3, 2)), np.ones((2, 3, 2)), 0.5, method="fc1"), "method: 'fc1' is not"),
     (lambda: poinsot.check3d(np.zeros((2, 3, 3)), np.ones((2, 3, 3)), 0.5, edges=2),
      "--edges: a friction pyramid needs at least 3 edges, got 2"),
+    (lambda: poinsot.check3d(np.zeros((2, 3, 3)), np.ones((2, 3, 3)), 0.5, edges=10**12),
+     "--edges: at most 1024 pyramid edges, got 1000000000000"),
     (lambda: poinsot.check3d(np.zeros((2, 3, 3)), np.ones((2, 3, 3)), 0.5, model="sticky"), "model: 'sticky'"),
     (lambda: poinsot.check2d(np.zeros((2, 3, 2)), np.ones((2, 3, 2)), np.ones(5)), "mu: expected"),
 ])
