@@ -94,6 +94,7 @@ struct Part_edge {
   Vector2 normal;            ///< outward, unnormalised: perp(end - start)
   double length = 0.0;       ///< |normal|
   double offset = 0.0;       ///< normal . start + r |normal|: the grown line is normal . x = offset
+  double offset_magnitude = 0.0;  ///< |n_x s_x| + |n_y s_y| + r |n|: the offset's terms, for error bounds
   Vector2 grown_start, grown_end;  ///< the edge grown outwards by r
   Edge_numbers<Exact> exact;
   Edge_numbers<Interval> interval;  ///< enclosures of the exact numbers
@@ -128,7 +129,19 @@ std::pair<double, double> distance_range(const Part_edge& first, const Part_edge
 struct Pose {
   double cosine = 1.0, sine = 0.0;
   Vector2 translation = Vector2::Zero();
+  /// proven bounds on the distance of this floating-point pose from the exact root it
+  /// approximates (`Lattice_enumerator::bound_pose_error`): cos and sin are each within
+  /// `rotation_error`, each coordinate of t within `translation_error`; infinite when the
+  /// pose is too ill-conditioned to bound (the pre-filters then pass it to the certified stages)
+  double rotation_error = 0.0, translation_error = 0.0;
+  bool bounded() const { return rotation_error < kInfinity && translation_error < kInfinity; }
+  static constexpr double kInfinity = std::numeric_limits<double>::infinity();
 };
+
+/// the unit roundoff of doubles
+constexpr double unit_roundoff = 0x1p-53;
+
+double l1(const Vector2& v) { return std::abs(v.x()) + std::abs(v.y()); }
 template <class NT>
 struct Pose_of {
   NT cosine, sine;
@@ -163,6 +176,7 @@ class Lattice_enumerator {
     m_interval_stroke = Interval(m_stroke);
     m_margin = 1e-7 * std::max(polygon.size_scale(), m_pitch);
     m_r_max = polygon.max_distance_from(polygon.centroid());
+    for (const Vector2& v : polygon.vertices()) m_vertex_reach = std::max(m_vertex_reach, l1(v));
     const std::size_t n = polygon.size();
     for (std::size_t k = 0; k < n; ++k) {
       Part_edge edge;
@@ -172,6 +186,8 @@ class Lattice_enumerator {
       edge.normal = Vector2(along.y(), -along.x());
       edge.length = edge.normal.norm();
       edge.offset = edge.normal.dot(edge.start) + m_radius * edge.length;
+      edge.offset_magnitude =
+          std::abs(edge.normal.x() * edge.start.x()) + std::abs(edge.normal.y() * edge.start.y()) + m_radius * edge.length;
       const Vector2 shift = m_radius * edge.normal / edge.length;
       edge.grown_start = edge.start + shift;
       edge.grown_end = edge.end + shift;
@@ -355,6 +371,7 @@ class Lattice_enumerator {
     const Part_edge& c = m_edges[edges[2]];
     const std::array<Exact, 3> lambda = exact_lambda(edges);
     if (sign_of(lambda[0]) == 0 && sign_of(lambda[1]) == 0 && sign_of(lambda[2]) == 0) return;  // three parallel normals: never form closure
+    const Float_lambda float_lambda = floating_lambda(edges);
     // the pair of non-parallel normals that gives the translation
     int first = 0, second = 1;
     if (sign_of(lambda[2]) != 0) first = 0, second = 1;
@@ -385,7 +402,8 @@ class Lattice_enumerator {
             if (!within(m_pitch * std::hypot(i3, j3), low13, high13)) continue;
             if (!within(m_pitch * std::hypot(i3 - i2, j3 - j2), low23, high23)) continue;
             ++m_statistics.locator_triples;
-            solve_poses(edges, {Lattice_point{0, 0}, Lattice_point{i2, j2}, Lattice_point{i3, j3}}, lambda, first, second);
+            solve_poses(edges, {Lattice_point{0, 0}, Lattice_point{i2, j2}, Lattice_point{i3, j3}}, lambda, float_lambda,
+                        first, second);
           }
       }
   }
@@ -416,17 +434,59 @@ class Lattice_enumerator {
   Point_of<NT> hole_as(const Lattice_point& p) const { return {pitch_as<NT>() * NT(p.i), pitch_as<NT>() * NT(p.j)}; }
   Exact_point exact_hole(const Lattice_point& p) const { return hole_as<Exact>(p); }
 
-  void solve_poses(const Triple& edges, const std::array<Lattice_point, 3>& holes, const std::array<Exact, 3>& lambda,
-                   int first, int second) {
-    double A = 0, B = 0, C = 0;
+  /// lambda_k of `exact_lambda` in floating point, from the floating-point normals, with
+  /// `magnitude[k]` = |b_x c_y| + |b_y c_x| (the terms' absolute values, for error bounds).
+  struct Float_lambda {
+    std::array<double, 3> value{}, magnitude{};
+  };
+  Float_lambda floating_lambda(const Triple& edges) const {
+    Float_lambda l;
+    for (int k = 0; k < 3; ++k) {
+      const Vector2& b = m_edges[edges[(k + 1) % 3]].normal;
+      const Vector2& c = m_edges[edges[(k + 2) % 3]].normal;
+      l.value[k] = b.x() * c.y() - b.y() * c.x();
+      l.magnitude[k] = std::abs(b.x() * c.y()) + std::abs(b.y() * c.x());
+    }
+    return l;
+  }
+
+  /// The pose equation `A cos + B sin = C` of three locators (floating point), with proven
+  /// bounds `error_A`, `error_B`, `error_C` on the distance of A, B, C from their exact values.
+  struct Pose_equation {
+    double A = 0, B = 0, C = 0, error_A = 0, error_B = 0, error_C = 0;
+  };
+
+  /// Standard floating-point error analysis (Higham, *Accuracy and Stability of Numerical
+  /// Algorithms*, ch. 2-3), with u = 2^-53: the normals perp(end - start) and the holes
+  /// h (i, j) are within u of their exact values per coordinate; a float lambda_k is within
+  /// 4u |lambda|_k (its terms' magnitude) of the exact one; `offset` (n . start + r |n|) within
+  /// 6u O_k, O_k = |n_x s_x| + |n_y s_y| + r |n|. Then, with P_k, Q_k, O_k the magnitudes of
+  /// n.L, n x L and the offset: |A - A*| <= 11u sum |lambda|_k P_k, |B - B*| <= 11u sum
+  /// |lambda|_k Q_k, |C - C*| <= 13u sum |lambda|_k O_k (each term's 9u or 11u, plus 2u for the
+  /// sum of three), all doubled (`bound_pose_error`'s final factor covers the bounds' own rounding).
+  Pose_equation pose_equation(const Triple& edges, const std::array<Lattice_point, 3>& holes, const Float_lambda& l) const {
+    Pose_equation q;
+    double sum_P = 0, sum_Q = 0, sum_O = 0;
     for (int k = 0; k < 3; ++k) {
       const Part_edge& e = m_edges[edges[k]];
-      const double l = CGAL::to_double(lambda[k]);
       const Vector2 L = hole(holes[k]);
-      A += l * e.normal.dot(L);
-      B += l * cross(e.normal, L);
-      C += l * e.offset;
+      q.A += l.value[k] * e.normal.dot(L);
+      q.B += l.value[k] * cross(e.normal, L);
+      q.C += l.value[k] * e.offset;
+      sum_P += l.magnitude[k] * (std::abs(e.normal.x() * L.x()) + std::abs(e.normal.y() * L.y()));
+      sum_Q += l.magnitude[k] * (std::abs(e.normal.x() * L.y()) + std::abs(e.normal.y() * L.x()));
+      sum_O += l.magnitude[k] * e.offset_magnitude;
     }
+    q.error_A = 2 * 11 * unit_roundoff * sum_P;
+    q.error_B = 2 * 11 * unit_roundoff * sum_Q;
+    q.error_C = 2 * 13 * unit_roundoff * sum_O;
+    return q;
+  }
+
+  void solve_poses(const Triple& edges, const std::array<Lattice_point, 3>& holes, const std::array<Exact, 3>& lambda,
+                   const Float_lambda& float_lambda, int first, int second) {
+    const Pose_equation q = pose_equation(edges, holes, float_lambda);
+    const double A = q.A, B = q.B, C = q.C;
     const double rho2 = A * A + B * B;
     const double scale = std::abs(C) + std::sqrt(rho2) + 1e-300;
     if (std::sqrt(rho2) < 1e-9 * scale) {
@@ -438,8 +498,13 @@ class Lattice_enumerator {
         return;
       }
     }
-    double D2 = rho2 - C * C;
-    if (D2 < -1e-9 * scale * scale) return;  // clearly no pose
+    const double D2 = rho2 - C * C;
+    // |D2 - D2*| <= error_D2 (first-order terms and the squares of the errors, plus 3u per
+    // operation on the squares), so D2 < -error_D2 proves that no pose exists
+    const double error_rho2 = 2 * std::abs(A) * q.error_A + 3 * q.error_A * q.error_A + 2 * std::abs(B) * q.error_B +
+                              3 * q.error_B * q.error_B + 3 * unit_roundoff * rho2;
+    const double error_D2 = error_rho2 + 2 * std::abs(C) * q.error_C + 3 * q.error_C * q.error_C + 6 * unit_roundoff * (rho2 + C * C);
+    if (D2 < -error_D2) return;  // no pose (proven)
     const double D = std::sqrt(std::max(D2, 0.0));
     for (int root_sign : {1, -1}) {
       Pose pose;
@@ -451,12 +516,63 @@ class Lattice_enumerator {
       const double ba = ma.dot(hole(holes[first])) - ea.offset, bb = mb.dot(hole(holes[second])) - eb.offset;
       const double det = cross(ea.normal, eb.normal);
       pose.translation = Vector2((ba * mb.y() - bb * ma.y()) / det, (ma.x() * bb - mb.x() * ba) / det);
+      bound_pose_error(q, rho2, error_rho2, D, error_D2, root_sign, ea, eb, holes[first], holes[second], pose);
       ++m_statistics.poses;
       if (!fits_plate(pose) || !locators_pass_filter(edges, holes, pose)) continue;
       Lazy_exact_pose exact{this, &edges, &holes, &lambda, first, second, root_sign};
       if (decide_with_intervals(edges, holes, first, second, root_sign, pose, exact)) continue;
       if (const Exact_pose* exact_pose = exact.get()) decide(edges, holes, pose, *exact_pose, &exact);
     }
+  }
+
+  /// sets `pose.rotation_error` and `pose.translation_error`: proven bounds on the distance of
+  /// the floating-point pose (solved as in `solve_poses` from the equation `q`) from the exact
+  /// root with the same `root_sign`, when that root exists. First-order error propagation
+  /// through each operation with its rounding (u per operation, as in `pose_equation`), every
+  /// quotient bounded with its denominator's error (|x/y - x*/y*| <= (|x - x*| + |x/y| |y - y*|)
+  /// / (|y| - |y - y*|)), and |sqrt(a) - sqrt(b)| <= min(sqrt|a - b|, |a - b| / sqrt(a)); the
+  /// result doubled to cover the bounds' own rounding. Infinite when a denominator's error
+  /// reaches half of it (a near-double root of no rotation, nearly parallel edges): such a pose
+  /// is not filtered in floating point at all.
+  void bound_pose_error(const Pose_equation& q, double rho2, double error_rho2, double D, double error_D2,
+                               int root_sign, const Part_edge& ea, const Part_edge& eb, const Lattice_point& hole_a,
+                               const Lattice_point& hole_b, Pose& pose) const {
+    constexpr double u = unit_roundoff, infinite = Pose::kInfinity;
+    pose.rotation_error = pose.translation_error = infinite;
+    if (!std::isfinite(pose.cosine) || !std::isfinite(pose.sine) || !pose.translation.allFinite()) return;
+    if (!(error_rho2 < 0.5 * rho2)) return;
+    const double A = std::abs(q.A), B = std::abs(q.B), C = std::abs(q.C), a = q.error_A, b = q.error_B, c = q.error_C;
+    const double error_D = std::min(std::sqrt(error_D2), D > 0 ? error_D2 / D : infinite) + 2 * u * D;
+    const double cos_numerator = std::abs(pose.cosine) * rho2, sin_numerator = std::abs(pose.sine) * rho2;
+    const double error_cos_numerator =
+        a * C + A * c + a * c + b * D + B * error_D + b * error_D + 3 * u * (A * C + B * D);
+    const double error_sin_numerator =
+        b * C + B * c + b * c + a * D + A * error_D + a * error_D + 3 * u * (B * C + A * D);
+    const double denominator = rho2 - error_rho2;
+    const double rotation =
+        (std::max(error_cos_numerator + cos_numerator * error_rho2 / rho2, error_sin_numerator + sin_numerator * error_rho2 / rho2)) /
+            denominator +
+        2 * u;
+    // m = R n (per coordinate), b = m . h - offset, t = Cramer's rule on the two rows
+    const Vector2 ma = rotate(pose, ea.normal), mb = rotate(pose, eb.normal);
+    const double error_ma = (rotation + 4 * u) * l1(ea.normal) * 1.5, error_mb = (rotation + 4 * u) * l1(eb.normal) * 1.5;
+    const Vector2 ha = hole(hole_a), hb = hole(hole_b);
+    const double ba = std::abs(ma.dot(ha) - ea.offset), bb = std::abs(mb.dot(hb) - eb.offset);
+    const double error_ba = error_ma * l1(ha) + l1(ma) * u * l1(ha) + 3 * u * (l1(ma.cwiseProduct(ha)) + std::abs(ea.offset)) +
+                            6 * u * ea.offset_magnitude;
+    const double error_bb = error_mb * l1(hb) + l1(mb) * u * l1(hb) + 3 * u * (l1(mb.cwiseProduct(hb)) + std::abs(eb.offset)) +
+                            6 * u * eb.offset_magnitude;
+    const double det = std::abs(cross(ea.normal, eb.normal));
+    const double error_det = 4 * u * (std::abs(ea.normal.x() * eb.normal.y()) + std::abs(ea.normal.y() * eb.normal.x()));
+    if (!(error_det < 0.5 * det)) return;
+    const double max_m = std::max({std::abs(ma.x()), std::abs(ma.y()), std::abs(mb.x()), std::abs(mb.y())});
+    const double error_numerator = (error_ba + error_bb) * (max_m + std::max(error_ma, error_mb)) +
+                                   (ba + bb) * std::max(error_ma, error_mb) + 3 * u * (ba + bb) * max_m;
+    const double numerator = std::max(std::abs(pose.translation.x()), std::abs(pose.translation.y())) * det;
+    const double translation = (error_numerator + numerator * error_det / det) / (det - error_det) +
+                               2 * u * numerator / det;
+    pose.rotation_error = 2 * rotation;
+    pose.translation_error = 2 * translation;
   }
 
   /// The exact pose of one candidate, built on first use: the interval stage needs it only
@@ -667,20 +783,45 @@ class Lattice_enumerator {
   }
   Vector2 to_world(const Pose& pose, const Vector2& p) const { return rotate(pose, p) + pose.translation; }
 
-  /// the floating-point pre-filter of one disc centre (part frame) touching `edge` (or -1):
-  /// false only when a condition fails by more than the margin.
-  bool disc_passes_filter(const Vector2& centre, int edge) const {
+  /// a proven bound on the distance between `to_part(pose, world)` and the exact pose's image
+  /// of the exact point, for a world point within `world_error` of its exact value per
+  /// coordinate, plus `m_margin` for the pre-filters' own rounding (their operations on
+  /// coordinates of at most the plate's size err by a few u of it); infinite when the pose is
+  /// not bounded. R^T d errs by `rotation_error |d|_1` plus |cos| + |sin| <= sqrt 2 times the
+  /// error of d = world - t, per coordinate; sqrt 2 per coordinate bounds the distance; doubled.
+  double part_slack(const Pose& pose, const Vector2& world, double world_error = 0.0) const {
+    if (!pose.bounded() || !(world_error < Pose::kInfinity)) return Pose::kInfinity;
+    const Vector2 d = world - pose.translation;
+    const double per_coordinate = pose.rotation_error * l1(d) +
+                                  1.5 * (1 + pose.rotation_error) * (pose.translation_error + world_error) +
+                                  4 * unit_roundoff * (l1(d) + l1(world) + l1(pose.translation));
+    return m_margin + 2 * std::sqrt(2.0) * per_coordinate;
+  }
+
+  /// a proven bound, per coordinate, on the distance between `to_world(pose, p)` (a point of
+  /// the part frame) and its exact image; infinite when the pose is not bounded.
+  static double world_error(const Pose& pose, const Vector2& p) {
+    if (!pose.bounded()) return Pose::kInfinity;
+    return 2 * (pose.rotation_error * l1(p) + pose.translation_error +
+                4 * unit_roundoff * (l1(p) + l1(pose.translation)));
+  }
+
+  /// the floating-point pre-filter of one disc centre (part frame) touching `edge` (or -1),
+  /// known within `slack` of its exact position (`part_slack`): false only when a condition
+  /// fails by more than the slack, so never for a disc that is exactly valid.
+  bool disc_passes_filter(const Vector2& centre, int edge, double slack) const {
+    if (!(slack < Pose::kInfinity)) return true;
     if (edge >= 0) {
       const Part_edge& e = m_edges[edge];
       const Vector2 along = e.end - e.start;
       const double parameter = (centre - e.start).dot(along) / along.squaredNorm();
-      const double slack = m_margin / along.norm();
-      if (parameter < -slack || parameter > 1.0 + slack) return false;
+      const double parameter_slack = slack / along.norm();
+      if (parameter < -parameter_slack || parameter > 1.0 + parameter_slack) return false;
     }
     double nearest = std::numeric_limits<double>::infinity();
     for (const Part_edge& e : m_edges) nearest = std::min(nearest, segment_distance_to_point(e.start, e.end, centre));
-    if (nearest < m_radius - m_margin) return false;
-    if (nearest > m_margin && inside_polygon(centre)) return false;
+    if (nearest < m_radius - slack) return false;
+    if (nearest > slack && inside_polygon(centre)) return false;
     return true;
   }
 
@@ -695,22 +836,26 @@ class Lattice_enumerator {
   }
 
   /// the floating-point pre-filter of the plate: false only when the rotated part is wider or
-  /// taller than the plate by more than the margin (no lattice translation puts it on).
+  /// taller than the plate by more than its proven error (no lattice translation puts it on).
   bool fits_plate(const Pose& pose) const {
+    if (!pose.bounded()) return true;
     double low_x = std::numeric_limits<double>::infinity(), high_x = -low_x, low_y = low_x, high_y = -low_x;
     for (const Part_edge& e : m_edges) {
       const Vector2 v = rotate(pose, e.start);
       low_x = std::min(low_x, v.x()), high_x = std::max(high_x, v.x());
       low_y = std::min(low_y, v.y()), high_y = std::max(high_y, v.y());
     }
-    return high_x - low_x <= m_pitch * m_options.plate_width + m_margin &&
-           high_y - low_y <= m_pitch * m_options.plate_height + m_margin;
+    // each rotated coordinate errs by at most (rotation_error + 3u) |v|_1; a width by twice that
+    const double slack = m_margin + 4 * (pose.rotation_error + 3 * unit_roundoff) * m_vertex_reach;
+    return high_x - low_x <= m_pitch * m_options.plate_width + slack &&
+           high_y - low_y <= m_pitch * m_options.plate_height + slack;
   }
 
   bool locators_pass_filter(const Triple& edges, const std::array<Lattice_point, 3>& holes, const Pose& pose) const {
-    if (!std::isfinite(pose.cosine) || !std::isfinite(pose.sine) || !pose.translation.allFinite()) return false;
-    for (int k = 0; k < 3; ++k)
-      if (!disc_passes_filter(to_part(pose, hole(holes[k])), edges[k])) return false;
+    for (int k = 0; k < 3; ++k) {
+      const Vector2 world = hole(holes[k]);
+      if (!disc_passes_filter(to_part(pose, world), edges[k], part_slack(pose, world))) return false;
+    }
     for (int a = 0; a < 3; ++a)
       for (int b = a + 1; b < 3; ++b)
         if ((hole(holes[a]) - hole(holes[b])).norm() < 2 * m_radius - m_margin) return false;
@@ -806,55 +951,138 @@ class Lattice_enumerator {
     return k;
   }
 
+  /// The floating-point estimate of a plunger centre on a rail and a proven bound on the
+  /// error of its coordinate along the rail (the other is the rail's lattice line, exact).
+  struct Plunger_estimate {
+    Vector2 centre;
+    double error = 0.0;
+  };
+
+  /// tries the plunger on every rail (rows and columns of the lattice) against the grown edge
+  /// `e4` of the pose: the rails that can meet the grown edge, from the floating-point pose
+  /// widened by its proven error (all rails within the plate's extent of the first hole when
+  /// the pose is not bounded), and the push direction from the sign of the edge normal's
+  /// component along the rail, taken from the floating-point pose only where its error cannot
+  /// change it, else decided in `NT` (exactly zero: the rail is parallel to the edge).
   template <class NT>
   void clamps(const Triple& edges, const std::array<Lattice_point, 3>& holes, int e4, const Pose& pose,
               const Pose_of<NT>& exact_pose, Lazy_exact_pose* exact) {
+    constexpr double u = unit_roundoff;
     const Part_edge& edge = m_edges[e4];
+    const bool bounded = pose.bounded();
     const Vector2 p0 = to_world(pose, edge.grown_start), p1 = to_world(pose, edge.grown_end);
+    const double reach = m_margin + std::max(world_error(pose, edge.grown_start), world_error(pose, edge.grown_end));
     const Vector2 m = rotate(pose, edge.normal);  // outward, world
+    // per coordinate, m = R n errs by (rotation_error + 4u) |n|_1 (n's own rounding included)
+    const double error_m = bounded ? 2 * (pose.rotation_error + 4 * u) * l1(edge.normal) : Pose::kInfinity;
     const double right = m.dot(pose.translation) + edge.offset;  // m . c = right on the grown line
+    const double error_right = error_m * l1(pose.translation) + (l1(m) + error_m) * pose.translation_error +
+                               3 * u * (l1(m.cwiseProduct(pose.translation)) + std::abs(edge.offset)) +
+                               6 * u * edge.offset_magnitude;
     for (int axis = 0; axis < 2; ++axis) {
       // axis 0: rows y = j h (rail along x, push along -+x); axis 1: columns x = i h
       const int across = axis == 0 ? 1 : 0, along = axis == 0 ? 0 : 1;
-      if (m[along] == 0.0) continue;  // the rail is parallel to the edge: it cannot push it
-      const double low = std::min(p0[across], p1[across]) - m_margin, high = std::max(p0[across], p1[across]) + m_margin;
-      for (long long line = static_cast<long long>(std::ceil(low / m_pitch));
-           line <= static_cast<long long>(std::floor(high / m_pitch)); ++line) {
-        const double fixed = m_pitch * static_cast<double>(line);
-        const double free = (right - m[across] * fixed) / m[along];
-        Vector2 centre;
-        centre[across] = fixed;
-        centre[along] = free;
-        const int direction = m[along] < 0 ? 1 : -1;  // push along the inward normal's component
+      // the base hole and the first locator's are both on the plate
+      const double extent = axis == 0 ? m_options.plate_height : m_options.plate_width;
+      double first_line = -extent, last_line = extent;
+      if (reach < Pose::kInfinity) {
+        first_line = std::max(first_line, std::ceil((std::min(p0[across], p1[across]) - reach) / m_pitch));
+        last_line = std::min(last_line, std::floor((std::max(p0[across], p1[across]) + reach) / m_pitch));
+      }
+      if (!(first_line <= last_line)) continue;
+      const bool estimated = bounded && std::abs(m[along]) > 2 * error_m;
+      int direction = 0;  // push along the inward normal's component: -sign(m . axis)
+      if (estimated) {
+        direction = m[along] < 0 ? 1 : -1;
+      } else {
+        const int sign = rail_component_sign(exact_pose, e4, along, exact);
+        if (sign == 0) continue;  // the rail is parallel to the edge: it cannot push it
+        direction = sign < 0 ? 1 : -1;
+      }
+      for (auto line = static_cast<long long>(first_line); line <= static_cast<long long>(last_line); ++line) {
+        std::optional<Plunger_estimate> estimate;
+        if (estimated) {
+          const double fixed = m_pitch * static_cast<double>(line);
+          const double numerator = right - m[across] * fixed;
+          const double free = numerator / m[along];
+          const double error_numerator = error_right + (error_m + u * std::abs(m[across])) * std::abs(fixed) +
+                                         2 * u * (std::abs(right) + std::abs(m[across] * fixed));
+          const double error_free =
+              2 * ((error_numerator + std::abs(free) * error_m) / (std::abs(m[along]) - error_m) + 2 * u * std::abs(free));
+          Vector2 centre;
+          centre[across] = fixed;
+          centre[along] = free;
+          if (std::isfinite(free) && std::isfinite(error_free)) estimate = Plunger_estimate{centre, error_free};
+        }
         if constexpr (std::is_same_v<NT, Interval>)
-          certified_or_exact([&] { try_clamp(edges, holes, e4, axis, line, direction, centre, pose, exact_pose, exact); },
+          certified_or_exact([&] { try_clamp(edges, holes, e4, axis, line, direction, estimate, pose, exact_pose, exact); },
                              [&] {
                                if (const Exact_pose* e = exact->get())
-                                 try_clamp(edges, holes, e4, axis, line, direction, centre, pose, *e, exact);
+                                 try_clamp(edges, holes, e4, axis, line, direction, estimate, pose, *e, exact);
                              });
         else
-          try_clamp(edges, holes, e4, axis, line, direction, centre, pose, exact_pose, exact);
+          try_clamp(edges, holes, e4, axis, line, direction, estimate, pose, exact_pose, exact);
       }
     }
   }
 
+  /// the sign of the component along the rail (`along`: 0 x, 1 y) of the rotated outward
+  /// normal of edge `e4`, decided exactly (intervals, else the exact pose; 0 when no exact
+  /// pose exists).
+  template <class NT>
+  int rail_component_sign(const Pose_of<NT>& pose, int e4, int along, Lazy_exact_pose* exact) {
+    const auto component_sign = [&](const auto& p, const auto& normal) {
+      const auto rotated = rotate(p, normal);
+      return sign_of(along == 0 ? rotated.x : rotated.y);
+    };
+    if constexpr (std::is_same_v<NT, Interval>)
+      return certified_or_exact(
+          [&] {
+            const Upward_rounding upward;
+            return component_sign(pose, m_edges[e4].interval.normal);
+          },
+          [&] {
+            const Exact_pose* e = exact->get();
+            return e != nullptr ? component_sign(*e, m_edges[e4].exact.normal) : 0;
+          });
+    else
+      return component_sign(pose, m_edges[e4].exact.normal);
+  }
+
+  /// the floating-point pre-filter of one plunger on its rail (`estimate`, with the proven
+  /// error of its position along the rail): false only when the plunger certainly misses the
+  /// edge, overlaps the part or a locator, or needs more than the stroke from every base hole it
+  /// may have. The base hole is known only when no lattice coordinate lies within the error
+  /// of the estimate: a plunger exactly over a hole (extension 0) may be estimated just short
+  /// of it, whose floor is the previous hole.
+  bool plunger_passes_filter(const Triple& edges, const std::array<Lattice_point, 3>& holes, int e4, int axis,
+                             int direction, const Plunger_estimate& estimate, const Pose& pose) const {
+    const int along = axis == 0 ? 0 : 1;
+    const Vector2& centre = estimate.centre;
+    if (!disc_passes_filter(to_part(pose, centre), e4, part_slack(pose, centre, estimate.error))) return false;
+    for (int k = 0; k < 3; ++k)
+      if ((hole(holes[k]) - centre).norm() < 2 * m_radius - m_margin - 2 * estimate.error) return false;
+    const double low = (centre[along] - estimate.error - m_margin) / m_pitch;
+    const double high = (centre[along] + estimate.error + m_margin) / m_pitch;
+    const double base_low = direction > 0 ? std::floor(low) : std::ceil(low);
+    const double base_high = direction > 0 ? std::floor(high) : std::ceil(high);
+    if (base_low != base_high) return true;  // a hole within the error: the stages below decide
+    Vector2 base_point = centre;
+    base_point[along] = base_low * m_pitch;
+    const double least_extension = direction > 0 ? centre[along] - estimate.error - base_point[along]
+                                                 : base_point[along] - centre[along] - estimate.error;
+    if (least_extension > m_stroke + m_margin) return false;
+    if (!disc_passes_filter(to_part(pose, base_point), -1, part_slack(pose, base_point))) return false;
+    for (int k = 0; k < 3; ++k)
+      if ((hole(holes[k]) - base_point).norm() < 2 * m_radius - m_margin) return false;
+    return true;
+  }
+
   template <class NT>
   void try_clamp(const Triple& edges, const std::array<Lattice_point, 3>& holes, int e4, int axis, long long line,
-                 int direction, const Vector2& centre, const Pose& pose, const Pose_of<NT>& exact_pose,
-                 Lazy_exact_pose* cache) {
-    const int along = axis == 0 ? 0 : 1;
-    // filter
-    if (!std::isfinite(centre[along])) return;
-    if (!disc_passes_filter(to_part(pose, centre), e4)) return;
-    const double base_along = direction > 0 ? std::floor(centre[along] / m_pitch) : std::ceil(centre[along] / m_pitch);
-    Vector2 base_point = centre;
-    base_point[along] = base_along * m_pitch;
-    if (std::abs(centre[along] - base_point[along]) > m_stroke + m_margin) return;
-    if (!disc_passes_filter(to_part(pose, base_point), -1)) return;
-    for (int k = 0; k < 3; ++k)
-      if ((hole(holes[k]) - centre).norm() < 2 * m_radius - m_margin ||
-          (hole(holes[k]) - base_point).norm() < 2 * m_radius - m_margin)
-        return;
+                 int direction, const std::optional<Plunger_estimate>& estimate, const Pose& pose,
+                 const Pose_of<NT>& exact_pose, Lazy_exact_pose* cache) {
+    if (estimate && !plunger_passes_filter(edges, holes, e4, axis, direction, *estimate, pose)) return;
     // exact (intervals: the upward rounding mode, once per candidate)
     std::optional<Upward_rounding> upward;
     if constexpr (std::is_same_v<NT, Interval>) upward.emplace();
@@ -868,6 +1096,10 @@ class Lattice_enumerator {
     const NT free = (right - m_across * fixed) / m_along;
     const Point_of<NT> exact_centre = axis == 0 ? Point_of<NT>{free, fixed} : Point_of<NT>{fixed, free};
     if (!disc_at(exact_pose, exact_centre, e4)) return;
+    // the base hole and the first locator's are on the plate, so |free| <= W h + stroke: beyond
+    // that (a rail nearly parallel to the edge) no base exists, and the rounding below stays in range
+    const double along_extent = (axis == 0 ? m_options.plate_width : m_options.plate_height) * m_pitch + m_stroke;
+    if (!(std::abs(CGAL::to_double(free)) <= 2 * along_extent + m_pitch)) return;
     const long long base_index = direction > 0 ? exact_floor_over_pitch(free) : exact_ceil_over_pitch(free);
     const NT extension =
         direction > 0 ? free - pitch_as<NT>() * NT(static_cast<double>(base_index)) : pitch_as<NT>() * NT(static_cast<double>(base_index)) - free;
@@ -1060,6 +1292,7 @@ class Lattice_enumerator {
   const Polygon_2& m_polygon;
   Lattice_fixture_options m_options;
   double m_pitch = 1.0, m_radius = 0.0, m_stroke = 1.0, m_margin = 0.0;
+  double m_vertex_reach = 0.0;  ///< the largest |v|_1 of a vertex (part frame), for error bounds
   Exact m_exact_pitch, m_exact_radius, m_exact_stroke;
   Interval m_interval_pitch, m_interval_radius, m_interval_stroke;
   double m_r_max = 0.0;  ///< the part's largest distance from its centroid

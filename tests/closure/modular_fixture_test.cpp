@@ -327,6 +327,42 @@ TEST(Modular_fixture, rotating_the_part_by_90_degrees_gives_the_same_fixtures_on
   }
 }
 
+// The same part given turned by the Pythagorean angle atan2(3, 4) (cos 4/5, sin 3/5: not doubles)
+// has the same fixtures on the plate. A 5 x 5 square, r = 1/2 on the unit lattice: its
+// axis-aligned poses put every plunger centre exactly on a hole (extension exactly 0), and with
+// a stroke below the pitch such a clamp is valid only there, so the floating-point pose of the
+// turned input (off by rounding) must not decide the clamp's base hole or its stroke: a
+// fixture exactly at the edge of validity, reached through an inexact floating-point pose.
+TEST(Modular_fixture, the_part_turned_by_a_pythagorean_angle_gives_the_same_fixtures_on_the_plate) {
+  const std::vector<Vector2> upright{{0, 0}, {5, 0}, {5, 5}, {0, 5}};
+  std::vector<Vector2> turned;  // R^T v, integer: (4x + 3y, -3x + 4y) / 5
+  for (const Vector2& v : upright) turned.emplace_back((4 * v.x() + 3 * v.y()) / 5, (-3 * v.x() + 4 * v.y()) / 5);
+  ASSERT_EQ(turned[2], Vector2(7, 1));
+  for (const double stroke : {0.5, 1.0}) {
+    SCOPED_TRACE(stroke);
+    Lattice_fixture_options options;
+    options.pitch = 1.0;
+    options.locator_radius = 0.5;
+    options.clamp_stroke = stroke;
+    options.plate_width = options.plate_height = 6;
+    const Lattice_fixture_result a = enumerate_lattice_fixtures(upright, options);
+    const Lattice_fixture_result b = enumerate_lattice_fixtures(turned, options);
+    auto world_key = [](const Lattice_fixture& f) {
+      return std::make_tuple(f.locators[0].i, f.locators[0].j, f.locators[1].i, f.locators[1].j, f.locators[2].i,
+                             f.locators[2].j, f.clamp.base.i, f.clamp.base.j, f.clamp.direction.i, f.clamp.direction.j,
+                             std::llround(f.translation.x() * 1e6), std::llround(f.translation.y() * 1e6), f.placements);
+    };
+    std::multiset<decltype(world_key(a.fixtures[0]))> first, second;
+    for (const Lattice_fixture& f : a.fixtures) first.insert(world_key(f));
+    for (const Lattice_fixture& f : b.fixtures) second.insert(world_key(f));
+    std::size_t at_zero = 0;
+    for (const Lattice_fixture& f : a.fixtures) at_zero += f.clamp.extension == 0.0;
+    EXPECT_GT(at_zero, 0u);
+    EXPECT_EQ(a.count, b.count);
+    EXPECT_EQ(first, second);
+  }
+}
+
 /// An independent brute force (it shares no code with the enumeration): for every triple of
 /// edges e1 < e2 < e3, the part's rotation on a grid of 0.5 degrees and the first locator's
 /// foot on a grid along grown e1 (steps of at most 1/20 pitch), with that locator at hole

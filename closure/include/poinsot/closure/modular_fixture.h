@@ -57,10 +57,16 @@
 /// (`|i| <= W`, `|j| <= H` between any two holes); a pose whose rotated part is wider or taller
 /// than the plate is dropped before any exact work.
 ///
-/// Exactness: the poses are solved in floating point and a floating-point pre-filter
-/// rejects a candidate only when a condition fails by more than a relative 1e-7 of the
-/// part's size (rounding in the solve is ~1e-15 relative, so no valid fixture is rejected
-/// for well-conditioned input). Every surviving candidate is then decided with certified
+/// Exactness: the poses are solved in floating point, each with a proven bound on its
+/// distance from the exact root (forward error analysis of the solve, Higham's model: u per
+/// operation, every quotient bounded with its denominator's error; infinite for a pose too
+/// ill-conditioned to bound, which then skips the pre-filter). The floating-point pre-filter
+/// rejects a candidate only when a condition fails by more than that bound plus a relative
+/// 1e-7 of the part's size for its own rounding, so it never rejects a valid fixture, however
+/// ill-conditioned (nearly parallel edges, near-double roots, a plunger over a hole with an
+/// inexact pose: the base hole is taken from the estimate only when no hole lies within its
+/// error, and the push direction only when the error cannot change its sign; else both are
+/// decided exactly). Every surviving candidate is then decided with certified
 /// interval arithmetic (CGAL `Interval_nt<false>` with the rounding mode set upwards once per
 /// stage, one pose's locators or one clamp candidate, instead of per operation: the pose, the contacts, the discs, the stroke,
 /// the plate and the form-closure minors as enclosures of their exact values; a sign is taken
