@@ -174,9 +174,12 @@ class Lattice_enumerator {
     m_interval_pitch = Interval(m_pitch);
     m_interval_radius = Interval(m_radius);
     m_interval_stroke = Interval(m_stroke);
-    m_margin = 1e-7 * std::max(polygon.size_scale(), m_pitch);
     m_r_max = polygon.max_distance_from(polygon.centroid());
     for (const Vector2& v : polygon.vertices()) m_vertex_reach = std::max(m_vertex_reach, l1(v));
+    // the pre-filters' own rounding: a few u of the largest coordinate in play (the part's, in
+    // its frame, and the plate's), far below 1e-7 of it
+    m_margin = 1e-7 * std::max({polygon.size_scale(), m_pitch, m_vertex_reach,
+                                m_pitch * std::max(options.plate_width, options.plate_height)});
     const std::size_t n = polygon.size();
     for (std::size_t k = 0; k < n; ++k) {
       Part_edge edge;

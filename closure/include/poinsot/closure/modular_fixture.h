@@ -61,8 +61,8 @@
 /// distance from the exact root (forward error analysis of the solve, Higham's model: u per
 /// operation, every quotient bounded with its denominator's error; infinite for a pose too
 /// ill-conditioned to bound, which then skips the pre-filter). The floating-point pre-filter
-/// rejects a candidate only when a condition fails by more than that bound plus a relative
-/// 1e-7 of the part's size for its own rounding, so it never rejects a valid fixture, however
+/// rejects a candidate only when a condition fails by more than that bound plus 1e-7 of the
+/// largest coordinate in play (part or plate) for its own rounding, so it never rejects a valid fixture, however
 /// ill-conditioned (nearly parallel edges, near-double roots, a plunger over a hole with an
 /// inexact pose: the base hole is taken from the estimate only when no hole lies within its
 /// error, and the push direction only when the error cannot change its sign; else both are
