@@ -1098,6 +1098,20 @@ class Lattice_enumerator {
     if (-sign_of(m_along) != direction) return;  // the push needs d . n > 0
     const NT free = (right - m_across * fixed) / m_along;
     const Point_of<NT> exact_centre = axis == 0 ? Point_of<NT>{free, fixed} : Point_of<NT>{fixed, free};
+    // exact form closure of the four frictionless wrenches, first: it rejects most candidates (force f = -R N through the disc
+    // centre, torque p x f). Rows (N, p x f) instead of (f, p x f): the 3x3 minors are the same,
+    // as each expands into torques times f_b x f_c = N_b x N_c (rotations keep cross products),
+    // and the exact expressions are of lower degree (no products of the rotation's terms).
+    std::array<std::array<NT, 3>, 4> wrench;
+    for (int k = 0; k < 4; ++k) {
+      const int e = k < 3 ? edges[k] : e4;
+      const Point_of<NT>& normal = numbers<NT>(m_edges[e]).normal;
+      const Point_of<NT> f0 = rotate(exact_pose, normal);
+      const Point_of<NT> point = k < 3 ? hole_as<NT>(holes[k]) : exact_centre;
+      const NT fx = -f0.x, fy = -f0.y;
+      wrench[k] = {normal.x, normal.y, point.x * fy - point.y * fx};
+    }
+    if (!form_closure_exact(wrench)) return;
     if (!disc_at(exact_pose, exact_centre, e4)) return;
     // the base hole and the first locator's are on the plate, so |free| <= W h + stroke: beyond
     // that (a rail nearly parallel to the edge) no base exists, and the rounding below stays in range
@@ -1119,20 +1133,6 @@ class Lattice_enumerator {
       const NT bx = pitch_as<NT>() * (holes[k].i - base.i), by = pitch_as<NT>() * (holes[k].j - base.j);
       if (sign_of(bx * bx + by * by - four_r2) < 0) return;
     }
-    // exact form closure of the four frictionless wrenches (force f = -R N through the disc
-    // centre, torque p x f). Rows (N, p x f) instead of (f, p x f): the 3x3 minors are the same,
-    // as each expands into torques times f_b x f_c = N_b x N_c (rotations keep cross products),
-    // and the exact expressions are of lower degree (no products of the rotation's terms).
-    std::array<std::array<NT, 3>, 4> wrench;
-    for (int k = 0; k < 4; ++k) {
-      const int e = k < 3 ? edges[k] : e4;
-      const Point_of<NT>& normal = numbers<NT>(m_edges[e]).normal;
-      const Point_of<NT> f0 = rotate(exact_pose, normal);
-      const Point_of<NT> point = k < 3 ? hole_as<NT>(holes[k]) : exact_centre;
-      const NT fx = -f0.x, fy = -f0.y;
-      wrench[k] = {normal.x, normal.y, point.x * fy - point.y * fx};
-    }
-    if (!form_closure_exact(wrench)) return;
     record(edges, holes, e4, axis, line, direction, base, exact_pose, exact_centre, extension, cache);
   }
 
