@@ -1017,6 +1017,7 @@ class Lattice_enumerator {
           centre[along] = free;
           if (std::isfinite(free) && std::isfinite(error_free)) estimate = Plunger_estimate{centre, error_free};
         }
+        if (estimate && !form_closure_possible(edges, holes, e4, *estimate, pose)) continue;
         if constexpr (std::is_same_v<NT, Interval>)
           certified_or_exact([&] { try_clamp(edges, holes, e4, axis, line, direction, estimate, pose, exact_pose, exact); },
                              [&] {
@@ -1050,6 +1051,50 @@ class Lattice_enumerator {
           });
     else
       return component_sign(pose, m_edges[e4].exact.normal);
+  }
+
+  /// the floating-point pre-filter of form closure (`form_closure_exact`) of the three
+  /// locators and the plunger `estimate` on edge `e4`: false only when two of the four signed
+  /// minors certainly have opposite signs. Every wrench entry carries a proven error bound
+  /// (the normals' rounding, the pose's error, the plunger's position error); a minor then errs
+  /// by at most perm(|W| + E) - perm(|W|) (the determinant is multilinear; perm the permanent
+  /// of the three rows' absolute values) plus its evaluation's rounding, 8u perm(|W| + E); doubled.
+  bool form_closure_possible(const Triple& edges, const std::array<Lattice_point, 3>& holes, int e4,
+                             const Plunger_estimate& estimate, const Pose& pose) const {
+    constexpr double u = unit_roundoff;
+    using Row = std::array<double, 3>;
+    std::array<Row, 4> value, magnitude, widened;
+    for (int k = 0; k < 4; ++k) {
+      const Vector2& normal = m_edges[k < 3 ? edges[k] : e4].normal;
+      const Vector2 force = -rotate(pose, normal);
+      const Vector2 point = k < 3 ? hole(holes[k]) : estimate.centre;
+      const double error_point = (k < 3 ? 0.0 : estimate.error) + u * l1(point);
+      const double error_force = (pose.rotation_error + 4 * u) * l1(normal);
+      const double torque_terms = std::abs(point.x() * force.y()) + std::abs(point.y() * force.x());
+      value[k] = {normal.x(), normal.y(), point.x() * force.y() - point.y() * force.x()};
+      const Row error = {u * std::abs(normal.x()), u * std::abs(normal.y()),
+                         l1(point) * error_force + (l1(force) + error_force) * error_point + 3 * u * torque_terms};
+      for (int c = 0; c < 3; ++c) {
+        magnitude[k][c] = std::abs(value[k][c]);
+        widened[k][c] = magnitude[k][c] + error[c];
+      }
+    }
+    const auto permanent = [](const Row& a, const Row& b, const Row& c) {
+      return a[0] * (b[1] * c[2] + b[2] * c[1]) + a[1] * (b[0] * c[2] + b[2] * c[0]) + a[2] * (b[0] * c[1] + b[1] * c[0]);
+    };
+    constexpr std::array<std::array<int, 3>, 4> rows = {{{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}}};
+    int known = 0;  // the sign of the minors decided so far (0: none)
+    for (int k = 0; k < 4; ++k) {
+      const auto [a, b, c] = rows[k];
+      const double minor = (k % 2 == 0 ? 1 : -1) * det3(value[a], value[b], value[c]);
+      const double wide = permanent(widened[a], widened[b], widened[c]);
+      const double error = 2 * (wide - permanent(magnitude[a], magnitude[b], magnitude[c]) + 8 * u * wide);
+      const int sign = minor > error ? 1 : minor < -error ? -1 : 0;
+      if (sign == 0) continue;
+      if (known != 0 && sign != known) return false;
+      known = sign;
+    }
+    return true;
   }
 
   /// the floating-point pre-filter of one plunger on its rail (`estimate`, with the proven
