@@ -982,6 +982,7 @@ class Lattice_enumerator {
     const double error_right = error_m * l1(pose.translation) + (l1(m) + error_m) * pose.translation_error +
                                3 * u * (l1(m.cwiseProduct(pose.translation)) + std::abs(edge.offset)) +
                                6 * u * edge.offset_magnitude;
+    const Plunger_minors minors = bounded ? plunger_minors(edges, holes, e4, pose) : Plunger_minors{};
     for (int axis = 0; axis < 2; ++axis) {
       // axis 0: rows y = j h (rail along x, push along -+x); axis 1: columns x = i h
       const int across = axis == 0 ? 1 : 0, along = axis == 0 ? 0 : 1;
@@ -1017,7 +1018,7 @@ class Lattice_enumerator {
           centre[along] = free;
           if (std::isfinite(free) && std::isfinite(error_free)) estimate = Plunger_estimate{centre, error_free};
         }
-        if (estimate && !form_closure_possible(edges, holes, e4, *estimate, pose)) continue;
+        if (estimate && !form_closure_possible(minors, *estimate)) continue;
         if constexpr (std::is_same_v<NT, Interval>)
           certified_or_exact([&] { try_clamp(edges, holes, e4, axis, line, direction, estimate, pose, exact_pose, exact); },
                              [&] {
@@ -1053,42 +1054,78 @@ class Lattice_enumerator {
       return component_sign(pose, m_edges[e4].exact.normal);
   }
 
-  /// the floating-point pre-filter of form closure (`form_closure_exact`) of the three
-  /// locators and the plunger `estimate` on edge `e4`: false only when two of the four signed
-  /// minors certainly have opposite signs. Every wrench entry carries a proven error bound
-  /// (the normals' rounding, the pose's error, the plunger's position error); a minor then errs
-  /// by at most perm(|W| + E) - perm(|W|) (the determinant is multilinear; perm the permanent
-  /// of the three rows' absolute values) plus its evaluation's rounding, 8u perm(|W| + E); doubled.
-  bool form_closure_possible(const Triple& edges, const std::array<Lattice_point, 3>& holes, int e4,
-                             const Plunger_estimate& estimate, const Pose& pose) const {
+  /// The signed minors of `form_closure_exact` for the three locators of a pose and a
+  /// plunger on edge `e4` at an unknown position, as affine functions `alpha_k + beta_k tau` of
+  /// the plunger's torque `tau` (its wrench row is (N_x, N_y, tau), and the determinant is
+  /// linear in it), in floating point with proven error bounds: every wrench entry carries a
+  /// bound (the normals' rounding, the pose's error), and a determinant then errs by at most
+  /// perm(|W| + E) - perm(|W|) (it is multilinear; perm is the permanent of the rows' absolute
+  /// values) plus its evaluation's rounding, 8u perm(|W| + E); doubled.
+  struct Plunger_minors {
+    std::array<double, 4> alpha{}, beta{}, error_alpha{}, error_beta{};
+    Vector2 force = Vector2::Zero();  ///< the plunger's force -R N (world)
+    double error_force = 0.0;         ///< per coordinate
+  };
+
+  Plunger_minors plunger_minors(const Triple& edges, const std::array<Lattice_point, 3>& holes, int e4, const Pose& pose) const {
     constexpr double u = unit_roundoff;
     using Row = std::array<double, 3>;
-    std::array<Row, 4> value, magnitude, widened;
-    for (int k = 0; k < 4; ++k) {
-      const Vector2& normal = m_edges[k < 3 ? edges[k] : e4].normal;
+    std::array<Row, 5> value, magnitude, widened;  // the locators, then the plunger's (N, 0) and (0, 0, 1)
+    for (int k = 0; k < 3; ++k) {
+      const Vector2& normal = m_edges[edges[k]].normal;
       const Vector2 force = -rotate(pose, normal);
-      const Vector2 point = k < 3 ? hole(holes[k]) : estimate.centre;
-      const double error_point = (k < 3 ? 0.0 : estimate.error) + u * l1(point);
+      const Vector2 point = hole(holes[k]);
       const double error_force = (pose.rotation_error + 4 * u) * l1(normal);
       const double torque_terms = std::abs(point.x() * force.y()) + std::abs(point.y() * force.x());
       value[k] = {normal.x(), normal.y(), point.x() * force.y() - point.y() * force.x()};
       const Row error = {u * std::abs(normal.x()), u * std::abs(normal.y()),
-                         l1(point) * error_force + (l1(force) + error_force) * error_point + 3 * u * torque_terms};
-      for (int c = 0; c < 3; ++c) {
-        magnitude[k][c] = std::abs(value[k][c]);
-        widened[k][c] = magnitude[k][c] + error[c];
-      }
+                         l1(point) * error_force + (l1(force) + error_force) * u * l1(point) + 3 * u * torque_terms};
+      for (int c = 0; c < 3; ++c) magnitude[k][c] = std::abs(value[k][c]), widened[k][c] = magnitude[k][c] + error[c];
     }
+    const Vector2& normal = m_edges[e4].normal;
+    value[3] = {normal.x(), normal.y(), 0.0};
+    magnitude[3] = {std::abs(normal.x()), std::abs(normal.y()), 0.0};
+    widened[3] = {(1 + u) * magnitude[3][0], (1 + u) * magnitude[3][1], 0.0};
+    value[4] = magnitude[4] = widened[4] = {0.0, 0.0, 1.0};
     const auto permanent = [](const Row& a, const Row& b, const Row& c) {
       return a[0] * (b[1] * c[2] + b[2] * c[1]) + a[1] * (b[0] * c[2] + b[2] * c[0]) + a[2] * (b[0] * c[1] + b[1] * c[0]);
     };
+    const auto determinant = [&](int a, int b, int c, double& error) {
+      const double wide = permanent(widened[a], widened[b], widened[c]);
+      error = 2 * (wide - permanent(magnitude[a], magnitude[b], magnitude[c]) + 8 * u * wide);
+      return det3(value[a], value[b], value[c]);
+    };
+    // minor k leaves out wrench k (the plunger is wrench 3), signs as in `form_closure_exact`
     constexpr std::array<std::array<int, 3>, 4> rows = {{{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}}};
-    int known = 0;  // the sign of the minors decided so far (0: none)
+    Plunger_minors minors;
     for (int k = 0; k < 4; ++k) {
       const auto [a, b, c] = rows[k];
-      const double minor = (k % 2 == 0 ? 1 : -1) * det3(value[a], value[b], value[c]);
-      const double wide = permanent(widened[a], widened[b], widened[c]);
-      const double error = 2 * (wide - permanent(magnitude[a], magnitude[b], magnitude[c]) + 8 * u * wide);
+      const double sign = k % 2 == 0 ? 1.0 : -1.0;
+      minors.alpha[k] = sign * determinant(a, b, c, minors.error_alpha[k]);
+      if (k < 3) minors.beta[k] = sign * determinant(a, b, 4, minors.error_beta[k]);
+    }
+    minors.force = -rotate(pose, normal);
+    minors.error_force = (pose.rotation_error + 4 * u) * l1(normal);
+    return minors;
+  }
+
+  /// the floating-point pre-filter of form closure (`form_closure_exact`) of the three
+  /// locators and the plunger `estimate` (`plunger_minors`): false only when two of the four
+  /// signed minors certainly have opposite signs.
+  static bool form_closure_possible(const Plunger_minors& minors, const Plunger_estimate& estimate) {
+    constexpr double u = unit_roundoff;
+    const Vector2& c = estimate.centre;
+    const Vector2& f = minors.force;
+    const double torque = c.x() * f.y() - c.y() * f.x();
+    const double error_point = estimate.error + u * l1(c);
+    const double error_torque = 2 * (l1(c) * minors.error_force + (l1(f) + minors.error_force) * error_point +
+                                     3 * u * (std::abs(c.x() * f.y()) + std::abs(c.y() * f.x())));
+    int known = 0;  // the sign of the minors decided so far (0: none)
+    for (int k = 0; k < 4; ++k) {
+      const double minor = minors.alpha[k] + minors.beta[k] * torque;
+      const double error = minors.error_alpha[k] + minors.error_beta[k] * std::abs(torque) +
+                           (std::abs(minors.beta[k]) + minors.error_beta[k]) * error_torque +
+                           3 * u * (std::abs(minors.alpha[k]) + std::abs(minors.beta[k] * torque));
       const int sign = minor > error ? 1 : minor < -error ? -1 : 0;
       if (sign == 0) continue;
       if (known != 0 && sign != known) return false;
