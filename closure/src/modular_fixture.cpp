@@ -25,7 +25,6 @@
 #include <string>
 #include <tuple>
 #include <type_traits>
-#include <unordered_map>
 #include <utility>
 
 namespace poinsot {
@@ -227,13 +226,6 @@ class Lattice_enumerator {
   /// rail's axis and the push direction: the integer part of a fixture's identity.
   using Cells = std::array<int, 10>;
 
-  struct Cells_hash {
-    std::size_t operator()(const Cells& cells) const {
-      std::size_t hash = 0;
-      for (int c : cells) hash = hash * 1000003u + static_cast<std::size_t>(static_cast<unsigned>(c));
-      return hash;
-    }
-  };
 
   /// What rebuilds one recorded fixture's pose and plunger exactly (`exact_identity`).
   struct Recipe {
@@ -244,7 +236,8 @@ class Lattice_enumerator {
     Lattice_point anchor;
   };
 
-  /// One fixture as recorded (before the duplicates are dropped).
+  /// One fixture as recorded (before the duplicates are dropped): everything but its
+  /// `grasp.contacts`, filled only for the fixtures reported (`merge`).
   struct Found_fixture {
     Lattice_fixture fixture;
     Cells cells{};
@@ -284,19 +277,29 @@ class Lattice_enumerator {
   /// by cells, then pose). The result does not depend on how the triples were scheduled.
   Lattice_fixture_result merge(std::vector<Triple_result>& results) {
     Lattice_fixture_result result;
-    std::unordered_map<Cells, std::vector<const Found_fixture*>, Cells_hash> by_cells;
-    std::vector<Found_fixture*> kept;
+    std::vector<Found_fixture*> found;  // in the enumeration's order
     for (Triple_result& triple : results) {
       add_statistics(result.statistics, triple.statistics);
-      for (Found_fixture& found : triple.found) {
-        std::vector<const Found_fixture*>& same_cells = by_cells[found.cells];
-        const bool duplicate = std::any_of(same_cells.begin(), same_cells.end(),
-                                           [&](const Found_fixture* k) { return same_fixture(*k, found); });
-        if (duplicate) continue;
-        same_cells.push_back(&found);
-        kept.push_back(&found);
-      }
+      for (Found_fixture& f : triple.found) found.push_back(&f);
     }
+    // duplicates have equal cells: within each run of equal cells (in the enumeration's order,
+    // by a stable sort), a fixture is dropped when it equals one kept before it
+    std::vector<std::size_t> by_cells(found.size());
+    for (std::size_t k = 0; k < by_cells.size(); ++k) by_cells[k] = k;
+    std::stable_sort(by_cells.begin(), by_cells.end(),
+                     [&](std::size_t a, std::size_t b) { return found[a]->cells < found[b]->cells; });
+    std::vector<bool> duplicate(found.size(), false);
+    for (std::size_t run = 0; run < by_cells.size();) {
+      std::size_t end = run + 1;
+      while (end < by_cells.size() && found[by_cells[end]]->cells == found[by_cells[run]]->cells) ++end;
+      for (std::size_t k = run + 1; k < end; ++k)
+        for (std::size_t j = run; j < k && !duplicate[by_cells[k]]; ++j)
+          if (!duplicate[by_cells[j]] && same_fixture(*found[by_cells[j]], *found[by_cells[k]])) duplicate[by_cells[k]] = true;
+      run = end;
+    }
+    std::vector<Found_fixture*> kept;
+    for (std::size_t k = 0; k < found.size(); ++k)
+      if (!duplicate[k]) kept.push_back(found[k]);
     auto midpoint = [](const std::pair<double, double>& p) { return 0.5 * (p.first + p.second); };
     std::vector<std::size_t> order(kept.size());
     for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
@@ -311,7 +314,10 @@ class Lattice_enumerator {
     result.count = kept.size();
     const std::size_t reported = m_options.top > 0 ? std::min(m_options.top, kept.size()) : kept.size();
     result.fixtures.reserve(reported);
-    for (std::size_t k = 0; k < reported; ++k) result.fixtures.push_back(std::move(kept[order[k]]->fixture));
+    for (std::size_t k = 0; k < reported; ++k) {
+      result.fixtures.push_back(std::move(kept[order[k]]->fixture));
+      fill_grasp_contacts(result.fixtures.back().contacts, result.fixtures.back().grasp);
+    }
     return result;
   }
 
@@ -1218,6 +1224,12 @@ class Lattice_enumerator {
     record(edges, holes, e4, axis, line, direction, base, exact_pose, exact_centre, extension, cache);
   }
 
+  /// sets `grasp.contacts` to the fixture's four contacts (frictionless).
+  static void fill_grasp_contacts(const std::array<Lattice_contact, 4>& contacts, Grasp_2& grasp) {
+    grasp.contacts.resize(4);
+    for (int k = 0; k < 4; ++k) grasp.contacts[k] = {contacts[k].point, contacts[k].normal, 0.0};
+  }
+
   /// returns `check_hull`'s `r_ball_l1` of four wrenches in form closure (decided exactly
   /// before): their hull is a tetrahedron around the origin, and the measure is the smallest
   /// distance from the origin to its four facet planes. Floating point (agrees with
@@ -1366,18 +1378,21 @@ class Lattice_enumerator {
       contact.edge_parameter = (to_part(rounded, contact.point) - edge.start).dot(along) / along.squaredNorm();
     }
     fixture.placements = (a_high - a_low + 1) * (b_high - b_low + 1);
-    fixture.grasp.contacts.reserve(4);
-    for (const Lattice_contact& c : fixture.contacts) fixture.grasp.contacts.push_back({c.point, c.normal, 0.0});
     fixture.grasp.origin = to_world(rounded, m_polygon.centroid());
     fixture.grasp.r_max = m_r_max;
-    fixture.quality = tetrahedron_r_ball(primitive_wrenches(fixture.grasp));
+    // the quality from a grasp of this enumerator's (no allocation per fixture)
+    m_quality_grasp.origin = fixture.grasp.origin;
+    m_quality_grasp.r_max = m_r_max;
+    fill_grasp_contacts(fixture.contacts, m_quality_grasp);
+    fixture.quality = tetrahedron_r_ball(primitive_wrenches(m_quality_grasp));
     m_found.push_back(std::move(found));
   }
 
   const Polygon_2& m_polygon;
   Lattice_fixture_options m_options;
   double m_pitch = 1.0, m_radius = 0.0, m_stroke = 1.0, m_margin = 0.0;
-  double m_vertex_reach = 0.0;  ///< the largest |v|_1 of a vertex (part frame), for error bounds
+  double m_vertex_reach = 0.0;
+  Grasp_2 m_quality_grasp;  ///< the grasp `record` computes a quality on (reused)  ///< the largest |v|_1 of a vertex (part frame), for error bounds
   Exact m_exact_pitch, m_exact_radius, m_exact_stroke;
   Interval m_interval_pitch, m_interval_radius, m_interval_stroke;
   double m_r_max = 0.0;  ///< the part's largest distance from its centroid
