@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <mutex>
 #include <optional>
@@ -249,7 +250,7 @@ class Lattice_enumerator {
 
   /// The fixtures recorded for one triple of edges, in the order found, and the counters.
   struct Triple_result {
-    std::vector<Found_fixture> found;
+    std::deque<Found_fixture> found;  // (a deque: growing it moves no fixture)
     Lattice_fixture_statistics statistics;
   };
 
@@ -1397,7 +1398,7 @@ class Lattice_enumerator {
   Interval m_interval_pitch, m_interval_radius, m_interval_stroke;
   double m_r_max = 0.0;  ///< the part's largest distance from its centroid
   std::vector<Part_edge> m_edges;
-  std::vector<Found_fixture> m_found;  ///< the fixtures of the current triple
+  std::deque<Found_fixture> m_found;   ///< the fixtures of the current triple
   Lattice_fixture_statistics m_statistics;
 };
 
