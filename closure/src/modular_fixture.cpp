@@ -237,15 +237,22 @@ class Lattice_enumerator {
     Lattice_point anchor;
   };
 
-  /// One fixture as recorded (before the duplicates are dropped): everything but its
-  /// `grasp.contacts`, filled only for the fixtures reported (`merge`).
+  /// One fixture as recorded (before the duplicates are dropped): its identity and the
+  /// numbers the reported `Lattice_fixture` is built from (`build_fixture`, only for the
+  /// fixtures reported).
   struct Found_fixture {
-    Lattice_fixture fixture;
     Cells cells{};
     /// enclosures of the exact cos, sin, translation minus the anchor hole (x, y) and the
     /// plunger centre's coordinate along the rail minus the anchor's
     std::array<std::pair<double, double>, 5> identity{};
     Recipe recipe;
+    Lattice_point shift;     ///< the lattice shift of the first placement on the plate
+    Lattice_point base;      ///< the clamp's base hole (before the shift)
+    int direction = 1;       ///< the push direction along the rail
+    long long placements = 0;
+    double cosine = 1.0, sine = 0.0;  ///< the exact pose's, rounded
+    Vector2 translation = Vector2::Zero(), clamp_centre = Vector2::Zero();  ///< rounded, before the shift
+    double extension = 0.0, quality = 0.0;
   };
 
   /// The fixtures recorded for one triple of edges, in the order found, and the counters.
@@ -306,7 +313,7 @@ class Lattice_enumerator {
     for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
       const Found_fixture &x = *kept[a], &y = *kept[b];
-      if (x.fixture.quality != y.fixture.quality) return x.fixture.quality > y.fixture.quality;
+      if (x.quality != y.quality) return x.quality > y.quality;
       if (x.cells != y.cells) return x.cells < y.cells;
       for (int k = 0; k < 5; ++k)
         if (midpoint(x.identity[k]) != midpoint(y.identity[k])) return midpoint(x.identity[k]) < midpoint(y.identity[k]);
@@ -315,10 +322,7 @@ class Lattice_enumerator {
     result.count = kept.size();
     const std::size_t reported = m_options.top > 0 ? std::min(m_options.top, kept.size()) : kept.size();
     result.fixtures.reserve(reported);
-    for (std::size_t k = 0; k < reported; ++k) {
-      result.fixtures.push_back(std::move(kept[order[k]]->fixture));
-      fill_grasp_contacts(result.fixtures.back().contacts, result.fixtures.back().grasp);
-    }
+    for (std::size_t k = 0; k < reported; ++k) result.fixtures.push_back(build_fixture(*kept[order[k]]));
     return result;
   }
 
@@ -1353,47 +1357,77 @@ class Lattice_enumerator {
     }
 
     const Nearest_rounding nearest;
-    const Lattice_point shift{static_cast<int>(a_low), static_cast<int>(b_low)};
-    const Vector2 offset = hole(shift);
-    Lattice_fixture& fixture = found.fixture;
-    for (int k = 0; k < 3; ++k) fixture.locators[k] = {holes[k].i + shift.i, holes[k].j + shift.j};
-    fixture.clamp.base = {base.i + shift.i, base.j + shift.j};
-    fixture.clamp.direction = axis == 0 ? Lattice_point{direction, 0} : Lattice_point{0, direction};
-    fixture.clamp.extension = CGAL::to_double(extension);
-    fixture.clamp.center = Vector2(CGAL::to_double(exact_centre.x), CGAL::to_double(exact_centre.y)) + offset;
-    const double cosine = CGAL::to_double(exact_pose.cosine), sine = CGAL::to_double(exact_pose.sine);
-    fixture.rotation = std::atan2(sine, cosine);
-    fixture.translation =
-        Vector2(CGAL::to_double(exact_pose.translation.x), CGAL::to_double(exact_pose.translation.y)) + offset;
-    const Pose rounded{cosine, sine, fixture.translation};
+    found.shift = {static_cast<int>(a_low), static_cast<int>(b_low)};
+    found.base = base;
+    found.direction = direction;
+    found.placements = (a_high - a_low + 1) * (b_high - b_low + 1);
+    found.cosine = CGAL::to_double(exact_pose.cosine);
+    found.sine = CGAL::to_double(exact_pose.sine);
+    found.translation = Vector2(CGAL::to_double(exact_pose.translation.x), CGAL::to_double(exact_pose.translation.y));
+    found.clamp_centre = Vector2(CGAL::to_double(exact_centre.x), CGAL::to_double(exact_centre.y));
+    found.extension = CGAL::to_double(extension);
+    // the quality from a grasp of this enumerator's (no allocation per fixture)
+    m_quality_grasp.origin = to_world(placed_pose(found), m_polygon.centroid());
+    m_quality_grasp.r_max = m_r_max;
+    fill_grasp_contacts(contacts_of(found), m_quality_grasp);
+    found.quality = tetrahedron_r_ball(primitive_wrenches(m_quality_grasp));
+    m_found.push_back(std::move(found));
+  }
+
+  /// the rounded pose of a recorded fixture's first placement on the plate.
+  Pose placed_pose(const Found_fixture& found) const {
+    return {found.cosine, found.sine, found.translation + hole(found.shift)};
+  }
+
+  /// the four contacts of a recorded fixture's first placement (the three locators', then the
+  /// plunger's), from the rounded pose.
+  std::array<Lattice_contact, 4> contacts_of(const Found_fixture& found) const {
+    const Pose placed = placed_pose(found);
+    const Recipe& recipe = found.recipe;
+    std::array<Lattice_contact, 4> contacts;
     for (int k = 0; k < 4; ++k) {
-      const int e = k < 3 ? edges[k] : e4;
+      const int e = k < 3 ? recipe.edges[k] : recipe.clamp_edge;
       const Part_edge& edge = m_edges[e];
-      const Vector2 disc_centre = k < 3 ? hole(fixture.locators[k]) : fixture.clamp.center;
-      const Vector2 outward = rotate(rounded, edge.normal) / edge.length;
-      Lattice_contact& contact = fixture.contacts[k];
+      const Vector2 disc_centre = k < 3 ? hole({recipe.holes[k].i + found.shift.i, recipe.holes[k].j + found.shift.j})
+                                        : found.clamp_centre + hole(found.shift);
+      const Vector2 outward = rotate(placed, edge.normal) / edge.length;
+      Lattice_contact& contact = contacts[k];
       contact.edge = e;
       contact.point = disc_centre - m_radius * outward;
       contact.normal = -outward;
       const Vector2 along = edge.end - edge.start;
-      contact.edge_parameter = (to_part(rounded, contact.point) - edge.start).dot(along) / along.squaredNorm();
+      contact.edge_parameter = (to_part(placed, contact.point) - edge.start).dot(along) / along.squaredNorm();
     }
-    fixture.placements = (a_high - a_low + 1) * (b_high - b_low + 1);
-    fixture.grasp.origin = to_world(rounded, m_polygon.centroid());
+    return contacts;
+  }
+
+  /// the reported fixture of a recorded one.
+  Lattice_fixture build_fixture(const Found_fixture& found) const {
+    Lattice_fixture fixture;
+    const Recipe& recipe = found.recipe;
+    const Lattice_point& shift = found.shift;
+    for (int k = 0; k < 3; ++k) fixture.locators[k] = {recipe.holes[k].i + shift.i, recipe.holes[k].j + shift.j};
+    fixture.clamp.base = {found.base.i + shift.i, found.base.j + shift.j};
+    fixture.clamp.direction = recipe.axis == 0 ? Lattice_point{found.direction, 0} : Lattice_point{0, found.direction};
+    fixture.clamp.extension = found.extension;
+    fixture.clamp.center = found.clamp_centre + hole(shift);
+    fixture.rotation = std::atan2(found.sine, found.cosine);
+    const Pose placed = placed_pose(found);
+    fixture.translation = placed.translation;
+    fixture.contacts = contacts_of(found);
+    fixture.placements = found.placements;
+    fixture.quality = found.quality;
+    fill_grasp_contacts(fixture.contacts, fixture.grasp);
+    fixture.grasp.origin = to_world(placed, m_polygon.centroid());
     fixture.grasp.r_max = m_r_max;
-    // the quality from a grasp of this enumerator's (no allocation per fixture)
-    m_quality_grasp.origin = fixture.grasp.origin;
-    m_quality_grasp.r_max = m_r_max;
-    fill_grasp_contacts(fixture.contacts, m_quality_grasp);
-    fixture.quality = tetrahedron_r_ball(primitive_wrenches(m_quality_grasp));
-    m_found.push_back(std::move(found));
+    return fixture;
   }
 
   const Polygon_2& m_polygon;
   Lattice_fixture_options m_options;
   double m_pitch = 1.0, m_radius = 0.0, m_stroke = 1.0, m_margin = 0.0;
-  double m_vertex_reach = 0.0;
-  Grasp_2 m_quality_grasp;  ///< the grasp `record` computes a quality on (reused)  ///< the largest |v|_1 of a vertex (part frame), for error bounds
+  double m_vertex_reach = 0.0;  ///< the largest |v|_1 of a vertex (part frame), for error bounds
+  Grasp_2 m_quality_grasp;      ///< the grasp `record` computes a quality on (reused)
   Exact m_exact_pitch, m_exact_radius, m_exact_stroke;
   Interval m_interval_pitch, m_interval_radius, m_interval_stroke;
   double m_r_max = 0.0;  ///< the part's largest distance from its centroid
