@@ -19,7 +19,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <limits>
 #include <mutex>
 #include <optional>
@@ -257,7 +256,7 @@ class Lattice_enumerator {
 
   /// The fixtures recorded for one triple of edges, in the order found, and the counters.
   struct Triple_result {
-    std::deque<Found_fixture> found;  // (a deque: growing it moves no fixture)
+    std::vector<Found_fixture> found;
     Lattice_fixture_statistics statistics;
   };
 
@@ -294,8 +293,9 @@ class Lattice_enumerator {
     // by a stable sort), a fixture is dropped when it equals one kept before it
     std::vector<std::size_t> by_cells(found.size());
     for (std::size_t k = 0; k < by_cells.size(); ++k) by_cells[k] = k;
-    std::stable_sort(by_cells.begin(), by_cells.end(),
-                     [&](std::size_t a, std::size_t b) { return found[a]->cells < found[b]->cells; });
+    std::sort(by_cells.begin(), by_cells.end(), [&](std::size_t a, std::size_t b) {
+      return found[a]->cells != found[b]->cells ? found[a]->cells < found[b]->cells : a < b;
+    });
     std::vector<bool> duplicate(found.size(), false);
     for (std::size_t run = 0; run < by_cells.size();) {
       std::size_t end = run + 1;
@@ -311,16 +311,21 @@ class Lattice_enumerator {
     auto midpoint = [](const std::pair<double, double>& p) { return 0.5 * (p.first + p.second); };
     std::vector<std::size_t> order(kept.size());
     for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    // best first; full ties (none expected) keep the enumeration's order
+    const auto before = [&](std::size_t a, std::size_t b) {
       const Found_fixture &x = *kept[a], &y = *kept[b];
       if (x.quality != y.quality) return x.quality > y.quality;
       if (x.cells != y.cells) return x.cells < y.cells;
       for (int k = 0; k < 5; ++k)
         if (midpoint(x.identity[k]) != midpoint(y.identity[k])) return midpoint(x.identity[k]) < midpoint(y.identity[k]);
-      return false;
-    });
+      return a < b;
+    };
     result.count = kept.size();
     const std::size_t reported = m_options.top > 0 ? std::min(m_options.top, kept.size()) : kept.size();
+    if (reported < order.size())
+      std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(reported), order.end(), before);
+    else
+      std::sort(order.begin(), order.end(), before);
     result.fixtures.reserve(reported);
     for (std::size_t k = 0; k < reported; ++k) result.fixtures.push_back(build_fixture(*kept[order[k]]));
     return result;
@@ -1432,7 +1437,7 @@ class Lattice_enumerator {
   Interval m_interval_pitch, m_interval_radius, m_interval_stroke;
   double m_r_max = 0.0;  ///< the part's largest distance from its centroid
   std::vector<Part_edge> m_edges;
-  std::deque<Found_fixture> m_found;   ///< the fixtures of the current triple
+  std::vector<Found_fixture> m_found;  ///< the fixtures of the current triple
   Lattice_fixture_statistics m_statistics;
 };
 
