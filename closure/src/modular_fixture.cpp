@@ -410,7 +410,7 @@ class Lattice_enumerator {
     for (int i2 = std::max(-reach12, -width); i2 <= std::min(reach12, width); ++i2)
       for (int j2 = std::max(-reach12, -height); j2 <= std::min(reach12, height); ++j2) {
         if (i2 == 0 && j2 == 0) continue;
-        if (!within(m_pitch * std::hypot(i2, j2), low12, high12)) continue;
+        if (!within(m_pitch * lattice_length(i2, j2), low12, high12)) continue;
         const int i_low = std::max({-reach13, i2 - reach23, std::max(0, i2) - width});
         const int i_high = std::min({reach13, i2 + reach23, std::min(0, i2) + width});
         const int j_low = std::max({-reach13, j2 - reach23, std::max(0, j2) - height});
@@ -418,8 +418,8 @@ class Lattice_enumerator {
         for (int i3 = i_low; i3 <= i_high; ++i3)
           for (int j3 = j_low; j3 <= j_high; ++j3) {
             if ((i3 == 0 && j3 == 0) || (i3 == i2 && j3 == j2)) continue;
-            if (!within(m_pitch * std::hypot(i3, j3), low13, high13)) continue;
-            if (!within(m_pitch * std::hypot(i3 - i2, j3 - j2), low23, high23)) continue;
+            if (!within(m_pitch * lattice_length(i3, j3), low13, high13)) continue;
+            if (!within(m_pitch * lattice_length(i3 - i2, j3 - j2), low23, high23)) continue;
             ++m_statistics.locator_triples;
             solve_poses(edges, {Lattice_point{0, 0}, Lattice_point{i2, j2}, Lattice_point{i3, j3}}, lambda, float_lambda,
                         first, second);
@@ -428,6 +428,11 @@ class Lattice_enumerator {
   }
 
   Vector2 hole(const Lattice_point& p) const { return m_pitch * Vector2(p.i, p.j); }
+  /// |(i, j)|, correctly rounded (i^2 + j^2 is an exact double for plates up to 10^5 holes).
+  static double lattice_length(int i, int j) {
+    const double x = i, y = j;
+    return std::sqrt(x * x + y * y);
+  }
   /// the numbers of one kind (`Exact` or `Interval`) of an edge and of the options
   template <class NT>
   static const Edge_numbers<NT>& numbers(const Part_edge& edge) {
