@@ -359,7 +359,7 @@ class Lattice_enumerator {
 
   /// the exact values enclosed by `Found_fixture::identity`, rebuilt from the recipe.
   std::array<Exact, 5> exact_identity(const Recipe& recipe) const {
-    Exact_pose pose;
+    Exact_pose pose{};
     if (!exact_pose_of(recipe.edges, recipe.holes, exact_lambda(recipe.edges), recipe.first, recipe.second,
                        recipe.root_sign, pose))
       throw Error("lattice fixture: internal error: a recorded pose has no exact counterpart");
@@ -608,9 +608,9 @@ class Lattice_enumerator {
     const std::array<Exact, 3>* lambda;
     int first, second, root_sign;
     bool built = false, exists = false;
-    Exact_pose pose;
+    Exact_pose pose{};
     /// the lattice shifts keeping the part's vertices on the plate (`vertex_shifts`), once decided
-    std::optional<std::array<long long, 4>> vertex_shifts;
+    std::optional<std::array<long long, 4>> vertex_shifts{};
     /// returns the exact pose, or null when it does not exist (or is a double root's second copy).
     const Exact_pose* get() {
       if (!built) {
