@@ -305,6 +305,18 @@ TEST(Modular_fixture, translation_duplicates_are_reported_once_and_a_larger_plat
   }
 }
 
+/// The fixtures as placed on the plate, whatever the part's input frame: holes, clamp, the
+/// part's translation (its origin's place) and the placements.
+using World_key = std::tuple<int, int, int, int, int, int, int, int, int, int, long long, long long, long long>;
+std::multiset<World_key> world_placements(const Lattice_fixture_result& result) {
+  std::multiset<World_key> keys;
+  for (const Lattice_fixture& f : result.fixtures)
+    keys.insert({f.locators[0].i, f.locators[0].j, f.locators[1].i, f.locators[1].j, f.locators[2].i, f.locators[2].j,
+                 f.clamp.base.i, f.clamp.base.j, f.clamp.direction.i, f.clamp.direction.j,
+                 std::llround(f.translation.x() * 1e6), std::llround(f.translation.y() * 1e6), f.placements});
+  return keys;
+}
+
 TEST(Modular_fixture, rotating_the_part_by_90_degrees_gives_the_same_fixtures_on_the_plate) {
   for (const Case& c : cases()) {
     SCOPED_TRACE(c.name);
@@ -315,15 +327,7 @@ TEST(Modular_fixture, rotating_the_part_by_90_degrees_gives_the_same_fixtures_on
     ASSERT_EQ(a.count, b.count);
     // the same part in the same places: holes, clamp, contacts and placements agree; the pose
     // differs by the input's rotation
-    auto world_key = [](const Lattice_fixture& f) {
-      return std::make_tuple(f.locators[0].i, f.locators[0].j, f.locators[1].i, f.locators[1].j, f.locators[2].i,
-                             f.locators[2].j, f.clamp.base.i, f.clamp.base.j, f.clamp.direction.i, f.clamp.direction.j,
-                             std::llround(f.translation.x() * 1e6), std::llround(f.translation.y() * 1e6), f.placements);
-    };
-    std::multiset<decltype(world_key(a.fixtures[0]))> first, second;
-    for (const Lattice_fixture& f : a.fixtures) first.insert(world_key(f));
-    for (const Lattice_fixture& f : b.fixtures) second.insert(world_key(f));
-    EXPECT_EQ(first, second);
+    EXPECT_EQ(world_placements(a), world_placements(b));
   }
 }
 
@@ -347,19 +351,11 @@ TEST(Modular_fixture, the_part_turned_by_a_pythagorean_angle_gives_the_same_fixt
     options.plate_width = options.plate_height = 6;
     const Lattice_fixture_result a = enumerate_lattice_fixtures(upright, options);
     const Lattice_fixture_result b = enumerate_lattice_fixtures(turned, options);
-    auto world_key = [](const Lattice_fixture& f) {
-      return std::make_tuple(f.locators[0].i, f.locators[0].j, f.locators[1].i, f.locators[1].j, f.locators[2].i,
-                             f.locators[2].j, f.clamp.base.i, f.clamp.base.j, f.clamp.direction.i, f.clamp.direction.j,
-                             std::llround(f.translation.x() * 1e6), std::llround(f.translation.y() * 1e6), f.placements);
-    };
-    std::multiset<decltype(world_key(a.fixtures[0]))> first, second;
-    for (const Lattice_fixture& f : a.fixtures) first.insert(world_key(f));
-    for (const Lattice_fixture& f : b.fixtures) second.insert(world_key(f));
     std::size_t at_zero = 0;
     for (const Lattice_fixture& f : a.fixtures) at_zero += f.clamp.extension == 0.0;
     EXPECT_GT(at_zero, 0u);
     EXPECT_EQ(a.count, b.count);
-    EXPECT_EQ(first, second);
+    EXPECT_EQ(world_placements(a), world_placements(b));
   }
 }
 
