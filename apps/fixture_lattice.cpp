@@ -14,6 +14,7 @@
 #include <poinsot/geometry/error.h>
 #include <poinsot/geometry/polygon.h>
 #include <poinsot/io/atomic_file.h>
+#include <poinsot/io/json_text.h>
 #include <poinsot/io/outline.h>
 #include <poinsot/io/svg.h>
 
@@ -22,6 +23,8 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace poinsot::apps {
 namespace {
@@ -38,27 +41,105 @@ struct Lattice_arguments {
   int threads = 0;
 };
 
-nlohmann::json point_json(const Lattice_point& p) { return nlohmann::json::array({p.i, p.j}); }
-
-/// returns the fixture's contacts as a grasp problem that `check2d` accepts (mu 0, the part's
-/// polygon in its placement, the centroid as origin).
-nlohmann::json problem_json(const Lattice_fixture& fixture, const std::vector<Vector2>& placed) {
-  nlohmann::json contacts = nlohmann::json::array();
-  for (const Contact_2& c : fixture.grasp.contacts)
-    contacts.push_back({{"point", vector_json(c.point)}, {"normal", vector_json(c.normal)}});
-  nlohmann::json polygon = nlohmann::json::array();
-  for (const Vector2& v : placed) polygon.push_back(vector_json(v));
-  return {{"dimension", 2},        {"mu", 0.0},
-          {"origin", vector_json(fixture.grasp.origin)}, {"r_max", fixture.grasp.r_max},
-          {"object", {{"polygon", polygon}}}, {"contacts", contacts}};
-}
-
 std::vector<Vector2> placed_polygon(const std::vector<Vector2>& polygon, const Lattice_fixture& fixture) {
   const double c = std::cos(fixture.rotation), s = std::sin(fixture.rotation);
   std::vector<Vector2> placed;
   for (const Vector2& v : polygon) placed.push_back(Vector2(c * v.x() - s * v.y(), s * v.x() + c * v.y()) + fixture.translation);
   return placed;
 }
+
+/// Writes the fixtures as JSON text straight into a buffer flushed to a stream (a quarter of a
+/// million fixtures are half a gigabyte of text: as a JSON document they took 5 GB and a
+/// minute), laid out as nlohmann::json dumps the same objects (keys in sorted order), numbers
+/// as the shortest digits that read back as the same doubles (`append_json_number`).
+class Fixture_json_writer {
+ public:
+  Fixture_json_writer(std::ostream& out, const std::vector<Vector2>& polygon) : m_out(out), m_polygon(polygon) {}
+
+  /// writes the fixture (with a separating comma after the first).
+  void write(const Lattice_fixture& fixture) {
+    if (m_count++ > 0) m_text += ',';
+    m_text += "{\"clamp\":{\"base\":";
+    point(fixture.clamp.base);
+    m_text += ",\"center\":";
+    vector(fixture.clamp.center);
+    m_text += ",\"direction\":";
+    point(fixture.clamp.direction);
+    m_text += ",\"extension\":";
+    append_json_number(m_text, fixture.clamp.extension);
+    m_text += "},\"contacts\":[";
+    for (int k = 0; k < 4; ++k) {
+      const Lattice_contact& c = fixture.contacts[k];
+      if (k > 0) m_text += ',';
+      m_text += "{\"edge\":" + std::to_string(c.edge) + ",\"edge_parameter\":";
+      append_json_number(m_text, c.edge_parameter);
+      m_text += ",\"normal\":";
+      vector(c.normal);
+      m_text += ",\"point\":";
+      vector(c.point);
+      m_text += k < 3 ? ",\"role\":\"locator\"}" : ",\"role\":\"clamp\"}";
+    }
+    m_text += "],\"locators\":[";
+    for (int k = 0; k < 3; ++k) {
+      if (k > 0) m_text += ',';
+      point(fixture.locators[k]);
+    }
+    m_text += "],\"placements\":" + std::to_string(fixture.placements) + ",\"pose\":{\"rotation\":";
+    append_json_number(m_text, fixture.rotation);
+    m_text += ",\"translation\":";
+    vector(fixture.translation);
+    m_text += "},\"problem\":";
+    problem(fixture);
+    m_text += ",\"quality\":";
+    append_json_number(m_text, fixture.quality);
+    m_text += '}';
+    if (m_text.size() > (1u << 20)) flush();
+  }
+
+  void flush() {
+    m_out.write(m_text.data(), static_cast<std::streamsize>(m_text.size()));
+    m_text.clear();
+  }
+
+ private:
+  void point(const Lattice_point& p) { m_text += '[' + std::to_string(p.i) + ',' + std::to_string(p.j) + ']'; }
+  void vector(const Vector2& v) {
+    m_text += '[';
+    append_json_number(m_text, v.x());
+    m_text += ',';
+    append_json_number(m_text, v.y());
+    m_text += ']';
+  }
+  /// the fixture's contacts as a grasp problem that `check2d` accepts (mu 0, the part's
+  /// polygon in its placement, the centroid as origin).
+  void problem(const Lattice_fixture& fixture) {
+    m_text += "{\"contacts\":[";
+    for (std::size_t k = 0; k < fixture.grasp.contacts.size(); ++k) {
+      if (k > 0) m_text += ',';
+      m_text += "{\"normal\":";
+      vector(fixture.grasp.contacts[k].normal);
+      m_text += ",\"point\":";
+      vector(fixture.grasp.contacts[k].point);
+      m_text += '}';
+    }
+    m_text += "],\"dimension\":2,\"mu\":0.0,\"object\":{\"polygon\":[";
+    const std::vector<Vector2> placed = placed_polygon(m_polygon, fixture);
+    for (std::size_t k = 0; k < placed.size(); ++k) {
+      if (k > 0) m_text += ',';
+      vector(placed[k]);
+    }
+    m_text += "]},\"origin\":";
+    vector(fixture.grasp.origin);
+    m_text += ",\"r_max\":";
+    append_json_number(m_text, fixture.grasp.r_max);
+    m_text += '}';
+  }
+
+  std::ostream& m_out;
+  const std::vector<Vector2>& m_polygon;
+  std::string m_text;
+  std::size_t m_count = 0;
+};
 
 std::string lattice_svg(const std::vector<Vector2>& polygon, const Lattice_fixture_result& result,
                         const Lattice_fixture_options& options, std::size_t drawn) {
@@ -128,24 +209,6 @@ int run_fixture_lattice(const Lattice_arguments& arguments) {
   const Lattice_fixture_result result = enumerate_lattice_fixtures(polygon, options);
   progress.finish();
 
-  nlohmann::json fixtures = nlohmann::json::array();
-  for (const Lattice_fixture& fixture : result.fixtures) {
-    nlohmann::json locators = nlohmann::json::array(), contacts = nlohmann::json::array();
-    for (const Lattice_point& p : fixture.locators) locators.push_back(point_json(p));
-    for (int k = 0; k < 4; ++k) {
-      const Lattice_contact& c = fixture.contacts[k];
-      contacts.push_back({{"role", k < 3 ? "locator" : "clamp"}, {"edge", c.edge}, {"point", vector_json(c.point)},
-                          {"normal", vector_json(c.normal)}, {"edge_parameter", c.edge_parameter}});
-    }
-    fixtures.push_back({{"locators", locators},
-                        {"clamp", {{"base", point_json(fixture.clamp.base)}, {"direction", point_json(fixture.clamp.direction)},
-                                   {"extension", fixture.clamp.extension}, {"center", vector_json(fixture.clamp.center)}}},
-                        {"pose", {{"rotation", fixture.rotation}, {"translation", vector_json(fixture.translation)}}},
-                        {"contacts", contacts},
-                        {"placements", fixture.placements},
-                        {"quality", fixture.quality},
-                        {"problem", problem_json(fixture, placed_polygon(polygon, fixture))}});
-  }
   const Lattice_fixture_statistics& s = result.statistics;
   const nlohmann::json report = {
       {"shape", arguments.shape},
@@ -166,9 +229,17 @@ int run_fixture_lattice(const Lattice_arguments& arguments) {
         {"interval_poses", s.interval_poses}, {"exact_poses", s.exact_poses}, {"located_poses", s.located_poses},
         {"clamp_candidates", s.clamp_candidates},
         {"degenerate_families", s.degenerate_families}, {"off_plate", s.off_plate}}},
-      {"fixtures", fixtures}};
+      {"fixtures", nlohmann::json::array()}};
   if (!arguments.svg.empty()) write_file_atomically(arguments.svg, lattice_svg(polygon, result, options, arguments.drawn));
-  std::cout << report.dump() << '\n' << std::flush;
+  // the report with its fixtures written in place of the empty array
+  const std::string text = report.dump();
+  const std::string empty_fixtures = "\"fixtures\":[]";
+  const std::size_t split = text.find(empty_fixtures) + empty_fixtures.size() - 1;
+  std::cout.write(text.data(), static_cast<std::streamsize>(split));
+  Fixture_json_writer writer(std::cout, polygon);
+  for (const Lattice_fixture& fixture : result.fixtures) writer.write(fixture);
+  writer.flush();
+  std::cout << text.substr(split) << '\n' << std::flush;
   return 0;
 }
 

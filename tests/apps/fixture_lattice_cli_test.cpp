@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -45,6 +46,22 @@ TEST_F(FixtureLatticeCli, LShapeFixturesAreFormClosureForCheck2d) {
   EXPECT_EQ(best["contacts"].size(), 4u);
   EXPECT_EQ(best["contacts"][3]["role"], "clamp");
   EXPECT_GE(best["placements"].get<long long>(), 1);
+  // the fields are a contract (the fixtures are written as text, not through a JSON document)
+  auto keys = [](const Json& object) {
+    std::vector<std::string> names;
+    for (auto it = object.begin(); it != object.end(); ++it) names.push_back(it.key());
+    return names;
+  };
+  using Names = std::vector<std::string>;
+  EXPECT_EQ(keys(best), (Names{"clamp", "contacts", "locators", "placements", "pose", "problem", "quality"}));
+  EXPECT_EQ(keys(best["clamp"]), (Names{"base", "center", "direction", "extension"}));
+  EXPECT_EQ(keys(best["contacts"][0]), (Names{"edge", "edge_parameter", "normal", "point", "role"}));
+  EXPECT_EQ(keys(best["pose"]), (Names{"rotation", "translation"}));
+  EXPECT_EQ(keys(best["problem"]), (Names{"contacts", "dimension", "mu", "object", "origin", "r_max"}));
+  EXPECT_EQ(best["problem"]["contacts"].size(), 4u);
+  EXPECT_EQ(keys(report), (Names{"clamp_stroke", "count", "fixtures", "pitch", "plate", "polygon", "quality_measure",
+                                 "radius", "reported", "shape", "statistics"}));
+  EXPECT_EQ(std::count(result.out.begin(), result.out.end(), '\n'), 1);  // one JSON document, one line
   for (std::size_t k = 0; k < std::min<std::size_t>(5, report["fixtures"].size()); ++k) {
     const std::string path = file("problem.json", report["fixtures"][k]["problem"].dump());
     const Cli_run check = run("check2d '" + path + "'");
