@@ -227,6 +227,14 @@ class Lattice_enumerator {
   using Cells = std::array<int, 10>;
 
 
+  /// returns -1, 0 or 1 as `a` is lexicographically before, equal to or after `b` (inline: the
+  /// merge compares cells millions of times).
+  static int compare_cells(const Cells& a, const Cells& b) {
+    for (std::size_t k = 0; k < a.size(); ++k)
+      if (a[k] != b[k]) return a[k] < b[k] ? -1 : 1;
+    return 0;
+  }
+
   /// What rebuilds one recorded fixture's pose and plunger exactly (`exact_identity`).
   struct Recipe {
     Triple edges{};
@@ -294,12 +302,13 @@ class Lattice_enumerator {
     std::vector<std::size_t> by_cells(found.size());
     for (std::size_t k = 0; k < by_cells.size(); ++k) by_cells[k] = k;
     std::sort(by_cells.begin(), by_cells.end(), [&](std::size_t a, std::size_t b) {
-      return found[a]->cells != found[b]->cells ? found[a]->cells < found[b]->cells : a < b;
+      const int order = compare_cells(found[a]->cells, found[b]->cells);
+      return order != 0 ? order < 0 : a < b;
     });
     std::vector<bool> duplicate(found.size(), false);
     for (std::size_t run = 0; run < by_cells.size();) {
       std::size_t end = run + 1;
-      while (end < by_cells.size() && found[by_cells[end]]->cells == found[by_cells[run]]->cells) ++end;
+      while (end < by_cells.size() && compare_cells(found[by_cells[end]]->cells, found[by_cells[run]]->cells) == 0) ++end;
       for (std::size_t k = run + 1; k < end; ++k)
         for (std::size_t j = run; j < k && !duplicate[by_cells[k]]; ++j)
           if (!duplicate[by_cells[j]] && same_fixture(*found[by_cells[j]], *found[by_cells[k]])) duplicate[by_cells[k]] = true;
@@ -315,7 +324,7 @@ class Lattice_enumerator {
     const auto before = [&](std::size_t a, std::size_t b) {
       const Found_fixture &x = *kept[a], &y = *kept[b];
       if (x.quality != y.quality) return x.quality > y.quality;
-      if (x.cells != y.cells) return x.cells < y.cells;
+      if (const int order = compare_cells(x.cells, y.cells); order != 0) return order < 0;
       for (int k = 0; k < 5; ++k)
         if (midpoint(x.identity[k]) != midpoint(y.identity[k])) return midpoint(x.identity[k]) < midpoint(y.identity[k]);
       return a < b;
@@ -348,7 +357,7 @@ class Lattice_enumerator {
   /// translations), decided exactly: the cells equal and the exact pose and plunger equal
   /// (certified different as soon as one pair of enclosures is disjoint).
   bool same_fixture(const Found_fixture& a, const Found_fixture& b) const {
-    if (a.cells != b.cells) return false;
+    if (compare_cells(a.cells, b.cells) != 0) return false;
     for (int k = 0; k < 5; ++k)
       if (a.identity[k].second < b.identity[k].first || b.identity[k].second < a.identity[k].first) return false;
     const std::array<Exact, 5> x = exact_identity(a.recipe), y = exact_identity(b.recipe);
