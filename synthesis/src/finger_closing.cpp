@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -87,11 +88,13 @@ struct Link_search {
   /// free while the cluster moves on): a sample whose chord lies inside it cannot hit
   std::vector<std::vector<Free_ball>> cluster_ball;
   /// per link shape: the feature-point cells its sweep may reach before `points_until`, the
-  /// offset of each cell's points in `point_skip`, and per cell and per point the parameter
-  /// before which it cannot be reached
+  /// offset of each cell's points in `point_skip` and of its groups in `group_skip`, and per
+  /// cell, per group and per point the parameter before which it cannot be reached
   std::vector<std::vector<std::uint32_t>> cells;
   std::vector<std::vector<std::uint32_t>> cell_offset;
+  std::vector<std::vector<std::uint32_t>> group_offset;
   std::vector<std::vector<double>> cell_skip;
+  std::vector<std::vector<double>> group_skip;
   std::vector<std::vector<double>> point_skip;
   std::vector<double> points_until;
 
@@ -105,6 +108,8 @@ struct Link_search {
     for (std::vector<double>& c : point_skip)
       for (double& s : c) s -= ds;
     for (std::vector<double>& c : cell_skip)
+      for (double& s : c) s -= ds;
+    for (std::vector<double>& c : group_skip)
       for (double& s : c) s -= ds;
     for (double& s : points_until) s -= ds;
   }
@@ -148,6 +153,7 @@ class Closing {
     m_dof_active.assign(h.dofs.size(), false);
     m_anchor.assign(h.dofs.size(), -1);
     m_searches.resize(h.links.size());
+    m_shape_nearest.resize(hand.shapes.size());
     m_pairs.resize(hand.self_pairs.size());
     for (std::size_t d = 0; d < h.dofs.size(); ++d) {
       if (!hand.closing_dof[d]) continue;
@@ -508,6 +514,8 @@ class Closing {
       cache.cells.resize(shapes.size());
       cache.cell_offset.resize(shapes.size());
       cache.cell_skip.resize(shapes.size());
+      cache.group_offset.resize(shapes.size());
+      cache.group_skip.resize(shapes.size());
       cache.point_skip.resize(shapes.size());
       cache.points_until.assign(shapes.size(), -infinity);
       for (std::size_t i = 0; i < shapes.size(); ++i)
@@ -593,6 +601,7 @@ class Closing {
       std::vector<double*> point_skip;    // per point: its skip in the search's cache
       std::vector<Transform3> inverse;    // object frame to shape frame, per node
       double speed = 0.0;                 // bound on the speed of the shape's points
+      Primitive_distance distance;        // from a point of the shape frame
     };
     // the buffers live on with the thread (a closing calls this per link and event, a posture
     // closes some twenty times): no allocation, and no page faults on the large ray arrays
@@ -633,19 +642,19 @@ class Closing {
       // the parameter before which `cluster` cannot touch, from the pose at node `k`: its sweep
       // against the meshes' bounding boxes (free), else, inside a mesh's box, the exact distance to
       // the scene within the chunk's reach (a miss: it cannot get there before the chunk's end)
-      // (`ball`: the free ball about the centre that the bound found)
+      // (`ball`: the free ball about the centre that the bound found). A mixed motion's speed
+      // bound holds for this chunk's window only: its bounds end at the chunk's end.
+      const bool mixed = motion.angular > 0.0 && motion.linear > 0.0;
       auto cluster_skip = [&](const Sample_cluster& cluster, int k, Free_ball& ball) {
         const double at = nodes[k];
         const double speed = speed_bound(motion, cluster.centre, cluster.radius, chunk_end - s);
         const Vector3 centre = poses[k] * cluster.centre;
+        auto until = [&](double clear) { return mixed ? std::min(chunk_end, at + clear / speed) : at + clear / speed; };
         // the free ball of its last bound first: the cluster moved less than its speed bound
         // allowed, so the ball often still clears it past this chord, at no query
         if (ball.radius > -infinity) {
           const double clear = ball.radius - (centre - ball.centre).norm() - cluster.radius - margin;
-          // (a mixed motion's speed bound holds for this chunk's window only)
-          const bool mixed = motion.angular > 0.0 && motion.linear > 0.0;
-          const double skip = mixed ? std::min(chunk_end, at + clear / speed) : at + clear / speed;
-          if (clear > 0.0 && skip >= nodes[std::min(k + 1, chords)]) return skip;
+          if (clear > 0.0 && until(clear) >= nodes[std::min(k + 1, chords)]) return until(clear);
         }
         ball = Free_ball{centre, box_gap(centre)};
         const double gap = ball.radius - cluster.radius - margin;
@@ -656,7 +665,7 @@ class Closing {
         const std::optional<Closest_point> nearest = scene.rays.closest_point(centre, within);
         ball.radius = nearest ? nearest->distance : within;
         const double clear = nearest ? nearest->distance - cluster.radius - margin : travel;
-        return clear > 0.0 ? std::min(chunk_end, at + clear / speed) : at;
+        return clear > 0.0 ? until(clear) : at;
       };
       double best = infinity;
       std::size_t used = 0;
@@ -676,12 +685,21 @@ class Closing {
             cache.shape_skip[i] = to;
             continue;
           }
+          // the surface point this shape's last query found is at most `known` away: a search
+          // radius of `known` finds the same nearest distance and visits fewer triangles. (The
+          // bound is the exact distance, not a cheaper lower bound: the next chunk starts at the
+          // earliest shape bound, so the chords, and the stops found on them, depend on it.)
+          const Vector3 centre = poses[0] * shape.centre;
+          const std::optional<Vector3>& last = m_shape_nearest[link_shapes[i]];
+          const double known = last ? (centre - *last).norm() * (1.0 + 1e-9) + 1e-9 : infinity;
           ++m_counters.closest_point_queries;
-          const std::optional<Closest_point> nearest = scene.rays.closest_point(poses[0] * shape.centre, reach);
+          std::optional<Closest_point> nearest = scene.rays.closest_point(centre, std::min(reach, known));
+          if (!nearest && known < reach) nearest = scene.rays.closest_point(centre, reach);  // (rounding: never)
           if (!nearest) {
             cache.shape_skip[i] = to;
             continue;
           }
+          m_shape_nearest[link_shapes[i]] = nearest->point;
           const double clear = nearest->distance - shape.radius - margin;
           cache.shape_skip[i] = clear > 0.0 ? s + clear / speed : s;
           if (cache.shape_skip[i] >= chunk_end) continue;
@@ -715,23 +733,25 @@ class Closing {
           const double within = shape.radius + speed * (to - s) + margin + grid.cell_radius();
           cache.cells[i].clear();
           cache.cell_offset[i].clear();
-          std::uint32_t offset = 0;
+          cache.group_offset[i].clear();
+          std::uint32_t offset = 0, group_offset = 0;
           grid.for_each_cell_in_box(Box_3{c0 - Vector3::Constant(within), c0 + Vector3::Constant(within)},
                                     [&](std::uint32_t c) {
                                       if ((grid.cells()[c].centre - c0).squaredNorm() > within * within) return;
                                       cache.cells[i].push_back(c);
                                       cache.cell_offset[i].push_back(offset);
+                                      cache.group_offset[i].push_back(group_offset);
                                       offset += grid.cells()[c].end - grid.cells()[c].begin;
+                                      group_offset += grid.cells()[c].group_end - grid.cells()[c].group_begin;
                                     });
           cache.cell_skip[i].assign(cache.cells[i].size(), -infinity);
+          cache.group_skip[i].assign(group_offset, -infinity);
           cache.point_skip[i].assign(offset, -infinity);
           cache.points_until[i] = to;
         }
         const Transform3 to_shape = (poses[0] * shape.shape->pose).inverse();
-        auto distance_to_shape = [&](const Vector3& p) {
-          Vector3 unused;
-          return shape.mesh_rays ? 0.0 : point_distance(shape.shape->geometry, nullptr, to_shape * p, unused);
-        };
+        a.distance = Primitive_distance(shape.shape->geometry);
+        auto distance_to_shape = [&](const Vector3& p) { return a.distance(to_shape * p); };
         auto skip_after = [&](double d) { return d > margin ? s + (d - margin) / speed : s; };
         a.speed = speed;
         for (std::size_t ci = 0; ci < cache.cells[i].size(); ++ci) {
@@ -742,16 +762,26 @@ class Closing {
             cell_skip = skip_after(distance_to_shape(cell.centre) - grid.cell_radius());
             if (cell_skip >= chunk_end) continue;
           }
-          for (std::uint32_t q = cell.begin; q < cell.end; ++q) {
-            double& skip = cache.point_skip[i][cache.cell_offset[i][ci] + (q - cell.begin)];
-            if (skip >= chunk_end) continue;
-            const std::uint32_t point = grid.order()[q];
-            if (skip <= s) {
-              skip = skip_after(distance_to_shape(scene.feature_points[point]));
-              if (skip >= chunk_end) continue;
+          // the cell's groups, then the points of the groups that may be reached in this chunk
+          for (std::uint32_t g = cell.group_begin; g < cell.group_end; ++g) {
+            double& group_skip = cache.group_skip[i][cache.group_offset[i][ci] + (g - cell.group_begin)];
+            if (group_skip >= chunk_end) continue;
+            const Point_grid::Group& group = grid.groups()[g];
+            if (group_skip <= s && group.end - group.begin > 1) {  // (a lone point is bounded below)
+              group_skip = skip_after(distance_to_shape(group.centre) - group.radius);
+              if (group_skip >= chunk_end) continue;
             }
-            a.points.push_back(point);
-            a.point_skip.push_back(&skip);
+            for (std::uint32_t q = group.begin; q < group.end; ++q) {
+              double& skip = cache.point_skip[i][cache.cell_offset[i][ci] + (q - cell.begin)];
+              if (skip >= chunk_end) continue;
+              const std::uint32_t point = grid.grouped()[q];
+              if (skip <= s) {
+                skip = skip_after(distance_to_shape(scene.feature_points[point]));
+                if (skip >= chunk_end) continue;
+              }
+              a.points.push_back(point);
+              a.point_skip.push_back(&skip);
+            }
           }
         }
         if (!a.points.empty())
@@ -821,8 +851,7 @@ class Closing {
             const Vector3& p = scene.feature_points[point];
             const Vector3 here = a.inverse[k] * p;
             if (k > 0 && skip <= nodes[k]) {
-              Vector3 unused;
-              const double d = shape.mesh_rays ? 0.0 : point_distance(shape.shape->geometry, nullptr, here, unused);
+              const double d = a.distance(here);
               skip = d > margin ? nodes[k] + (d - margin) / a.speed : nodes[k];
               if (skip >= nodes[k + 1]) continue;
             }
@@ -977,6 +1006,7 @@ class Closing {
   std::vector<Pair_search> m_pairs;  // per self pair
   Self_pair_memo* m_memo = nullptr;
   std::vector<bool> m_initial;  // per link: its motion has not changed since the closing's start
+  std::vector<std::optional<Vector3>> m_shape_nearest;  // per hand shape: the surface point its last bound found
   double m_elapsed = 0.0;       // the closing parameter advanced since the start
 };
 

@@ -15,6 +15,9 @@ namespace detail {
 void Point_grid::build(const std::vector<Vector3>& points, double cell_size) {
   m_start.clear();
   m_order.clear();
+  m_grouped.clear();
+  m_groups.clear();
+  m_cells.clear();
   if (points.empty()) return;
   Vector3 low = points[0], high = points[0];
   for (const Vector3& p : points) {
@@ -42,7 +45,34 @@ void Point_grid::build(const std::vector<Vector3>& points, double cell_size) {
         const std::size_t c = m_frame.index(x, y, z);
         if (m_start[c] == m_start[c + 1]) continue;
         m_cell_index[c] = static_cast<std::int32_t>(m_cells.size());
-        m_cells.push_back({m_frame.origin + m_frame.cell * Vector3(x + 0.5, y + 0.5, z + 0.5), m_start[c], m_start[c + 1]});
+        const Vector3 centre = m_frame.origin + m_frame.cell * Vector3(x + 0.5, y + 0.5, z + 0.5);
+        Cell cell{centre, m_start[c], m_start[c + 1], static_cast<std::uint32_t>(m_groups.size()), 0};
+        // the cell's points by octant (a stable order: deterministic), one group per non-empty octant
+        auto octant = [&](std::uint32_t i) {
+          const Vector3& p = points[i];
+          return (p.x() >= centre.x() ? 4 : 0) + (p.y() >= centre.y() ? 2 : 0) + (p.z() >= centre.z() ? 1 : 0);
+        };
+        std::vector<std::uint32_t> members(m_order.begin() + cell.begin, m_order.begin() + cell.end);
+        std::stable_sort(members.begin(), members.end(),
+                         [&](std::uint32_t a, std::uint32_t b) { return octant(a) < octant(b); });
+        for (std::size_t k = 0; k < members.size();) {
+          std::size_t end = k;
+          Vector3 low = points[members[k]], high = low;
+          while (end < members.size() && octant(members[end]) == octant(members[k])) {
+            low = low.cwiseMin(points[members[end]]);
+            high = high.cwiseMax(points[members[end]]);
+            ++end;
+          }
+          Group group{0.5 * (low + high), 0.0, static_cast<std::uint32_t>(cell.begin + k),
+                      static_cast<std::uint32_t>(cell.begin + end)};
+          for (std::size_t q = k; q < end; ++q)
+            group.radius = std::max(group.radius, (points[members[q]] - group.centre).norm());
+          m_groups.push_back(group);
+          k = end;
+        }
+        m_grouped.insert(m_grouped.end(), members.begin(), members.end());
+        cell.group_end = static_cast<std::uint32_t>(m_groups.size());
+        m_cells.push_back(cell);
       }
 }
 

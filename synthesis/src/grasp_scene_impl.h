@@ -64,18 +64,31 @@ struct Grid_frame {
 };
 
 /// A uniform grid over points, for the points inside an axis-aligned box, and its non-empty
-/// cells (each within `cell_radius()` of its centre) for a broad phase over groups of points.
+/// cells (each within `cell_radius()` of its centre) for a broad phase over groups of points:
+/// a cell's points split by the octant of the cell they lie in, each octant's points bounded
+/// by a ball (a second level of the broad phase).
 class Point_grid {
  public:
   void build(const std::vector<Vector3>& points, double cell_size);
 
-  /// A non-empty cell: its centre and its points `order()[begin, end)`.
+  /// The points of one octant of a cell: `grouped()[begin, end)`, all within `radius` of `centre`.
+  struct Group {
+    Vector3 centre = Vector3::Zero();
+    double radius = 0.0;
+    std::uint32_t begin = 0, end = 0;
+  };
+  /// A non-empty cell: its centre, its points `order()[begin, end)` (the same points are
+  /// `grouped()[begin, end)`, octant by octant), and its groups `groups()[group_begin, group_end)`.
   struct Cell {
     Vector3 centre = Vector3::Zero();
     std::uint32_t begin = 0, end = 0;
+    std::uint32_t group_begin = 0, group_end = 0;
   };
   const std::vector<Cell>& cells() const { return m_cells; }
   const std::vector<std::uint32_t>& order() const { return m_order; }
+  /// the point indices cell by cell as in `order()`, within each cell ordered by group
+  const std::vector<std::uint32_t>& grouped() const { return m_grouped; }
+  const std::vector<Group>& groups() const { return m_groups; }
   /// every point of a cell lies within this distance of its centre
   double cell_radius() const { return 0.8660254037844386 * m_frame.cell; }
   /// calls `visit(c)` for every non-empty cell `c` (index into `cells()`) meeting `box`.
@@ -110,6 +123,8 @@ class Point_grid {
   Grid_frame m_frame;
   std::vector<std::uint32_t> m_start;  // per cell, into m_order (size cells + 1)
   std::vector<std::uint32_t> m_order;
+  std::vector<std::uint32_t> m_grouped;
+  std::vector<Group> m_groups;
   std::vector<Cell> m_cells;             // the non-empty cells
   std::vector<std::int32_t> m_cell_index;  // per grid cell: its index in m_cells, or -1
 };

@@ -12,7 +12,10 @@
 
 #include <poinsot/geometry/hand.h>
 
+#include <algorithm>
+#include <cmath>
 #include <optional>
+#include <variant>
 #include <vector>
 
 namespace poinsot {
@@ -53,6 +56,61 @@ double inner_radius(const Shape_geometry& geometry);
 /// the shape in `nearest` (shape frame; `p` itself inside). Exact up to rounding for primitives;
 /// `mesh_rays` (the mesh shape's scene) gives it for a mesh, whose inside is not detected.
 double point_distance(const Shape_geometry& geometry, const Ray_scene* mesh_rays, const Vector3& p, Vector3& nearest);
+
+/// The distance from a point (shape frame) to a primitive shape, as `point_distance` computes it
+/// (the same formulas, so the same values), without the variant's dispatch per call or the
+/// nearest point: the bound of the many feature points a closing tests against one shape. A
+/// mesh shape gives 0 (no bound).
+class Primitive_distance {
+ public:
+  Primitive_distance() = default;  ///< no shape: 0 everywhere
+  explicit Primitive_distance(const Shape_geometry& geometry) {
+    if (const auto* box = std::get_if<Box_shape>(&geometry)) {
+      m_kind = Kind::box;
+      m_half = box->half_extents;
+    } else if (const auto* capsule = std::get_if<Capsule_shape>(&geometry)) {
+      m_kind = Kind::capsule;
+      m_radius = capsule->radius;
+      m_half_length = capsule->half_length;
+    } else if (const auto* cylinder = std::get_if<Cylinder_shape>(&geometry)) {
+      m_kind = Kind::cylinder;
+      m_radius = cylinder->radius;
+      m_half_length = cylinder->half_length;
+    } else if (const auto* sphere = std::get_if<Sphere_shape>(&geometry)) {
+      m_kind = Kind::sphere;
+      m_radius = sphere->radius;
+    }
+  }
+  double operator()(const Vector3& p) const {
+    switch (m_kind) {
+      case Kind::box:
+        return (p - p.cwiseMax(-m_half).cwiseMin(m_half)).norm();
+      case Kind::capsule: {
+        const double r = (p - Vector3(std::clamp(p.x(), -m_half_length, m_half_length), 0, 0)).norm();
+        return r <= m_radius ? 0.0 : r - m_radius;
+      }
+      case Kind::cylinder: {
+        const double radial = std::hypot(p.y(), p.z());
+        const double x = std::clamp(p.x(), -m_half_length, m_half_length);
+        const double scale = radial > m_radius ? m_radius / radial : 1.0;
+        return (p - Vector3(x, scale * p.y(), scale * p.z())).norm();
+      }
+      case Kind::sphere: {
+        const double r = p.norm();
+        return r <= m_radius ? 0.0 : r - m_radius;
+      }
+      case Kind::mesh:
+        break;
+    }
+    return 0.0;
+  }
+
+ private:
+  enum class Kind { box, capsule, cylinder, sphere, mesh };
+  Kind m_kind = Kind::mesh;
+  Vector3 m_half = Vector3::Zero();
+  double m_radius = 0.0, m_half_length = 0.0;
+};
 
 /// returns the outward unit normal of the shape at the surface point `p` (shape frame); for a
 /// mesh, zero (unknown).
