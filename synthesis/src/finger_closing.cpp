@@ -692,17 +692,21 @@ class Closing {
           const Vector3 centre = poses[0] * shape.centre;
           const std::optional<Vector3>& last = m_shape_nearest[link_shapes[i]];
           const double known = last ? (centre - *last).norm() * (1.0 + 1e-9) + 1e-9 : infinity;
-          ++m_counters.closest_point_queries;
-          std::optional<Closest_point> nearest = scene.rays.closest_point(centre, std::min(reach, known));
-          if (!nearest && known < reach) nearest = scene.rays.closest_point(centre, reach);  // (rounding: never)
-          if (!nearest) {
-            cache.shape_skip[i] = to;
-            continue;
+          if (known - shape.radius - margin <= 0.0) {
+            cache.shape_skip[i] = s;  // what the query would give: the sphere is within reach of that point
+          } else {
+            ++m_counters.closest_point_queries;
+            std::optional<Closest_point> nearest = scene.rays.closest_point(centre, std::min(reach, known));
+            if (!nearest && known < reach) nearest = scene.rays.closest_point(centre, reach);  // (rounding: never)
+            if (!nearest) {
+              cache.shape_skip[i] = to;
+              continue;
+            }
+            m_shape_nearest[link_shapes[i]] = nearest->point;
+            const double clear = nearest->distance - shape.radius - margin;
+            cache.shape_skip[i] = clear > 0.0 ? s + clear / speed : s;
+            if (cache.shape_skip[i] >= chunk_end) continue;
           }
-          m_shape_nearest[link_shapes[i]] = nearest->point;
-          const double clear = nearest->distance - shape.radius - margin;
-          cache.shape_skip[i] = clear > 0.0 ? s + clear / speed : s;
-          if (cache.shape_skip[i] >= chunk_end) continue;
         }
         if (used == scratch.active.size()) scratch.active.emplace_back();
         Active_shape& a = scratch.active[used++];
