@@ -645,9 +645,9 @@ class Closing {
       // (`ball`: the free ball about the centre that the bound found). A mixed motion's speed
       // bound holds for this chunk's window only: its bounds end at the chunk's end.
       const bool mixed = motion.angular > 0.0 && motion.linear > 0.0;
-      auto cluster_skip = [&](const Sample_cluster& cluster, int k, Free_ball& ball) {
+      // (`speed`: the cluster's speed bound in this chunk)
+      auto cluster_skip = [&](const Sample_cluster& cluster, double speed, int k, Free_ball& ball) {
         const double at = nodes[k];
-        const double speed = speed_bound(motion, cluster.centre, cluster.radius, chunk_end - s);
         const Vector3 centre = poses[k] * cluster.centre;
         auto until = [&](double clear) { return mixed ? std::min(chunk_end, at + clear / speed) : at + clear / speed; };
         // the free ball of its last bound first: the cluster moved less than its speed bound
@@ -720,11 +720,12 @@ class Closing {
           double& skip = cache.cluster_skip[i][c];
           if (skip >= chunk_end) continue;
           Free_ball& ball = cache.cluster_ball[i][c];
+          const double speed = speed_bound(motion, cluster.centre, cluster.radius, chunk_end - s);
           if (skip <= s) {
-            skip = cluster_skip(cluster, 0, ball);
+            skip = cluster_skip(cluster, speed, 0, ball);
             if (skip >= chunk_end) continue;
           }
-          a.clusters.push_back({&cluster, &skip, &ball, speed_bound(motion, cluster.centre, cluster.radius, chunk_end - s)});
+          a.clusters.push_back({&cluster, &skip, &ball, speed});
         }
         // the scene's feature points that the shape's sweep may reach: their grid cells listed once
         // for the rest of the window, each cell and each point skipped until the shape's travel
@@ -815,7 +816,7 @@ class Closing {
           // chord's start: only those near a surface cast rays
           for (Active_cluster& ac : a.clusters) {
             if (*ac.skip >= nodes[k + 1]) continue;
-            if (k > 0 && *ac.skip <= nodes[k] && (*ac.skip = cluster_skip(*ac.cluster, k, *ac.ball)) >= nodes[k + 1])
+            if (k > 0 && *ac.skip <= nodes[k] && (*ac.skip = cluster_skip(*ac.cluster, ac.speed, k, *ac.ball)) >= nodes[k + 1])
               continue;
             // a sample whose chord lies inside the cluster's free ball (shrunk by the margin) has
             // no surface to hit: not cast. Inside for sure when its distance from the cluster's
