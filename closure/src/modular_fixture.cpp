@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <mutex>
 #include <optional>
@@ -1208,10 +1209,10 @@ class Lattice_enumerator {
     const NT m_along = axis == 0 ? m.x : m.y, m_across = axis == 0 ? m.y : m.x;
     if (sign_of(m_along) == 0) return;
     if (-sign_of(m_along) != direction) return;  // the push needs d . n > 0
-    const NT free = (right - m_across * fixed) / m_along;
+    const NT free = plunger_position(exact_pose, e4, axis, right - m_across * fixed, m_along);
     const Point_of<NT> exact_centre = axis == 0 ? Point_of<NT>{free, fixed} : Point_of<NT>{fixed, free};
-    // exact form closure of the four frictionless wrenches, first: it rejects most candidates (force f = -R N through the disc
-    // centre, torque p x f). Rows (N, p x f) instead of (f, p x f): the 3x3 minors are the same,
+    // exact form closure of the four frictionless wrenches, first: it rejects most candidates
+    // (force f = -R N through the disc centre, torque p x f). Rows (N, p x f) instead of (f, p x f): the 3x3 minors are the same,
     // as each expands into torques times f_b x f_c = N_b x N_c (rotations keep cross products),
     // and the exact expressions are of lower degree (no products of the rotation's terms).
     std::array<std::array<NT, 3>, 4> wrench;
@@ -1252,6 +1253,29 @@ class Lattice_enumerator {
   static void fill_grasp_contacts(const std::array<Lattice_contact, 4>& contacts, Grasp_2& grasp) {
     grasp.contacts.resize(4);
     for (int k = 0; k < 4; ++k) grasp.contacts[k] = {contacts[k].point, contacts[k].normal, 0.0};
+  }
+
+  /// returns the plunger's coordinate along the rail, `numerator / m_along` (exact).
+  /// CORE appends a warning to a file "Core_Diagnostics" in the working directory (and exits
+  /// when it cannot open it) when a divisor's filtered double is 0: an exactly non-zero m_along
+  /// that small (an edge within rounding of parallel to the rail: decimal data give them) is
+  /// rebuilt as an equal expression whose filtered terms round differently, m_x = (c + k) n_x -
+  /// (s n_y + k n_x) or m_y = (s + k) n_x + (c n_y - k n_x), until the filter sees it non-zero
+  /// (then CORE decides what the filter cannot, exactly, as always).
+  template <class NT>
+  NT plunger_position(const Pose_of<NT>& pose, int e4, int axis, const NT& numerator, const NT& m_along) const {
+    if constexpr (std::is_same_v<NT, Exact>) {
+      if (m_along.getRep().ffVal.getValue() == 0.0) {
+        const Point_of<Exact>& n = m_edges[e4].exact.normal;
+        for (const double k : {1.0, 3.0, 0.7}) {
+          const Exact shift(k);
+          const Exact divisor = axis == 0 ? (pose.cosine + shift) * n.x - (pose.sine * n.y + shift * n.x)
+                                          : (pose.sine + shift) * n.x + (pose.cosine * n.y - shift * n.x);
+          if (divisor.getRep().ffVal.getValue() != 0.0) return numerator / divisor;
+        }
+      }
+    }
+    return numerator / m_along;
   }
 
   /// returns `check_hull`'s `r_ball_l1` of four wrenches in form closure (decided exactly

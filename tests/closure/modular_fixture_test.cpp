@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -22,6 +23,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
+
+#include <unistd.h>
 
 namespace poinsot {
 namespace {
@@ -586,6 +589,28 @@ TEST(Modular_fixture, an_independent_brute_force_finds_no_fixture_the_enumeratio
     std::printf("[ brute    ] %s: %zu enumerated, %zu found by the brute force (%zu robust hits)\n", c.name.c_str(),
                 result.count, matched.size(), brute.size());
   }
+}
+
+// CORE appends a warning to a file "Core_Diagnostics" in the working directory (and exits when
+// it cannot write one) when it divides by an expression whose filtered double is 0; lattice_part_10
+// at pitch 0.625 has plunger rails within rounding of parallel to an edge (exactly not parallel)
+// whose division did that: the enumeration must leave the working directory alone.
+TEST(Modular_fixture, the_enumeration_writes_no_file_in_the_working_directory) {
+  const std::filesystem::path before = std::filesystem::current_path();
+  const std::filesystem::path scratch =
+      std::filesystem::temp_directory_path() / ("poinsot_lattice_cwd_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(scratch);
+  std::filesystem::current_path(scratch);
+  Lattice_fixture_options options;
+  options.pitch = 0.625;
+  options.locator_radius = 0.125;
+  options.top = 1;
+  const Lattice_fixture_result result = enumerate_lattice_fixtures(data_polygon("synthesis/lattice_part_10.json"), options);
+  const bool untouched = std::filesystem::is_empty(scratch);
+  std::filesystem::current_path(before);
+  std::filesystem::remove_all(scratch);
+  EXPECT_EQ(result.count, 252912u);
+  EXPECT_TRUE(untouched);
 }
 
 TEST(Modular_fixture, bad_input_throws) {
