@@ -791,7 +791,10 @@ class Lattice_enumerator {
     const Exact_point ha = exact_hole(holes[first]), hb = exact_hole(holes[second]);
     const Exact eba = ema.x * ha.x + ema.y * ha.y - ea.exact.offset;
     const Exact ebb = emb.x * hb.x + emb.y * hb.y - eb.exact.offset;
-    const Exact edet = ea.exact.normal.x * eb.exact.normal.y - ea.exact.normal.y * eb.exact.normal.x;
+    // a rational leaf: its filtered double is the rational's rounding, never 0 for a non-zero
+    // determinant (a product difference of nearly parallel normals could round to 0, and CORE
+    // then writes a warning file; see `plunger_position`)
+    const Exact edet = leaf(ea.rational_normal_x * eb.rational_normal_y - ea.rational_normal_y * eb.rational_normal_x);
     exact_pose.translation = {(eba * emb.y - ebb * ema.y) / edet, (ema.x * ebb - emb.x * eba) / edet};
     return true;
   }
