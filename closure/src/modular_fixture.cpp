@@ -15,6 +15,7 @@
 #include <CGAL/Uncertain.h>
 #include <gmpxx.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
@@ -302,7 +303,8 @@ class Lattice_enumerator {
     // by a stable sort), a fixture is dropped when it equals one kept before it
     std::vector<std::size_t> by_cells(found.size());
     for (std::size_t k = 0; k < by_cells.size(); ++k) by_cells[k] = k;
-    std::sort(by_cells.begin(), by_cells.end(), [&](std::size_t a, std::size_t b) {
+    // (total orders: the parallel sorts give the one sorted sequence)
+    tbb::parallel_sort(by_cells.begin(), by_cells.end(), [&](std::size_t a, std::size_t b) {
       const int order = compare_cells(found[a]->cells, found[b]->cells);
       return order != 0 ? order < 0 : a < b;
     });
@@ -335,9 +337,9 @@ class Lattice_enumerator {
     if (reported < order.size())
       std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(reported), order.end(), before);
     else
-      std::sort(order.begin(), order.end(), before);
-    result.fixtures.reserve(reported);
-    for (std::size_t k = 0; k < reported; ++k) result.fixtures.push_back(build_fixture(*kept[order[k]]));
+      tbb::parallel_sort(order.begin(), order.end(), before);
+    result.fixtures.resize(reported);
+    tbb::parallel_for(std::size_t(0), reported, [&](std::size_t k) { result.fixtures[k] = build_fixture(*kept[order[k]]); });
     return result;
   }
 
@@ -1508,13 +1510,11 @@ Lattice_fixture_result enumerate_lattice_fixtures(const std::vector<Vector2>& po
     options.progress(++done, triples.size());
   };
   const int workers = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
-  if (workers == 1) {
-    for (std::size_t k = 0; k < triples.size(); ++k) run_triple(k);
-  } else {
-    tbb::task_arena arena(workers);
-    arena.execute([&] { tbb::parallel_for(std::size_t(0), triples.size(), run_triple); });
-  }
-  return main.merge(results);
+  tbb::task_arena arena(workers);  // (one thread: the caller runs every task)
+  return arena.execute([&] {
+    tbb::parallel_for(std::size_t(0), triples.size(), run_triple);
+    return main.merge(results);
+  });
 }
 
 }  // namespace poinsot
