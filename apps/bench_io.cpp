@@ -4,13 +4,15 @@
 /// 1. whole processes side by side in one run (CPU time of the child, wall time, peak memory;
 ///    standard output into a regular file of the scratch folder):
 ///    `check2d` default, `check2d --brief`, `check2d --brief --method geometric` and
-///    `--method rayshoot`, `check3d --brief` (fc1), and with `--baseline BINARY` (an older
-///    `poinsot`) the same commands, without `--brief` when it does not have it;
+///    `--method rayshoot`, `check3d --brief` (fc1), `check2d --brief --threads 1`, and with
+///    `--baseline BINARY` (an older `poinsot`) the same commands, without `--brief` when it
+///    does not have it and always without `--threads`;
 /// 2. in this process, the stages one after the other on the same files, in batches of 1 000
 ///    problems: parse (the reader), decide (the checker alone, set up as for --brief: the
 ///    in-core verdict time) and write (the default and the brief lines into one buffer), per
 ///    grasp, CPU time of this thread.
-/// Prints Markdown tables with the targets of issue 11 and whether each is met.
+/// Prints Markdown tables with the targets of issue 11 and whether each is met (`check2d
+/// --brief` by wall time on every core this process may use, and by CPU time on one thread).
 
 #include "command_registry.h"
 #include "cpu_time.h"
@@ -291,12 +293,18 @@ int run_bench_io(const Bench_io_arguments& arguments) {
       {"check2d --brief --method geometric", {"check2d", "--brief", "--method", "geometric", planar}, true, {}, {}},
       {"check2d --brief --method rayshoot", {"check2d", "--brief", "--method", "rayshoot", planar}, true, {}, {}},
       {"check3d --brief (fc1)", {"check3d", "--brief", spatial}, true, {}, {}},
+      {"check2d --brief --threads 1", {"check2d", "--brief", "--threads", "1", planar}, true, {}, {}},
   };
   const bool baseline_brief = !arguments.baseline.empty() && has_brief(arguments.baseline);
   auto baseline_arguments = [&](const std::vector<std::string>& command) {
     std::vector<std::string> theirs = {arguments.baseline};
-    for (const std::string& argument : command)
-      if (baseline_brief || argument != "--brief") theirs.push_back(argument);
+    for (std::size_t i = 0; i < command.size(); ++i) {
+      if (command[i] == "--threads") {  // a baseline of one thread may not have the option
+        ++i;
+        continue;
+      }
+      if (baseline_brief || command[i] != "--brief") theirs.push_back(command[i]);
+    }
     return theirs;
   };
   for (Command_row& row : rows) {
@@ -361,13 +369,19 @@ int run_bench_io(const Bench_io_arguments& arguments) {
 
   // 3. The targets of issue 11 (CPU times: the box is shared, wall time is noisy).
   const double default_us = 1e6 * rows[0].ours.cpu / static_cast<double>(n);
-  const double brief_us = 1e6 * rows[1].ours.cpu / static_cast<double>(n);
+  // --brief reads on one thread while another decides (all cores, 2 here): its figure is the
+  // wall time; on one thread (--threads 1) the CPU time.
+  const double brief_us = 1e6 * rows[1].ours.wall / static_cast<double>(n);
+  const double brief_one_us = 1e6 * rows[5].ours.cpu / static_cast<double>(n);
   const double spatial_ratio = rows[4].ours.cpu / fc1.decide;
   const double method_ratio = rows[3].ours.cpu / rows[2].ours.cpu;
   auto met = [](bool yes) { return yes ? "met" : "NOT met"; };
   std::printf("\n### Targets (issue 11)\n\n| target | measured | |\n|---|---:|---|\n");
   std::printf("| check2d default <= 4 us per grasp | %.3f us | %s |\n", default_us, met(default_us <= 4.0));
-  std::printf("| check2d --brief <= 1.5 us per grasp | %.3f us | %s |\n", brief_us, met(brief_us <= 1.5));
+  std::printf("| check2d --brief <= 1.5 us per grasp (%d cores, wall time) | %.3f us | %s |\n", reading_threads(0),
+              brief_us, met(brief_us <= 1.5));
+  std::printf("| check2d --brief --threads 1 <= 1.5 us per grasp (CPU time) | %.3f us | %s |\n", brief_one_us,
+              met(brief_one_us <= 1.5));
   std::printf("| check3d --brief (fc1) <= 2x its in-core verdict time (%s us) | %.2fx | %s |\n",
               microseconds(fc1.decide, n).c_str(), spatial_ratio, met(spatial_ratio <= 2.0));
   std::printf("| check2d --brief: geometric >= 5x faster than rayshoot (whole processes) | %.2fx | %s |\n",

@@ -37,6 +37,7 @@ struct Check2d_arguments {
   bool exact = false;
   bool brief = false;
   bool skip_bad = false;
+  int threads = 0;  ///< 0: the cores this process may use
   double w1 = 1.0, w2 = 1.0;
 };
 
@@ -130,7 +131,7 @@ int run_check2d(const Check2d_arguments& arguments) {
   Standard_output out;  // streams into a regular file, cut back if the input is bad
   Checked_problems checked = check_problems(
       reader, source, 2, arguments.skip_bad, reader.input_size() / (arguments.brief ? 2 : 1) * (every_method ? 4 : 2),
-      out, decide, [&](const Grasp_problem& problem) {
+      out, arguments.threads, decide, [&](const Grasp_problem& problem) {
         if (!arguments.svg.empty()) {
           Grasp_svg_options svg_options;
           const std::string title = arguments.file == "-" ? std::string("<stdin>")
@@ -174,7 +175,7 @@ const Command_registration registration(
                          "one file per problem, OUT-<line>.svg with <line> the problem's input line")
           ->check(non_empty_path());
       command.add_flag("--exact", arguments->exact, "lp and rayshoot: re-solve with GLPK's exact rational simplex");
-      add_labelling_flags(command, arguments->brief, arguments->skip_bad);
+      add_labelling_flags(command, arguments->brief, arguments->skip_bad, arguments->threads);
       command.add_option("--w1", arguments->w1, "weight of the polygon area in Q_G (default 1)");
       command.add_option("--w2", arguments->w2, "weight of the squared centroid distance in Q_G (default 1)");
       command.footer(

@@ -33,6 +33,7 @@ struct Check3d_arguments {
   bool floating_point = false;
   bool brief = false;
   bool skip_bad = false;
+  int threads = 0;  ///< 0: the cores this process may use
   std::string html;
 };
 
@@ -124,7 +125,7 @@ int run_check3d(const Check3d_arguments& arguments) {
   Standard_output out;  // streams into a regular file, cut back if the input is bad
   const Checked_problems checked = check_problems(
       reader, source, 3, arguments.skip_bad, reader.input_size() / (arguments.brief ? 2 : 1) * (every_method ? 4 : 2),
-      out, decide, [&](const Grasp_problem& problem) {
+      out, arguments.threads, decide, [&](const Grasp_problem& problem) {
         if (!arguments.html.empty()) page.add(problem, page_verdict);
       });
   if (!checked.dimension_error.empty()) throw Error(checked.dimension_error);
@@ -152,7 +153,7 @@ const Command_registration registration(
       command.add_flag("--float", arguments->floating_point,
                        "floating-point verdicts with a tolerance (the thesis's tests as stated) instead of the "
                        "default exact ones; for comparison");
-      add_labelling_flags(command, arguments->brief, arguments->skip_bad);
+      add_labelling_flags(command, arguments->brief, arguments->skip_bad, arguments->threads);
       add_html_option(command, arguments->html, "each decided problem's contacts and friction cones, its verdict and qualities");
       command.footer(
           "Verdicts are exact by default: each LP's floating-point basis is certified in exact arithmetic, "
