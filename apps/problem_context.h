@@ -23,8 +23,10 @@
 #include <exception>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <span>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -370,13 +372,19 @@ Checked_problems check_problems(Grasp_problem_reader& reader, const std::string&
     decided(problem);
     out.write_early(checked.output);
   };
-  if (reading_threads(threads) < 2) {
+  std::optional<Read_ahead> read_ahead;
+  if (reading_threads(threads) >= 2) {
+    try {
+      read_ahead.emplace(reader, skip_bad);
+    } catch (const std::system_error&) {  // no thread to be had: this one reads too
+    }
+  }
+  if (read_ahead) {
+    for (std::span<Read_item> batch = read_ahead->next_batch(); !batch.empty(); batch = read_ahead->next_batch())
+      for (Read_item& item : batch) take(item);
+  } else {
     Read_item item;
     while (read_item(reader, skip_bad, item)) take(item);
-  } else {
-    Read_ahead read_ahead(reader, skip_bad);
-    for (std::span<Read_item> batch = read_ahead.next_batch(); !batch.empty(); batch = read_ahead.next_batch())
-      for (Read_item& item : batch) take(item);
   }
   return checked;
 }
