@@ -6,6 +6,7 @@
 
 #include "mesh_text_check.h"
 
+#include <assimp/BaseImporter.h>
 #include <assimp/commonMetaData.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -23,6 +24,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <string_view>
 #include <tuple>
@@ -614,27 +616,30 @@ std::string lower_extension(const std::string& path) {
 /// returns whether `path` ends in ".stl", in any case.
 bool has_stl_extension(const std::string& path) { return lower_extension(path) == ".stl"; }
 
-/// returns whether assimp reads `path` with its importer of `format` ("off", "ply"): the
-/// extension "." + `format` (in any case), or an extension no importer claims and `format`
-/// as the first three bytes in any case (assimp 5.2 chooses by extension first, then by its
-/// importers' signature tests).
-bool is_read_as(const std::string& path, std::string_view format) {
-  const std::string extension = lower_extension(path);
-  if (extension.size() == 4 && extension.substr(1) == format) return true;
-  std::ifstream in(path, std::ios::binary);
-  char first[3] = {};
-  if (!in.read(first, 3)) return false;
-  for (char& c : first) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return std::string_view(first, 3) == format && !Assimp::Importer().IsExtensionSupported(extension);
-}
-
-/// returns whether assimp reads `path` with its Collada importer: the extension ".dae", or
-/// "<collada" (in any case) among its first 4096 bytes `head` (assimp 5.2's signature test).
-bool is_read_as_collada(const std::string& path, std::string_view head) {
-  if (lower_extension(path) == ".dae") return true;
-  std::string lower(head);
-  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return lower.find("<collada") != std::string::npos;
+/// returns the file extensions ("off", "ply", "dae" ...) of the importer assimp 5.2 reads
+/// `path` with, chosen as its `Importer::ReadFile` does: the one importer claiming the file's
+/// extension; among several (".glb" and ".gltf": glTF 1 and 2), the first whose test of the
+/// content accepts the file; when none does, or none claims the extension, the first of all
+/// importers whose signature test accepts it. Empty when no importer would read it. (A ".glb"
+/// file holding an OFF text is read by the OFF importer: found by fuzz_mesh_assimp, a crash in
+/// assimp that the OFF check below prevents.)
+std::set<std::string> reading_importer_extensions(const std::string& path) {
+  Assimp::Importer importer;
+  const std::string extension = lower_extension(path).substr(std::min<std::size_t>(1, lower_extension(path).size()));
+  auto extensions_of = [](Assimp::BaseImporter* candidate) {
+    std::set<std::string> extensions;
+    candidate->GetExtensionList(extensions);
+    return extensions;
+  };
+  std::vector<Assimp::BaseImporter*> claiming;
+  for (std::size_t i = 0; i < importer.GetImporterCount(); ++i)
+    if (extensions_of(importer.GetImporter(i)).count(extension) > 0) claiming.push_back(importer.GetImporter(i));
+  Assimp::BaseImporter* chosen = claiming.size() == 1 ? claiming[0] : nullptr;
+  for (std::size_t i = 0; !chosen && i < claiming.size(); ++i)
+    if (claiming[i]->CanRead(path, importer.GetIOHandler(), true)) chosen = claiming[i];
+  for (std::size_t i = 0; !chosen && i < importer.GetImporterCount(); ++i)
+    if (importer.GetImporter(i)->CanRead(path, importer.GetIOHandler(), true)) chosen = importer.GetImporter(i);
+  return chosen ? extensions_of(chosen) : std::set<std::string>{};
 }
 
 /// throws `Error` unless the OFF, ASCII PLY or Collada file `path` is one assimp reads as
@@ -644,8 +649,9 @@ void check_text_mesh_file(const std::string& path, std::uintmax_t size) {
   if (!file) throw Error(path + ": cannot open for reading");
   std::string text(std::min<std::uintmax_t>(size, 4096), '\0');
   if (std::fread(text.data(), 1, text.size(), file.get()) != text.size()) throw Error(path + ": cannot read the file");
-  const bool off = is_read_as(path, "off"), collada = !off && is_read_as_collada(path, text);
-  if (!off && !collada && !(is_read_as(path, "ply") && text.find("format ascii") != std::string::npos))
+  const std::set<std::string> importer = reading_importer_extensions(path);
+  const bool off = importer.count("off") > 0, collada = !off && importer.count("dae") > 0;
+  if (!off && !collada && !(importer.count("ply") > 0 && text.find("format ascii") != std::string::npos))
     return;  // not a text format checked here (a binary PLY: only its header is text)
   text.resize(size);
   const std::size_t rest = size - std::min<std::uintmax_t>(size, 4096);

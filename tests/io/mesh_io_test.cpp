@@ -320,6 +320,25 @@ TEST(MeshIo, GlbChunksLongerThanTheFileAreRefusedBeforeAssimpReadsThem) {
       Error);
 }
 
+// assimp chooses an importer by extension, but among the two that claim ".glb" (glTF 1 and 2)
+// neither accepts an OFF text, and its signature search then reads the file as OFF: the OFF
+// checks must follow the importer assimp will use, not the extension (fuzz_mesh_assimp: a
+// ".glb" holding a malformed OFF crashed assimp's OFF importer).
+TEST(MeshIo, OffTextUnderAnotherExtensionIsCheckedAsTheOffAssimpReads) {
+  const std::string bad_faces = "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n4 0 3 2 1\n4 4 5\x06 7\n";
+  for (const std::string name : {"off_text.glb", "off_text.gltf"}) {
+    SCOPED_TRACE(name);
+    const std::string path = temporary_path(name);
+    write_text(path, bad_faces);
+    expect_one_line_error(path, "OFF line 12: control character (byte 6)");
+  }
+  // a good OFF cube under ".glb" is read (by assimp's OFF importer) like the ".off" file
+  const std::string cube = temporary_path("cube_off_text.glb");
+  write_text(cube, "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
+                   "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n");
+  EXPECT_EQ(load_mesh(cube).mesh.size(), 12u);
+}
+
 TEST(MeshIo, MalformedOffBodiesAreRefusedBeforeAssimpReadsThem) {
   const std::string fuzzed = temporary_path("fuzzed.off");
   write_text(fuzzed, fuzzed_off);
