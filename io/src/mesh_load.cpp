@@ -625,7 +625,8 @@ bool has_stl_extension(const std::string& path) { return lower_extension(path) =
 /// assimp that the OFF check below prevents.)
 std::set<std::string> reading_importer_extensions(const std::string& path) {
   Assimp::Importer importer;
-  const std::string extension = lower_extension(path).substr(std::min<std::size_t>(1, lower_extension(path).size()));
+  const std::string dotted = lower_extension(path);
+  const std::string extension = dotted.empty() ? dotted : dotted.substr(1);  // assimp's lists have no dot
   auto extensions_of = [](Assimp::BaseImporter* candidate) {
     std::set<std::string> extensions;
     candidate->GetExtensionList(extensions);
